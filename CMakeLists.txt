@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(apsis VERSION 0.1.0 LANGUAGES C CXX)
+
+# apsis: conjunction assessment and UQ briefings. One library a layer, one-way dependencies:
+# apsis_compute -> apsis_render -> apsis_report -> apsis (cli).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(APSIS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(APSIS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The reference material of other projects lives beside the checkout, never inside it.
+set(APSIS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared reference material (read in place)")
+
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105651).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(compute)
+add_subdirectory(render)
+add_subdirectory(report)
+add_subdirectory(cli)
+add_subdirectory(data)
+
+if(APSIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(APSIS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

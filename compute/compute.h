@@ -1,0 +1,22 @@
+// compute/compute.h: the rooms of the compute layer (apsis_compute: Eigen, Boost.Math, nothing
+// graphical). Include the topic headers you need; this list is the map.
+#pragma once
+#include "compute/ccsds/cdm.h"                    // CDM data model (SI units)
+#include "compute/ccsds/cdm_reader.h"             // CDM KVN/XML reader
+#include "compute/ccsds/cdm_writer.h"             // CDM KVN writer
+#include "compute/ccsds/units.h"                  // CDM unit syntax and SI conversion
+#include "compute/conjunction/conjunction.h"      // the event: states, covariances, HBR
+#include "compute/conjunction/covariance_repair.h"  // CARA eigenvalue clipping
+#include "compute/conjunction/encounter.h"        // encounter-plane geometry
+#include "compute/core/atomic_file.h"             // write outputs through a rename
+#include "compute/core/constants.h"               // physical constants
+#include "compute/core/input_error.h"             // apsis::InputError
+#include "compute/core/types.h"                   // Eigen typedefs
+#include "compute/frames/earth_rotation.h"        // ITRF -> inertial
+#include "compute/frames/rtn.h"                   // RTN frame, covariance rotation
+#include "compute/pc/foster.h"                    // 2-D Pc, adaptive reference
+#include "compute/pc/pc_result.h"                 // what every Pc method returns
+#include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian
+#include "compute/propagate/two_body.h"           // Kepler propagation
+#include "compute/stats/normal.h"                 // normal tails in log form
+#include "compute/time/epoch.h"                   // UTC epochs

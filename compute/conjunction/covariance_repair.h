@@ -1,0 +1,23 @@
+// compute/conjunction/covariance_repair.h: CARA's remediation of a non-positive-definite 2x2
+// encounter-plane covariance by eigenvalue clipping (Hall et al. 2017).
+#pragma once
+#include "compute/core/types.h"
+
+namespace apsis::compute {
+
+// CARA's clipping factor: eigenvalues below (kClipFactor * HBR)^2 are raised to it.
+inline constexpr double kClipFactor = 1e-4;
+
+struct RepairedCovariance2d {
+  Matrix2d cov = Matrix2d::Zero();  // the (possibly clipped) covariance [m^2]
+  Vector2d eigenvalues = Vector2d::Zero();  // of the input, ascending [m^2]
+  bool positive_definite = true;  // the input was positive definite
+  bool repaired = false;          // at least one eigenvalue was clipped
+  bool usable = true;             // false when both eigenvalues were <= 0 (CARA errors out)
+};
+
+// Clips the eigenvalues of a symmetric 2x2 covariance [m^2] to at least (kClipFactor * hbr)^2.
+// hbr [m] > 0. With hbr == 0 the clip level is 0 and only negative eigenvalues change.
+RepairedCovariance2d repair_covariance_2d(const Matrix2d& cov, double hbr);
+
+}  // namespace apsis::compute

@@ -1,0 +1,177 @@
+#include "compute/pc/foster.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "compute/conjunction/covariance_repair.h"
+#include "compute/core/constants.h"
+#include "compute/numerics/quadrature.h"
+#include "compute/stats/normal.h"
+
+namespace apsis::compute {
+namespace {
+
+constexpr double kLn10 = 2.30258509299404568402;
+constexpr double kLogSqrt2Pi = 0.91893853320467274178;
+
+// log of the outer integrand in theta, x = R sin(theta):
+// R cos(theta) * N(x; xm, sx) * P(ym - c < Y < ym + c), c = R cos(theta), Y ~ N(0, sy).
+struct LogIntegrand {
+  double xm, ym, sx, sy, r;
+  double operator()(double theta) const {
+    const double c = r * std::cos(theta);
+    if (!(c > 0)) return -std::numeric_limits<double>::infinity();
+    const double x = r * std::sin(theta);
+    const double dx = (x - xm) / sx;
+    return std::log(c) - 0.5 * dx * dx - std::log(sx) - kLogSqrt2Pi +
+           log_normal_interval((ym - c) / sy, (ym + c) / sy);
+  }
+};
+
+PcResult finish(PcResult r, double log_pc, double abs_err) {
+  r.log10_pc = log_pc / kLn10;
+  r.pc = std::exp(log_pc);
+  r.abs_error = abs_err;
+  return r;
+}
+
+}  // namespace
+
+PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double hbr) {
+  PcResult res;
+  res.method = "foster";
+  if (!(hbr > 0)) {  // HBR = 0 (or negative, CARA sets it to 0): no area, no collision
+    res.pc = 0;
+    res.log10_pc = -std::numeric_limits<double>::infinity();
+    return res;
+  }
+  if (std::isinf(hbr)) {
+    res.pc = 1;
+    return res;
+  }
+  const double pi = kPi;
+  const LogIntegrand g{xm, ym, sx, sy, hbr};
+  const double lo = -0.5 * pi, hi = 0.5 * pi;
+
+  // 1. Locate the peak of the (unimodal: the integrand in x is log-concave by Prekopa) log
+  // integrand: a coarse grid plus the Gaussian's own peak, then golden-section refinement.
+  constexpr int kGrid = 33;
+  double best_t = 0, best_g = -std::numeric_limits<double>::infinity();
+  int best_k = -1;
+  double grid[kGrid + 1];
+  for (int k = 0; k < kGrid; ++k) grid[k] = lo + pi * (k + 0.5) / kGrid;
+  grid[kGrid] = std::asin(std::clamp(xm / hbr, -1.0 + 1e-15, 1.0 - 1e-15));
+  std::sort(grid, grid + kGrid + 1);
+  for (int k = 0; k <= kGrid; ++k) {
+    const double v = g(grid[k]);
+    if (v > best_g) {
+      best_g = v;
+      best_t = grid[k];
+      best_k = k;
+    }
+  }
+  if (!std::isfinite(best_g)) {
+    // Only possible when every probability underflows even in log form (impossible for finite
+    // inputs) or the inputs are NaN.
+    res.pc = std::numeric_limits<double>::quiet_NaN();
+    res.log10_pc = res.pc;
+    return res;
+  }
+  double a = best_k > 0 ? grid[best_k - 1] : lo;
+  double b = best_k < kGrid ? grid[best_k + 1] : hi;
+  {
+    const double gr = 0.61803398874989484820;
+    double c = b - gr * (b - a), d = a + gr * (b - a);
+    double gc = g(c), gd = g(d);
+    for (int it = 0; it < 80 && (b - a) > 1e-13 * (1 + std::fabs(best_t)); ++it) {
+      if (gc > gd) {
+        b = d;
+        d = c;
+        gd = gc;
+        c = b - gr * (b - a);
+        gc = g(c);
+      } else {
+        a = c;
+        c = d;
+        gc = gd;
+        d = a + gr * (b - a);
+        gd = g(d);
+      }
+    }
+    const double t = 0.5 * (a + b), gt = g(t);
+    if (gt > best_g) {
+      best_g = gt;
+      best_t = t;
+    }
+  }
+
+  // 2. Half-widths where the integrand falls by e^-1 on each side (bisection), which sets the
+  // scale of the breakpoints for the adaptive quadrature.
+  auto width = [&](double edge) {
+    double inside = best_t, outside = edge;
+    if (g(outside) > best_g - 1.0) return std::fabs(edge - best_t);
+    for (int it = 0; it < 60 && std::fabs(outside - inside) > 1e-14; ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (g(mid) > best_g - 1.0 ? inside : outside) = mid;
+    }
+    return std::max(std::fabs(outside - best_t), 1e-15);
+  };
+  const double wl = width(lo), wr = width(hi);
+
+  // 3. Breakpoints at 1, 4, 16, 64 and 256 half-widths either side of the peak.
+  double pts[16];
+  int n = 0;
+  pts[n++] = lo;
+  for (const double k : {256.0, 64.0, 16.0, 4.0, 1.0}) {
+    const double t = best_t - k * wl;
+    if (t > lo) pts[n++] = t;
+  }
+  for (const double k : {1.0, 4.0, 16.0, 64.0, 256.0}) {
+    const double t = best_t + k * wr;
+    if (t < hi) pts[n++] = t;
+  }
+  pts[n++] = hi;
+  std::sort(pts, pts + n);
+
+  // 4. Globally adaptive Gauss-Kronrod on exp(g - g_peak): the integrand is O(1) at the peak,
+  // so the relative tolerance is on Pc itself.
+  const auto f = [&](double t) { return std::exp(g(t) - best_g); };
+  const QuadratureResult q = integrate_adaptive(f, std::span<const double>(pts, n), 1e-14);
+  const double total = q.value, err_total = q.abs_error;
+  const double log_pc = best_g + std::log(total);
+  double pc = std::exp(log_pc);
+  if (pc > 1) pc = 1;  // rounding at Pc ~ 1
+  PcResult out = finish(res, std::min(log_pc, 0.0), 0);
+  out.pc = pc;
+  // Quadrature error plus the rounding of the log-scaled form (~ulp * |log pc|).
+  out.abs_error = std::exp(best_g) * err_total + pc * 4e-16 * (1 + std::fabs(log_pc));
+  return out;
+}
+
+PcResult pc_foster(const EncounterPlane& plane, double hbr) {
+  const RepairedCovariance2d rep = repair_covariance_2d(plane.cov, std::max(hbr, 0.0));
+  if (!rep.usable) {
+    PcResult r;
+    r.method = "foster";
+    r.pc = std::numeric_limits<double>::quiet_NaN();
+    r.log10_pc = r.pc;
+    r.warnings.push_back("the encounter-plane covariance has no positive eigenvalue: no Pc");
+    return r;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix2d> es(rep.cov);
+  const Vector2d ev = es.eigenvalues();  // ascending: x is the minor axis
+  const double xm = es.eigenvectors().col(0).dot(plane.miss);
+  const double ym = es.eigenvectors().col(1).dot(plane.miss);
+  PcResult r = pc_foster_principal(xm, ym, std::sqrt(ev(0)), std::sqrt(ev(1)), hbr);
+  if (rep.repaired) {
+    r.covariance_repaired = true;
+    r.warnings.push_back(
+        "encounter-plane covariance not positive definite: eigenvalues clipped to (1e-4 HBR)^2 "
+        "as CARA does");
+  }
+  return r;
+}
+
+}  // namespace apsis::compute

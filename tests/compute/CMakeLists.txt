@@ -1,0 +1,11 @@
+apsis_test_suite(apsis_compute_tests
+  SOURCES
+    time/epoch_test.cpp
+    ccsds/units_test.cpp
+    ccsds/cdm_reader_test.cpp
+    stats/normal_test.cpp
+    conjunction/encounter_test.cpp
+    pc/foster_test.cpp
+    propagate/two_body_test.cpp
+  LIBS apsis_compute
+  LABELS compute)

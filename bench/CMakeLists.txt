@@ -1,1 +1,5 @@
-
+# Google Benchmark programs (speed is measured here, never in timed tests).
+find_package(benchmark REQUIRED)
+add_executable(apsis_bench_pc pc_bench.cpp)
+target_link_libraries(apsis_bench_pc PRIVATE apsis_compute benchmark::benchmark)
+target_compile_definitions(apsis_bench_pc PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@ add_library(apsis_compute STATIC
   time/epoch.cpp
   frames/rtn.cpp
   frames/earth_rotation.cpp
+  frames/sun.cpp
   ccsds/units.cpp
   ccsds/kvn_lexer.cpp
   ccsds/xml_lexer.cpp
@@ -15,8 +16,10 @@ add_library(apsis_compute STATIC
   conjunction/encounter.cpp
   stats/normal.cpp
   pc/foster.cpp
+  assessment/assessment.cpp
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers PRIVATE pugixml::pugixml)
+target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
+  PRIVATE pugixml::pugixml)

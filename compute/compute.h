@@ -1,6 +1,7 @@
 // compute/compute.h: the rooms of the compute layer (apsis_compute: Eigen, Boost.Math, nothing
 // graphical). Include the topic headers you need; this list is the map.
 #pragma once
+#include "compute/assessment/assessment.h"        // one event assessed: Pc, verdict, JSON
 #include "compute/ccsds/cdm.h"                    // CDM data model (SI units)
 #include "compute/ccsds/cdm_reader.h"             // CDM KVN/XML reader
 #include "compute/ccsds/cdm_writer.h"             // CDM KVN writer
@@ -14,6 +15,7 @@
 #include "compute/core/types.h"                   // Eigen typedefs
 #include "compute/frames/earth_rotation.h"        // ITRF -> inertial
 #include "compute/frames/rtn.h"                   // RTN frame, covariance rotation
+#include "compute/frames/sun.h"                   // Sun direction (lighting)
 #include "compute/pc/foster.h"                    // 2-D Pc, adaptive reference
 #include "compute/pc/pc_result.h"                 // what every Pc method returns
 #include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian

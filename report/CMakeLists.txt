@@ -1,1 +1,26 @@
+# apsis_report: plots on Cairo (+Pango), PDF on libharu, Markdown (cmark-gfm) + Mustache
+# (kainjow) templates, golden images.
+pkg_check_modules(REPORT_DEPS REQUIRED IMPORTED_TARGET cairo pangocairo fontconfig)
+find_library(HPDF_LIBRARY hpdf REQUIRED)
+find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
+find_library(CMARK_GFM_EXT_LIBRARY cmark-gfm-extensions REQUIRED)
 
+add_library(apsis_report STATIC
+  text/fonts.cpp
+  plot/ticks.cpp
+  plot/figure.cpp
+  plot/axes.cpp
+  plot/encounter_plane_plot.cpp
+  pdf/pdf_document.cpp
+  template/mustache_fill.cpp
+  template/markdown_layout.cpp
+  brief/brief.cpp
+  image/golden.cpp
+)
+target_include_directories(apsis_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(apsis_report PRIVATE
+  APSIS_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates"
+  APSIS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(apsis_report
+  PUBLIC apsis_render apsis_compute nlohmann_json::nlohmann_json PkgConfig::REPORT_DEPS
+  PRIVATE ${HPDF_LIBRARY} ${CMARK_GFM_EXT_LIBRARY} ${CMARK_GFM_LIBRARY})

@@ -19,3 +19,6 @@ function(apsis_test_suite name)
 endfunction()
 
 add_subdirectory(compute)
+add_subdirectory(render)
+add_subdirectory(report)
+add_subdirectory(cli)

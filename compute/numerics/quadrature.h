@@ -3,6 +3,7 @@
 #pragma once
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <span>
 #include <vector>
@@ -17,13 +18,16 @@ struct QuadratureResult {
 
 // Integrates f over [breakpoints.front(), breakpoints.back()], starting from the pieces between
 // consecutive breakpoints and always bisecting the piece with the largest error, until the total
-// error is at most max(abs_tol, rel_tol |value|) or max_segments pieces exist. Unlike Boost's
+// error is at most max(abs_tol, rel_tol |value|), or max_segments pieces exist, or the largest
+// error is at the roundoff floor: 50 rel_noise |piece| (rel_noise: the relative error of one
+// value of f, machine epsilon for a plain formula, more when f carries cancellation). Unlike Boost's
 // recursive integrate(), the tolerance is on the whole integral, so pieces that contribute
 // nothing are not refined (the recursive form refines every piece to its own relative
 // tolerance, which at Pc ~ 1e-300 tails costs 10^5 evaluations).
 template <class F>
 QuadratureResult integrate_adaptive(F&& f, std::span<const double> breakpoints, double rel_tol,
-                                    double abs_tol = 0.0, int max_segments = 400) {
+                                    double abs_tol = 0.0, int max_segments = 400,
+                                    double rel_noise = std::numeric_limits<double>::epsilon()) {
   using Rule = boost::math::quadrature::gauss_kronrod<double, 21>;
   struct Piece {
     double a, b, value, error;
@@ -47,6 +51,9 @@ QuadratureResult integrate_adaptive(F&& f, std::span<const double> breakpoints, 
   while (!pieces.empty() && error > std::max(abs_tol, rel_tol * std::fabs(total)) &&
          count < max_segments) {
     const Piece worst = pieces.top();
+    // Every piece is at the roundoff floor of its rule (QUADPACK's test): splitting further
+    // cannot lower the total error.
+    if (worst.error <= 50 * rel_noise * std::fabs(worst.value)) break;
     pieces.pop();
     const double mid = 0.5 * (worst.a + worst.b);
     if (!(mid > worst.a && mid < worst.b)) break;  // cannot split further in double

@@ -85,7 +85,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     const double gr = 0.61803398874989484820;
     double c = b - gr * (b - a), d = a + gr * (b - a);
     double gc = g(c), gd = g(d);
-    for (int it = 0; it < 80 && (b - a) > 1e-13 * (1 + std::fabs(best_t)); ++it) {
+    for (int it = 0; it < 80 && (b - a) > 1e-10; ++it) {
       if (gc > gd) {
         b = d;
         d = c;
@@ -112,7 +112,9 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
   auto width = [&](double edge) {
     double inside = best_t, outside = edge;
     if (g(outside) > best_g - 1.0) return std::fabs(edge - best_t);
-    for (int it = 0; it < 60 && std::fabs(outside - inside) > 1e-14; ++it) {
+    // A breakpoint need not be exact: 1 % of the half-width is plenty.
+    for (int it = 0; it < 60 && std::fabs(outside - inside) > 0.01 * std::fabs(inside - best_t) + 1e-15;
+         ++it) {
       const double mid = 0.5 * (inside + outside);
       (g(mid) > best_g - 1.0 ? inside : outside) = mid;
     }
@@ -136,9 +138,13 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
   std::sort(pts, pts + n);
 
   // 4. Globally adaptive Gauss-Kronrod on exp(g - g_peak): the integrand is O(1) at the peak,
-  // so the relative tolerance is on Pc itself.
+  // so the relative tolerance is on Pc itself. g is a sum of terms as large as |g_peak|, so each
+  // value of the integrand carries a relative error of about eps |g_peak|: far in the tails
+  // (Pc ~ 1e-1000) the achievable accuracy is ~1e-13 |ln Pc|, and refining further is waste.
   const auto f = [&](double t) { return std::exp(g(t) - best_g); };
-  const QuadratureResult q = integrate_adaptive(f, std::span<const double>(pts, n), 1e-14);
+  const double noise = std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(best_g));
+  const QuadratureResult q = integrate_adaptive(f, std::span<const double>(pts, n),
+                                                std::max(1e-13, 100 * noise), 0.0, 400, noise);
   const double total = q.value, err_total = q.abs_error;
   const double log_pc = best_g + std::log(total);
   double pc = std::exp(log_pc);

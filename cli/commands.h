@@ -1,0 +1,32 @@
+// cli/commands.h: the subcommands of `apsis`; each registers its options on the CLI11 app and
+// runs with them. Errors propagate as exceptions: main maps InputError to exit 2.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "compute/assessment/assessment.h"
+#include "compute/ccsds/cdm_reader.h"
+#include "compute/conjunction/conjunction.h"
+
+namespace apsis::cli {
+
+// Options every event-reading subcommand shares.
+struct EventOptions {
+  std::string path;
+  std::optional<double> hbr_m;
+  bool lenient_units = false;
+  double yellow = 1e-7, red = 1e-4;
+
+  void add_to(CLI::App& app, bool thresholds);
+  compute::Conjunction load() const;  // reads the CDM and builds the event
+  compute::Thresholds thresholds() const;
+};
+
+// Each returns the callback that runs the subcommand after parsing.
+std::function<int()> add_pc_command(CLI::App& app);
+std::function<int()> add_render_command(CLI::App& app);
+std::function<int()> add_brief_command(CLI::App& app);
+
+}  // namespace apsis::cli

@@ -1,0 +1,42 @@
+// cli/main.cpp: the `apsis` command. Thin: parses arguments, calls the layers, maps errors to
+// exit codes (0 done, 2 bad input, 1 internal error).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "compute/core/input_error.h"
+
+#ifndef APSIS_VERSION
+#define APSIS_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF)"};
+  app.set_version_flag("--version", std::string("apsis ") + APSIS_VERSION);
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 done, 2 bad input (the message names file, line and keyword), "
+             "1 internal error.");
+  const auto run_pc = apsis::cli::add_pc_command(app);
+  const auto run_render = apsis::cli::add_render_command(app);
+  const auto run_brief = apsis::cli::add_brief_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    const std::string name = app.get_subcommands().front()->get_name();
+    if (name == "pc") return run_pc();
+    if (name == "render") return run_render();
+    if (name == "brief") return run_brief();
+    return 1;
+  } catch (const apsis::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "apsis: internal error: %s\n", e.what());
+    return 1;
+  }
+}

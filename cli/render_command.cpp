@@ -1,0 +1,55 @@
+// `apsis render EVENT --view orbits -o OUT.png [--size WxH]`: an off-screen 3-D view.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "compute/core/input_error.h"
+#include "render/image/rgb_image.h"
+#include "render/views/orbits_view.h"
+
+namespace apsis::cli {
+
+namespace {
+struct RenderArgs {
+  EventOptions event;
+  std::string view = "orbits";
+  std::string out;
+  std::string size = "1024x768";
+};
+
+void parse_size(const std::string& s, int& w, int& h) {
+  int a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') ||
+      a < 16 || b < 16 || a > 8192 || b > 8192) {
+    throw InputError("--size: expected WIDTHxHEIGHT with 16..8192 pixels a side, got '" + s + "'");
+  }
+  w = a;
+  h = b;
+}
+}  // namespace
+
+std::function<int()> add_render_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("render", "draw an off-screen 3-D view of one event as PNG");
+  auto a = std::make_shared<RenderArgs>();
+  a->event.add_to(*sub, false);
+  sub->add_option("--view", a->view, "the view to draw")->capture_default_str()->check(CLI::IsMember({"orbits"}));
+  sub->add_option("-o,--output", a->out, "output PNG file")->required();
+  sub->add_option("--size", a->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
+  sub->footer("Example: apsis render data/events/default.cdm --view orbits -o out/orbits.png");
+  return [a]() {
+    int w = 0, h = 0;
+    parse_size(a->size, w, h);
+    const compute::Conjunction c = a->event.load();
+    render::ViewOptions vo;
+    vo.width = w;
+    vo.height = h;
+    const render::ViewResult r = render::render_orbits_view(render::orbits_input(c), vo);
+    for (const auto& warning : r.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    render::write_png(a->out, r.image);
+    std::printf("%s\n", a->out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace apsis::cli

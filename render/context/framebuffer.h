@@ -1,0 +1,30 @@
+// render/context/framebuffer.h: an off-screen render target we own: 4x multisampled colour
+// (RGBA8) and depth (24 bit) renderbuffers, resolved by a blit into a single-sample target and
+// read back as RGB, top row first.
+#pragma once
+#include "render/context/gl.h"
+#include "render/image/rgb_image.h"
+
+namespace apsis::render {
+
+class Framebuffer {
+ public:
+  // width, height [px]; samples: 1 or 4 (llvmpipe's GL_MAX_SAMPLES). Throws when incomplete.
+  Framebuffer(int width, int height, int samples = 4);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  void bind();  // binds the multisampled target and sets the viewport
+  RgbImage read_rgb();  // resolves, reads back and flips to top-down rows
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  int width_, height_, samples_;
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  GLuint resolve_fbo_ = 0, resolve_color_ = 0;
+};
+
+}  // namespace apsis::render

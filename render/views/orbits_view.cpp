@@ -1,0 +1,221 @@
+#include "render/views/orbits_view.h"
+
+#include <cmath>
+#include <memory>
+
+#include "compute/core/constants.h"
+#include "compute/frames/earth_rotation.h"
+#include "compute/frames/sun.h"
+#include "render/assets/texture.h"
+#include "render/context/framebuffer.h"
+#include "render/context/gl_context.h"
+#include "render/scene/camera.h"
+#include "render/scene/flat_batch.h"
+#include "render/scene/shader.h"
+#include "render/scene/sphere_mesh.h"
+
+namespace apsis::render {
+
+namespace {
+
+using Eigen::Vector3d;
+
+const char* kEarthVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec2 uv;
+uniform mat4 mvp;
+uniform mat3 earth_to_inertial;
+out vec3 v_normal;
+out vec2 v_uv;
+void main() {
+  v_normal = earth_to_inertial * position;
+  v_uv = uv;
+  gl_Position = mvp * vec4(position, 1.0);
+})";
+
+// Day side lit by the Sun, a dim night side, and a thin blue limb so that the globe reads as a
+// sphere against the dark background.
+const char* kEarthFragment = R"(#version 330 core
+in vec3 v_normal;
+in vec2 v_uv;
+uniform sampler2D day;
+uniform bool textured;
+uniform vec3 sun;
+uniform vec3 eye;
+out vec4 frag;
+void main() {
+  vec3 n = normalize(v_normal);
+  float diffuse = max(dot(n, sun), 0.0);
+  vec3 base = textured ? texture(day, v_uv).rgb : vec3(0.20, 0.33, 0.52);
+  vec3 color = base * (0.16 + 0.92 * diffuse);
+  float facing = max(dot(n, normalize(eye - n)), 0.0);
+  float rim = pow(1.0 - facing, 3.0);
+  color += rim * vec3(0.22, 0.42, 0.85) * (0.35 + 0.65 * diffuse);
+  frag = vec4(color, 1.0);
+})";
+
+std::vector<Vector3d> orbit_points(const compute::CartesianState& s, double scale) {
+  // One revolution centred on TCA; hyperbolic states get +/- 2 hours.
+  double period = compute::orbital_period(s);
+  if (!std::isfinite(period)) period = 4 * 3600.0;
+  const int n = 720;
+  std::vector<Vector3d> pts;
+  pts.reserve(n + 1);
+  for (int k = 0; k <= n; ++k) {
+    const double dt = period * (static_cast<double>(k) / n - 0.5);
+    pts.push_back(compute::propagate_two_body(s, dt).r * scale);
+  }
+  return pts;
+}
+
+Rgba rgba(const float c[3], float a) { return {c[0], c[1], c[2], a}; }
+
+}  // namespace
+
+OrbitsViewInput orbits_input(const compute::Conjunction& c) {
+  return {c.tca, {c.primary.r_eci, c.primary.v_eci}, {c.secondary.r_eci, c.secondary.v_eci}};
+}
+
+ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt) {
+  ViewResult out;
+  const std::unique_ptr<GlContext> ctx = create_offscreen_context();
+  out.fingerprint = ctx->fingerprint();
+  Framebuffer fb(opt.width, opt.height, 4);
+  fb.bind();
+  glDisable(GL_DITHER);  // so that a driver which honours dithering cannot shift pixels
+
+  // Scene units are Earth radii (float-friendly).
+  const double scale = 1.0 / compute::kEarthRadius;
+  const std::vector<Vector3d> o1 = orbit_points(in.primary, scale);
+  const std::vector<Vector3d> o2 = orbit_points(in.secondary, scale);
+  const Vector3d tca = in.primary.r * scale;
+
+  // Camera: from the TCA side, tilted towards the primary's orbit normal, framing both orbits
+  // and the Earth (LEO to GEO).
+  Vector3d lo = Vector3d::Constant(-1.0), hi = Vector3d::Constant(1.0);
+  for (const auto* orbit : {&o1, &o2}) {
+    for (const Vector3d& p : *orbit) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const Vector3d center = 0.5 * (lo + hi);
+  double radius = center.norm() + 1.0;
+  for (const auto* orbit : {&o1, &o2}) {
+    for (const Vector3d& p : *orbit) radius = std::max(radius, (p - center).norm());
+  }
+  const Vector3d r_hat = in.primary.r.normalized();
+  const Vector3d n_hat = in.primary.r.cross(in.primary.v).normalized();
+  const Vector3d t_hat = n_hat.cross(r_hat);
+  const Vector3d dir = (0.78 * r_hat + 0.52 * n_hat + 0.34 * t_hat).normalized();
+  Camera cam;
+  cam.fov_y_rad = 32.0 * compute::kPi / 180.0;
+  cam.aspect = static_cast<double>(opt.width) / opt.height;
+  const double half_fov = 0.5 * std::min(cam.fov_y_rad, 2 * std::atan(std::tan(0.5 * cam.fov_y_rad) * cam.aspect));
+  const double distance = radius / std::sin(half_fov) * 1.04;
+  cam.target = center;
+  cam.eye = center + distance * dir;
+  Vector3d up = Vector3d::UnitZ() - Vector3d::UnitZ().dot(dir) * dir;
+  cam.up = up.norm() > 1e-3 ? up.normalized() : n_hat;
+  cam.near_plane = std::max(0.05, distance - 1.6 * radius);
+  cam.far_plane = distance + 1.6 * radius;
+
+  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
+
+  // Background: a dark vertical gradient (navy to near black), drawn in clip space.
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  {
+    // Two triangles given directly in clip space, drawn with the flat program.
+    struct V {
+      float x, y, z, w, r, g, b, a;
+    };
+    const V verts[6] = {{-1, -1, 0.99f, 1, 0.027f, 0.035f, 0.063f, 1},
+                        {1, -1, 0.99f, 1, 0.027f, 0.035f, 0.063f, 1},
+                        {1, 1, 0.99f, 1, 0.071f, 0.094f, 0.161f, 1},
+                        {-1, -1, 0.99f, 1, 0.027f, 0.035f, 0.063f, 1},
+                        {1, 1, 0.99f, 1, 0.071f, 0.094f, 0.161f, 1},
+                        {-1, 1, 0.99f, 1, 0.071f, 0.094f, 0.161f, 1}};
+    GLuint vao = 0, vbo = 0;
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof verts, verts, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(V), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(V), reinterpret_cast<void*>(16));
+    flat->use();
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glDepthMask(GL_TRUE);
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+  }
+
+  // The Earth, rotated to TCA (GMST) and lit by the Sun of TCA.
+  {
+    ShaderProgram earth(kEarthVertex, kEarthFragment);
+    SphereMesh sphere(160, 80);
+    std::unique_ptr<Texture2D> tex;
+    if (const auto path = find_earth_texture()) {
+      tex = std::make_unique<Texture2D>(read_jpeg(*path));
+    } else {
+      out.warnings.push_back(
+          "Earth texture not found (install xplanet-images or set APSIS_EARTH_TEXTURE): the "
+          "Earth is drawn as a plain sphere");
+    }
+    const Eigen::Matrix3d rot =
+        Eigen::AngleAxisd(compute::gmst_rad(in.tca), Vector3d::UnitZ()).toRotationMatrix();
+    Mat4 model = Mat4::Identity();
+    model.topLeftCorner<3, 3>() = rot;
+    const Eigen::Matrix4f mvp = (cam.view_projection() * model).cast<float>();
+    const Eigen::Matrix3f m3 = rot.cast<float>();
+    const Eigen::Vector3f sun = compute::sun_direction_eci(in.tca).cast<float>();
+    const Eigen::Vector3f eye = cam.eye.cast<float>();
+    earth.use();
+    glUniformMatrix4fv(earth.uniform("mvp"), 1, GL_FALSE, mvp.data());
+    glUniformMatrix3fv(earth.uniform("earth_to_inertial"), 1, GL_FALSE, m3.data());
+    glUniform3fv(earth.uniform("sun"), 1, sun.data());
+    glUniform3fv(earth.uniform("eye"), 1, eye.data());
+    glUniform1i(earth.uniform("textured"), tex ? 1 : 0);
+    glUniform1i(earth.uniform("day"), 0);
+    if (tex) tex->bind(0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    sphere.draw();
+    glDisable(GL_CULL_FACE);
+  }
+
+  // Orbits: the part hidden by the Earth faint, the visible part solid.
+  const double line_px = std::max(1.5, opt.width / 340.0);
+  FlatBatch lines(cam, opt.width, opt.height);
+  lines.polyline(o1, line_px, rgba(kPrimaryColor, 0.28f));
+  lines.polyline(o2, line_px, rgba(kSecondaryColor, 0.28f));
+  lines.draw(*flat, false);
+  lines.polyline(o1, line_px, rgba(kPrimaryColor, 1.0f));
+  lines.polyline(o2, line_px, rgba(kSecondaryColor, 1.0f));
+  lines.draw(*flat, true);
+
+  // TCA: both objects' dots and a white ring, always on top.
+  FlatBatch marks(cam, opt.width, opt.height);
+  const double ring_px = std::max(6.0, opt.width / 90.0);
+  marks.disk(tca, ring_px * 0.42, rgba(kPrimaryColor, 1.0f));
+  marks.disk(in.secondary.r * scale, ring_px * 0.25, rgba(kSecondaryColor, 1.0f));
+  marks.ring(tca, ring_px, std::max(1.5, line_px * 0.8), {1.0f, 1.0f, 1.0f, 0.95f});
+  marks.draw(*flat, false);
+
+  const Eigen::Vector2d px = cam.to_pixels(tca, opt.width, opt.height);
+  out.tca_x = px.x();
+  out.tca_y = px.y();
+  out.image = fb.read_rgb();
+  return out;
+}
+
+}  // namespace apsis::render

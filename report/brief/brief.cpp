@@ -1,0 +1,259 @@
+#include "report/brief/brief.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compute/core/input_error.h"
+#include "report/pdf/pdf_document.h"
+#include "report/plot/encounter_plane_plot.h"
+#include "report/plot/figure.h"
+#include "report/plot/ticks.h"
+#include "report/template/mustache_fill.h"
+#include "render/views/orbits_view.h"
+
+#ifndef APSIS_TEMPLATE_DIR
+#define APSIS_TEMPLATE_DIR "templates"
+#endif
+#ifndef APSIS_VERSION
+#define APSIS_VERSION "0.0.0"
+#endif
+
+namespace apsis::report {
+
+namespace {
+
+std::string num(double x, int sig = 3) { return format_number(x, sig, true); }
+
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string s = buf;
+  if (!s.empty() && s[0] == '-') s = "\xE2\x88\x92" + s.substr(1);
+  return s;
+}
+
+nlohmann::json object_fields(const compute::ConjunctionObject& o) {
+  const compute::Vector3d s = o.cov_rtn.diagonal().head<3>().cwiseMax(0).cwiseSqrt();
+  return {{"name", o.name},
+          {"designator", o.designator},
+          {"international_designator", o.international_designator},
+          {"object_type", o.object_type.empty() ? "not given" : o.object_type},
+          {"maneuverable", o.maneuverable.empty() ? "not given" : o.maneuverable},
+          {"covariance_method", o.covariance_method},
+          {"sigma_r", fixed(s.x(), 1)},
+          {"sigma_t", fixed(s.y(), 1)},
+          {"sigma_n", fixed(s.z(), 1)}};
+}
+
+// The orbits view with its labels: the objects' names in a legend and "TCA" by the marker.
+FigureImage orbits_figure(const compute::Assessment& a, const BriefOptions& opt,
+                          std::vector<std::string>& warnings) {
+  render::ViewOptions vo;
+  vo.width = opt.render_width;
+  vo.height = opt.render_height;
+  const render::ViewResult view = render::render_orbits_view(render::orbits_input(a.conjunction), vo);
+  for (const auto& w : view.warnings) warnings.push_back(w);
+  const double scale = vo.width / 250.0;  // the figure is 250 pt wide, as laid out
+  Figure fig(250, 250.0 * vo.height / vo.width, scale);
+  cairo_t* cr = fig.cr();
+  // Paint the render into the figure (RGB to Cairo's xRGB).
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, vo.width, vo.height);
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int y = 0; y < vo.height; ++y) {
+    auto* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * stride);
+    const uint8_t* src = view.image.row(y);
+    for (int x = 0; x < vo.width; ++x) {
+      row[x] = (static_cast<uint32_t>(src[3 * x]) << 16) | (static_cast<uint32_t>(src[3 * x + 1]) << 8) |
+               src[3 * x + 2];
+    }
+  }
+  cairo_surface_mark_dirty(img);
+  cairo_save(cr);
+  cairo_scale(cr, 1.0 / scale, 1.0 / scale);
+  cairo_set_source_surface(cr, img, 0, 0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(img);
+
+  TextStyle ts;
+  ts.size_pt = 7.2;
+  ts.color = {0.93, 0.94, 0.96, 1};
+  ts.valign = VAlign::middle;
+  const double tx = view.tca_x / scale, ty = view.tca_y / scale;
+  TextStyle tca = ts;
+  tca.bold = true;
+  const bool right_half = tx > fig.width() * 0.6;
+  tca.align = right_half ? Align::right : Align::left;
+  fig.text(tx + (right_half ? -8 : 8), ty - 8, "TCA " + a.conjunction.tca.iso(0).substr(11) + " UTC",
+           tca);
+  // Legend, top left.
+  const struct {
+    const float* c;
+    std::string name;
+  } items[2] = {{render::kPrimaryColor, a.conjunction.primary.name + " (primary)"},
+                {render::kSecondaryColor, a.conjunction.secondary.name + " (secondary)"}};
+  double legend_w = 0;
+  for (const auto& it : items) {
+    double w = 0, h = 0;
+    fig.measure(it.name, ts, w, h);
+    legend_w = std::max(legend_w, w);
+  }
+  cairo_rectangle(cr, 4, 4, legend_w + 28, 2 * 10.5 + 6);
+  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
+  cairo_fill(cr);
+  double y = 11;
+  for (const auto& it : items) {
+    cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
+    cairo_set_line_width(cr, 1.6);
+    cairo_move_to(cr, 8, y);
+    cairo_line_to(cr, 22, y);
+    cairo_stroke(cr);
+    fig.text(26, y, it.name, ts);
+    y += 10.5;
+  }
+  TextStyle note = ts;
+  note.size_pt = 6;
+  note.color = {0.70, 0.73, 0.80, 1};
+  note.valign = VAlign::bottom;
+  fig.text(8, fig.height() - 5, "faint: behind the Earth", note);
+  return {fig.png(), fig.height() / fig.width()};
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(p.string(), 0, "", "cannot read the template");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+std::string default_brief_template_dir() {
+  if (const char* env = std::getenv("APSIS_TEMPLATE_DIR")) return std::string(env) + "/brief";
+  return std::string(APSIS_TEMPLATE_DIR) + "/brief";
+}
+
+nlohmann::json brief_fields(const compute::Assessment& a) {
+  const auto& c = a.conjunction;
+  const auto& e = a.encounter;
+  const compute::PcResult& pc = a.pc.at(a.decision_method);
+  const std::string verdict = compute::verdict_name(a.verdict);
+  std::string level = verdict;
+  for (char& ch : level) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string pc_text = num(pc.pc, 3);
+  std::string title, reason;
+  switch (a.verdict) {
+    case compute::Verdict::green:
+      title = "GREEN \xE2\x80\x94 no action";
+      reason = "Pc " + pc_text + " is below the watch threshold " + num(a.thresholds.yellow, 2) + ".";
+      break;
+    case compute::Verdict::yellow:
+      title = "YELLOW \xE2\x80\x94 watch";
+      reason = "Pc " + pc_text + " lies between the watch threshold " + num(a.thresholds.yellow, 2) +
+               " and the action threshold " + num(a.thresholds.red, 2) +
+               ": ask for more tracking and follow the next CDMs.";
+      break;
+    case compute::Verdict::red:
+      title = "RED \xE2\x80\x94 plan a manoeuvre";
+      reason = std::isnan(pc.pc) ? "Pc could not be computed, so the event cannot be cleared."
+                                 : "Pc " + pc_text + " is at or above the action threshold " +
+                                       num(a.thresholds.red, 2) + ".";
+      break;
+  }
+  if (pc.covariance_repaired) reason += " The covariance was repaired (see warnings).";
+  nlohmann::json pcs = nlohmann::json::array();
+  for (const auto& [name, r] : a.pc) {
+    pcs.push_back({{"method", name}, {"pc", num(r.pc, 4)}, {"log10", fixed(r.log10_pc, 2)}});
+  }
+  const std::string source_name = std::filesystem::path(c.source).filename().string();
+  return {
+      {"version", APSIS_VERSION},
+      {"source", c.source},
+      {"source_name", source_name},
+      {"message_id", c.message_id.empty() ? "not given" : c.message_id},
+      {"originator", c.originator},
+      {"creation_date", c.creation_date.iso(3)},
+      {"tca", c.tca.iso(3)},
+      {"primary", object_fields(c.primary)},
+      {"secondary", object_fields(c.secondary)},
+      {"miss", fixed(e.miss_distance_m, 1)},
+      {"miss_r", fixed(e.miss_rtn.x(), 1)},
+      {"miss_t", fixed(e.miss_rtn.y(), 1)},
+      {"miss_n", fixed(e.miss_rtn.z(), 1)},
+      {"relative_speed", fixed(e.relative_speed_mps, 1)},
+      {"crossing_angle", fixed(e.crossing_angle_rad * 180.0 / M_PI, 1)},
+      {"hbr", num(c.hbr_m, 3)},
+      {"hbr_source", c.hbr_source},
+      {"mahalanobis", fixed(e.mahalanobis, 2)},
+      {"pc", pc_text},
+      {"pc_method", a.decision_method},
+      {"pcs", pcs},
+      {"cdm_pc", c.cdm_pc ? num(*c.cdm_pc, 4) : "not given"},
+      {"cdm_pc_method", c.cdm_pc_method.empty() ? "method not given" : c.cdm_pc_method},
+      {"verdict", verdict},
+      {"verdict_level", level},
+      {"verdict_title", title},
+      {"verdict_reason", reason},
+      {"yellow", num(a.thresholds.yellow, 2)},
+      {"red", num(a.thresholds.red, 2)},
+      {"covariance_repaired", e.covariance_repaired},
+      {"warnings", a.warnings},
+      {"has_warnings", !a.warnings.empty()},
+  };
+}
+
+Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
+  namespace fs = std::filesystem;
+  Brief b;
+  const fs::path dir = opt.template_dir.empty() ? fs::path(default_brief_template_dir())
+                                                : fs::path(opt.template_dir);
+  const fs::path md = dir / "brief.md";
+  if (!fs::exists(md)) {
+    throw InputError(md.string(), 0, "", "no briefing template here (--template DIR needs brief.md)");
+  }
+  b.warnings = a.warnings;
+  b.figures["orbits"] = orbits_figure(a, opt, b.warnings);
+  compute::Assessment with_render_warnings = a;
+  with_render_warnings.warnings = b.warnings;
+  b.fields = brief_fields(with_render_warnings);
+
+  EncounterPlaneData d;
+  d.miss = a.encounter.plane.miss;
+  d.cov = a.encounter.cov_plane_used;
+  d.hbr_m = a.conjunction.hbr_m;
+  auto plot = encounter_plane_plot(d, 250, 4.0);
+  b.figures["encounter_plane"] = {plot->png(), plot->height() / plot->width()};
+
+  const std::string markdown = fill_template(read_text(md), b.fields, md.string());
+  PdfDocument doc;
+  PdfInfo info;
+  info.title = "Conjunction briefing: " + a.conjunction.primary.name + " vs " +
+               a.conjunction.secondary.name;
+  info.subject = "TCA " + a.conjunction.tca.iso(3) + " UTC";
+  info.author = "apsis " APSIS_VERSION;
+  // Same input, same bytes: the date is the CDM's, or SOURCE_DATE_EPOCH when set.
+  info.creation_unix_seconds = a.conjunction.creation_date.unix_seconds();
+  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(sde, &end, 10);
+    if (end != sde && *end == '\0') info.creation_unix_seconds = v;
+  }
+  doc.set_info(info);
+  LayoutStyle style;
+  style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 " + fs::path(a.conjunction.source).filename().string() +
+                 " \xE2\x80\x94 CDM created " + a.conjunction.creation_date.iso(0) + " UTC";
+  layout_markdown(doc, markdown, b.figures, style, md.string());
+  b.pdf = doc.bytes();
+  return b;
+}
+
+}  // namespace apsis::report

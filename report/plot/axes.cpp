@@ -1,0 +1,281 @@
+#include "report/plot/axes.h"
+
+#include <cmath>
+
+#include "report/plot/ticks.h"
+
+namespace apsis::report {
+
+namespace {
+const Color kInk{0.13, 0.13, 0.16, 1};
+const Color kGrid{0.88, 0.89, 0.91, 1};
+}  // namespace
+
+TextStyle tick_style() {
+  TextStyle s;
+  s.size_pt = 7.2;
+  s.color = {0.25, 0.25, 0.3, 1};
+  return s;
+}
+TextStyle label_style() {
+  TextStyle s;
+  s.size_pt = 7.8;
+  s.color = kInk;
+  return s;
+}
+TextStyle title_style() {
+  TextStyle s;
+  s.size_pt = 8.8;
+  s.bold = true;
+  s.color = kInk;
+  return s;
+}
+
+void Axes::set_limits(double x0, double x1, double y0, double y1) {
+  x0_ = x0;
+  x1_ = x1 > x0 ? x1 : x0 + 1;
+  y0_ = y0;
+  y1_ = y1 > y0 ? y1 : y0 + 1;
+}
+
+void Axes::set_equal_aspect() {
+  const double sx = area_.w / (x1_ - x0_), sy = area_.h / (y1_ - y0_);
+  if (sx > sy) {
+    const double half = 0.5 * area_.w / sy, mid = 0.5 * (x0_ + x1_);
+    x0_ = mid - half;
+    x1_ = mid + half;
+  } else {
+    const double half = 0.5 * area_.h / sx, mid = 0.5 * (y0_ + y1_);
+    y0_ = mid - half;
+    y1_ = mid + half;
+  }
+}
+
+void Axes::draw_frame(const std::string& xlabel, const std::string& ylabel) {
+  cairo_t* cr = fig_.cr();
+  const auto xt = nice_ticks(x0_, x1_, 6), yt = nice_ticks(y0_, y1_, 6);
+  const auto xl = tick_labels(xt), yl = tick_labels(yt);
+  // Grid.
+  cairo_set_line_width(cr, 0.5);
+  fig_.set_color(kGrid);
+  for (double t : xt) {
+    cairo_move_to(cr, px(t), area_.y);
+    cairo_line_to(cr, px(t), area_.y + area_.h);
+  }
+  for (double t : yt) {
+    cairo_move_to(cr, area_.x, py(t));
+    cairo_line_to(cr, area_.x + area_.w, py(t));
+  }
+  cairo_stroke(cr);
+  // Frame and ticks.
+  fig_.set_color(kInk);
+  cairo_set_line_width(cr, 0.8);
+  cairo_rectangle(cr, area_.x, area_.y, area_.w, area_.h);
+  cairo_stroke(cr);
+  TextStyle ts = tick_style();
+  for (size_t i = 0; i < xt.size(); ++i) {
+    cairo_move_to(cr, px(xt[i]), area_.y + area_.h);
+    cairo_line_to(cr, px(xt[i]), area_.y + area_.h + 3);
+    ts.align = Align::center;
+    ts.valign = VAlign::top;
+    fig_.text(px(xt[i]), area_.y + area_.h + 4.5, xl[i], ts);
+  }
+  double max_w = 0;
+  for (size_t i = 0; i < yt.size(); ++i) {
+    cairo_move_to(cr, area_.x, py(yt[i]));
+    cairo_line_to(cr, area_.x - 3, py(yt[i]));
+    ts.align = Align::right;
+    ts.valign = VAlign::middle;
+    max_w = std::max(max_w, fig_.text(area_.x - 5, py(yt[i]), yl[i], ts));
+  }
+  fig_.set_color(kInk);
+  cairo_stroke(cr);
+  TextStyle ls = label_style();
+  ls.align = Align::center;
+  ls.valign = VAlign::top;
+  fig_.text(area_.x + area_.w / 2, area_.y + area_.h + 15, xlabel, ls);
+  ls.angle_deg = 90;
+  ls.valign = VAlign::bottom;
+  fig_.text(area_.x - max_w - 9, area_.y + area_.h / 2, ylabel, ls);
+}
+
+void Axes::title(const std::string& markup) {
+  TextStyle s = title_style();
+  s.valign = VAlign::bottom;
+  fig_.text(area_.x, area_.y - 6, markup, s);
+}
+
+void Axes::clip() {
+  cairo_save(fig_.cr());
+  cairo_rectangle(fig_.cr(), area_.x, area_.y, area_.w, area_.h);
+  cairo_clip(fig_.cr());
+}
+void Axes::unclip() { cairo_restore(fig_.cr()); }
+
+void Axes::polyline(const std::vector<Eigen::Vector2d>& pts, const Color& stroke, double width,
+                    bool dashed, std::optional<Color> fill, bool closed) {
+  if (pts.size() < 2) return;
+  cairo_t* cr = fig_.cr();
+  cairo_new_path(cr);
+  cairo_move_to(cr, px(pts[0].x()), py(pts[0].y()));
+  for (size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, px(pts[i].x()), py(pts[i].y()));
+  if (closed) cairo_close_path(cr);
+  if (fill) {
+    fig_.set_color(*fill);
+    cairo_fill_preserve(cr);
+  }
+  const double dash[2] = {4.0, 2.5};
+  cairo_set_dash(cr, dash, dashed ? 2 : 0, 0);
+  cairo_set_line_width(cr, width);
+  fig_.set_color(stroke);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+void Axes::circle(const Eigen::Vector2d& c, double radius, const Color& stroke, double width,
+                  std::optional<Color> fill) {
+  cairo_t* cr = fig_.cr();
+  cairo_new_path(cr);
+  cairo_arc(cr, px(c.x()), py(c.y()), radius * scale_x(), 0, 2 * M_PI);
+  if (fill) {
+    fig_.set_color(*fill);
+    cairo_fill_preserve(cr);
+  }
+  cairo_set_line_width(cr, width);
+  fig_.set_color(stroke);
+  cairo_stroke(cr);
+}
+
+void Axes::arrow(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Color& color,
+                 double width) {
+  cairo_t* cr = fig_.cr();
+  const double x0 = px(from.x()), y0 = py(from.y()), x1 = px(to.x()), y1 = py(to.y());
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  if (len < 1e-6) return;
+  const double ux = (x1 - x0) / len, uy = (y1 - y0) / len;
+  const double head = std::min(7.0, 0.4 * len);
+  fig_.set_color(color);
+  cairo_set_line_width(cr, width);
+  cairo_move_to(cr, x0, y0);
+  cairo_line_to(cr, x1 - ux * head * 0.8, y1 - uy * head * 0.8);
+  cairo_stroke(cr);
+  cairo_move_to(cr, x1, y1);
+  cairo_line_to(cr, x1 - ux * head - uy * head * 0.4, y1 - uy * head + ux * head * 0.4);
+  cairo_line_to(cr, x1 - ux * head + uy * head * 0.4, y1 - uy * head - ux * head * 0.4);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+void Axes::marker(const Eigen::Vector2d& p, double r, const Color& fill, const Color& edge) {
+  cairo_t* cr = fig_.cr();
+  cairo_new_path(cr);
+  cairo_new_path(cr);
+  cairo_arc(cr, px(p.x()), py(p.y()), r, 0, 2 * M_PI);
+  fig_.set_color(fill);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 0.8);
+  fig_.set_color(edge);
+  cairo_stroke(cr);
+}
+
+namespace {
+constexpr double kLegendRow = 11.5, kLegendKey = 16, kLegendPad = 4;
+
+void legend_key(Figure& fig, const LegendEntry& e, double kx, double y) {
+  cairo_t* cr = fig.cr();
+  const double key = kLegendKey;
+  cairo_new_path(cr);  // text leaves a current point; an arc would join it with a line
+  switch (e.kind) {
+    case LegendEntry::Kind::line: {
+      const double dash[2] = {4.0, 2.5};
+      cairo_set_dash(cr, dash, e.dashed ? 2 : 0, 0);
+      cairo_set_line_width(cr, 1.4);
+      fig.set_color(e.color);
+      cairo_move_to(cr, kx, y);
+      cairo_line_to(cr, kx + key, y);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      break;
+    }
+    case LegendEntry::Kind::patch:
+      cairo_rectangle(cr, kx + 3, y - 4, key - 6, 8);
+      fig.set_color(e.fill);
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, 0.9);
+      fig.set_color(e.color);
+      cairo_stroke(cr);
+      break;
+    case LegendEntry::Kind::marker:
+      cairo_arc(cr, kx + key / 2, y, 3.0, 0, 2 * M_PI);
+      fig.set_color(e.fill);
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, 0.8);
+      fig.set_color(e.color);
+      cairo_stroke(cr);
+      break;
+    case LegendEntry::Kind::arrow:
+      fig.set_color(e.color);
+      cairo_set_line_width(cr, 1.2);
+      cairo_move_to(cr, kx, y);
+      cairo_line_to(cr, kx + key - 4, y);
+      cairo_stroke(cr);
+      cairo_move_to(cr, kx + key, y);
+      cairo_line_to(cr, kx + key - 5, y - 2.5);
+      cairo_line_to(cr, kx + key - 5, y + 2.5);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      break;
+  }
+}
+
+TextStyle legend_style() {
+  TextStyle ts = tick_style();
+  ts.color = kInk;
+  ts.valign = VAlign::middle;
+  return ts;
+}
+}  // namespace
+
+double legend_height(size_t entries, int columns) {
+  const size_t rows = (entries + columns - 1) / columns;
+  return rows * kLegendRow;
+}
+
+double draw_legend(Figure& fig, const std::vector<LegendEntry>& entries, double x, double y,
+                   double width, int columns) {
+  const TextStyle ts = legend_style();
+  const size_t rows = (entries.size() + columns - 1) / columns;
+  const double col_w = width / columns;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const size_t col = i / rows, row = i % rows;
+    const double kx = x + col * col_w, ky = y + row * kLegendRow + kLegendRow / 2;
+    legend_key(fig, entries[i], kx, ky);
+    fig.text(kx + kLegendKey + kLegendPad, ky, entries[i].label, ts);
+  }
+  return legend_height(entries.size(), columns);
+}
+
+void Axes::legend(const std::vector<LegendEntry>& entries, int corner) {
+  if (entries.empty()) return;
+  cairo_t* cr = fig_.cr();
+  const TextStyle ts = legend_style();
+  double wmax = 0, h = 0;
+  for (const auto& e : entries) {
+    double w = 0;
+    fig_.measure(e.label, ts, w, h);
+    wmax = std::max(wmax, w);
+  }
+  const double pad = 5;
+  const double bw = pad * 2 + kLegendPad + kLegendKey + wmax;
+  const double bh = pad * 2 + legend_height(entries.size(), 1);
+  const double bx = corner == 0 ? area_.x + 6 : area_.x + area_.w - bw - 6, by = area_.y + 6;
+  cairo_rectangle(cr, bx, by, bw, bh);
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.92);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 0.5);
+  cairo_set_source_rgba(cr, 0.7, 0.7, 0.74, 1);
+  cairo_stroke(cr);
+  draw_legend(fig_, entries, bx + pad, by + pad, bw - 2 * pad, 1);
+}
+
+}  // namespace apsis::report

@@ -1,0 +1,71 @@
+// report/plot/axes.h: a data rectangle on a Figure: limits, equal aspect, ticks, labels, grid,
+// and the primitives plots draw in data units.
+#pragma once
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/plot/figure.h"
+
+namespace apsis::report {
+
+struct Rect {
+  double x = 0, y = 0, w = 0, h = 0;  // [pt], y down
+};
+
+struct LegendEntry {
+  enum class Kind { line, patch, marker, arrow } kind = Kind::line;
+  std::string label;  // Pango markup
+  Color color;
+  Color fill{0, 0, 0, 0};
+  bool dashed = false;
+};
+
+class Axes {
+ public:
+  Axes(Figure& fig, Rect area) : fig_(fig), area_(area) {}
+
+  void set_limits(double x0, double x1, double y0, double y1);
+  // Widens one range so that a metre is as long on both axes (for geometry).
+  void set_equal_aspect();
+  double px(double x) const { return area_.x + (x - x0_) / (x1_ - x0_) * area_.w; }
+  double py(double y) const { return area_.y + area_.h - (y - y0_) / (y1_ - y0_) * area_.h; }
+  double scale_x() const { return area_.w / (x1_ - x0_); }  // [pt per data unit]
+  const Rect& area() const { return area_; }
+
+  // Grid, frame, ticks, tick labels and axis labels (labels carry units, e.g. "[m]").
+  void draw_frame(const std::string& xlabel, const std::string& ylabel);
+  void title(const std::string& markup);
+
+  void clip();
+  void unclip();
+  void polyline(const std::vector<Eigen::Vector2d>& pts, const Color& stroke, double width_pt,
+                bool dashed = false, std::optional<Color> fill = std::nullopt, bool closed = false);
+  void circle(const Eigen::Vector2d& c, double radius, const Color& stroke, double width_pt,
+              std::optional<Color> fill = std::nullopt);
+  void arrow(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Color& color,
+             double width_pt);
+  void marker(const Eigen::Vector2d& p, double radius_pt, const Color& fill, const Color& edge);
+  // A legend box in the upper-left (corner 0) or upper-right (corner 1) of the axes.
+  void legend(const std::vector<LegendEntry>& entries, int corner = 1);
+
+ private:
+  Figure& fig_;
+  Rect area_;
+  double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
+};
+
+// A legend without a box, in `columns` columns from (x, y) [pt] across `width`; returns its
+// height [pt]. For legends outside the axes, where they cover no data.
+double draw_legend(Figure& fig, const std::vector<LegendEntry>& entries, double x, double y,
+                   double width, int columns);
+// Height [pt] draw_legend would take.
+double legend_height(size_t entries, int columns);
+
+// Text styles shared by every plot, so that figures look alike.
+TextStyle tick_style();
+TextStyle label_style();
+TextStyle title_style();
+
+}  // namespace apsis::report

@@ -1,0 +1,56 @@
+// report/plot/figure.h: a Cairo image surface with Pango text, the canvas of every 2-D plot.
+#pragma once
+#include <cairo.h>
+
+#include <string>
+
+#include "render/image/rgb_image.h"
+
+namespace apsis::report {
+
+struct Color {
+  double r = 0, g = 0, b = 0, a = 1;
+};
+Color hex(const char* rrggbb, double alpha = 1.0);  // "#21918c"
+
+enum class Align { left, center, right };
+enum class VAlign { top, middle, baseline, bottom };
+
+struct TextStyle {
+  double size_pt = 10;  // at scale 1 (1 pt = 1 px at 72 dpi)
+  bool bold = false;
+  bool italic = false;
+  Color color{0.1, 0.1, 0.12, 1};
+  Align align = Align::left;
+  VAlign valign = VAlign::baseline;
+  double angle_deg = 0;  // counter-clockwise rotation about the anchor
+};
+
+class Figure {
+ public:
+  // A canvas of width x height points, rasterised at `scale` pixels a point (2 for print).
+  Figure(double width_pt, double height_pt, double scale = 2.0);
+  ~Figure();
+  Figure(const Figure&) = delete;
+  Figure& operator=(const Figure&) = delete;
+
+  cairo_t* cr() { return cr_; }
+  double width() const { return width_; }
+  double height() const { return height_; }
+
+  // Text at (x, y) [pt]; returns its width [pt]. Markup is Pango markup (<b>, <sub>, ...).
+  double text(double x, double y, const std::string& markup, const TextStyle& style);
+  // Size [pt] of a text without drawing it.
+  void measure(const std::string& markup, const TextStyle& style, double& w, double& h);
+
+  void set_color(const Color& c) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a); }
+  render::RgbImage image();  // flattened onto white
+  std::string png();         // PNG bytes of image()
+
+ private:
+  double width_, height_, scale_;
+  cairo_surface_t* surface_ = nullptr;
+  cairo_t* cr_ = nullptr;
+};
+
+}  // namespace apsis::report

@@ -1,0 +1,94 @@
+#include "report/plot/ticks.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace apsis::report {
+
+namespace {
+// x rounded to 1, 2 or 5 times a power of ten.
+double nice(double x) {
+  const double e = std::floor(std::log10(x));
+  const double f = x / std::pow(10.0, e);
+  const double nf = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+  return nf * std::pow(10.0, e);
+}
+
+std::string minus(std::string s) {
+  // U+2212 MINUS SIGN reads better than a hyphen in figures.
+  std::string out;
+  for (char c : s) {
+    if (c == '-') out += "\xE2\x88\x92";
+    else out += c;
+  }
+  return out;
+}
+
+const char* superscript(char c) {
+  switch (c) {
+    case '0': return "\xE2\x81\xB0";
+    case '1': return "\xC2\xB9";
+    case '2': return "\xC2\xB2";
+    case '3': return "\xC2\xB3";
+    case '4': return "\xE2\x81\xB4";
+    case '5': return "\xE2\x81\xB5";
+    case '6': return "\xE2\x81\xB6";
+    case '7': return "\xE2\x81\xB7";
+    case '8': return "\xE2\x81\xB8";
+    case '9': return "\xE2\x81\xB9";
+    case '-': return "\xE2\x81\xBB";
+  }
+  return "";
+}
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> out;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
+  const double step = nice((hi - lo) / std::max(1, target - 1));
+  const double start = std::ceil(lo / step - 1e-9) * step;
+  for (double t = start; t <= hi + 1e-9 * step; t += step) {
+    out.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+    if (out.size() > 100) break;
+  }
+  return out;
+}
+
+std::vector<std::string> tick_labels(const std::vector<double>& ticks) {
+  std::vector<std::string> out;
+  if (ticks.empty()) return out;
+  const double step = ticks.size() > 1 ? std::fabs(ticks[1] - ticks[0]) : std::fabs(ticks[0]);
+  int decimals = step > 0 ? std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))) : 0;
+  decimals = std::min(decimals, 10);
+  for (double t : ticks) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, t);
+    out.push_back(minus(buf));
+  }
+  return out;
+}
+
+std::string format_number(double x, int sig, bool pretty) {
+  if (std::isnan(x)) return "n/a";
+  if (std::isinf(x)) return x > 0 ? "\xE2\x88\x9E" : "\xE2\x88\x92\xE2\x88\x9E";
+  char buf[64];
+  const double a = std::fabs(x);
+  if (x == 0 || (a >= 1e-3 && a < 1e6)) {
+    // Fixed notation with `sig` significant digits.
+    const int mag = x == 0 ? 0 : static_cast<int>(std::floor(std::log10(a)));
+    const int decimals = std::max(0, sig - 1 - mag);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return minus(buf);
+  }
+  std::snprintf(buf, sizeof buf, "%.*e", sig - 1, x);
+  if (!pretty) return buf;
+  std::string s = buf;
+  const size_t e = s.find('e');
+  std::string mant = s.substr(0, e), ex = s.substr(e + 1);
+  int exponent = std::stoi(ex);
+  std::string sup;
+  for (char c : std::to_string(exponent)) sup += superscript(c);
+  return minus(mant) + " \xC3\x97 10" + sup;
+}
+
+}  // namespace apsis::report

@@ -1,0 +1,19 @@
+// report/plot/ticks.h: "nice number" axis ticks and their labels.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace apsis::report {
+
+// About `target` ticks covering [lo, hi] at 1, 2 or 5 times a power of ten (after Heckbert 1990),
+// only those inside the range.
+std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+// Labels for ticks with a common number of decimals (no "0.30000000004"), a real minus sign.
+std::vector<std::string> tick_labels(const std::vector<double>& ticks);
+
+// A number for tables: `sig` significant digits, scientific below 1e-3 or at 1e6 and above
+// (as "2.38 × 10⁻⁴" when pretty, else "2.38e-04").
+std::string format_number(double x, int sig = 3, bool pretty = true);
+
+}  // namespace apsis::report

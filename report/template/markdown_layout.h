@@ -1,0 +1,37 @@
+// report/template/markdown_layout.h: lay out Markdown (CommonMark + GFM tables) on PDF pages.
+// What a briefing template can use: # ## ### headings, paragraphs with **bold**, *italic* and
+// `code`, GFM tables (with :--: alignment), bullet lists, --- rules, images of named figures
+// (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side),
+// and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "report/pdf/pdf_document.h"
+
+namespace apsis::report {
+
+struct FigureImage {
+  std::string png;     // PNG bytes (rasterised at 2x or more for print)
+  double aspect = 0.75;  // height / width
+};
+
+struct LayoutStyle {
+  double margin_left = 42, margin_right = 42, margin_top = 40, margin_bottom = 46;  // [pt]
+  double body_size = 9.2;  // [pt]
+  double leading = 1.32;   // line height / font size
+  Color ink{0.11, 0.12, 0.15, 1};
+  Color muted{0.38, 0.40, 0.45, 1};
+  Color accent{0.16, 0.25, 0.42, 1};
+  Color rule{0.80, 0.82, 0.86, 1};
+  std::string footer;  // left footer text; the page number goes right
+};
+
+// Lays `markdown` out into `doc` (adding pages as needed). Unknown figure names are an
+// InputError naming `template_name`.
+void layout_markdown(PdfDocument& doc, const std::string& markdown,
+                     const std::map<std::string, FigureImage>& figures, const LayoutStyle& style,
+                     const std::string& template_name);
+
+}  // namespace apsis::report

@@ -1,0 +1,168 @@
+// Tests of the `apsis` command: exit codes (0 done, 2 bad input, 1 internal), error messages
+// that name file, line and keyword, the JSON contract, outputs never half-written, and every
+// shared CDM handled without a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/support/run.h"
+#include "tests/support/shared.h"
+
+namespace apsis::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kApsis = APSIS_CLI;
+
+std::string event() { return quote((source_dir() / "data/events/default.cdm").string()); }
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = build_dir() / "test-artifacts/cli" / name;
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cli, HelpAndVersion) {
+  const auto help = run(kApsis + " --help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* s : {"pc", "render", "brief", "Exit codes"}) {
+    EXPECT_NE(help.out.find(s), std::string::npos) << help.out;
+  }
+  const auto v = run(kApsis + " --version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("apsis 0."), std::string::npos) << v.out;
+  EXPECT_EQ(run(kApsis).code, 2);  // no subcommand
+  EXPECT_EQ(run(kApsis + " frobnicate").code, 2);
+}
+
+TEST(Cli, PcJsonContract) {
+  const auto r = run(kApsis + " pc " + event() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"tca", "miss_distance_m", "relative_speed_mps", "hbr_m", "mahalanobis",
+                        "pc", "warnings", "verdict", "miss_rtn_m"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["tca"], "2026-12-14T21:35:12.250");
+  EXPECT_NEAR(j["pc"]["foster"].get<double>(), 2.381e-4, 1e-7);  // the CDM states 2.381e-04
+  EXPECT_DOUBLE_EQ(j["hbr_m"].get<double>(), 20.0);
+  EXPECT_TRUE(j["warnings"].is_array());
+  // --hbr overrides the CDM's radius: the CDM's own 20 m gives the same Pc, 10 m a smaller one.
+  const auto h = nlohmann::json::parse(run(kApsis + " pc " + event() + " --json --hbr 10").out);
+  EXPECT_EQ(h["hbr_source"], "--hbr");
+  EXPECT_DOUBLE_EQ(h["hbr_m"].get<double>(), 10.0);
+  EXPECT_LT(h["pc"]["foster"].get<double>(), 0.3 * j["pc"]["foster"].get<double>());
+  const auto same = nlohmann::json::parse(run(kApsis + " pc " + event() + " --json --hbr 20").out);
+  EXPECT_EQ(same["pc"]["foster"], j["pc"]["foster"]);
+  // Human-readable form.
+  const auto text = run(kApsis + " pc " + event());
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("verdict"), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
+  // A CDM with an impossible TCA.
+  std::string text = slurp(source_dir() / "data/events/default.cdm");
+  const size_t at = text.find("2026-12-14T21:35:12.250");
+  text.replace(at, 10, "2026-02-30");
+  const fs::path bad = scratch("bad_tca.cdm");
+  std::ofstream(bad) << text;
+  auto r = run(kApsis + " pc " + quote(bad.string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":7: TCA: non-existent date 2026-02-30"), std::string::npos)
+      << r.out;
+  // No such file.
+  r = run(kApsis + " pc /nonexistent/event.cdm");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/nonexistent/event.cdm: cannot open the file"), std::string::npos) << r.out;
+  // No hard-body radius.
+  std::string nohbr = slurp(source_dir() / "data/events/default.cdm");
+  nohbr.erase(nohbr.find("COMMENT HBR"), nohbr.find('\n', nohbr.find("COMMENT HBR")) - nohbr.find("COMMENT HBR") + 1);
+  const fs::path nh = scratch("no_hbr.cdm");
+  std::ofstream(nh) << nohbr;
+  r = run(kApsis + " pc " + quote(nh.string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("HBR: no hard-body radius"), std::string::npos) << r.out;
+  EXPECT_EQ(run(kApsis + " pc " + quote(nh.string()) + " --hbr 12").code, 0);
+  // Bad options.
+  EXPECT_EQ(run(kApsis + " pc " + event() + " --hbr -3").code, 2);
+  EXPECT_EQ(run(kApsis + " pc " + event() + " --yellow 1e-3 --red 1e-4").code, 2);
+  EXPECT_EQ(run(kApsis + " render " + event() + " -o x.png --size 10x").code, 2);
+  EXPECT_EQ(run(kApsis + " render " + event() + " -o x.png --view globe").code, 2);
+  // Binary junk.
+  const fs::path junk = scratch("junk.cdm");
+  std::ofstream(junk, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10);
+  r = run(kApsis + " pc " + quote(junk.string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
+TEST(Cli, RenderAndBriefWriteTheirOutputs) {
+  const fs::path png = scratch("orbits.png");
+  fs::remove(png);
+  auto r = run(kApsis + " render " + event() + " --view orbits -o " + quote(png.string()) +
+               " --size 320x240");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_GT(fs::file_size(png), 1000u);
+  const fs::path pdf = scratch("nested/dir/brief.pdf");
+  fs::remove_all(pdf.parent_path());
+  r = run(kApsis + " brief " + event() + " -o " + quote(pdf.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find(pdf.string()), std::string::npos);  // it says where
+  EXPECT_EQ(slurp(pdf).rfind("%PDF-", 0), 0u);
+  // A failed run leaves nothing behind (and no temporary files).
+  const fs::path failed = scratch("failed/brief.pdf");
+  fs::remove_all(failed.parent_path());
+  r = run(kApsis + " brief " + event() + " -o " + quote(failed.string()) +
+          " --template /nonexistent");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_FALSE(fs::exists(failed));
+  if (fs::exists(failed.parent_path())) {
+    EXPECT_TRUE(fs::is_empty(failed.parent_path()));
+  }
+}
+
+TEST(Cli, GeneratorReproducesTheBundledEvent) {
+  const fs::path out = scratch("default.cdm");
+  const auto r = run(std::string(APSIS_MAKE_DEFAULT_EVENT) + " " + quote(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(out), slurp(source_dir() / "data/events/default.cdm"))
+      << "data/events/default.cdm is generated: rerun build/data/apsis_make_default_event";
+}
+
+TEST(Cli, EverySharedCdmIsHandled) {
+  APSIS_REQUIRE_SHARED();
+  // Exit 0, or 2 with a message naming the file, never a crash or an internal error. CDMs
+  // without an HBR comment get --hbr 10 (Orekit's radii for its samples).
+  int ok = 0, refused = 0;
+  for (const auto& e : fs::recursive_directory_iterator(shared_dir() / "cdm-samples")) {
+    if (!e.is_regular_file() || e.path().extension() == ".md") continue;
+    const std::string f = quote(e.path().string());
+    auto r = run(kApsis + " pc " + f + " --lenient-units --json");
+    if (r.code == 2 && r.out.find("no hard-body radius") != std::string::npos) {
+      r = run(kApsis + " pc " + f + " --lenient-units --json --hbr 10");
+    }
+    EXPECT_TRUE(r.code == 0 || r.code == 2) << e.path() << " exit " << r.code << ": " << r.out;
+    if (r.code == 2) {
+      EXPECT_NE(r.out.find(e.path().string()), std::string::npos) << r.out;
+      ++refused;
+    } else {
+      ++ok;
+    }
+  }
+  EXPECT_GE(ok, 90);
+  EXPECT_LE(refused, 1);  // CDM-missing-object1-covariance-block.xml
+}
+
+}  // namespace
+}  // namespace apsis::test

@@ -1,0 +1,4 @@
+apsis_test_suite(apsis_report_tests
+  SOURCES plot_test.cpp golden_test.cpp brief_test.cpp
+  LIBS apsis_report apsis_render apsis_compute
+  LABELS report)

@@ -1,0 +1,120 @@
+// Tests of report/brief and report/template: the PDF briefing of the bundled event (text,
+// embedded fonts, one page, same bytes twice, page raster golden), template fields and errors.
+#include "report/brief/brief.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "compute/ccsds/cdm_reader.h"
+#include "compute/core/input_error.h"
+#include "compute/core/atomic_file.h"
+#include "render/image/rgb_image.h"
+#include "report/template/mustache_fill.h"
+#include "tests/support/golden.h"
+#include "tests/support/run.h"
+
+namespace apsis::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+compute::Assessment default_assessment() {
+  return compute::assess(compute::conjunction_from_cdm(
+      compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string())));
+}
+
+fs::path artefacts() {
+  const fs::path p = test::build_dir() / "test-artifacts/pdf";
+  fs::create_directories(p);
+  return p;
+}
+
+TEST(Mustache, EscapesMarkdownAndFillsSections) {
+  const nlohmann::json data = {{"name", "A*B|C_[x]"}, {"list", {"one", "two"}}, {"flag", false}};
+  EXPECT_EQ(fill_template("{{name}}", data, "t"), "A\\*B\\|C\\_\\[x\\]");
+  EXPECT_EQ(fill_template("{{{name}}}", data, "t"), "A*B|C_[x]");
+  EXPECT_EQ(fill_template("{{#list}}- {{.}}\n{{/list}}", data, "t"), "- one\n- two\n");
+  EXPECT_EQ(fill_template("{{^flag}}none{{/flag}}", data, "t"), "none");
+  EXPECT_THROW(fill_template("{{#open}} never closed", data, "bad.md"), InputError);
+}
+
+TEST(Brief, DefaultEventPdf) {
+  const compute::Assessment a = default_assessment();
+  const Brief b = make_brief(a);
+  const Brief again = make_brief(a);
+  EXPECT_EQ(b.pdf, again.pdf) << "same input, same bytes";
+  ASSERT_GT(b.pdf.size(), 10000u);
+  const fs::path pdf = artefacts() / "brief_default.pdf";
+  write_file_atomically(pdf.string(), b.pdf);
+
+  // One page, A4.
+  const auto info = test::run("pdfinfo " + test::quote(pdf.string()));
+  ASSERT_EQ(info.code, 0) << info.out;
+  EXPECT_NE(info.out.find("Pages:           1\n"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("(A4)"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("CreationDate:"), std::string::npos) << info.out;
+  // DejaVu embedded.
+  const auto fonts = test::run("pdffonts " + test::quote(pdf.string()));
+  EXPECT_NE(fonts.out.find("DejaVuSans"), std::string::npos) << fonts.out;
+  EXPECT_EQ(fonts.out.find(" no  "), std::string::npos) << "a font is not embedded:\n" << fonts.out;
+  // The words an analyst looks for.
+  const auto text = test::run("pdftotext -layout " + test::quote(pdf.string()) + " -");
+  ASSERT_EQ(text.code, 0);
+  for (const char* s : {"APSIS DEMO SAT", "DEMO DEBRIS", "2026-12-14T21:35:12.250", "RED",
+                        "plan a manoeuvre", "153.1 m", "7736.8 m/s", "20.0 m",
+                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 1"}) {
+    EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
+  }
+  // The page as a picture.
+  const fs::path stem = artefacts() / "brief_default_page";
+  const auto ras = test::run("pdftoppm -r 50 -png -singlefile " + test::quote(pdf.string()) + " " +
+                             test::quote(stem.string()));
+  ASSERT_EQ(ras.code, 0) << ras.out;
+  test::expect_golden(render::read_png(stem.string() + ".png"), "pdf", "brief_default",
+                      scene_tolerance());
+}
+
+TEST(Brief, FieldsAndVerdicts) {
+  compute::Assessment a = default_assessment();
+  nlohmann::json f = brief_fields(a);
+  EXPECT_EQ(f["verdict"], "red");
+  EXPECT_EQ(f["miss"], "153.1");
+  EXPECT_EQ(f["primary"]["sigma_t"], "48.0");
+  a.thresholds = {1e-7, 1e-3};
+  a.verdict = compute::verdict_for(a.pc.at("foster").pc, a.thresholds);
+  f = brief_fields(a);
+  EXPECT_EQ(f["verdict"], "yellow");
+  EXPECT_NE(f["verdict_reason"].get<std::string>().find("between"), std::string::npos);
+  EXPECT_EQ(compute::verdict_for(1e-9, {}), compute::Verdict::green);
+  EXPECT_EQ(compute::verdict_for(NAN, {}), compute::Verdict::red);
+}
+
+TEST(Brief, UserTemplates) {
+  const compute::Assessment a = default_assessment();
+  const fs::path dir = artefacts() / "template";
+  fs::create_directories(dir);
+  std::ofstream(dir / "brief.md") << "# {{primary.name}}\n\nPc = {{pc}}\n\n![x](figure:orbits)\n";
+  BriefOptions opt;
+  opt.template_dir = dir.string();
+  opt.render_width = opt.render_height = 200;
+  const Brief b = make_brief(a, opt);
+  write_file_atomically((dir / "out.pdf").string(), b.pdf);
+  const auto text = test::run("pdftotext " + test::quote((dir / "out.pdf").string()) + " -");
+  EXPECT_NE(text.out.find("APSIS DEMO SAT"), std::string::npos) << text.out;
+  // An unknown figure names the template.
+  std::ofstream(dir / "brief.md") << "![x](figure:nope)\n";
+  try {
+    make_brief(a, opt);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown figure 'nope'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("brief.md"), std::string::npos) << e.what();
+  }
+  opt.template_dir = (dir / "missing").string();
+  EXPECT_THROW(make_brief(a, opt), InputError);
+}
+
+}  // namespace
+}  // namespace apsis::report

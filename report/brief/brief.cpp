@@ -38,6 +38,10 @@ std::string fixed(double x, int decimals) {
   return s;
 }
 
+// Speeds and angles: one decimal, but three significant digits when small (GEO encounters
+// at cm/s).
+std::string value(double x) { return std::fabs(x) >= 100 ? fixed(x, 1) : num(x, 3); }
+
 nlohmann::json object_fields(const compute::ConjunctionObject& o) {
   const compute::Vector3d s = o.cov_rtn.diagonal().head<3>().cwiseMax(0).cwiseSqrt();
   return {{"name", o.name},
@@ -149,7 +153,7 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
   const std::string verdict = compute::verdict_name(a.verdict);
   std::string level = verdict;
   for (char& ch : level) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  const std::string pc_text = num(pc.pc, 3);
+  const std::string pc_text = format_probability(pc.pc, pc.log10_pc, 3);
   std::string title, reason;
   switch (a.verdict) {
     case compute::Verdict::green:
@@ -172,9 +176,17 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
   if (pc.covariance_repaired) reason += " The covariance was repaired (see warnings).";
   nlohmann::json pcs = nlohmann::json::array();
   for (const auto& [name, r] : a.pc) {
-    pcs.push_back({{"method", name}, {"pc", num(r.pc, 4)}, {"log10", fixed(r.log10_pc, 2)}});
+    pcs.push_back({{"method", name},
+                   {"pc", format_probability(r.pc, r.log10_pc, 4)},
+                   {"log10", fixed(r.log10_pc, 2)}});
   }
   const std::string source_name = std::filesystem::path(c.source).filename().string();
+  // Warnings name the file by its full path; on the page the file's name is enough.
+  std::vector<std::string> warnings;
+  for (std::string w : a.warnings) {
+    if (!c.source.empty() && w.rfind(c.source, 0) == 0) w = source_name + w.substr(c.source.size());
+    warnings.push_back(w);
+  }
   return {
       {"version", APSIS_VERSION},
       {"source", c.source},
@@ -189,15 +201,15 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       {"miss_r", fixed(e.miss_rtn.x(), 1)},
       {"miss_t", fixed(e.miss_rtn.y(), 1)},
       {"miss_n", fixed(e.miss_rtn.z(), 1)},
-      {"relative_speed", fixed(e.relative_speed_mps, 1)},
-      {"crossing_angle", fixed(e.crossing_angle_rad * 180.0 / M_PI, 1)},
+      {"relative_speed", value(e.relative_speed_mps)},
+      {"crossing_angle", value(e.crossing_angle_rad * 180.0 / M_PI)},
       {"hbr", num(c.hbr_m, 3)},
       {"hbr_source", c.hbr_source},
       {"mahalanobis", fixed(e.mahalanobis, 2)},
       {"pc", pc_text},
       {"pc_method", a.decision_method},
       {"pcs", pcs},
-      {"cdm_pc", c.cdm_pc ? num(*c.cdm_pc, 4) : "not given"},
+      {"cdm_pc", c.cdm_pc ? format_probability(*c.cdm_pc, std::log10(*c.cdm_pc), 4) : "not given"},
       {"cdm_pc_method", c.cdm_pc_method.empty() ? "method not given" : c.cdm_pc_method},
       {"verdict", verdict},
       {"verdict_level", level},
@@ -206,8 +218,8 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       {"yellow", num(a.thresholds.yellow, 2)},
       {"red", num(a.thresholds.red, 2)},
       {"covariance_repaired", e.covariance_repaired},
-      {"warnings", a.warnings},
-      {"has_warnings", !a.warnings.empty()},
+      {"warnings", warnings},
+      {"has_warnings", !warnings.empty()},
   };
 }
 
@@ -234,7 +246,6 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
   b.figures["encounter_plane"] = {plot->png(), plot->height() / plot->width()};
 
   const std::string markdown = fill_template(read_text(md), b.fields, md.string());
-  PdfDocument doc;
   PdfInfo info;
   info.title = "Conjunction briefing: " + a.conjunction.primary.name + " vs " +
                a.conjunction.secondary.name;
@@ -247,12 +258,19 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
     const long long v = std::strtoll(sde, &end, 10);
     if (end != sde && *end == '\0') info.creation_unix_seconds = v;
   }
-  doc.set_info(info);
   LayoutStyle style;
   style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 " + fs::path(a.conjunction.source).filename().string() +
                  " \xE2\x80\x94 CDM created " + a.conjunction.creation_date.iso(0) + " UTC";
-  layout_markdown(doc, markdown, b.figures, style, md.string());
-  b.pdf = doc.bytes();
+  // A briefing is one page: when warnings push it over, lay it out again slightly smaller
+  // (down to 82 %) before accepting a second page.
+  for (const double scale : {1.0, 0.94, 0.88, 0.82}) {
+    PdfDocument doc;
+    doc.set_info(info);
+    style.scale = scale;
+    layout_markdown(doc, markdown, b.figures, style, md.string());
+    b.pdf = doc.bytes();
+    if (doc.page_count() <= 1) break;
+  }
   return b;
 }
 

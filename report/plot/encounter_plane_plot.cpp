@@ -28,8 +28,23 @@ std::vector<Eigen::Vector2d> ellipse(const compute::Vector2d& c, const compute::
 }
 }  // namespace
 
-std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& d, double width,
+std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& in, double width,
                                              double scale) {
+  // Metres up to a 3-sigma extent of 20 km, kilometres beyond (long tick labels otherwise).
+  Eigen::SelfAdjointEigenSolver<compute::Matrix2d> extent(in.cov);
+  const double reach = in.miss.norm() + 3 * std::sqrt(std::max(extent.eigenvalues()(1), 0.0));
+  const bool km = reach > 20e3;
+  const double u = km ? 1e-3 : 1.0;
+  EncounterPlaneData d = in;
+  d.miss *= u;
+  d.cov *= u * u;
+  d.hbr_m *= u;
+  if (km) {
+    for (std::string* label : {&d.x_label, &d.y_label}) {
+      const size_t at = label->rfind("[m]");
+      if (at != std::string::npos) label->replace(at, 3, "[km]");
+    }
+  }
   // Limits: the 3-sigma ellipse, the disk and the origin, with a margin.
   const auto e3 = ellipse(d.miss, d.cov, 3.0);
   double x0 = -d.hbr_m, x1 = d.hbr_m, y0 = -d.hbr_m, y1 = d.hbr_m;
@@ -46,8 +61,8 @@ std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& d, double
   y1 += my;
 
   char miss[96], hbr[96];
-  std::snprintf(miss, sizeof miss, "miss vector, %s m", format_number(d.miss.norm(), 4).c_str());
-  std::snprintf(hbr, sizeof hbr, "hard-body disk, R = %s m", format_number(d.hbr_m, 3).c_str());
+  std::snprintf(miss, sizeof miss, "miss vector, %s m", format_number(in.miss.norm(), 4).c_str());
+  std::snprintf(hbr, sizeof hbr, "hard-body disk, R = %s m", format_number(in.hbr_m, 3).c_str());
   const Color disk = hex("#d62728");
   // The k-sigma ellipse of a 2-D Gaussian holds 1 - exp(-k^2/2) of it: 39 %, 86 %, 99 %.
   const std::vector<LegendEntry> legend = {

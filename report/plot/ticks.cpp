@@ -68,8 +68,23 @@ std::vector<std::string> tick_labels(const std::vector<double>& ticks) {
   return out;
 }
 
+std::string format_probability(double p, double log10_p, int sig) {
+  if (std::isnan(p)) return "n/a";
+  if (p == 0 && !std::isfinite(log10_p)) return "0";
+  if (p >= 1e-300 || !std::isfinite(log10_p)) return format_number(p, sig, true);
+  // Beyond a thousand orders of magnitude a number says nothing more than "less than".
+  if (log10_p < -999) return "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9";
+  const double e = std::floor(log10_p);
+  const double mant = std::pow(10.0, log10_p - e);
+  std::string s = format_number(mant, sig, true);
+  std::string sup;
+  for (char c : std::to_string(static_cast<long long>(e))) sup += superscript(c);
+  return s + " \xC3\x97 10" + sup;
+}
+
 std::string format_number(double x, int sig, bool pretty) {
   if (std::isnan(x)) return "n/a";
+  if (x == 0) return "0";
   if (std::isinf(x)) return x > 0 ? "\xE2\x88\x9E" : "\xE2\x88\x92\xE2\x88\x9E";
   char buf[64];
   const double a = std::fabs(x);

@@ -139,6 +139,7 @@ class Layout {
   Layout(PdfDocument& doc, const std::map<std::string, FigureImage>& figs, const LayoutStyle& st,
          const std::string& name)
       : doc_(doc), figs_(figs), st_(st), name_(name) {
+    st_.body_size *= st_.scale;
     new_page();
   }
 
@@ -173,7 +174,7 @@ class Layout {
 
   PdfDocument& doc_;
   const std::map<std::string, FigureImage>& figs_;
-  const LayoutStyle& st_;
+  LayoutStyle st_;  // body_size already scaled
   const std::string& name_;
   double y_ = 0;
   bool first_on_page_ = true;
@@ -209,7 +210,7 @@ void Layout::draw_lines(const std::vector<Line>& lines, double x, double size, d
 
 void Layout::heading(cmark_node* n) {
   const int level = cmark_node_get_heading_level(n);
-  const double size = level == 1 ? 15.5 : level == 2 ? 11.0 : 9.6;
+  const double size = (level == 1 ? 15.5 : level == 2 ? 11.0 : 9.6) * st_.scale;
   const double before = level == 1 ? 0 : level == 2 ? 9 : 6;
   space(before);
   const auto lines = paragraph_lines(n, size, content_width(), level == 1 ? st_.ink : st_.accent,
@@ -250,7 +251,8 @@ bool Layout::image_row(cmark_node* para) {
   }
   if (images.empty()) return false;
   const double gap = 12;
-  const double w = (content_width() - gap * (images.size() - 1)) / images.size();
+  const double row_width = content_width() * st_.scale;
+  const double w = (row_width - gap * (images.size() - 1)) / images.size();
   double h = 0;
   for (const auto& [name, caption] : images) {
     auto it = figs_.find(name);
@@ -264,10 +266,10 @@ bool Layout::image_row(cmark_node* para) {
     }
     h = std::max(h, w * it->second.aspect);
   }
-  const double caption_size = 7.8;
+  const double caption_size = 7.8 * st_.scale;
   space(4);
   ensure(h + caption_size * 2.6);
-  double x = left();
+  double x = left() + 0.5 * (content_width() - row_width);
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
     const double ih = w * f.aspect;

@@ -26,6 +26,7 @@ struct LayoutStyle {
   Color accent{0.16, 0.25, 0.42, 1};
   Color rule{0.80, 0.82, 0.86, 1};
   std::string footer;  // left footer text; the page number goes right
+  double scale = 1.0;  // multiplies text sizes and the width of figure rows (to fit a page)
 };
 
 // Lays `markdown` out into `doc` (adding pages as needed). Unknown figure names are an

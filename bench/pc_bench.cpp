@@ -1,54 +1,182 @@
-// bench/pc_bench.cpp: time of one Foster Pc evaluation over encounters made from the bundled
-// event with scaled covariances and radii (1e-300 < Pc < 1), and of reading one CDM.
-// Run: build/bench/apsis_bench_pc
+// bench/pc_bench.cpp: cost of every Pc method over 1000 encounters made from the shared CDMs
+// (../shared/cdm-samples, read in place; the bundled event when absent), one at a time and
+// batched; Monte Carlo throughput in samples per second on 1 and 2 threads; and, in the same
+// run, the 2-D Pc as a user would script it with scipy's dblquad, with the time ratio.
+// Run: build/bench/apsis_bench_pc [--benchmark_filter=...] [--no-scipy]
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
 #include "compute/pc/foster.h"
+#include "compute/pc/pc_method.h"
+#include "compute/pc/principal_plane.h"
 
 using namespace apsis::compute;
+namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::pair<EncounterPlane, double>> encounters() {
-  const Conjunction c = conjunction_from_cdm(
-      read_cdm_file(std::string(APSIS_SOURCE_DIR) + "/data/events/default.cdm"));
-  const Encounter e = make_encounter(c);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> logk(-1.0, 1.0), logr(-0.5, 1.5), angle(0, 6.2831853);
-  std::vector<std::pair<EncounterPlane, double>> out;
-  for (int i = 0; i < 1000; ++i) {
-    EncounterPlane p = e.plane;
-    const double k = std::pow(10.0, logk(rng));
-    p.cov *= k * k;
-    const double a = angle(rng);
-    p.miss = Eigen::Rotation2Dd(a) * p.miss * std::pow(10.0, logk(rng));
-    out.emplace_back(p, std::pow(10.0, logr(rng)));
+// The events of every readable shared CDM (HBR 10 m where the file gives none), then 1000
+// encounters from them with covariances scaled by K in [0.5, 2] and radii by [0.5, 2].
+std::vector<PcInput> make_encounters() {
+  std::vector<PcInput> base;
+  const fs::path shared = std::getenv("APSIS_SHARED_DIR") ? fs::path(std::getenv("APSIS_SHARED_DIR"))
+                                                          : fs::path(APSIS_SHARED_DIR_DEFAULT);
+  std::vector<fs::path> files;
+  if (fs::exists(shared / "cdm-samples")) {
+    for (const auto& e : fs::recursive_directory_iterator(shared / "cdm-samples")) {
+      if (e.is_regular_file() && e.path().extension() != ".md") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
   }
+  if (files.empty()) files.push_back(fs::path(APSIS_SOURCE_DIR) / "data/events/default.cdm");
+  for (const auto& f : files) {
+    try {
+      CdmReadOptions ro;
+      ro.lenient_units = true;
+      const Cdm cdm = read_cdm_file(f.string(), ro);
+      ConjunctionOptions co;
+      if (!cdm.hbr_comment_m) co.hbr_m = 10.0;
+      const Conjunction c = conjunction_from_cdm(cdm, co);
+      const PcInput in = pc_input(c, make_encounter(c));
+      const PrincipalPlane p = principal_plane(in.plane, in.hbr);
+      if (p.usable && p.sigma_x > 0) base.push_back(in);
+    } catch (const std::exception&) {
+      // The documented malformed samples.
+    }
+  }
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> u(std::log(0.5), std::log(2.0));
+  std::vector<PcInput> out;
+  for (int i = 0; i < 1000; ++i) {
+    PcInput in = base[i % base.size()];
+    const double k = std::exp(u(rng));
+    in.plane.cov *= k * k;
+    in.c1 *= k * k;
+    in.c2 *= k * k;
+    in.hbr *= std::exp(u(rng));
+    out.push_back(in);
+  }
+  std::printf("encounters: 1000 from %zu shared events\n", base.size());
   return out;
 }
 
-void BM_Foster(benchmark::State& state) {
-  const auto cases = encounters();
+const std::vector<PcInput>& encounters() {
+  static const std::vector<PcInput> e = make_encounters();
+  return e;
+}
+
+void one_at_a_time(benchmark::State& state, const PcMethod* m) {
+  const auto& cases = encounters();
+  PcOptions opt;
   size_t i = 0;
-  for (auto _ : state) {
-    const auto& [plane, hbr] = cases[i++ % cases.size()];
-    benchmark::DoNotOptimize(pc_foster(plane, hbr).pc);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(m->compute(cases[i++ % cases.size()], opt).pc);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Foster);
 
-void BM_ReadCdm(benchmark::State& state) {
-  const std::string path = std::string(APSIS_SOURCE_DIR) + "/data/events/default.cdm";
-  for (auto _ : state) benchmark::DoNotOptimize(read_cdm_file(path).tca.seconds);
+void batched(benchmark::State& state, const PcMethod* m) {
+  const auto& cases = encounters();
+  PcOptions opt;
+  for (auto _ : state) benchmark::DoNotOptimize(m->compute_batch(cases, opt).size());
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(cases.size()));
 }
-BENCHMARK(BM_ReadCdm);
+
+// Monte Carlo: samples per second on one event (the bundled-style fast encounter).
+void mc_throughput(benchmark::State& state, const PcMethod* m) {
+  PcOptions opt;
+  opt.samples = 10'000'000;
+  opt.threads = static_cast<int>(state.range(0));
+  const PcInput& in = encounters().front();
+  for (auto _ : state) benchmark::DoNotOptimize(m->compute(in, opt).hits);
+  state.SetItemsProcessed(state.iterations() * opt.samples);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(opt.samples), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Foster against scipy's dblquad on the same 200 encounters, timed in this process.
+void compare_with_scipy() {
+  const auto& cases = encounters();
+  const size_t n = 200;
+  nlohmann::json in = {{"cases", nlohmann::json::array()}};
+  std::vector<PrincipalPlane> planes;
+  for (size_t i = 0; i < n; ++i) {
+    const PrincipalPlane p = principal_plane(cases[i].plane, cases[i].hbr);
+    planes.push_back(p);
+    in["cases"].push_back({{"xm", p.xm}, {"ym", p.ym}, {"sx", p.sigma_x}, {"sy", p.sigma_y},
+                           {"r", cases[i].hbr}});
+  }
+  const fs::path dir = fs::temp_directory_path() / "apsis-bench";
+  fs::create_directories(dir);
+  std::ofstream(dir / "in.json") << in.dump();
+  const std::string cmd = "/usr/bin/python3 " + std::string(APSIS_SOURCE_DIR) + "/bench/scipy_pc.py " +
+                          (dir / "in.json").string() + " " + (dir / "out.json").string();
+  if (std::system(cmd.c_str()) != 0) {
+    std::printf("scipy comparison skipped: %s failed (install python3-scipy)\n", cmd.c_str());
+    return;
+  }
+  const auto out = nlohmann::json::parse(std::ifstream(dir / "out.json"));
+  const double scipy_s = out["seconds_per_eval"];
+  // apsis on the same cases, repeated to a measurable time.
+  std::vector<double> ours(n);
+  const auto t0 = std::chrono::steady_clock::now();
+  int reps = 0;
+  do {
+    for (size_t i = 0; i < n; ++i) {
+      ours[i] = pc_foster_principal(planes[i].xm, planes[i].ym, planes[i].sigma_x,
+                                    planes[i].sigma_y, cases[i].hbr).pc;
+    }
+    ++reps;
+  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5);
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / (reps * n);
+  double worst = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double s = out["pc"][i];
+    if (s > 1e-300) worst = std::max(worst, std::fabs(ours[i] - s) / s);
+  }
+  std::printf("\nfoster vs scipy dblquad (epsrel 1e-10), %zu encounters, same run:\n", n);
+  std::printf("  scipy  %12.1f us per evaluation\n", scipy_s * 1e6);
+  std::printf("  apsis  %12.3f us per evaluation\n", ours_s * 1e6);
+  std::printf("  ratio  %12.0f x faster; worst relative difference %.2e\n", scipy_s / ours_s, worst);
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  bool scipy = true;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--no-scipy") scipy = false;
+    else args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  for (const PcMethod* m : pc_methods()) {
+    const std::string name = m->name();
+    if (name.rfind("mc", 0) == 0) {
+      benchmark::RegisterBenchmark(("mc_throughput/" + name).c_str(), mc_throughput, m)
+          ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+      continue;
+    }
+    benchmark::RegisterBenchmark(("one/" + name).c_str(), one_at_a_time, m);
+    if (!m->needs_states()) {
+      benchmark::RegisterBenchmark(("batch1000/" + name).c_str(), batched, m)
+          ->Unit(benchmark::kMicrosecond);
+    }
+  }
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (scipy) compare_with_scipy();
+  return 0;
+}

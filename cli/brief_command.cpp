@@ -11,6 +11,7 @@ namespace apsis::cli {
 namespace {
 struct BriefArgs {
   EventOptions event;
+  MethodOptions methods;
   std::string out;
   std::string template_dir;
 };
@@ -20,12 +21,14 @@ std::function<int()> add_brief_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("brief", "write the decision briefing of one event as PDF");
   auto a = std::make_shared<BriefArgs>();
   a->event.add_to(*sub, true);
+  a->methods.add_to(*sub, "all");
   sub->add_option("-o,--output", a->out, "output PDF file")->required();
   sub->add_option("--template", a->template_dir,
                   "template folder holding brief.md (default: the bundled templates/brief)");
   sub->footer("Example: apsis brief data/events/default.cdm -o out/brief.pdf");
   return [a]() {
-    const compute::Assessment as = compute::assess(a->event.load(), a->event.thresholds());
+    const compute::Assessment as =
+        compute::assess(a->event.load(), a->event.thresholds(), a->methods.assess_options());
     report::BriefOptions bo;
     bo.template_dir = a->template_dir;
     const report::Brief b = report::make_brief(as, bo);

@@ -9,6 +9,7 @@
 #include "compute/assessment/assessment.h"
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/conjunction.h"
+#include "compute/pc/pc_method.h"
 
 namespace apsis::cli {
 
@@ -22,6 +23,17 @@ struct EventOptions {
   void add_to(CLI::App& app, bool thresholds);
   compute::Conjunction load() const;  // reads the CDM and builds the event
   compute::Thresholds thresholds() const;
+};
+
+// Options choosing and tuning the Pc methods.
+struct MethodOptions {
+  std::vector<std::string> methods = {"foster"};
+  int64_t samples = 0;
+  uint64_t seed = 20261214;
+  int threads = 0;
+
+  void add_to(CLI::App& app, const std::string& default_methods);
+  compute::AssessOptions assess_options() const;
 };
 
 // Each returns the callback that runs the subcommand after parsing.

@@ -35,4 +35,28 @@ compute::Thresholds EventOptions::thresholds() const {
   return {yellow, red};
 }
 
+void MethodOptions::add_to(CLI::App& app, const std::string& default_methods) {
+  methods = {default_methods};
+  std::string names;
+  for (const compute::PcMethod* m : compute::pc_methods()) names += " " + m->name();
+  app.add_option("--method", methods,
+                 "Pc method(s), comma-separated, or 'all'; known:" + names)
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--samples", samples, "Monte Carlo trials (0: the method's default)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "seed of every random draw")->capture_default_str();
+  app.add_option("--threads", threads, "Monte Carlo threads (0: every core)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+compute::AssessOptions MethodOptions::assess_options() const {
+  compute::AssessOptions o;
+  o.methods = methods;
+  o.pc.samples = samples;
+  o.pc.seed = seed;
+  o.pc.threads = threads;
+  return o;
+}
+
 }  // namespace apsis::cli

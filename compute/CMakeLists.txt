@@ -14,9 +14,26 @@ add_library(apsis_compute STATIC
   conjunction/conjunction.cpp
   conjunction/covariance_repair.cpp
   conjunction/encounter.cpp
+  conjunction/coppola.cpp
   stats/normal.cpp
+  stats/random.cpp
+  pc/pc_method.cpp
+  pc/principal_plane.cpp
   pc/foster.cpp
+  pc/elrod.cpp
+  pc/alfano2005.cpp
+  pc/chan1997.cpp
+  pc/patera2005.cpp
+  pc/laas2015.cpp
+  pc/alfriend1999.cpp
+  pc/square.cpp
+  pc/hall3d.cpp
+  pc/hall3d_elements.cpp
+  pc/lebedev.cpp
+  pc/monte_carlo.cpp
+  pc/plausibility.cpp
   assessment/assessment.cpp
+  assessment/usage_checks.cpp
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
 )

@@ -1,8 +1,10 @@
 #include "compute/assessment/assessment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "compute/core/input_error.h"
 #include "compute/pc/foster.h"
 
 namespace apsis::compute {
@@ -22,14 +24,58 @@ Verdict verdict_for(double pc, const Thresholds& t) {
   return Verdict::green;
 }
 
-Assessment assess(const Conjunction& c, const Thresholds& t) {
+Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions& opt) {
   Assessment a;
   a.conjunction = c;
   a.thresholds = t;
   a.encounter = make_encounter(c);
-  a.pc["foster"] = pc_foster(a.encounter.plane, c.hbr_m);
+  a.input = pc_input(c, a.encounter);
   a.warnings = c.warnings;
   for (const auto& w : a.encounter.warnings) a.warnings.push_back(w);
+
+  std::vector<const PcMethod*> todo;
+  auto want = [&](const PcMethod* m) {
+    if (std::find(todo.begin(), todo.end(), m) == todo.end()) todo.push_back(m);
+  };
+  want(find_pc_method("foster"));
+  for (const std::string& name : opt.methods) {
+    if (name == "all") {
+      for (const PcMethod* m : pc_methods()) want(m);
+      continue;
+    }
+    const PcMethod* m = find_pc_method(name);
+    if (!m) {
+      std::string known;
+      for (const PcMethod* k : pc_methods()) known += (known.empty() ? "" : ", ") + k->name();
+      throw InputError("--method: unknown method '" + name + "' (known: " + known + ", all)");
+    }
+    want(m);
+  }
+  auto run = [&](const PcMethod* m) {
+    if (a.pc.count(m->name())) return;
+    PcResult r = m->compute(a.input, opt.pc);
+    r.method = m->name();
+    for (const auto& w : r.warnings) {
+      // The clipping warning is already there from the geometry.
+      if (!a.encounter.covariance_repaired || w.find("clipped") == std::string::npos) {
+        a.warnings.push_back(m->name() + ": " + w);
+      }
+    }
+    a.methods.push_back(m->name());
+    a.pc[m->name()] = std::move(r);
+  };
+  for (const PcMethod* m : todo) run(m);
+  const double pc2d = a.pc.at("foster").pc;
+  a.usage = check_usage(a.input, pc2d, a.pc.count("hall3d") ? a.pc.at("hall3d").pc : -1.0);
+  // Escalate as CARA's multistep does: 2-D Pc, then 3-D Nc, then the two-body Monte Carlo.
+  for (int step = 0; step < 2 && opt.escalate && !a.pc.count(a.usage.recommended_method); ++step) {
+    const PcMethod* m = find_pc_method(a.usage.recommended_method);
+    if (!m) break;
+    run(m);
+    if (m->name() == "hall3d") a.usage = check_usage(a.input, pc2d, a.pc.at("hall3d").pc);
+  }
+  a.decision_method = a.pc.count(a.usage.recommended_method) ? a.usage.recommended_method
+                                                             : std::string("foster");
   a.verdict = verdict_for(a.pc.at(a.decision_method).pc, t);
   return a;
 }
@@ -57,12 +103,38 @@ nlohmann::json object_json(const ConjunctionObject& o) {
 nlohmann::json to_json(const Assessment& a) {
   const Conjunction& c = a.conjunction;
   const Encounter& e = a.encounter;
+  const double foster = a.pc.at("foster").pc;
   nlohmann::json pc = nlohmann::json::object(), log10 = nlohmann::json::object(),
-                 err = nlohmann::json::object();
-  for (const auto& [name, r] : a.pc) {
+                 err = nlohmann::json::object(), intervals = nlohmann::json::object(),
+                 bounds = nlohmann::json::object(), details = nlohmann::json::object();
+  for (const std::string& name : a.methods) {
+    const PcResult& r = a.pc.at(name);
     pc[name] = number(r.pc);
     log10[name] = number(r.log10_pc);
     err[name] = number(r.abs_error);
+    if (r.interval) intervals[name] = {number(r.interval->lo), number(r.interval->hi)};
+    if (r.lower_bound || r.upper_bound) {
+      bounds[name] = {r.lower_bound ? number(*r.lower_bound) : nlohmann::json(),
+                      r.upper_bound ? number(*r.upper_bound) : nlohmann::json()};
+    }
+    nlohmann::json d = {{"description", find_pc_method(name) ? find_pc_method(name)->description() : ""},
+                        {"log10_pc", number(r.log10_pc)},
+                        {"abs_error", number(r.abs_error)},
+                        {"relative_to_foster", foster > 0 ? number(r.pc / foster - 1) : nlohmann::json()},
+                        {"covariance_repaired", r.covariance_repaired},
+                        {"warnings", r.warnings}};
+    if (r.terms) d["terms"] = r.terms;
+    if (r.samples) {
+      d["samples"] = r.samples;
+      d["hits"] = r.hits;
+    }
+    if (r.interval) d["interval_kind"] = r.interval->kind;
+    details[name] = d;
+  }
+  nlohmann::json flags = nlohmann::json::object();
+  for (const UsageFlag& f : a.usage.flags) {
+    flags[f.name] = {{"raised", f.raised}, {"value", number(f.value)}, {"limit", f.limit},
+                     {"note", f.note}};
   }
   nlohmann::json j = {
       {"source", c.source},
@@ -91,6 +163,14 @@ nlohmann::json to_json(const Assessment& a) {
       {"pc", pc},
       {"log10_pc", log10},
       {"pc_abs_error", err},
+      {"pc_interval", intervals},
+      {"pc_bounds", bounds},
+      {"pc_details", details},
+      {"flags", flags},
+      {"pc2d_valid", a.usage.pc2d_valid},
+      {"recommended_method", a.usage.recommended_method},
+      {"recommendation_reason", a.usage.reason},
+      {"conjunction_bounds_s", {number(a.usage.t_begin_s), number(a.usage.t_end_s)}},
       {"decision_method", a.decision_method},
       {"thresholds", {{"yellow", a.thresholds.yellow}, {"red", a.thresholds.red}}},
       {"verdict", verdict_name(a.verdict)},

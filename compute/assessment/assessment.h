@@ -1,13 +1,15 @@
-// compute/assessment/assessment.h: everything apsis computes about one event, the verdict
-// against the decision thresholds, and its JSON form (the contract between stages).
+// compute/assessment/assessment.h: everything apsis computes about one event, the usage checks,
+// the verdict against the decision thresholds, and its JSON form (the contract between stages).
 #pragma once
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
+#include "compute/assessment/usage_checks.h"
 #include "compute/conjunction/conjunction.h"
 #include "compute/conjunction/encounter.h"
+#include "compute/pc/pc_method.h"
 #include "compute/pc/pc_result.h"
 
 namespace apsis::compute {
@@ -22,19 +24,32 @@ struct Thresholds {
 enum class Verdict { green, yellow, red };
 const char* verdict_name(Verdict v);  // "green", "yellow", "red"
 
+struct AssessOptions {
+  // Method names to compute, or {"all"}; foster is always computed.
+  std::vector<std::string> methods = {"foster"};
+  PcOptions pc;
+  // When the usage checks recommend another method than foster, compute it too and decide on
+  // it (as CARA's PcMultiStep escalates from 2-D Pc to 3-D Nc).
+  bool escalate = true;
+};
+
 struct Assessment {
   Conjunction conjunction;
   Encounter encounter;
+  PcInput input;
+  std::vector<std::string> methods;    // names in the order computed and reported
   std::map<std::string, PcResult> pc;  // by method name; "foster" always present
+  UsageChecks usage;
   std::string decision_method = "foster";  // the method the verdict is based on
   Thresholds thresholds;
   Verdict verdict = Verdict::green;
   std::vector<std::string> warnings;  // the CDM's, the geometry's and the methods', in order
 };
 
-// Runs the geometry and the Pc methods on an event. Throws InputError for events that have no
-// encounter plane.
-Assessment assess(const Conjunction& conjunction, const Thresholds& thresholds = {});
+// Runs the geometry, the usage checks and the Pc methods on an event. Throws InputError for
+// events that have no encounter plane or an unknown method name.
+Assessment assess(const Conjunction& conjunction, const Thresholds& thresholds = {},
+                  const AssessOptions& options = {});
 
 // The verdict for a Pc against the thresholds (NaN counts as red: it cannot be cleared).
 Verdict verdict_for(double pc, const Thresholds& t);

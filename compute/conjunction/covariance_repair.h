@@ -11,6 +11,11 @@ inline constexpr double kClipFactor = 1e-4;
 struct RepairedCovariance2d {
   Matrix2d cov = Matrix2d::Zero();  // the (possibly clipped) covariance [m^2]
   Vector2d eigenvalues = Vector2d::Zero();  // of the input, ascending [m^2]
+  // The eigen-decomposition of `cov` itself: clipped eigenvalues (ascending) and their vectors
+  // (columns). Use these rather than decomposing `cov` again: with a clipped eigenvalue 1e18
+  // times below the other, a second decomposition loses it to rounding.
+  Vector2d eigenvalues_used = Vector2d::Zero();
+  Matrix2d eigenvectors = Matrix2d::Identity();
   bool positive_definite = true;  // the input was positive definite
   bool repaired = false;          // at least one eigenvalue was clipped
   bool usable = true;             // false when both eigenvalues were <= 0 (CARA errors out)
@@ -20,4 +25,11 @@ struct RepairedCovariance2d {
 // hbr [m] > 0. With hbr == 0 the clip level is 0 and only negative eigenvalues change.
 RepairedCovariance2d repair_covariance_2d(const Matrix2d& cov, double hbr);
 
+}  // namespace apsis::compute
+
+namespace apsis::compute {
+// The warning every Pc method carries when the clipping changed the covariance.
+inline constexpr const char* kClippedWarning =
+    "encounter-plane covariance not positive definite: eigenvalues clipped to (1e-4 HBR)^2 as "
+    "CARA does";
 }  // namespace apsis::compute

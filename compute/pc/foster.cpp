@@ -1,11 +1,12 @@
 #include "compute/pc/foster.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "compute/conjunction/covariance_repair.h"
+#include "compute/pc/principal_plane.h"
 #include "compute/core/constants.h"
 #include "compute/numerics/quadrature.h"
 #include "compute/stats/normal.h"
@@ -30,6 +31,78 @@ struct LogIntegrand {
   }
 };
 
+// erf(a) - erf(b), a >= b, through erfc in the tails so that no digits cancel.
+double erf_diff(double a, double b) {
+  if (b >= 0) return std::erfc(b) - std::erfc(a);
+  if (a <= 0) return std::erfc(-a) - std::erfc(-b);
+  return std::erf(a) - std::erf(b);
+}
+
+// The common case by nested Gauss-Chebyshev rules of the second kind in plain arithmetic, along
+// the major axis (x = xm + R t, the sqrt(1 - t^2) of the chord in the weights; the chord across
+// the minor axis by an erf difference): 7, then 15, then 31 nodes, each rule reusing the nodes
+// of the one before (cos(k pi / 32)). The integrand left is analytic, so the rules converge
+// geometrically and the error of the 2n+1-node rule is about the square of the n-node one's:
+// accepting when two successive rules agree to 1e-7 leaves the finer one ~1e-13 off. Trusted
+// only where no feature can hide between the nodes: the major-axis sigma at least a quarter of
+// the radius, the disk within 4 sigma of the major axis (CARA's test for its GC-64), no
+// underflow. About 15 evaluations in the common case; false sends the case to the adaptive path.
+bool foster_fast(double xm_minor, double ym_major, double sx, double sy, double r, PcResult& out) {
+  const double X = std::fabs(ym_major), sX = sy;  // integration axis: the major one
+  const double Z = std::fabs(xm_minor), sZ = sx;  // across the chord: the minor one
+  if (sX < 0.25 * r) return false;
+  const double xlo = X - r, xhi = X + r;
+  if (!(xlo > -4 * sX && xhi < std::max(xlo, 0.0) + 4 * sX)) return false;
+  // Underflow: the Gaussian factor at the disk's nearest point must stay representable.
+  const double nearest = std::max(0.0, X - r) / sX;
+  if (nearest > 30) return false;
+
+  constexpr int kNodes = 31;  // cos(k pi / 32), k = 1..31
+  static const auto nodes = [] {
+    std::array<std::pair<double, double>, kNodes + 1> t{};  // (x, y = sqrt(1 - x^2))
+    for (int k = 1; k <= kNodes; ++k) {
+      t[k] = {std::cos(k * kPi / (kNodes + 1)), std::sin(k * kPi / (kNodes + 1))};
+    }
+    return t;
+  }();
+  const double inv_dx = 0.70710678118654752440 / sX, inv_dz = 0.70710678118654752440 / sZ;
+  std::array<double, kNodes + 1> f{};  // integrand / y at node k, times y (the weight's y)
+  auto eval = [&](int k) {
+    const double x = (X + r * nodes[k].first) * inv_dx;
+    const double h = r * nodes[k].second;
+    f[k] = nodes[k].second * std::exp(-x * x) * erf_diff((Z + h) * inv_dz, (Z - h) * inv_dz);
+  };
+  // Rule with n = 2^m - 1 nodes uses k multiple of 32 / (n + 1); its weight is pi / (n + 1).
+  auto rule = [&](int stride) {
+    double sum = 0;
+    for (int k = stride; k <= kNodes; k += stride) sum += f[k];
+    return sum * kPi / (kNodes + 1) * stride;
+  };
+  const double scale = r / sX / std::sqrt(8.0 * kPi);
+  for (int k = 4; k <= kNodes; k += 4) eval(k);
+  double coarse = rule(4) * scale;
+  for (int k = 2; k <= kNodes; k += 4) eval(k);
+  double fine = rule(2) * scale;
+  int used = 15;
+  if (!(std::fabs(fine - coarse) <= 1e-7 * fine)) {
+    for (int k = 1; k <= kNodes; k += 2) eval(k);
+    coarse = fine;
+    fine = rule(1) * scale;
+    used = 31;
+    if (!(std::fabs(fine - coarse) <= 1e-7 * fine)) return false;
+  }
+  if (!(fine > 1e-280) || !std::isfinite(fine)) return false;
+  out.pc = std::min(fine, 1.0);
+  out.log10_pc = std::log10(out.pc);
+  // The finer rule's error is about the square of the coarser one's (relative).
+  const double d = std::fabs(fine - coarse) / fine;
+  // Floor: the rounding of the erf differences in the tails, ~1e-13 relative (measured against
+  // the 40-digit oracle: worst 2.5e-13).
+  out.abs_error = fine * std::max(d * d, 1e-13);
+  out.terms = used;
+  return true;
+}
+
 PcResult finish(PcResult r, double log_pc, double abs_err) {
   r.log10_pc = log_pc / kLn10;
   r.pc = std::exp(log_pc);
@@ -51,6 +124,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     res.pc = 1;
     return res;
   }
+  if (foster_fast(xm, ym, sx, sy, hbr, res)) return res;
   const double pi = kPi;
   const LogIntegrand g{xm, ym, sx, sy, hbr};
   const double lo = -0.5 * pi, hi = 0.5 * pi;
@@ -157,8 +231,8 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
 }
 
 PcResult pc_foster(const EncounterPlane& plane, double hbr) {
-  const RepairedCovariance2d rep = repair_covariance_2d(plane.cov, std::max(hbr, 0.0));
-  if (!rep.usable) {
+  const PrincipalPlane p = principal_plane(plane, hbr);
+  if (!p.usable) {
     PcResult r;
     r.method = "foster";
     r.pc = std::numeric_limits<double>::quiet_NaN();
@@ -166,18 +240,35 @@ PcResult pc_foster(const EncounterPlane& plane, double hbr) {
     r.warnings.push_back("the encounter-plane covariance has no positive eigenvalue: no Pc");
     return r;
   }
-  Eigen::SelfAdjointEigenSolver<Matrix2d> es(rep.cov);
-  const Vector2d ev = es.eigenvalues();  // ascending: x is the minor axis
-  const double xm = es.eigenvectors().col(0).dot(plane.miss);
-  const double ym = es.eigenvectors().col(1).dot(plane.miss);
-  PcResult r = pc_foster_principal(xm, ym, std::sqrt(ev(0)), std::sqrt(ev(1)), hbr);
-  if (rep.repaired) {
+  PcResult r = pc_foster_principal(p.xm, p.ym, p.sigma_x, p.sigma_y, hbr);
+  if (p.repaired) {
     r.covariance_repaired = true;
-    r.warnings.push_back(
-        "encounter-plane covariance not positive definite: eigenvalues clipped to (1e-4 HBR)^2 "
-        "as CARA does");
+    r.warnings.push_back(kClippedWarning);
   }
   return r;
 }
+
+}  // namespace apsis::compute
+
+// ---- the method interface -----------------------------------------------------------------
+
+#include "compute/pc/pc_methods.h"
+
+namespace apsis::compute {
+namespace {
+class FosterMethod : public PcMethod {
+ public:
+  std::string name() const override { return "foster"; }
+  std::string description() const override {
+    return "2-D Pc, Foster's integral by adaptive quadrature in principal axes (reference, "
+           "1e-10 relative)";
+  }
+  PcResult compute(const PcInput& in, const PcOptions&) const override {
+    return pc_foster(in.plane, in.hbr);
+  }
+};
+}  // namespace
+
+std::unique_ptr<PcMethod> make_foster_method() { return std::make_unique<FosterMethod>(); }
 
 }  // namespace apsis::compute

@@ -174,11 +174,41 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       break;
   }
   if (pc.covariance_repaired) reason += " The covariance was repaired (see warnings).";
+  // Every method's value, with its interval or bounds and its distance from the reference.
+  const double foster = a.pc.at("foster").pc;
   nlohmann::json pcs = nlohmann::json::array();
-  for (const auto& [name, r] : a.pc) {
+  for (const std::string& name : a.methods) {
+    const compute::PcResult& r = a.pc.at(name);
+    std::string range = "\xE2\x80\x94";
+    if (r.interval) {
+      range = "[" + format_probability(r.interval->lo, std::log10(r.interval->lo), 3) + ", " +
+              format_probability(r.interval->hi, std::log10(r.interval->hi), 3) + "] " +
+              r.interval->kind;
+    } else if (r.lower_bound && r.upper_bound) {
+      range = "bounds [" + num(*r.lower_bound, 4) + ", " + num(*r.upper_bound, 4) + "]";
+    } else if (r.upper_bound) {
+      range = "upper bound " + num(*r.upper_bound, 3);
+    }
+    std::string vs = "\xE2\x80\x94";
+    if (name != "foster" && foster > 0 && std::isfinite(r.pc) && name != "plausibility") {
+      const double d = r.pc / foster - 1;
+      vs = (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
+    }
+    std::string label = name;
+    if (name == a.decision_method) label = "**" + name + "** (decision)";
     pcs.push_back({{"method", name},
+                   {"label", label},
                    {"pc", format_probability(r.pc, r.log10_pc, 4)},
+                   {"range", range},
+                   {"vs_foster", vs},
                    {"log10", fixed(r.log10_pc, 2)}});
+  }
+  nlohmann::json flags = nlohmann::json::array();
+  std::string flags_text;
+  for (const auto& f : a.usage.flags) {
+    if (!f.raised) continue;
+    flags.push_back({{"name", f.name}, {"note", f.note}});
+    flags_text += (flags_text.empty() ? "" : "; ") + f.name + " (" + f.note + ")";
   }
   const std::string source_name = std::filesystem::path(c.source).filename().string();
   // Warnings name the file by its full path; on the page the file's name is enough.
@@ -209,6 +239,11 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       {"pc", pc_text},
       {"pc_method", a.decision_method},
       {"pcs", pcs},
+      {"flags", flags},
+      {"flags_text", flags_text},
+      {"has_flags", !flags.empty()},
+      {"recommended_method", a.usage.recommended_method},
+      {"recommendation_reason", a.usage.reason},
       {"cdm_pc", c.cdm_pc ? format_probability(*c.cdm_pc, std::log10(*c.cdm_pc), 4) : "not given"},
       {"cdm_pc_method", c.cdm_pc_method.empty() ? "method not given" : c.cdm_pc_method},
       {"verdict", verdict},

@@ -6,6 +6,11 @@ apsis_test_suite(apsis_compute_tests
     stats/normal_test.cpp
     conjunction/encounter_test.cpp
     pc/foster_test.cpp
+    pc/methods_2d_test.cpp
+    pc/orekit_methods_test.cpp
+    pc/hall3d_test.cpp
+    pc/monte_carlo_test.cpp
+    conjunction/coppola_test.cpp
     propagate/two_body_test.cpp
   LIBS apsis_compute
   LABELS compute)

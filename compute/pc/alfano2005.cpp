@@ -1,0 +1,107 @@
+#include "compute/pc/alfano2005.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "compute/core/constants.h"
+#include "compute/pc/pc_methods.h"
+#include "compute/pc/principal_plane.h"
+#include "compute/stats/normal.h"
+
+namespace apsis::compute {
+namespace {
+
+constexpr int kMinTerms = 10, kMaxTerms = 100000;
+constexpr double kLog2 = 0.69314718055994530942;
+
+// log(e^a + e^b), exact for a or b = -inf.
+double log_add(double a, double b) {
+  if (a < b) std::swap(a, b);
+  if (b == -std::numeric_limits<double>::infinity()) return a;
+  return a + std::log1p(std::exp(b - a));
+}
+
+// A weighted sum of exponentials kept as (peak, sum): sum_i w_i e^(l_i) = e^peak * sum. Rescales
+// when a larger exponent arrives, so nothing overflows or underflows on the way.
+struct LogSum {
+  double peak = -std::numeric_limits<double>::infinity(), sum = 0;
+  void add(double w, double l) {
+    if (l == -std::numeric_limits<double>::infinity()) return;
+    if (l > peak) {
+      sum = sum * std::exp(peak - l) + w;
+      peak = l;
+    } else {
+      sum += w * std::exp(l - peak);
+    }
+  }
+  double log() const {
+    return sum > 0 ? peak + std::log(sum) : -std::numeric_limits<double>::infinity();
+  }
+};
+
+}  // namespace
+
+int alfano2005_terms(double xm, double ym, double sx, double sy, double hbr) {
+  const double smallest = std::min({sx, sy, std::hypot(xm, ym)});
+  // A ratio that is an integer up to rounding takes that integer (a few ulps up): an exact 1 m
+  // miss comes out of the projection and the rotation as 1 +- 1 ulp, and int() would otherwise
+  // drop a term (Orekit's equatorial-vs-polar case needs M = 5 * 10 / 1 = 50).
+  const double ratio = 5 * hbr / smallest * (1 + 8 * std::numeric_limits<double>::epsilon());
+  if (!(ratio < kMaxTerms)) return kMaxTerms;  // +inf at zero miss
+  return std::clamp(static_cast<int>(ratio), kMinTerms, kMaxTerms);
+}
+
+PcResult pc_alfano2005_principal(double xm, double ym, double sx, double sy, double hbr) {
+  PcResult r;
+  r.method = "alfano2005";
+  if (!prepare_principal(xm, ym, sx, sy, hbr, r)) return r;
+  const int m = alfano2005_terms(xm, ym, sx, sy, hbr);
+  r.terms = m;
+  const double dx = hbr / (2.0 * m);
+  const double two_vx = 2 * sx * sx;
+
+  // log of a strip at x in [-R, 0]: the chord's probability in y, times 2 for Alfano's erf
+  // difference (erf(b/sqrt2) - erf(a/sqrt2) = 2 P(a < Z < b)), times the density folded on
+  // x -> -x (unnormalised; the factor is applied at the end).
+  auto log_strip = [&](double x) {
+    const double c = std::sqrt(std::max((hbr - x) * (hbr + x), 0.0));  // half-chord [m]
+    const double py = log_normal_interval((-ym - c) / sy, (-ym + c) / sy);
+    const double gx = log_add(-(x - xm) * (x - xm) / two_vx, -(x + xm) * (x + xm) / two_vx);
+    return kLog2 + py + gx;
+  };
+
+  // Alfano's weights: 2 for the moved first node, 4 for odd nodes, 2 for interior even nodes and
+  // 1 for x = 0 (the end of the folded interval).
+  LogSum s;
+  s.add(2.0, log_strip(0.015 * dx - hbr));
+  for (int i = 1; i <= m; ++i) s.add(4.0, log_strip((2.0 * i - 1.0) * dx - hbr));
+  for (int i = 1; i < m; ++i) s.add(2.0, log_strip(2.0 * i * dx - hbr));
+  s.add(1.0, log_strip(0.0));
+  const double log_factor = std::log(dx / (3 * sx * std::sqrt(8 * kPi)));
+  set_log_pc(r, log_factor + s.log());
+  return r;
+}
+
+PcResult pc_alfano2005(const EncounterPlane& plane, double hbr) {
+  return pc_in_principal_axes(plane, hbr, "alfano2005", pc_alfano2005_principal);
+}
+
+namespace {
+class Alfano2005Method : public PcMethod {
+ public:
+  std::string name() const override { return "alfano2005"; }
+  std::string description() const override {
+    return "2-D Pc, Alfano's (2005) Simpson series with Orekit's term count "
+           "M = clamp(5R/min(sx, sy, miss), 10, 1e5) (carries the series' error)";
+  }
+  PcResult compute(const PcInput& in, const PcOptions&) const override {
+    return pc_alfano2005(in.plane, in.hbr);
+  }
+};
+}  // namespace
+
+std::unique_ptr<PcMethod> make_alfano2005_method() { return std::make_unique<Alfano2005Method>(); }
+
+}  // namespace apsis::compute

@@ -1,0 +1,121 @@
+#include "compute/pc/elrod.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "compute/core/constants.h"
+#include "compute/pc/foster.h"
+#include "compute/pc/pc_methods.h"
+#include "compute/conjunction/covariance_repair.h"
+#include "compute/pc/principal_plane.h"
+
+namespace apsis::compute {
+
+namespace {
+
+struct GcRule {
+  std::vector<double> x, y, w;  // nodes, sqrt(1 - x^2), weights with 1/sqrt(8 pi) folded in
+};
+
+// The rule for an order, computed once (formula of CARA's GenGCQuad; its tabulated 16- and
+// 64-point tables are these values rounded to 16 digits).
+const GcRule& gc_rule(int n) {
+  static std::mutex mu;
+  static std::map<int, GcRule> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  GcRule r;
+  const double c = kPi / (n + 1);
+  for (int k = n; k >= 1; --k) {
+    const double x = std::cos(c * k);
+    const double y = std::sqrt(1.0 - x * x);
+    r.x.push_back(x);
+    r.y.push_back(y);
+    r.w.push_back(c * y / std::sqrt(8.0 * kPi));
+  }
+  return cache.emplace(n, std::move(r)).first->second;
+}
+
+// erf(a) - erf(b), a >= b, through erfc in the tails so that no digits cancel.
+double erf_diff(double a, double b) {
+  if (b >= 0) return std::erfc(b) - std::erfc(a);
+  if (a <= 0) return std::erfc(-a) - std::erfc(-b);
+  return std::erf(a) - std::erf(b);
+}
+
+}  // namespace
+
+PcResult pc_elrod(const EncounterPlane& plane, double hbr, int order) {
+  PcResult r;
+  r.method = "elrod";
+  if (!(hbr > 0)) {
+    r.pc = 0;
+    r.log10_pc = -std::numeric_limits<double>::infinity();
+    return r;
+  }
+  if (std::isinf(hbr)) {
+    r.pc = 1;
+    return r;
+  }
+  const PrincipalPlane p = principal_plane(plane, hbr);
+  if (!p.usable) {
+    r.pc = r.log10_pc = std::numeric_limits<double>::quiet_NaN();
+    r.warnings.push_back("the encounter-plane covariance has no positive eigenvalue: no Pc");
+    return r;
+  }
+  // CARA's axes: integrate along the major axis (X), the erf across the minor (Z); both miss
+  // components taken non-negative (the Gaussian is symmetric).
+  const double xm = std::fabs(p.ym), sx = p.sigma_y;
+  const double zm = std::fabs(p.xm), sz = p.sigma_x;
+  const double xlo = xm - hbr, xhi = xm + hbr;
+  const double nsx = 4.0 * sx;
+  const bool gc_ok = xlo > -nsx && xhi < std::max(xlo, 0.0) + nsx;
+  if (!gc_ok) {
+    r = pc_foster_principal(p.xm, p.ym, p.sigma_x, p.sigma_y, hbr);
+    r.method = "elrod";
+    r.terms = 0;
+    r.warnings.push_back(
+        "Gauss-Chebyshev not accurate here (disk not well inside 4 sigma): adaptive integral "
+        "used, as CARA's PcCircle does");
+  } else {
+    const GcRule& rule = gc_rule(order);
+    const double dx = std::sqrt(2.0) * sx, dz = std::sqrt(2.0) * sz;
+    double sum = 0;
+    for (size_t i = 0; i < rule.x.size(); ++i) {
+      const double x = (xm + hbr * rule.x[i]) / dx;
+      const double h = hbr * rule.y[i];
+      sum += rule.w[i] * std::exp(-x * x) * erf_diff((zm + h) / dz, (zm - h) / dz);
+    }
+    r.pc = hbr / sx * sum;
+    r.log10_pc = std::log10(r.pc);
+    r.terms = order;
+    // The rule's error is not estimated by CARA; the adaptive value is the reference.
+    r.abs_error = 0;
+  }
+  if (p.repaired) {
+    r.covariance_repaired = true;
+    r.warnings.push_back(kClippedWarning);
+  }
+  return r;
+}
+
+namespace {
+class ElrodMethod : public PcMethod {
+ public:
+  std::string name() const override { return "elrod"; }
+  std::string description() const override {
+    return "2-D Pc by Gauss-Chebyshev quadrature (Elrod 2019; CARA PcCircle, 64 points by "
+           "default)";
+  }
+  PcResult compute(const PcInput& in, const PcOptions& opt) const override {
+    return pc_elrod(in.plane, in.hbr, opt.order > 1 ? opt.order : 64);
+  }
+};
+}  // namespace
+
+std::unique_ptr<PcMethod> make_elrod_method() { return std::make_unique<ElrodMethod>(); }
+
+}  // namespace apsis::compute

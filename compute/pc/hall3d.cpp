@@ -1,0 +1,884 @@
+#include "compute/pc/hall3d.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "compute/pc/hall3d_elements.h"
+#include "compute/pc/lebedev.h"
+
+namespace apsis::compute {
+namespace {
+
+constexpr double kTwoPi = 2 * kPi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Mahalanobis distance squared beyond which exp(-MD2/2) is 0 in double (CARA's MD2cut).
+constexpr double kMd2Cut = 1491;
+// Collision rates at or below this are taken as 0 (just above the smallest double) [1/s].
+constexpr double kNcdotTiny = 1e-300;
+// The Coppola window is abandoned for the whole segment when a scan of the segment finds a
+// Mahalanobis distance squared this much below the window's smallest (a density e^5 = 150
+// times higher).
+constexpr double kMissedPeakMd2 = 10;
+constexpr int kSegmentScan = 101;  // points of that scan
+
+// ---- the unit-sphere rules ---------------------------------------------------------------
+//
+// CARA integrates Ncdot over the sphere with the 5810-point Lebedev rule (degree 131) in the
+// inertial axes (after its retrograde reorientation), and so does the default here
+// (lebedev.h), so that its quadrature error is reproduced too: up to 1.5e-4 on Alfano's GEO
+// cases (sharp integrands: 15 m sphere, 1.5 m cross-track sigma), ~1e-5 on LEO events.
+//
+// The alternative (Hall3dSphere::kGaussProduct) removes that error: Gauss-Legendre in
+// u = cos(theta) on each hemisphere times the trapezoid rule in phi, with the polar axis along
+// the mean relative velocity so that the great circle where the inward speed max(0, -v.rhat)
+// has its kink lies on the seam between the two hemispheres, where a Gauss rule has no node.
+// 48 nodes a hemisphere by 192 in phi (18432 nodes, 3x the cost of Lebedev's 5810).
+
+// Gauss-Legendre nodes and weights on [-1, 1] by Newton's method on P_n.
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  x.assign(n, 0);
+  w.assign(n, 0);
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
+    double dp = 0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::fabs(dz) < 1e-16) break;
+    }
+    {
+      double p0 = 1, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1);
+    }
+    x[i] = -z;
+    x[n - 1 - i] = z;
+    w[i] = w[n - 1 - i] = 2 / ((1 - z * z) * dp * dp);
+  }
+}
+
+SphereQuadrature make_gauss_product(int n_u, int n_phi) {
+  std::vector<double> gx, gw;
+  gauss_legendre(n_u, gx, gw);
+  SphereQuadrature r;
+  r.nodes.reserve(2 * n_u * n_phi);
+  r.weights.reserve(2 * n_u * n_phi);
+  for (const double hemi : {-1.0, 1.0}) {
+    for (int i = 0; i < n_u; ++i) {
+      const double u = hemi * 0.5 * (gx[i] + 1);  // [0, 1] or [-1, 0]
+      const double s = std::sqrt(std::max(0.0, 1 - u * u));
+      for (int j = 0; j < n_phi; ++j) {
+        const double phi = kTwoPi * (j + 0.5) / n_phi;
+        r.nodes.emplace_back(s * std::cos(phi), s * std::sin(phi), u);
+        r.weights.push_back(0.5 * gw[i] * kTwoPi / n_phi);
+      }
+    }
+  }
+  return r;
+}
+
+const SphereQuadrature& gauss_product_rule() {
+  static const SphereQuadrature rule = make_gauss_product(48, 192);
+  return rule;
+}
+
+// ---- Gaussian pieces ---------------------------------------------------------------------
+
+struct ClippedInverse {
+  Matrix3d inv;
+  double det;
+};
+// Inverse and determinant of a position covariance with its eigenvalues raised to >= clip, as
+// CARA's CovRemEigValClip does (the eigenvectors of the raw matrix are kept).
+ClippedInverse clipped_inverse(const Matrix3d& a, double clip) {
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(0.5 * (a + a.transpose()));
+  Vector3d l = es.eigenvalues();
+  for (int k = 0; k < 3; ++k) l(k) = std::max(l(k), clip);
+  const Matrix3d& v = es.eigenvectors();
+  return {v * l.cwiseInverse().asDiagonal() * v.transpose(), l.prod()};
+}
+
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// Expected inward speed E[max(0, -s)] for s ~ N(nu0, sig^2) [m/s] (C12a eqs. 31-37): the flux
+// factor through the sphere's surface element.
+double inward_speed(double nu0, double sig) {
+  constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+  constexpr double kInvSqrt2 = 0.70710678118654752440;
+  const double x = nu0 * kInvSqrt2 / sig;
+  const double v = sig * kInvSqrt2Pi * std::exp(-x * x) - 0.5 * nu0 * std::erfc(x);
+  return v > 0 ? v : 0;  // rounding in the far tail
+}
+
+// ---- the collision rate at one time ---------------------------------------------------------
+
+struct ObjectModel {
+  Equinoctial e0;  // mean elements at TCA
+  Matrix6d q;      // their covariance
+};
+
+struct Ncdot {
+  double value = 0;   // collision rate [1/s]
+  double md2 = kInf;  // Mahalanobis distance squared of the relative mean at the overlap point [-]
+  bool converged = false;  // the peak-overlap iteration converged
+  int iterations = 0;
+};
+
+class Hall3dModel {
+ public:
+  Hall3dModel(const ObjectModel& o1, const ObjectModel& o2, double hbr, double fclip, double mu,
+              Hall3dSphere sphere)
+      : o1_(o1), o2_(o2), hbr_(hbr), clip_(std::pow(fclip * hbr, 2)), mu_(mu), sphere_(sphere) {}
+
+  // Ncdot at t [s from TCA]; with_rate = false stops after the peak-overlap point (md2 only).
+  Ncdot at(double t, bool with_rate = true) const;
+
+ private:
+  ObjectModel o1_, o2_;
+  double hbr_, clip_, mu_;
+  Hall3dSphere sphere_;
+};
+
+// Linearisation of one object at time t about an expansion centre (es0: epoch elements whose
+// two-body state at t is the centre): the Cartesian Gaussian there.
+struct Linearised {
+  Vector6d mean;  // xs + J (E0 - Es0): the mean the linear map gives
+  Matrix6d cov;   // J Q J'
+};
+Linearised linearise(const ObjectModel& o, const Equinoctial& es0, const PropagatedState& ps) {
+  Vector6d de = o.e0 - es0;
+  de(5) = wrap_angle(de(5));
+  Linearised l;
+  l.mean = ps.x + ps.jac * de;
+  const Matrix6d c = ps.jac * o.q * ps.jac.transpose();
+  l.cov = 0.5 * (c + c.transpose());  // not in place: Eigen would alias the transpose
+  return l;
+}
+
+Ncdot Hall3dModel::at(double t, bool with_rate) const {
+  Ncdot out;
+  const double hbr2 = hbr_ * hbr_;
+  // Peak-overlap point (Hall 2021 sec. III): the expansion centres of both objects move to the
+  // position where the product of their position densities peaks, with each object's velocity
+  // conditioned on being there, until that position stops moving. Starting from the means.
+  Equinoctial es1 = o1_.e0, es2 = o2_.e0;
+  PropagatedState p1 = propagate_equinoctial(es1, t, mu_);
+  PropagatedState p2 = propagate_equinoctial(es2, t, mu_);
+  Vector3d mup_old = Vector3d::Constant(kNaN);
+  // Converged when the step is below 1e-11 in Mahalanobis distance squared (CARA stops at 1e-6;
+  // the fixed point is the same); after 35 iterations the step is halved (oscillating cases),
+  // and the last allowed iteration accepts 1e-3, CARA's loosest level.
+  constexpr int kMaxIter = 100, kDampFrom = 35;
+  constexpr double kTight = 1e-11, kLoose = 1e-3;
+  bool done = false;
+  for (int it = 0; it < kMaxIter && !done; ++it) {
+    const Linearised l1 = linearise(o1_, es1, p1), l2 = linearise(o2_, es2, p2);
+    const ClippedInverse a1 = clipped_inverse(l1.cov.topLeftCorner<3, 3>(), clip_);
+    const ClippedInverse a2 = clipped_inverse(l2.cov.topLeftCorner<3, 3>(), clip_);
+    const Matrix3d sinv = a1.inv + a2.inv;
+    const Matrix3d sig = sinv.inverse();
+    Vector3d mup = sig * (a1.inv * l1.mean.head<3>() + a2.inv * l2.mean.head<3>());
+    // Oscillating cases settle when the step is halved.
+    if (it > kDampFrom) mup = 0.5 * (mup + mup_old);
+    const Vector3d v1 =
+        l1.mean.tail<3>() + l1.cov.bottomLeftCorner<3, 3>() * a1.inv * (mup - l1.mean.head<3>());
+    const Vector3d v2 =
+        l2.mean.tail<3>() + l2.cov.bottomLeftCorner<3, 3>() * a2.inv * (mup - l2.mean.head<3>());
+    if (it > 0) {
+      // Step size measured against the overlap covariance convolved with the sphere.
+      const Matrix3d srem = sig + hbr2 * Matrix3d::Identity();
+      const Vector3d d = mup - mup_old;
+      const double dmd2 = d.dot(srem.ldlt().solve(d));
+      if (dmd2 <= kTight || (it + 1 == kMaxIter && dmd2 <= kLoose)) done = true;
+    }
+    out.iterations = it + 1;
+    Vector6d x1, x2;
+    x1 << mup, v1;
+    x2 << mup, v2;
+    const auto e1 = equinoctial_from_cartesian(x1, mu_);
+    const auto e2 = equinoctial_from_cartesian(x2, mu_);
+    if (!e1 || !e2) return out;  // an unbound or undefined orbit: no Ncdot here
+    // Back to the epoch: only the mean longitude moves.
+    es1 = *e1;
+    es2 = *e2;
+    es1(5) = std::fmod(es1(5) - es1(0) * t, kTwoPi);
+    es2(5) = std::fmod(es2(5) - es2(0) * t, kTwoPi);
+    p1 = propagate_equinoctial(es1, t, mu_);
+    p2 = propagate_equinoctial(es2, t, mu_);
+    // The centre is the peak-overlap state itself (the propagated one differs by rounding).
+    p1.x = x1;
+    p2.x = x2;
+    mup_old = mup;
+  }
+  if (!done) return out;
+  out.converged = true;
+
+  // The relative state's Gaussian at t from the final linearisation.
+  const Linearised l1 = linearise(o1_, es1, p1), l2 = linearise(o2_, es2, p2);
+  const Vector3d mur = l2.mean.head<3>() - l1.mean.head<3>();
+  const Vector3d muv = l2.mean.tail<3>() - l1.mean.tail<3>();
+  const Matrix6d ps = l1.cov + l2.cov;
+  const ClippedInverse a = clipped_inverse(ps.topLeftCorner<3, 3>(), clip_);
+  const Matrix3d b = ps.bottomLeftCorner<3, 3>();  // cov(v, r)
+  const Matrix3d q1 = b * a.inv;                   // velocity regression on position
+  const Matrix3d q2 = ps.bottomRightCorner<3, 3>() - q1 * b.transpose();  // conditional cov(v)
+  const Vector3d ainv_mur = a.inv * mur;
+  out.md2 = mur.dot(ainv_mur);
+  // First-order minimum of MD2 over the sphere; beyond kMd2Cut the rate underflows anyway.
+  if (!with_rate || out.md2 - 2 * hbr_ * ainv_mur.norm() > kMd2Cut) return out;
+  const double log_norm = -1.5 * std::log(kTwoPi) - 0.5 * std::log(a.det);
+
+  // The product rule's axes: z along the mean relative velocity (the Lebedev rule stays in the
+  // inertial axes, as CARA's).
+  Matrix3d rot = Matrix3d::Identity();
+  if (sphere_ == Hall3dSphere::kGaussProduct && muv.norm() > 0) {
+    const Vector3d z = muv.normalized();
+    const Vector3d seed = std::fabs(z.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+    const Vector3d x = (seed - z * z.dot(seed)).normalized();
+    rot.row(0) = x.transpose();
+    rot.row(1) = z.cross(x).transpose();
+    rot.row(2) = z.transpose();
+  }
+  const Vector3d m = rot * mur, mv = rot * muv;
+  const Matrix3d ai = rot * a.inv * rot.transpose();
+  const Matrix3d r1 = rot * q1 * rot.transpose();
+  const Matrix3d r2 = rot * q2 * rot.transpose();
+
+  const SphereQuadrature& rule =
+      sphere_ == Hall3dSphere::kGaussProduct ? gauss_product_rule() : lebedev_5810();
+  const size_t n = rule.nodes.size();
+  thread_local std::vector<double> expo;
+  expo.resize(n);
+  double top = -kInf;
+  for (size_t k = 0; k < n; ++k) {
+    const Vector3d dr = hbr_ * rule.nodes[k] - m;
+    expo[k] = -0.5 * dr.dot(ai * dr);
+    top = std::max(top, expo[k]);
+  }
+  double sum = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double e = expo[k] - top;
+    if (e < -745) continue;
+    const Vector3d& u = rule.nodes[k];
+    const Vector3d dr = hbr_ * u - m;
+    const double nu0 = u.dot(mv + r1 * dr);
+    const double sig2 = u.dot(r2 * u);
+    // A conditional velocity variance <= 0 (a non-positive-definite covariance, or rounding):
+    // the zero-dispersion limit without the position regression, as CARA. The choice matters:
+    // on Alfano's case 6 these 0.5 % of the nodes move Nc by 2e-4.
+    const double nu = sig2 > 0 ? inward_speed(nu0, std::sqrt(sig2)) : std::max(0.0, -u.dot(mv));
+    sum += rule.weights[k] * nu * std::exp(e);
+  }
+  const double logv = std::log(hbr2) + log_norm + top;
+  out.value = sum > 0 ? sum * std::exp(logv) : 0;
+  if (out.value <= kNcdotTiny) out.value = 0;
+  return out;
+}
+
+// ---- the ephemeris ---------------------------------------------------------------------------
+
+struct Sample {
+  double t;  // [s from TCA]
+  Ncdot s;
+};
+
+// Ncdot on a sorted set of times; new times are evaluated as they are added.
+class Ephemeris {
+ public:
+  explicit Ephemeris(const Hall3dModel& model) : model_(model) {}
+  // A uniform grid of n points over [t0, t1], replacing the current one.
+  void reset(double t0, double t1, int n) {
+    samples_.clear();
+    std::vector<double> ts;
+    for (int i = 0; i < n; ++i) ts.push_back(n == 1 ? t0 : t0 + (t1 - t0) * i / (n - 1));
+    add(ts);
+  }
+  // Adds the times not yet present; false when none was new.
+  bool add(std::vector<double> ts) {
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    bool any = false;
+    for (const double t : ts) {
+      const auto it = std::lower_bound(samples_.begin(), samples_.end(), t,
+                                       [](const Sample& a, double b) { return a.t < b; });
+      if (it != samples_.end() && it->t == t) continue;
+      samples_.insert(it, Sample{t, model_.at(t)});
+      ++evaluations_;
+      any = true;
+    }
+    return any;
+  }
+  const std::vector<Sample>& samples() const { return samples_; }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  const Hall3dModel& model_;
+  std::vector<Sample> samples_;
+  int evaluations_ = 0;
+};
+
+// ---- the time grid -------------------------------------------------------------------------
+
+struct RefineSettings {
+  double ta = 0, tb = 0;  // encounter segment [s]
+  double step = 0;        // outward step when the window grows [s]
+  int neph = 101;         // first uniform grid
+  int n_span = 51;        // steps above the cut are at most 1/n_span of their span
+  double cut = 0;         // negligible fraction of the peak rate
+  bool coppola_start = true;
+  CoppolaBounds coppola;
+};
+
+struct Refined {
+  std::vector<Sample> samples;
+  int evaluations = 0;
+  bool finished = true;  // the refinement stopped by itself (not at the round limit)
+};
+
+// The refinement, after CARA's Pc3D_Hall: grow the window while the rate at an end is not
+// negligible (or the largest is at an end); then resolve every peak to 20 %; then split every
+// step whose trapezoid share exceeds 2 % of the sum; then make the steps above the cut no
+// longer than 1/n_span of their span. Nc is then the trapezoid sum over the final grid: that
+// sum, not an exact integral, is what CARA reports, and its non-uniform steps leave a bias of
+// up to ~9e-4 on a well-resolved Gaussian peak (the trapezoid's h^2 errors cancel only on a
+// uniform grid), which is why the grid is rebuilt here instead of integrating adaptively.
+Refined refine_grid(const Hall3dModel& model, double w0, double w1, const RefineSettings& rs) {
+  Ephemeris eph(model);
+  int neph = std::max(rs.neph, 3);
+  eph.reset(w0, w1, neph);
+  constexpr int kMaxRounds = 250;
+  const double ta = rs.ta, tb = rs.tb;
+  int rounds = 0;
+  bool widened = false;
+  Refined out;
+  for (;;) {
+    const std::vector<Sample>& e = eph.samples();
+    const size_t n = e.size();
+    const bool any_conv =
+        std::any_of(e.begin(), e.end(), [](const Sample& x) { return x.s.converged; });
+    if (!any_conv) {
+      // No peak-overlap point anywhere: widen (first to the span Coppola's bounds suggest,
+      // then to the segment), then densify.
+      if (e.front().t <= ta && e.back().t >= tb) {
+        if (neph > 8 * rs.neph) break;
+        neph *= 2;
+        eph.reset(ta, tb, neph);
+      } else if (rs.coppola_start && !widened) {
+        const double span =
+            std::max({std::fabs(rs.coppola.tau0), std::fabs(rs.coppola.tau1), rs.coppola.duration});
+        eph.reset(std::max(-span, ta), std::min(span, tb), neph);
+      } else {
+        eph.reset(ta, tb, neph);
+      }
+      widened = true;
+      if (++rounds > kMaxRounds) {
+        out.finished = false;
+        break;
+      }
+      continue;
+    }
+    const auto rate = [&](size_t i) { return e[i].s.converged ? e[i].s.value : 0.0; };
+    const auto mid = [&](size_t i, size_t j) { return 0.5 * (e[i].t + e[j].t); };
+    size_t ipk = 0;
+    double peak = -1;
+    for (size_t i = 0; i < n; ++i) {
+      if (e[i].s.converged && e[i].s.value > peak) {
+        peak = e[i].s.value;
+        ipk = i;
+      }
+    }
+    double md2min = kInf;
+    if (peak == 0) {  // no rate yet: the smallest Mahalanobis distance leads instead
+      for (size_t i = 0; i < n; ++i) {
+        if (e[i].s.converged && e[i].s.md2 < md2min) {
+          md2min = e[i].s.md2;
+          ipk = i;
+        }
+      }
+    }
+    const double cut = peak * rs.cut;
+    const double first = e.front().t, last = e.back().t;
+    std::vector<double> add;
+    bool done = false;
+    if (ipk == 0 && first > ta) {
+      add.push_back(std::max(first - rs.step, ta));
+    } else if (ipk == n - 1 && last < tb) {
+      add.push_back(std::min(last + rs.step, tb));
+    } else if (rate(0) > cut && first > ta) {
+      add.push_back(std::max(first - rs.step, ta));
+    } else if (rate(n - 1) > cut && last < tb) {
+      add.push_back(std::min(last + rs.step, tb));
+    } else if (n < 3) {
+      done = true;
+    } else if (peak == 0) {
+      // Every rate underflowed: close in on the smallest Mahalanobis distance; stop once it
+      // is resolved (a rate found on the way takes over at the next round).
+      const size_t im = std::clamp<size_t>(ipk, 1, n - 2);
+      const bool lo_down = e[im - 1].s.md2 <= e[im + 1].s.md2;
+      const size_t ib = lo_down ? im - 1 : im + 1, ia = lo_down ? im + 1 : im - 1;
+      const double gap_b = std::fabs(e[im].t - e[ib].t), gap_a = std::fabs(e[im].t - e[ia].t);
+      const double dmd2 = std::fabs(e[ib].s.md2 - e[im].s.md2);
+      if (gap_a > 3 * gap_b) {
+        add.push_back(mid(im, ia));
+      } else if ((dmd2 < 1e-2 || dmd2 < 1e-2 * md2min) && gap_b < 0.1 * (last - first)) {
+        done = true;
+      } else {
+        add.push_back(mid(im, ib));
+      }
+    } else {
+      // Resolve the (at most four highest) local maxima to 20 % of their height, keeping the
+      // steps on their two sides within a factor of two of each other.
+      std::vector<size_t> peaks;
+      for (size_t i = 0; i < n; ++i) {
+        const double r = rate(i);
+        if (r > 0 && (i == 0 || r > rate(i - 1)) && (i + 1 == n || r > rate(i + 1)))
+          peaks.push_back(i);
+      }
+      std::stable_sort(peaks.begin(), peaks.end(),
+                       [&](size_t a, size_t b) { return rate(a) > rate(b); });
+      if (peaks.size() > 4) peaks.resize(4);
+      for (const size_t k : peaks) {
+        const double tol = 0.2 * rate(k);
+        if (k > 0 && (rate(k) - rate(k - 1) > tol ||
+                      (k + 1 < n && e[k].t - e[k - 1].t >= 2 * (e[k + 1].t - e[k].t))))
+          add.push_back(mid(k - 1, k));
+        if (k + 1 < n && (rate(k) - rate(k + 1) > tol ||
+                          (k > 0 && e[k + 1].t - e[k].t >= 2 * (e[k].t - e[k - 1].t))))
+          add.push_back(mid(k, k + 1));
+      }
+      if (add.empty()) {
+        // Split the steps around any point that carries more than 2 % of the trapezoid sum.
+        std::vector<double> share(n);
+        double sum = 0;
+        for (size_t i = 0; i < n; ++i) {
+          const double left = i > 0 ? e[i].t - e[i - 1].t : 0;
+          const double right = i + 1 < n ? e[i + 1].t - e[i].t : 0;
+          share[i] = rate(i) * 0.5 * (left + right);
+          sum += share[i];
+        }
+        for (size_t i = 0; i < n; ++i) {
+          if (!(share[i] > 0.02 * sum)) continue;
+          if (i == 0) {
+            if (first > ta) add.push_back(first - rs.step);
+            add.push_back(mid(0, 1));
+          } else if (i == n - 1) {
+            if (last < tb) add.push_back(last + rs.step);
+            add.push_back(mid(n - 2, n - 1));
+          } else {
+            add.push_back(mid(i - 1, i));
+            add.push_back(mid(i, i + 1));
+          }
+        }
+      }
+      if (add.empty()) {
+        // Steps above the cut no longer than 1/n_span of the span above it (one point more
+        // on each side).
+        size_t i0 = n, i1 = 0;
+        for (size_t i = 0; i < n; ++i) {
+          if (rate(i) > cut) {
+            i0 = std::min(i0, i);
+            i1 = i;
+          }
+        }
+        if (i0 == n) {
+          done = true;
+        } else {
+          if (i0 > 0) --i0;
+          if (i1 + 1 < n) ++i1;
+          const double dtmax = (e[i1].t - e[i0].t) / rs.n_span;
+          for (size_t i = i0; i <= i1; ++i) {
+            if (i > 0 && e[i].t - e[i - 1].t > dtmax) add.push_back(mid(i - 1, i));
+            if (i + 1 < n && e[i + 1].t - e[i].t > dtmax) add.push_back(mid(i, i + 1));
+          }
+          if (add.empty()) done = true;
+        }
+      }
+    }
+    if (done || !eph.add(add)) break;
+    if (++rounds > kMaxRounds) {
+      out.finished = false;
+      break;
+    }
+  }
+  out.samples = eph.samples();
+  out.evaluations = eph.evaluations();
+  return out;
+}
+
+struct Summary {
+  double trapezoid = 0, simpson = 0;  // sums of Ncdot over the grid [-]
+  double peak = 0, peak_time = 0;     // largest Ncdot [1/s] and its time [s]
+  double md2min = kInf;               // smallest Mahalanobis distance squared [-]
+  bool any_converged = false;
+  bool converged = false;  // no failed peak-overlap point next to a rate above the cut
+};
+
+Summary summarise(const std::vector<Sample>& e, double cut_fraction) {
+  Summary s;
+  const size_t n = e.size();
+  const auto rate = [&](size_t i) { return e[i].s.converged ? e[i].s.value : 0.0; };
+  for (const Sample& x : e) {
+    if (!x.s.converged) continue;
+    s.any_converged = true;
+    s.md2min = std::min(s.md2min, x.s.md2);
+    if (x.s.value > s.peak) {
+      s.peak = x.s.value;
+      s.peak_time = x.t;
+    }
+  }
+  for (size_t i = 0; i + 1 < n; ++i)
+    s.trapezoid += 0.5 * (rate(i) + rate(i + 1)) * (e[i + 1].t - e[i].t);
+  // Non-uniform Simpson on consecutive pairs of steps (exact for quadratics); its difference
+  // from the trapezoid sum estimates the latter's error.
+  size_t i = 0;
+  for (; i + 2 < n; i += 2) {
+    const double h0 = e[i + 1].t - e[i].t, h1 = e[i + 2].t - e[i + 1].t;
+    s.simpson += (h0 + h1) / 6 *
+                 ((2 - h1 / h0) * rate(i) + (h0 + h1) * (h0 + h1) / (h0 * h1) * rate(i + 1) +
+                  (2 - h0 / h1) * rate(i + 2));
+  }
+  if (i + 1 < n) s.simpson += 0.5 * (rate(i) + rate(i + 1)) * (e[i + 1].t - e[i].t);
+  s.converged = s.any_converged;
+  for (size_t k = 0; k < n && s.converged; ++k) {
+    if (!(s.peak > 0 && rate(k) >= s.peak * cut_fraction)) continue;
+    if ((k > 0 && !e[k - 1].s.converged) || (k + 1 < n && !e[k + 1].s.converged))
+      s.converged = false;
+  }
+  return s;
+}
+
+// ---- set-up ---------------------------------------------------------------------------------
+
+// Mean elements and their covariance (K C K', K = dE/dX) at TCA; with psd, the covariance's
+// negative eigenvalues are raised to 0 (CARA's remediate_NPD_TCA_eq_covariances).
+std::optional<ObjectModel> object_model(const Vector3d& r, const Vector3d& v, const Matrix6d& c,
+                                        double mu, bool psd = false) {
+  Vector6d x;
+  x << r, v;
+  const auto e = equinoctial_from_cartesian(x, mu);
+  if (!e) return std::nullopt;
+  const PropagatedState p = propagate_equinoctial(*e, 0, mu);
+  const Matrix6d k = p.jac.inverse();  // dE/dX at TCA
+  ObjectModel o;
+  o.e0 = *e;
+  // The symmetric part (an input can be slightly asymmetric, as Alfano's case 6 is at 2e-4);
+  // formed out of place because Eigen aliases a transpose read while writing.
+  const Matrix6d q = k * c * k.transpose();
+  o.q = 0.5 * (q + q.transpose());
+  if (!o.q.allFinite()) return std::nullopt;
+  if (psd) {
+    Eigen::SelfAdjointEigenSolver<Matrix6d> es(o.q);
+    const Vector6d l = es.eigenvalues().cwiseMax(0.0);
+    const Matrix6d r6 = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+    o.q = 0.5 * (r6 + r6.transpose());
+  }
+  return o;
+}
+
+double period_of(const Vector3d& r, const Vector3d& v, double mu) {
+  const double beta = 2 * mu / r.norm() - v.squaredNorm();
+  return beta > 0 ? kTwoPi * mu * std::pow(beta, -1.5) : kInf;
+}
+
+// The encounter segment: the maxima of the two-body mean distance that bracket TCA (or the
+// Coppola midpoint, whichever is further out), found on a 51-point scan of +-1.1 periods and
+// refined by golden-section search. Falls back to +-half the shorter period.
+std::pair<double, double> encounter_segment(const Equinoctial& e1, const Equinoctial& e2, double p1,
+                                            double p2, double taum, double mu) {
+  const double p0 = std::min(p1, p2);
+  const std::pair<double, double> fallback{-0.5 * p0, 0.5 * p0};
+  if (!std::isfinite(p0)) return fallback;
+  const auto d2 = [&](double t) {
+    const Vector6d x1 = propagate_equinoctial(e1, t, mu).x;
+    const Vector6d x2 = propagate_equinoctial(e2, t, mu).x;
+    return (x2.head<3>() - x1.head<3>()).squaredNorm();
+  };
+  constexpr int kN = 51;
+  const double ts = std::min(1.10 * std::max(p1, p2), 2.20 * p0);
+  std::array<double, kN> t{}, y{};
+  for (int i = 0; i < kN; ++i) {
+    t[i] = -ts + 2 * ts * i / (kN - 1);
+    y[i] = d2(t[i]);
+  }
+  int ia = -1, ib = -1;
+  for (int i = 1; i + 1 < kN; ++i) {
+    if (!(y[i] > y[i - 1] && y[i] >= y[i + 1])) continue;
+    if (t[i] < std::min(0.0, taum)) ia = i;            // the last one before
+    if (t[i] > std::max(0.0, taum) && ib < 0) ib = i;  // the first one after
+  }
+  if (ia < 0 || ib < 0) return fallback;
+  const auto refine = [&](int i) {
+    double a = t[i - 1], b = t[i + 1];
+    const double g = 0.61803398874989484820;
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double fc = d2(c), fd = d2(d);
+    while (b - a > 1e-3) {
+      if (fc > fd) {
+        b = d;
+        d = c;
+        fd = fc;
+        c = b - g * (b - a);
+        fc = d2(c);
+      } else {
+        a = c;
+        c = d;
+        fc = fd;
+        d = a + g * (b - a);
+        fd = d2(d);
+      }
+    }
+    return 0.5 * (a + b);
+  };
+  return {refine(ia), refine(ib)};
+}
+
+PcResult finish(PcResult r) {
+  r.log10_pc = r.pc > 0 ? std::log10(r.pc) : (r.pc == 0 ? -kInf : kNaN);
+  return r;
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+}  // namespace
+
+Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matrix6d& c1_in,
+                       const Vector3d& r2_in, const Vector3d& v2_in, const Matrix6d& c2_in,
+                       double hbr, const Hall3dOptions& opt) {
+  Hall3dResult res;
+  res.pc.method = "hall3d";
+  if (std::isinf(hbr) && hbr > 0) {
+    res.pc.pc = res.nc = res.nc_simpson = 1;
+    res.pc = finish(res.pc);
+    return res;
+  }
+  if (!(hbr > 0)) {
+    // CARA refuses HBR <= 0; no area means no collision.
+    if (!(hbr == 0)) res.pc.warnings.push_back("hard-body radius <= 0 (or NaN): Nc = 0");
+    res.pc = finish(res.pc);
+    return res;
+  }
+
+  Vector3d r1 = r1_in, v1 = v1_in, r2 = r2_in, v2 = v2_in;
+  Matrix6d c1 = c1_in, c2 = c2_in;
+  // The prograde equinoctial set is singular at i = 180 deg: permute the axes (x, y, z) ->
+  // (y, z, x) when either orbit is within 1e-6 of it (in 1 + cos i), as CARA does for the
+  // Alfano 2009 cases. The permutation belongs to the Lebedev rule's symmetry group, so the
+  // quadrature is unchanged.
+  const auto near_retrograde = [](const Vector3d& r, const Vector3d& v) {
+    const Vector3d h = r.cross(v);
+    return 1 + h.z() / h.norm() < 1e-6;
+  };
+  if (near_retrograde(r1, v1) || near_retrograde(r2, v2)) {
+    Matrix3d m;
+    m << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+    Matrix6d m6 = Matrix6d::Zero();
+    m6.topLeftCorner<3, 3>() = m;
+    m6.bottomRightCorner<3, 3>() = m;
+    r1 = m * r1;
+    v1 = m * v1;
+    r2 = m * r2;
+    v2 = m * v2;
+    c1 = m6 * c1 * m6.transpose();
+    c2 = m6 * c2 * m6.transpose();
+    res.reoriented = true;
+  }
+
+  res.coppola =
+      coppola_bounds(Vector3d(r2 - r1), Vector3d(v2 - v1), Matrix6d(c1 + c2), hbr, opt.gamma);
+  res.period1 = period_of(r1, v1, opt.mu);
+  res.period2 = period_of(r2, v2, opt.mu);
+  if (!std::isfinite(res.coppola.tau0) || !std::isfinite(res.coppola.tau1)) {
+    res.pc.warnings.push_back("3-D Nc: no relative velocity at TCA (unbounded Coppola window)");
+  }
+
+  auto o1 = object_model(r1, v1, c1, opt.mu);
+  auto o2 = object_model(r2, v2, c2, opt.mu);
+  if (!o1 || !o2) {
+    res.pc.pc = res.nc = res.nc_simpson = kNaN;
+    res.converged = false;
+    res.pc.warnings.push_back(
+        "3-D Nc: an orbit has no equinoctial elements (unbound, or a covariance that does not "
+        "map): no Nc");
+    res.pc = finish(res.pc);
+    return res;
+  }
+
+  // Encounter segment and first window.
+  double ta = 0, tb = 0;
+  if (opt.tmin_limit && opt.tmax_limit) {
+    ta = *opt.tmin_limit;
+    tb = *opt.tmax_limit;
+  } else {
+    std::tie(ta, tb) =
+        encounter_segment(o1->e0, o2->e0, res.period1, res.period2, res.coppola.midpoint, opt.mu);
+    if (opt.tmin_limit) ta = *opt.tmin_limit;
+    if (opt.tmax_limit) tb = *opt.tmax_limit;
+  }
+  res.tmin_limit = ta;
+  res.tmax_limit = tb;
+  double w0 = opt.tmin_initial ? (std::isinf(*opt.tmin_initial) ? ta : *opt.tmin_initial)
+                               : res.coppola.tau0;
+  double w1 = opt.tmax_initial ? (std::isinf(*opt.tmax_initial) ? tb : *opt.tmax_initial)
+                               : res.coppola.tau1;
+  if (!std::isfinite(w0) || !std::isfinite(w1) || w1 <= ta || w0 >= tb) {
+    w0 = ta;
+    w1 = tb;
+  } else {
+    w0 = std::max(w0, ta);
+    w1 = std::min(w1, tb);
+  }
+
+  RefineSettings rs;
+  rs.ta = ta;
+  rs.tb = tb;
+  rs.neph = std::max(opt.neph, 3);
+  rs.step = std::max({0.5 * (w1 - w0), std::fabs(ta) / 83, std::fabs(tb) / 83});
+  rs.n_span = std::max(51, static_cast<int>(std::lround((rs.neph - 1) / 2.0)));
+  // Negligible rate: the normal density at x = sqrt(2) erfcinv(max(gamma, 1e-6)), 2.5e-6 by
+  // default, relative to the peak.
+  const double xcut = std::sqrt(2.0) * coppola_alpha(std::max(opt.gamma, 1e-6));
+  rs.cut = std::exp(-0.5 * xcut * xcut) / std::sqrt(kTwoPi);
+  rs.coppola_start = !opt.tmin_initial || !opt.tmax_initial;
+  rs.coppola = res.coppola;
+
+  int evaluations = 0;
+  Hall3dModel model(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere);
+  Refined grid = refine_grid(model, w0, w1, rs);
+  evaluations += grid.evaluations;
+  Summary sum = summarise(grid.samples, rs.cut);
+
+  if (!sum.any_converged) {
+    // No peak-overlap point at any time: with a non-positive-definite covariance the
+    // conditioned velocities can run away (unbound orbits). Retry once with the equinoctial
+    // covariances clipped to positive semi-definite (CARA's remediate_NPD_TCA_eq_covariances).
+    const auto p1 = object_model(r1, v1, c1, opt.mu, true);
+    const auto p2 = object_model(r2, v2, c2, opt.mu, true);
+    if (p1 && p2 && (p1->q != o1->q || p2->q != o2->q)) {
+      o1 = p1;
+      o2 = p2;
+      model = Hall3dModel(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere);
+      grid = refine_grid(model, w0, w1, rs);
+      evaluations += grid.evaluations;
+      sum = summarise(grid.samples, rs.cut);
+      res.pc.covariance_repaired = true;
+      res.pc.warnings.push_back(
+          "3-D Nc: no peak-overlap point with the covariances as given (not positive "
+          "definite); the equinoctial covariances were clipped to positive semi-definite");
+    }
+  }
+
+  if (rs.coppola_start && sum.any_converged && sum.md2min > kMissedPeakMd2) {
+    // Far from the linear TCA a curvilinear encounter can come much closer (low relative
+    // velocity): scan the segment's Mahalanobis distance, and if it drops well below the
+    // window's, integrate the whole segment instead (what CARA's PcMultiStep does for 3-D Nc).
+    double best = kInf, t_best = 0;
+    for (int i = 0; i < kSegmentScan; ++i) {
+      const double t = ta + (tb - ta) * i / (kSegmentScan - 1);
+      const Ncdot s = model.at(t, false);
+      ++evaluations;
+      if (s.converged && s.md2 < best) {
+        best = s.md2;
+        t_best = t;
+      }
+    }
+    if (best < sum.md2min - kMissedPeakMd2) {
+      res.pc.warnings.push_back(
+          fmt("3-D Nc: the encounter comes closer outside the Coppola window (Mahalanobis "
+              "distance squared %.1f at t = %.0f s against %.1f inside): the whole encounter "
+              "segment [%.0f s, ",
+              best, t_best, sum.md2min, ta) +
+          fmt("%.0f s] was integrated", tb));
+      RefineSettings full = rs;
+      full.coppola_start = false;
+      full.step = std::max({0.5 * (tb - ta), std::fabs(ta) / 83, std::fabs(tb) / 83});
+      grid = refine_grid(model, ta, tb, full);
+      evaluations += grid.evaluations;
+      sum = summarise(grid.samples, rs.cut);
+      res.whole_segment = true;
+    }
+  }
+
+  const std::vector<Sample>& e = grid.samples;
+  res.tmin = e.front().t;
+  res.tmax = e.back().t;
+  res.ephemeris_points = static_cast<int>(e.size());
+  res.pc.terms = evaluations;
+  res.peak_time = sum.peak_time;
+  res.converged = sum.converged && grid.finished;
+  if (!res.converged) {
+    res.nc = res.nc_simpson = res.pc.pc = kNaN;
+    res.pc.warnings.push_back(
+        sum.any_converged
+            ? "3-D Nc not converged: the peak-overlap search failed next to the collision-rate "
+              "peak, or the time refinement did not finish"
+            : "3-D Nc not converged: the peak-overlap search failed at every time");
+    res.pc = finish(res.pc);
+    return res;
+  }
+  res.nc = sum.trapezoid <= 1e-300 ? 0 : sum.trapezoid;
+  res.nc_simpson = sum.simpson <= 1e-300 ? 0 : sum.simpson;
+  res.pc.abs_error = std::fabs(res.nc - res.nc_simpson);
+  res.pc.pc = std::min(1.0, res.nc);  // quadrature error can push Nc above 1 at large HBR
+  res.pc = finish(res.pc);
+  return res;
+}
+
+Hall3dResult nc_hall3d(const PcInput& in, const Hall3dOptions& options) {
+  return nc_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, options);
+}
+
+}  // namespace apsis::compute
+
+// ---- the method interface -----------------------------------------------------------------
+
+#include "compute/pc/pc_methods.h"
+
+namespace apsis::compute {
+namespace {
+class Hall3dMethod : public PcMethod {
+ public:
+  std::string name() const override { return "hall3d"; }
+  std::string description() const override {
+    return "3-D Nc (Hall 2021, as CARA's Pc3D_Hall): two-body motion in equinoctial elements, "
+           "collision rate through the hard-body sphere summed over the encounter";
+  }
+  bool needs_states() const override { return true; }
+  PcResult compute(const PcInput& in, const PcOptions&) const override {
+    if (!in.has_states) {
+      PcResult r;
+      r.method = "hall3d";
+      r.pc = r.log10_pc = std::numeric_limits<double>::quiet_NaN();
+      r.warnings.push_back("3-D Nc needs both objects' states and 6x6 covariances");
+      return r;
+    }
+    return nc_hall3d(in).pc;
+  }
+};
+}  // namespace
+
+std::unique_ptr<PcMethod> make_hall3d_method() { return std::make_unique<Hall3dMethod>(); }
+
+}  // namespace apsis::compute

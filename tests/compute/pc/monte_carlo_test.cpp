@@ -1,0 +1,1 @@
+// tests/compute/pc/monte_carlo_test.cpp: PLACEHOLDER until written.

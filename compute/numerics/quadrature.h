@@ -1,6 +1,7 @@
 // compute/numerics/quadrature.h: globally adaptive Gauss-Kronrod quadrature (QUADPACK's QAG
 // strategy) on top of Boost's 21-point rule.
 #pragma once
+#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,7 @@ namespace apsis::compute {
 
 struct QuadratureResult {
   double value = 0;      // the integral
-  double abs_error = 0;  // estimate of |value - exact| (sum of |K21 - G10| over the pieces)
+  double abs_error = 0;  // estimate of |value - exact| (QUADPACK's qk21 estimate, summed)
   int segments = 0;      // pieces used
 };
 
@@ -28,15 +29,44 @@ template <class F>
 QuadratureResult integrate_adaptive(F&& f, std::span<const double> breakpoints, double rel_tol,
                                     double abs_tol = 0.0, int max_segments = 400,
                                     double rel_noise = std::numeric_limits<double>::epsilon()) {
-  using Rule = boost::math::quadrature::gauss_kronrod<double, 21>;
+  using Kronrod = boost::math::quadrature::gauss_kronrod<double, 21>;
+  using Gauss = boost::math::quadrature::gauss<double, 10>;
   struct Piece {
     double a, b, value, error;
     bool operator<(const Piece& o) const { return error < o.error; }
   };
+  // One 21-point Kronrod rule on [a, b] with QUADPACK's error estimate (qk21): the raw
+  // |K21 - G10| is the error of the 10-point rule, far above K21's own; QUADPACK scales it by
+  // min(1, (200 |K - G| / resasc)^1.5), resasc the rule's integral of |f - mean|.
   auto eval = [&](double a, double b) {
-    double err = 0;
-    const double v = Rule::integrate(f, a, b, 0, 0.0, &err);
-    return Piece{a, b, v, std::isfinite(err) ? err : std::fabs(v)};
+    const auto& xk = Kronrod::abscissa();
+    const auto& wk = Kronrod::weights();
+    const auto& wg = Gauss::weights();
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    double fv1[11], fv2[11];
+    const double fc = f(c);
+    double resk = wk[0] * fc, resg = 0, resabs = wk[0] * std::fabs(fc);
+    // Boost's 21-point table: index 0 the centre, odd indices are the 10-point Gauss nodes.
+    for (size_t j = 1; j < xk.size(); ++j) {
+      fv1[j] = f(c - h * xk[j]);
+      fv2[j] = f(c + h * xk[j]);
+      const double sum = fv1[j] + fv2[j];
+      resk += wk[j] * sum;
+      resabs += wk[j] * (std::fabs(fv1[j]) + std::fabs(fv2[j]));
+      if (j % 2 == 1) resg += wg[(j - 1) / 2] * sum;
+    }
+    const double mean = 0.5 * resk;
+    double resasc = wk[0] * std::fabs(fc - mean);
+    for (size_t j = 1; j < xk.size(); ++j) {
+      resasc += wk[j] * (std::fabs(fv1[j] - mean) + std::fabs(fv2[j] - mean));
+    }
+    resk *= h;
+    resg *= h;
+    resasc *= h;
+    double err = std::fabs(resk - resg);
+    if (resasc != 0 && err != 0) err = resasc * std::min(1.0, std::pow(200 * err / resasc, 1.5));
+    if (!std::isfinite(err)) err = std::fabs(resk);
+    return Piece{a, b, resk, err};
   };
   std::priority_queue<Piece> pieces;
   double total = 0, error = 0;

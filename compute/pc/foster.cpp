@@ -125,91 +125,87 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     return res;
   }
   if (foster_fast(xm, ym, sx, sy, hbr, res)) return res;
+  // The adaptive path integrates along the MAJOR axis, where the Gaussian is widest, with the
+  // chord across the minor axis in closed form. Every feature of that integrand is known in
+  // advance, so breakpoints go straight there instead of being searched for:
+  // - the Gaussian's peak and its +-1, 3, 8 sigma (theta = asin((X + k sX) / R));
+  // - the chord's edges, where the chord half-length c = R cos(theta) passes |Z| + k sZ (when
+  //   the minor sigma is small the erf is a near step there);
+  // - near the disk's ends and centre, the widths of the far-tail peaks (the mean outside the
+  //   disk puts the integrand's maximum on its boundary).
   const double pi = kPi;
-  const LogIntegrand g{xm, ym, sx, sy, hbr};
+  const double X = ym, sX = sy, Z = xm, sZ = sx;
+  const LogIntegrand g{X, Z, sX, sZ, hbr};
   const double lo = -0.5 * pi, hi = 0.5 * pi;
-
-  // 1. Locate the peak of the (unimodal: the integrand in x is log-concave by Prekopa) log
-  // integrand: a coarse grid plus the Gaussian's own peak, then golden-section refinement.
-  constexpr int kGrid = 33;
-  double best_t = 0, best_g = -std::numeric_limits<double>::infinity();
-  int best_k = -1;
-  double grid[kGrid + 1];
-  for (int k = 0; k < kGrid; ++k) grid[k] = lo + pi * (k + 0.5) / kGrid;
-  grid[kGrid] = std::asin(std::clamp(xm / hbr, -1.0 + 1e-15, 1.0 - 1e-15));
-  std::sort(grid, grid + kGrid + 1);
-  for (int k = 0; k <= kGrid; ++k) {
-    const double v = g(grid[k]);
-    if (v > best_g) {
-      best_g = v;
-      best_t = grid[k];
-      best_k = k;
+  double pts[48];
+  int n = 0;
+  pts[n++] = lo;
+  pts[n++] = hi;
+  for (const double k : {-8.0, -3.0, -1.0, 0.0, 1.0, 3.0, 8.0}) {
+    const double u = (X + k * sX) / hbr;
+    if (u > -1 && u < 1) pts[n++] = std::asin(u);
+  }
+  for (const double k : {-6.0, -2.0, 0.0, 2.0, 6.0}) {
+    const double c = (std::fabs(Z) + k * sZ) / hbr;
+    if (c > 0 && c < 1) {
+      pts[n++] = std::acos(c);
+      pts[n++] = -std::acos(c);
     }
   }
+  {
+    // Mean beyond the disk along X: the peak sits at the end theta = +-pi/2 nearest to it,
+    // exp(-(|X| - R) R d^2 / (2 sX^2)) in d = pi/2 - |theta|.
+    const double w = std::min(0.3, sX / std::sqrt(hbr * std::max(sX, std::fabs(X) - hbr + sX)));
+    const double end = X >= 0 ? hi : lo, dir = X >= 0 ? -1.0 : 1.0;
+    for (const double k : {1.0, 4.0, 16.0}) pts[n++] = end + dir * k * w;
+    // Mean beyond the disk along Z: the chord is longest at theta = 0.
+    const double wz = std::min(0.3, sZ / std::sqrt(hbr * std::max(sZ, std::fabs(Z) - hbr + sZ)));
+    for (const double k : {1.0, 4.0}) {
+      pts[n++] = k * wz;
+      pts[n++] = -k * wz;
+    }
+  }
+  for (int i = 0; i < n; ++i) pts[i] = std::clamp(pts[i], lo, hi);
+  std::sort(pts, pts + n);
+  n = static_cast<int>(std::unique(pts, pts + n, [](double a, double b) {
+                         return std::fabs(a - b) < 1e-13;
+                       }) - pts);
+  // The scale: the largest log integrand at the breakpoints and between them (features sit on
+  // breakpoints, so this is within a few units of the true maximum; it only has to keep the
+  // scaled integrand far from overflow and underflow).
+  double best_g = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i + 1 < n; ++i) {
+    best_g = std::max({best_g, g(pts[i]), g(0.5 * (pts[i] + pts[i + 1]))});
+  }
+  best_g = std::max(best_g, g(pts[n - 1]));
   if (!std::isfinite(best_g)) {
-    // Only possible when every probability underflows even in log form (impossible for finite
-    // inputs) or the inputs are NaN.
     res.pc = std::numeric_limits<double>::quiet_NaN();
     res.log10_pc = res.pc;
     return res;
   }
-  double a = best_k > 0 ? grid[best_k - 1] : lo;
-  double b = best_k < kGrid ? grid[best_k + 1] : hi;
-  {
-    const double gr = 0.61803398874989484820;
-    double c = b - gr * (b - a), d = a + gr * (b - a);
-    double gc = g(c), gd = g(d);
-    for (int it = 0; it < 80 && (b - a) > 1e-10; ++it) {
-      if (gc > gd) {
-        b = d;
-        d = c;
-        gd = gc;
-        c = b - gr * (b - a);
-        gc = g(c);
-      } else {
-        a = c;
-        c = d;
-        gc = gd;
-        d = a + gr * (b - a);
-        gd = g(d);
-      }
-    }
-    const double t = 0.5 * (a + b), gt = g(t);
-    if (gt > best_g) {
-      best_g = gt;
-      best_t = t;
-    }
-  }
 
-  // 2. Half-widths where the integrand falls by e^-1 on each side (bisection), which sets the
-  // scale of the breakpoints for the adaptive quadrature.
-  auto width = [&](double edge) {
-    double inside = best_t, outside = edge;
-    if (g(outside) > best_g - 1.0) return std::fabs(edge - best_t);
-    // A breakpoint need not be exact: 1 % of the half-width is plenty.
-    for (int it = 0; it < 60 && std::fabs(outside - inside) > 0.01 * std::fabs(inside - best_t) + 1e-15;
-         ++it) {
-      const double mid = 0.5 * (inside + outside);
-      (g(mid) > best_g - 1.0 ? inside : outside) = mid;
+  // Plain arithmetic when nothing can underflow (the mean within 25 sigma of the disk on both
+  // axes): the same integrand at a quarter of the cost of its log form.
+  const double far_x = std::max(0.0, std::fabs(X) - hbr) / sX;
+  const double far_z = std::max(0.0, std::fabs(Z) - hbr) / sZ;
+  if (far_x < 25 && far_z < 25) {
+    const double inv_sx = 1.0 / sX, inv_dz = 0.70710678118654752440 / sZ;
+    const double norm = 0.5 / (sX * 2.50662827463100050242);
+    const auto plain = [&](double t) {
+      const double c = hbr * std::cos(t), dx = (hbr * std::sin(t) - X) * inv_sx;
+      return c * std::exp(-0.5 * dx * dx) * erf_diff((Z + c) * inv_dz, (Z - c) * inv_dz);
+    };
+    const QuadratureResult q =
+        integrate_adaptive(plain, std::span<const double>(pts, n), 1e-13, 0.0, 400);
+    const double pc = std::min(1.0, q.value * norm);
+    if (pc > 1e-280) {
+      res.pc = pc;
+      res.log10_pc = std::log10(pc);
+      res.abs_error = q.abs_error * norm + pc * 1e-13;  // + the erf differences' rounding
+      res.terms = 21 * q.segments;
+      return res;
     }
-    return std::max(std::fabs(outside - best_t), 1e-15);
-  };
-  const double wl = width(lo), wr = width(hi);
-
-  // 3. Breakpoints at 1, 4, 16, 64 and 256 half-widths either side of the peak.
-  double pts[16];
-  int n = 0;
-  pts[n++] = lo;
-  for (const double k : {256.0, 64.0, 16.0, 4.0, 1.0}) {
-    const double t = best_t - k * wl;
-    if (t > lo) pts[n++] = t;
   }
-  for (const double k : {1.0, 4.0, 16.0, 64.0, 256.0}) {
-    const double t = best_t + k * wr;
-    if (t < hi) pts[n++] = t;
-  }
-  pts[n++] = hi;
-  std::sort(pts, pts + n);
 
   // 4. Globally adaptive Gauss-Kronrod on exp(g - g_peak): the integrand is O(1) at the peak,
   // so the relative tolerance is on Pc itself. g is a sum of terms as large as |g_peak|, so each

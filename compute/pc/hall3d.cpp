@@ -284,7 +284,8 @@ Ncdot Hall3dModel::at(double t, bool with_rate) const {
     const double sig2 = u.dot(r2 * u);
     // A conditional velocity variance <= 0 (a non-positive-definite covariance, or rounding):
     // the zero-dispersion limit without the position regression, as CARA. The choice matters:
-    // on Alfano's case 6 these 0.5 % of the nodes move Nc by 2e-4.
+    // on Alfano's case 6 about 0.5 % of the nodes fall here, and other treatments of them move
+    // Nc at the 1e-4 level.
     const double nu = sig2 > 0 ? inward_speed(nu0, std::sqrt(sig2)) : std::max(0.0, -u.dot(mv));
     sum += rule.weights[k] * nu * std::exp(e);
   }

@@ -9,7 +9,9 @@
 namespace apsis::compute {
 namespace {
 
-// Generators of the 5810-point rule (Lebedev & Laikov 1999). Orbit kinds, each point written
+// Generators of the 5810-point rule (Lebedev & Laikov 1999), as published with D. N. Laikov's
+// reference implementation (distributed through CCL); the exactness test in
+// tests/compute/pc/hall3d_test.cpp guards the transcription. Orbit kinds, each point written
 // as one representative (x, y, z) whose signed permutations form the orbit:
 //   kA1 (1, 0, 0) 6 points; kA2 (0, 1, 1)/sqrt2 12; kA3 (1, 1, 1)/sqrt3 8;
 //   kB (a, a, sqrt(1 - 2a^2)) 24; kC (a, sqrt(1 - a^2), 0) 24; kD (a, b, sqrt(1 - a^2 - b^2)) 48.

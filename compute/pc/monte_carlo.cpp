@@ -174,6 +174,38 @@ RelativeGaussian relative_gaussian(const PcInput& in) {
 const char* kClipWarning =
     "a 6x6 covariance is not positive semidefinite: its negative eigenvalues were clipped to 0";
 
+// The straight line through a drawn state tilts with the drawn velocity, and in an orbit-
+// determination covariance the velocity error is tied to the along-track error (a shift ds
+// along the orbit turns the velocity by ds / r): the line then misses the orbit by about
+// z v_perp / |v| in the encounter plane, z the position along the relative velocity. 2-D Pc
+// has no such term. Its root mean square (Isserlis: E[z^2 v^2] = (C_zz + m_z^2) C_vv +
+// 2 C_zv^2 for v of mean 0, which it has in the encounter frame) against the plane's smaller
+// standard deviation says how far linear motion may stray from 2-D Pc; from a tenth on, a
+// warning says so (on the 53 CARA CDMs every case where "mc" and 2-D Pc differ beyond the
+// interval is flagged).
+void warn_linear_tilt(const RelativeGaussian& g, std::vector<std::string>& warnings) {
+  const double v = g.mean.tail<3>().norm();
+  if (!(v > 0)) return;
+  const Matrix6d& c = g.cov;
+  const double zz = c(2, 2) + g.mean(2) * g.mean(2);
+  const double ms = zz * (c(3, 3) + c(4, 4)) + 2.0 * (c(2, 3) * c(2, 3) + c(2, 4) * c(2, 4));
+  const double rms = std::sqrt(std::max(ms, 0.0)) / v;
+  const Eigen::SelfAdjointEigenSolver<Matrix2d> es(Matrix2d(c.topLeftCorner<2, 2>()),
+                                                   Eigen::EigenvaluesOnly);
+  const double sigma_min = std::sqrt(std::max(es.eigenvalues()(0), 0.0));
+  if (rms > 0.1 * sigma_min) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "linear motion with this velocity covariance moves the encounter-plane miss by "
+                  "%.3g m rms (%.2g of the smaller plane sigma, %.3g m): the along-track error "
+                  "and the velocity turn it carries put the straight line off the orbit; this Pc "
+                  "may differ from 2-D Pc, and mc_twobody (drawn along the orbit) is the faithful "
+                  "one",
+                  rms, rms / sigma_min, sigma_min);
+    warnings.push_back(buf);
+  }
+}
+
 // ---- "mc" -----------------------------------------------------------------------------------
 
 constexpr int64_t kMcBlock = 1 << 16;
@@ -395,6 +427,7 @@ struct TrialPair {
 struct NodeSpan {
   std::vector<double> t;
   std::vector<Anomaly> k1, k2;
+  bool opens_window = false;  // t.front() is the window's start
 };
 
 Anomaly anomaly(double x) { return {x, std::sin(x), std::cos(x)}; }
@@ -436,14 +469,17 @@ double refine_minimum(const TrialPair& p, double lo, double hi, double f_lo, dou
 // True when the trial enters the hard-body sphere within the spans: the distance goes from at
 // least the HBR at one node to below it at the next, or dips below it between two nodes that
 // are both outside, at a minimum (r.v turning from negative to non-negative) that safeguarded
-// Newton refines. A trial inside the sphere at the first node entered before the window and
-// counts only if it leaves and comes back. Outside the window's core (see find_core) no trial
-// of the core set is within the HBR, so starting a span at the core's edge is sound.
+// Newton refines. This is CARA's "time of first contact" count (Pc_MC_Kep2body_parallel,
+// SDMC's impingement time): a trial already inside the sphere when the window opens met the
+// other object before it and is not counted, even if it leaves and comes back (a collision
+// is destructive). Outside the window's core (see find_core) no trial of the core set is
+// within the HBR, so starting a span at the core's edge is sound.
 bool trial_enters(const TrialPair& p, const std::vector<NodeSpan>& spans, double hbr2) {
   for (const NodeSpan& span : spans) {
     const size_t m = span.t.size();
     Anomaly k1p = span.k1[0], k2p = span.k2[0];
     RelState prev = p.at(span.t[0], k1p, k2p);
+    if (span.opens_window && prev.d2 < hbr2) return false;
     for (size_t j = 1; j < m; ++j) {
       // Newton starts from the nominal anomaly plus this trial's offset at the previous node:
       // the offset drifts slowly, so two steps settle it.
@@ -474,9 +510,145 @@ constexpr double kCoreNorm = 8.0;
 // Core margin in standard deviations: kCoreNorm plus 25 % for second-order terms.
 constexpr double kCoreSigmas = 1.25 * kCoreNorm;
 
+// ---- equinoctial elements: where mc_twobody draws its trials --------------------------------
+//
+// An orbit-determination covariance describes errors along the orbit: a 16 km along-track
+// error is a shift in time along the same path, not a step along the tangent line. Drawn as a
+// Cartesian normal, such a trial sits n^2 ds^2 / (2 |a|) off the orbit (19 m for 16 km in LEO),
+// enough to empty the hard-body disk of a thin encounter-plane covariance. So, as CARA's Monte
+// Carlo does (Pc_MC_Kep2body_parallel, and its 3-D Nc), each object is drawn as a normal in the
+// equinoctial elements (n, af, ag, chi, psi, lambda_M) (Broucke and Cefola 1972; Vallado and
+// Alfano 2015), its covariance mapped from the Cartesian one by the Jacobian at the nominal
+// state, and each draw is turned back into a Cartesian state exactly. fr = -1 (the retrograde
+// set) within 9 degrees of i = 180 deg, as CARA chooses.
+
+using Elements = Vector6d;
+
+struct EquinoctialFrame {
+  Vector3d f, g;
+};
+
+EquinoctialFrame equinoctial_frame(double chi, double psi, double fr) {
+  const double k = 1.0 / (1.0 + chi * chi + psi * psi);
+  EquinoctialFrame e;
+  e.f = k * Vector3d(1.0 - chi * chi + psi * psi, 2.0 * chi * psi, -2.0 * fr * chi);
+  e.g = k * Vector3d(2.0 * fr * chi * psi, (1.0 + chi * chi - psi * psi) * fr, 2.0 * psi);
+  return e;
+}
+
+// Elements of a bound state x = (r [m], v [m/s]); lambda_M is not wrapped to [0, 2 pi).
+Elements elements_from_cartesian(const Vector6d& x, double fr) {
+  const Vector3d r = x.head<3>(), v = x.tail<3>();
+  const Vector3d h = r.cross(v);
+  const Vector3d w = h.normalized();
+  const double chi = w.x() / (1.0 + fr * w.z()), psi = -w.y() / (1.0 + fr * w.z());
+  const EquinoctialFrame fg = equinoctial_frame(chi, psi, fr);
+  const double rn = r.norm();
+  const Vector3d ev = v.cross(h) / kMuEarth - r / rn;
+  const double af = ev.dot(fg.f), ag = ev.dot(fg.g);
+  const double a = 1.0 / (2.0 / rn - v.squaredNorm() / kMuEarth);
+  const double n = std::sqrt(kMuEarth / (a * a * a));
+  const double X = r.dot(fg.f), Y = r.dot(fg.g);
+  const double beta = std::sqrt(1.0 - af * af - ag * ag);
+  const double b = 1.0 / (1.0 + beta);
+  const double sf = ag + ((1.0 - ag * ag * b) * Y - af * ag * b * X) / (a * beta);
+  const double cf = af + ((1.0 - af * af * b) * X - af * ag * b * Y) / (a * beta);
+  const double big_f = std::atan2(sf, cf);
+  const double lam = big_f + ag * std::cos(big_f) - af * std::sin(big_f);
+  Elements e;
+  e << n, af, ag, chi, psi, lam;
+  return e;
+}
+
+// The state of elements e (n must be > 0 and af^2 + ag^2 < 1).
+Vector6d cartesian_from_elements(const Elements& e, double fr) {
+  const double n = e(0), af = e(1), ag = e(2), lam = e(5);
+  const double a = std::cbrt(kMuEarth / (n * n));
+  // Kepler's equation in the eccentric longitude: lambda = F + ag cos F - af sin F.
+  double big_f = lam, s = std::sin(big_f), c = std::cos(big_f);
+  for (int it = 0; it < 50; ++it) {
+    const double fx = big_f + ag * c - af * s - lam;
+    const double fp = 1.0 - ag * s - af * c;
+    const double dx = fx / fp;
+    big_f -= dx;
+    s = std::sin(big_f);
+    c = std::cos(big_f);
+    if (std::fabs(dx) < 1e-15 * (1.0 + std::fabs(big_f))) break;
+  }
+  const double beta = std::sqrt(1.0 - af * af - ag * ag);
+  const double b = 1.0 / (1.0 + beta);
+  const double X = a * ((1.0 - ag * ag * b) * c + af * ag * b * s - af);
+  const double Y = a * ((1.0 - af * af * b) * s + af * ag * b * c - ag);
+  const double rn = a * (1.0 - af * c - ag * s);
+  const double k = n * a * a / rn;
+  const double Xd = k * (af * ag * b * c - (1.0 - ag * ag * b) * s);
+  const double Yd = k * ((1.0 - af * af * b) * c - af * ag * b * s);
+  const EquinoctialFrame fg = equinoctial_frame(e(3), e(4), fr);
+  Vector6d x;
+  x << X * fg.f + Y * fg.g, Xd * fg.f + Yd * fg.g;
+  return x;
+}
+
+// How the trials of one object are drawn: a normal in equinoctial elements for a bound orbit,
+// in Cartesian coordinates otherwise (unbound, or e > 0.99 where the elements stop behaving).
+struct StateSampler {
+  bool equinoctial = false;
+  double fr = 1;
+  Vector6d mean;   // elements or Cartesian state
+  Matrix6d factor; // L, L L^T = covariance in the same coordinates
+
+  Vector6d state(const double* z) const {
+    const Vector6d y = mean + factor * Eigen::Map<const Vector6d>(z);
+    if (!equinoctial) return y;
+    if (!(y(0) > 0) || y(1) * y(1) + y(2) * y(2) >= 0.9999) {
+      // A draw past the elements' domain (a covariance of the size of the orbit): keep it
+      // on the domain's edge rather than fail; its weight in any Pc is nil.
+      Vector6d c = y;
+      c(0) = std::max(c(0), 1e-3 * mean(0));
+      const double e2 = c(1) * c(1) + c(2) * c(2);
+      if (e2 >= 0.9999) c.segment<2>(1) *= std::sqrt(0.9999 / e2);
+      return cartesian_from_elements(c, fr);
+    }
+    return cartesian_from_elements(y, fr);
+  }
+};
+
+StateSampler make_sampler(const Vector3d& r, const Vector3d& v, const Matrix6d& cov,
+                          bool* clipped) {
+  StateSampler s;
+  Vector6d x;
+  x << r, v;
+  const double rn = r.norm();
+  const double energy = 0.5 * v.squaredNorm() - kMuEarth / rn;
+  const Vector3d h = r.cross(v);
+  const double ecc = (v.cross(h) / kMuEarth - r / rn).norm();
+  if (energy < 0 && ecc < 0.99 && h.norm() > 0) {
+    const double inc = std::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
+    s.fr = std::fabs(inc - kPi) < 0.05 * kPi ? -1.0 : 1.0;
+    s.equinoctial = true;
+    s.mean = elements_from_cartesian(x, s.fr);
+    // Jacobian d(elements)/d(state) by central differences (1 m, 1 mm/s: relative steps of
+    // ~1e-7, truncation and rounding both below 1e-9 of the result).
+    Matrix6d jac;
+    for (int k = 0; k < 6; ++k) {
+      const double step = k < 3 ? 1.0 : 1e-3;
+      Vector6d xp = x, xm = x;
+      xp(k) += step;
+      xm(k) -= step;
+      Vector6d d = elements_from_cartesian(xp, s.fr) - elements_from_cartesian(xm, s.fr);
+      d(5) = std::remainder(d(5), 2.0 * kPi);
+      jac.col(k) = d / (2.0 * step);
+    }
+    s.factor = psd_factor<6>(jac * cov * jac.transpose(), clipped);
+  } else {
+    s.mean = x;
+    s.factor = psd_factor<6>(cov, clipped);
+  }
+  return s;
+}
+
 struct TwoBodySetup {
-  Vector6d m1, m2;
-  Matrix6d l1, l2;
+  StateSampler s1, s2;
   KeplerOrbit nom1, nom2;
   double hbr2 = 0;
   EncounterWindow window;
@@ -513,12 +685,14 @@ NodeEval evaluate_node(const TwoBodySetup& s, double t) {
   e.vrel = (v2 - v1).norm();
   Eigen::Matrix<double, 3, 12> j;
   for (int obj = 0; obj < 2; ++obj) {
-    const Vector6d& m = obj == 0 ? s.m1 : s.m2;
-    const Matrix6d& l = obj == 0 ? s.l1 : s.l2;
+    const StateSampler& sampler = obj == 0 ? s.s1 : s.s2;
     const Anomaly& kg = obj == 0 ? k1 : k2;
     for (int c = 0; c < 6; ++c) {
       Vector3d rp, rm, vv;
-      const Vector6d plus = m + l.col(c), minus = m - l.col(c);
+      double zp[6] = {0, 0, 0, 0, 0, 0}, zm[6] = {0, 0, 0, 0, 0, 0};
+      zp[c] = 1;
+      zm[c] = -1;
+      const Vector6d plus = sampler.state(zp), minus = sampler.state(zm);
       Anomaly kp = kg, km = kg;
       KeplerOrbit(plus.head<3>(), plus.tail<3>()).at(t, kp, rp, vv, rn);
       KeplerOrbit(minus.head<3>(), minus.tail<3>()).at(t, km, rm, vv, rn);
@@ -594,10 +768,8 @@ void find_core(TwoBodySetup& s, double hbr) {
 
 TwoBodySetup twobody_setup(const PcInput& in, const EncounterWindow& w, bool* clipped) {
   TwoBodySetup s;
-  s.m1 << in.r1, in.v1;
-  s.m2 << in.r2, in.v2;
-  s.l1 = psd_factor<6>(in.c1, clipped);
-  s.l2 = psd_factor<6>(in.c2, clipped);
+  s.s1 = make_sampler(in.r1, in.v1, in.c1, clipped);
+  s.s2 = make_sampler(in.r2, in.v2, in.c2, clipped);
   s.nom1 = KeplerOrbit(in.r1, in.v1);
   s.nom2 = KeplerOrbit(in.r2, in.v2);
   s.hbr2 = in.hbr * in.hbr;
@@ -612,12 +784,17 @@ TwoBodySetup twobody_setup(const PcInput& in, const EncounterWindow& w, bool* cl
     one.t = {w.t_min};
     one.k1 = {nominal_anomaly(s.nom1, w.t_min)};
     one.k2 = {nominal_anomaly(s.nom2, w.t_min)};
+    one.opens_window = true;
     s.core = s.full = {one};
     return s;
   }
   s.full.push_back(make_span(s, w.t_min, w.t_max, h));
+  s.full.back().opens_window = true;
   find_core(s, in.hbr);
-  for (const auto& [lo, hi] : s.core_intervals) s.core.push_back(make_span(s, lo, hi, h));
+  for (const auto& [lo, hi] : s.core_intervals) {
+    s.core.push_back(make_span(s, lo, hi, h));
+    s.core.back().opens_window = lo == w.t_min;
+  }
   return s;
 }
 
@@ -631,8 +808,7 @@ int64_t twobody_hits(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTable
     for (int k = 0; k < 12; k += 2) standard_normal_pair(g, t, z[k], z[k + 1]);
     double norm2 = 0;
     for (double v : z) norm2 += v * v;
-    const Vector6d x1 = s.m1 + s.l1 * Eigen::Map<const Vector6d>(z);
-    const Vector6d x2 = s.m2 + s.l2 * Eigen::Map<const Vector6d>(z + 6);
+    const Vector6d x1 = s.s1.state(z), x2 = s.s2.state(z + 6);
     TrialPair p{KeplerOrbit(x1.head<3>(), x1.tail<3>()), KeplerOrbit(x2.head<3>(), x2.tail<3>())};
     const bool in_core = norm2 <= kCoreNorm * kCoreNorm;
     hits += trial_enters(p, in_core ? s.core : s.full, s.hbr2) ? 1 : 0;
@@ -843,6 +1019,7 @@ PcResult pc_mc(const PcInput& in, const PcOptions& opt) {
   for (const int64_t h : hits) total += h;
   PcResult r = binomial_result("mc", total, n);
   if (clipped) r.warnings.push_back(kClipWarning);
+  warn_linear_tilt(rg, r.warnings);
   return r;
 }
 
@@ -860,7 +1037,6 @@ PcResult pc_mc_twobody(const PcInput& in, const PcOptions& opt,
   const EncounterWindow w = window ? *window : mc_twobody_default_window(in);
   bool clipped = false;
   const TwoBodySetup s = twobody_setup(in, w, &clipped);
-  if (getenv("MCDBG")) { for (auto& sp : s.core) fprintf(stderr, "core span %.9g..%.9g nodes %zu\n", sp.t.front(), sp.t.back(), sp.t.size()); }
   const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, 1e5, 3.7e7);
   const int64_t n_blocks = (n + kTwoBodyBlock - 1) / kTwoBodyBlock;
   const ZigguratTables& tables = ziggurat_tables();
@@ -887,6 +1063,7 @@ PcResult pc_mc_importance(const PcInput& in, const PcOptions& opt) {
     return r;
   }
   const ImportanceSetup s = importance_setup(in, r.warnings);
+  warn_linear_tilt(relative_gaussian(in), r.warnings);
   int64_t n = opt.samples;
   if (n <= 0) {
     constexpr int64_t kPilot = 1 << 14;

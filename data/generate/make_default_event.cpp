@@ -83,8 +83,15 @@ int main(int argc, char** argv) {
   Vector6d sig1, sig2;
   sig1 << 6.0, 48.0, 5.0, 0.045, 0.0065, 0.0055;
   sig2 << 32.0, 410.0, 28.0, 0.38, 0.031, 0.029;
-  const Matrix6d c1 = rtn_covariance(sig1, -0.32, -0.93, 0.12);
-  const Matrix6d c2 = rtn_covariance(sig2, -0.45, -0.95, 0.10);
+  const Matrix6d c1 = rtn_covariance(sig1, -0.32, -0.88, 0.12);
+  const Matrix6d c2 = rtn_covariance(sig2, -0.45, -0.84, 0.10);
+  // Both must be positive definite (a CDM's covariance is; the Monte Carlo methods sample it).
+  for (const Matrix6d* c : {&c1, &c2}) {
+    if (Eigen::LLT<Matrix6d>(*c).info() != Eigen::Success) {
+      std::fprintf(stderr, "generated covariance is not positive definite\n");
+      return 1;
+    }
+  }
 
   Cdm cdm;
   cdm.ccsds_cdm_vers = "1.0";

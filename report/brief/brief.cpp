@@ -182,8 +182,8 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
     std::string range = "\xE2\x80\x94";
     if (r.interval) {
       range = "[" + format_probability(r.interval->lo, std::log10(r.interval->lo), 3) + ", " +
-              format_probability(r.interval->hi, std::log10(r.interval->hi), 3) + "] " +
-              r.interval->kind;
+              format_probability(r.interval->hi, std::log10(r.interval->hi), 3) + "]";
+      if (r.samples) range += ", " + num(static_cast<double>(r.samples), 2) + " samples";
     } else if (r.lower_bound && r.upper_bound) {
       range = "bounds [" + num(*r.lower_bound, 4) + ", " + num(*r.upper_bound, 4) + "]";
     } else if (r.upper_bound) {
@@ -192,7 +192,8 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
     std::string vs = "\xE2\x80\x94";
     if (name != "foster" && foster > 0 && std::isfinite(r.pc) && name != "plausibility") {
       const double d = r.pc / foster - 1;
-      vs = (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
+      vs = std::fabs(d) < 1e-6 ? "< 10\xE2\x81\xBB\xE2\x81\xB4 %"
+                               : (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
     }
     std::string label = name;
     if (name == a.decision_method) label = "**" + name + "** (decision)";

@@ -307,7 +307,7 @@ void Layout::paragraph(cmark_node* n, double indent) {
 void Layout::table(cmark_node* n) {
   const int ncols = cmark_gfm_extensions_get_table_columns(n);
   const uint8_t* align = cmark_gfm_extensions_get_table_alignments(n);
-  const double size = st_.body_size - 0.4, pad = 4.5, lh = size * st_.leading;
+  const double size = st_.body_size - 0.4, pad = 3.0, lh = size * 1.22;
   // Cells as inline pieces.
   struct Row {
     bool header;

@@ -51,10 +51,11 @@ TEST(Foster, EdgeValues) {
 }
 
 TEST(Foster, HighPrecisionOracle) {
-  // Principal-axis cases from 1e-300 up to 0.9 evaluated at 40 digits with mpmath; this is the
+  // 37 curated principal-axis cases from 1e-329 up to 0.93 and 160 seeded random ones (R/sigma
+  // 1e-3..1e2, aspect to 1e4, misses to 12 sigma), evaluated at 40 digits with mpmath; this is the
   // 1e-10 relative accuracy requirement.
   const auto cases = test::load_json(test::source_dir() / "tests/fixtures/pc_oracle.json");
-  ASSERT_GT(cases["cases"].size(), 20u);
+  ASSERT_GT(cases["cases"].size(), 190u);
   double worst = 0;
   for (const auto& c : cases["cases"]) {
     // The oracle prints "m.mmmme-EEE"; below 1e-308 the value is out of double range, so the

@@ -124,7 +124,7 @@ Hall3dResult run_case(const nlohmann::json& c, const Hall3dOptions& o) {
 // relative error and the time per event.
 void run_group(const std::string& group) {
   const auto cases = test::load_json(test::shared_dir() / "reference/pc_cara.json");
-  double worst = 0, total_s = 0, slowest = 0;
+  double worst = 0, total_s = 0, slowest = 0, worst_octave = 0;
   std::string worst_name;
   int n = 0;
   for (const auto& c : cases) {
@@ -147,6 +147,13 @@ void run_group(const std::string& group) {
       continue;
     }
     EXPECT_LT(e, c["tol_rel"]["Nc3D_Hall"].get<double>()) << name;
+    // GNU Octave running CARA's code on the same inputs (crosscheck.octave_cara; its 0 for
+    // 20211220_012535 is the missed peak described above, so zeros are left out).
+    if (c.contains("crosscheck") && c["crosscheck"].contains("octave_cara") &&
+        c["crosscheck"]["octave_cara"].contains("Nc3D_Hall")) {
+      const double octave = c["crosscheck"]["octave_cara"]["Nc3D_Hall"];
+      if (octave > 0) worst_octave = std::max(worst_octave, rel(r.nc, octave));
+    }
     if (e > worst) {
       worst = e;
       worst_name = name;
@@ -154,9 +161,11 @@ void run_group(const std::string& group) {
   }
   EXPECT_GT(n, 0);
   std::printf(
-      "hall3d vs CARA Nc3D_Hall, %s: %d cases, worst relative error %.2e (%s); %.2f s, "
-      "%.3f s per event, slowest %.2f s\n",
-      group.c_str(), n, worst, worst_name.c_str(), total_s, total_s / std::max(n, 1), slowest);
+      "hall3d vs CARA Nc3D_Hall, %s: %d cases, worst relative error %.2e (%s), %.2e against "
+      "Octave's run of CARA; %.2f s, %.3f s per event, slowest %.2f s\n",
+      group.c_str(), n, worst, worst_name.c_str(), worst_octave, total_s, total_s / std::max(n, 1),
+      slowest);
+  EXPECT_LT(worst_octave, 1e-3);
 }
 
 // CARA's PcMethod test set: the Nc3D column of CARA_PcMethod_Test_Conjunctions.xlsx

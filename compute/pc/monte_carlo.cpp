@@ -66,30 +66,42 @@ void for_each_block(int64_t n_blocks, int threads, Body&& body) {
 
 // A factor L with L L^T = c for a symmetric positive-semidefinite c; lower triangular (Cholesky
 // when c is positive definite; otherwise the eigenvalues are clipped to >= 0 and the square-root
-// factor made triangular by a QR step). clipped is set when an eigenvalue below -1e-12 of the
-// largest had to be raised (a covariance that is not positive semidefinite).
+// factor made triangular by a QR step). The work is done on the correlation matrix (c scaled by
+// its standard deviations), since the entries mix units (m^2 beside m^2/s^2, or a mean motion
+// beside a mean longitude) and differ by 20 orders of magnitude. clipped is set when an
+// eigenvalue of the correlation matrix below -1e-12 had to be raised (a covariance that is not
+// positive semidefinite).
 template <int N>
 Eigen::Matrix<double, N, N> psd_factor(const Eigen::Matrix<double, N, N>& c_in, bool* clipped) {
   using M = Eigen::Matrix<double, N, N>;
+  using V = Eigen::Matrix<double, N, 1>;
   const M c = 0.5 * (c_in + c_in.transpose());
-  Eigen::LLT<M> llt(c);
+  V scale;
+  for (int i = 0; i < N; ++i) scale(i) = c(i, i) > 0 ? std::sqrt(c(i, i)) : 0.0;
+  V inv = V::Zero();
+  for (int i = 0; i < N; ++i) inv(i) = scale(i) > 0 ? 1.0 / scale(i) : 0.0;
+  const M rho = inv.asDiagonal() * c * inv.asDiagonal();
+  Eigen::LLT<M> llt(rho);
   if (llt.info() == Eigen::Success) {
     const M l = llt.matrixL();
-    if (l.diagonal().minCoeff() > 0 && l.allFinite()) return l;
+    if (l.diagonal().minCoeff() > 0 && l.allFinite()) return scale.asDiagonal() * l;
   }
-  Eigen::SelfAdjointEigenSolver<M> es(c);
-  Eigen::Matrix<double, N, 1> ev = es.eigenvalues();
-  const double top = std::max(ev.cwiseAbs().maxCoeff(), 1e-300);
+  // A negative variance is itself a clipped eigenvalue.
+  for (int i = 0; i < N; ++i) {
+    if (c(i, i) < 0 && clipped) *clipped = true;
+  }
+  Eigen::SelfAdjointEigenSolver<M> es(rho);
+  V ev = es.eigenvalues();
   for (int i = 0; i < N; ++i) {
     if (ev(i) < 0) {
-      if (ev(i) < -1e-12 * top && clipped) *clipped = true;
+      if (ev(i) < -1e-12 && clipped) *clipped = true;
       ev(i) = 0;
     }
   }
   const M a = es.eigenvectors() * ev.cwiseSqrt().asDiagonal();
   Eigen::HouseholderQR<M> qr(a.transpose());
   M r = qr.matrixQR().template triangularView<Eigen::Upper>();
-  return r.transpose();
+  return scale.asDiagonal() * r.transpose();
 }
 
 // Clopper-Pearson interval of k successes in n trials at confidence conf [-].
@@ -181,8 +193,8 @@ const char* kClipWarning =
 // has no such term. Its root mean square (Isserlis: E[z^2 v^2] = (C_zz + m_z^2) C_vv +
 // 2 C_zv^2 for v of mean 0, which it has in the encounter frame) against the plane's smaller
 // standard deviation says how far linear motion may stray from 2-D Pc; from a tenth on, a
-// warning says so (on the 53 CARA CDMs every case where "mc" and 2-D Pc differ beyond the
-// interval is flagged).
+// warning says so (of CARA's 53 CDMs with 2-D Pc > 1e-5, every one where "mc" left the 2-D
+// value outside its 95 % interval is flagged).
 void warn_linear_tilt(const RelativeGaussian& g, std::vector<std::string>& warnings) {
   const double v = g.mean.tail<3>().norm();
   if (!(v > 0)) return;
@@ -291,6 +303,10 @@ struct KeplerOrbit {
   }
 
   double period() const { return elliptic ? 2.0 * kPi / n : kInf; }
+  // Perigee radius [m]; for an unbound orbit half the radius at t = 0 (a floor for bounds).
+  double perigee() const {
+    return elliptic ? a * (1.0 - std::sqrt(coef_a * coef_a + coef_b * coef_b)) : 0.5 * r0n;
+  }
 
   // Position and velocity at t [s]; k is the guess of the anomaly difference (with its sine
   // and cosine) on entry and the solution on exit; rn = |r| [m].
@@ -482,7 +498,7 @@ bool trial_enters(const TrialPair& p, const std::vector<NodeSpan>& spans, double
     if (span.opens_window && prev.d2 < hbr2) return false;
     for (size_t j = 1; j < m; ++j) {
       // Newton starts from the nominal anomaly plus this trial's offset at the previous node:
-      // the offset drifts slowly, so two steps settle it.
+      // the offset drifts slowly, so one Halley step settles it.
       Anomaly k1 = shifted(span.k1[j], k1p.x - span.k1[j - 1].x);
       Anomaly k2 = shifted(span.k2[j], k2p.x - span.k2[j - 1].x);
       const RelState cur = p.at(span.t[j], k1, k2);
@@ -505,7 +521,7 @@ bool trial_enters(const TrialPair& p, const std::vector<NodeSpan>& spans, double
 // ---- "mc_twobody" setup: the core of the window ---------------------------------------------
 
 // A trial whose twelve standard normals have a norm above this searches the whole window
-// (P(chi_12 > 8) = 4.3e-9).
+// (P(chi_12 > 8) = 4.2e-9).
 constexpr double kCoreNorm = 8.0;
 // Core margin in standard deviations: kCoreNorm plus 25 % for second-order terms.
 constexpr double kCoreSigmas = 1.25 * kCoreNorm;
@@ -514,9 +530,9 @@ constexpr double kCoreSigmas = 1.25 * kCoreNorm;
 //
 // An orbit-determination covariance describes errors along the orbit: a 16 km along-track
 // error is a shift in time along the same path, not a step along the tangent line. Drawn as a
-// Cartesian normal, such a trial sits n^2 ds^2 / (2 |a|) off the orbit (19 m for 16 km in LEO),
-// enough to empty the hard-body disk of a thin encounter-plane covariance. So, as CARA's Monte
-// Carlo does (Pc_MC_Kep2body_parallel, and its 3-D Nc), each object is drawn as a normal in the
+// Cartesian normal, such a trial sits on the tangent line, ds^2 / (2 r) off the orbit (19 m for
+// 16 km in LEO), enough to empty the hard-body disk of a thin encounter-plane covariance. So,
+// as CARA's Monte Carlo does (Pc_MC_Kep2body_parallel, and its 3-D Nc), each object is drawn as a normal in the
 // equinoctial elements (n, af, ag, chi, psi, lambda_M) (Broucke and Cefola 1972; Vallado and
 // Alfano 2015), its covariance mapped from the Cartesian one by the Jacobian at the nominal
 // state, and each draw is turned back into a Cartesian state exactly. fr = -1 (the retrograde
@@ -720,49 +736,38 @@ NodeSpan make_span(const TwoBodySetup& s, double lo, double hi, double h) {
   return span;
 }
 
+// The core: the union of the steps of a uniform grid (1024 steps over the window) on which a
+// trial of the core set might come within the HBR. Its size costs the trials nothing (they
+// search it with steps of up to P/64 anyway), so a plain grid with a conservative test is
+// enough: no refinement of its edges.
 void find_core(TwoBodySetup& s, double hbr) {
   const double lo = s.window.t_min, hi = s.window.t_max;
-  // A node is clear when even a kCoreSigmas deviation cannot bring the nominal within the HBR.
-  const auto clear_node = [&](const NodeEval& e) {
-    return e.d - hbr - kCoreSigmas * e.sigma > 0;
-  };
-  // An interval is clear when the distance, which changes no faster than the relative speed
-  // (1.5 times the larger end value: the relative acceleration over one step is far smaller),
-  // stays clear in between: min d >= (d_a + d_b - V h) / 2; sigma grows by at most 10 %.
-  const auto clear_interval = [&](const NodeEval& a, const NodeEval& b) {
+  // A step is clear when the distance stays clear on it. It changes no faster than the
+  // relative speed, bounded on the step by 1.5 times the larger end value plus what the
+  // relative (tidal) acceleration can add, |a2 - a1| <= 3 mu d / r_min^3 (the gravity gradient
+  // is at most 2 mu / r^3; 3 covers the chord between the two objects dipping below the lower
+  // perigee), so min d >= (d_a + d_b - V h) / 2; and sigma grows by at most 10 % over a step.
+  const double rp = std::min(s.nom1.perigee(), s.nom2.perigee());
+  const double tidal = 3.0 * kMuEarth / (rp * rp * rp);
+  const auto clear = [&](const NodeEval& a, const NodeEval& b) {
     const double h = b.t - a.t;
-    const double vb = 1.5 * std::max(a.vrel, b.vrel) + 1e-3;
+    const double v0 = 1.5 * std::max(a.vrel, b.vrel) + 1e-3;
+    const double vb = v0 + tidal * (std::max(a.d, b.d) + v0 * h) * h;
     const double dmin = 0.5 * (a.d + b.d - vb * h);
     return dmin - hbr - kCoreSigmas * 1.1 * std::max(a.sigma, b.sigma) > 0;
   };
-  const double span = hi - lo;
-  const double h_stop = std::max(1e-3, span * 1e-7);
-  constexpr int kInitial = 64;
-  std::vector<NodeEval> nodes;
-  for (int k = 0; k <= kInitial; ++k) {
-    nodes.push_back(evaluate_node(s, k == kInitial ? hi : lo + span * k / kInitial));
-  }
-  std::vector<std::pair<double, double>> leaves;
-  std::vector<std::pair<NodeEval, NodeEval>> todo;
-  for (int k = kInitial - 1; k >= 0; --k) todo.emplace_back(nodes[k], nodes[k + 1]);
-  while (!todo.empty()) {
-    const auto [a, b] = todo.back();
-    todo.pop_back();
-    if (clear_interval(a, b)) continue;
-    if ((clear_node(a) || clear_node(b)) && b.t - a.t > h_stop) {
-      const NodeEval mid = evaluate_node(s, 0.5 * (a.t + b.t));
-      todo.emplace_back(mid, b);
-      todo.emplace_back(a, mid);  // a-mid first: leaves come out in time order
-      continue;
+  constexpr int kSteps = 1024;
+  NodeEval prev = evaluate_node(s, lo);
+  for (int k = 1; k <= kSteps; ++k) {
+    const NodeEval cur = evaluate_node(s, k == kSteps ? hi : lo + (hi - lo) * k / kSteps);
+    if (!clear(prev, cur)) {
+      if (!s.core_intervals.empty() && s.core_intervals.back().second == prev.t) {
+        s.core_intervals.back().second = cur.t;
+      } else {
+        s.core_intervals.emplace_back(prev.t, cur.t);
+      }
     }
-    leaves.emplace_back(a.t, b.t);
-  }
-  for (const auto& leaf : leaves) {
-    if (!s.core_intervals.empty() && s.core_intervals.back().second >= leaf.first) {
-      s.core_intervals.back().second = leaf.second;
-    } else {
-      s.core_intervals.push_back(leaf);
-    }
+    prev = cur;
   }
 }
 

@@ -23,6 +23,14 @@ namespace apsis::compute {
 // straight line r + v t (over all t) is below the HBR: |r x v|^2 < HBR^2 |v|^2. This is the
 // quantity 2-D Pc approximates (equal to it when the velocity is certain).
 //
+// Its limit: in an orbit-determination covariance a large along-track error comes with a turn of
+// the velocity (ds / r), and the straight line through such a draw leaves the orbit by about
+// z v_perp / |v_rel| in the encounter plane (z: the position along the relative velocity). When
+// the rms of that shift passes a tenth of the plane's smaller standard deviation, the result
+// carries a warning: the linear Pc may then be far from 2-D Pc (on 7 of CARA's 53 CDMs it is 0
+// or nearly so against 2-D Pc of 2e-5 to 3e-4, CARA's SDMC agreeing with 2-D Pc), and
+// mc_twobody, which draws along the orbit, is the faithful estimate.
+//
 // Default number of trials: enough for a 95 % interval of +-10 % of Pc, n = 1.96^2 (1 - p) /
 // (0.1^2 p) (about 384 / p, CARA's EstimateRequiredSamples), with p the 2-D Pc (pc_foster) of
 // the input, clamped to [1e6, 1e8]: Pc >= 3.8e-6 gets its 10 % (Pc > 1e-5 with room to spare);
@@ -42,22 +50,38 @@ struct EncounterWindow {
 // close at most twice a revolution, near the two points where their paths cross, half a period
 // apart; +-P/4 holds the approach at TCA and stops short of the neighbouring ones, which are
 // conjunctions of their own. It is also CARA's Pc_SDMC default (its time span when no 3-D Nc
-// bounds are passed) and the span of Alfano's (2009) test cases (+-1419 s in LEO, +-6 h in GEO).
+// bounds are passed) and about the span of Alfano's (2009) test cases (+-1419 s in LEO, +-6 h
+// in GEO), which those cases pass explicitly.
 EncounterWindow mc_twobody_default_window(const PcInput& in);
 
-// Each trial draws both objects' TCA states (one 6-D normal each, from c1 and c2), moves each
-// along its own Kepler orbit (f and g functions in the eccentric-anomaly difference, no
-// singularity at e = 0; universal variables for unbound orbits) and finds the trial's minimum
-// distance in the window: every local minimum is a root of the range rate r.v, bracketed by
-// sign changes on sub-steps of at most P/64 and refined by safeguarded Newton (d/dt (r.v) =
-// |v|^2 + r.a), the window ends counting as candidates. A hit is a minimum below the HBR.
+// Each trial draws both objects' TCA states, moves each along its own Kepler orbit and counts
+// a hit when the two come within the HBR during the window:
+// - Draws: one normal per object in equinoctial elements (n, af, ag, chi, psi, lambda_M), the
+//   covariance mapped from c1 or c2 by the Jacobian at the nominal state, each draw turned back
+//   into a Cartesian state exactly (Cartesian draws for unbound or e > 0.99 orbits). This is
+//   how CARA's Monte Carlo draws (Pc_MC_Kep2body_parallel; its 3-D Nc assumes the same), and it
+//   matters: an along-track error is a shift along the orbit, while a Cartesian normal puts the
+//   trial on the tangent line, off the orbit by ds^2 / (2 r) (19 m for 16 km in LEO), which
+//   empties a thin encounter-plane covariance's hard-body disk (4 of CARA's 53 CDMs with SDMC
+//   Pc >= 1e-4 then give no hit in 2e6 trials where SDMC and 2-D Pc give 1e-4 to 3e-4).
+// - Motion: f and g functions in the eccentric-anomaly difference (no singularity at e = 0,
+//   so GEO and leader-follower orbits are fine; Halley steps from the nominal anomaly, no trig
+//   call on the way), universal variables for unbound orbits.
+// - Hit: the trial enters the hard-body sphere within the window, CARA's "time of first
+//   contact": the distance passes from >= HBR at one search node to < HBR at the next, or dips
+//   below between two outside nodes at a minimum, a root of the range rate r.v bracketed by
+//   its sign change and refined by safeguarded Newton (d/dt (r.v) = |v|^2 + r.a). Nodes are at
+//   most P/64 apart (two extrema of a two-body relative distance closer than that need the
+//   origin at the centre of curvature of the relative path, where the distance is stationary
+//   anyway). A trial already inside the sphere when the window opens met the other object
+//   before it and is not counted (collisions are destructive), as in CARA's count.
 //
 // Speed without approximation: before sampling, the nominal relative motion and the first-order
 // spread of each object about it (sigma points propagated, 12 columns) mark the "core" of the
 // window, where |r_rel| could come within HBR + 10 sigma_max(t) (sigma_max: the largest
 // standard deviation of the relative position at t, 25 % margin for second-order terms). A trial
 // whose twelve standard normals have norm <= 8 cannot come closer than that outside the core,
-// so only the core is searched (seconds long in a fast encounter); the others (4e-9 of trials,
+// so only the core is searched (seconds long in a fast encounter); the others (4.2e-9 of trials,
 // chi-square with 12 degrees of freedom) search the whole window.
 //
 // Default number of trials: the "mc" rule with Pc from pc_foster, clamped to [1e5, 3.7e7].

@@ -8,10 +8,11 @@ ZigguratTables::ZigguratTables() {
   // Doornik (2005), "An improved ziggurat method to generate normal random samples": layer
   // edges of equal area V under f(x) = exp(-x^2/2) (unnormalised), the base layer holding the
   // tail beyond R.
-  const auto f = [](double v) { return std::exp(-0.5 * v * v); };
-  x[0] = kV / f(kR);
+  const auto f = [](double u) { return std::exp(-0.5 * u * u); };
+  v = kR * f(kR) + std::sqrt(0.5 * 3.14159265358979323846) * std::erfc(kR * 0.70710678118654752440);
+  x[0] = v / f(kR);
   x[1] = kR;
-  for (int i = 2; i < kLayers; ++i) x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + f(x[i - 1])));
+  for (int i = 2; i < kLayers; ++i) x[i] = std::sqrt(-2.0 * std::log(v / x[i - 1] + f(x[i - 1])));
   x[kLayers] = 0.0;
   for (int i = 0; i < kLayers; ++i) {
     ratio[i] = x[i + 1] / x[i];

@@ -61,8 +61,11 @@ class Xoshiro256pp {
 // trig: about 2 ns a normal here against 10-20 ns.
 struct ZigguratTables {
   static constexpr int kLayers = 256;
-  static constexpr double kR = 3.6541528853610088;        // start of the tail [-]
-  static constexpr double kV = 4.92867323399e-3;          // area of each layer [-]
+  static constexpr double kR = 3.6541528853610088;  // start of the tail [-]
+  // Area of each layer [-]: R f(R) + the tail's area, computed from R (4.928673233975e-3)
+  // rather than taken as Marsaglia and Tsang's 12 digits, so that the layers close at x = 0
+  // to 1e-15 instead of 5e-12.
+  double v = 0;
   double x[kLayers + 1];      // layer edges, x[0] = V / f(R) > R, x[1] = R, x[256] = 0
   double ratio[kLayers];      // x[i+1] / x[i]
   double scale53[kLayers];    // x[i] * 2^-52: a signed 53-bit integer to a value in (-x[i], x[i])

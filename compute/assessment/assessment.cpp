@@ -53,7 +53,12 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
   }
   auto run = [&](const PcMethod* m) {
     if (a.pc.count(m->name())) return;
-    PcResult r = m->compute(a.input, opt.pc);
+    PcOptions po = opt.pc;
+    // Monte Carlo sample sizes from the best estimate so far: the 3-D Nc when it is there.
+    if (po.pc_hint <= 0 && a.pc.count("hall3d") && a.pc.count("foster")) {
+      po.pc_hint = std::max(a.pc.at("hall3d").pc, a.pc.at("foster").pc);
+    }
+    PcResult r = m->compute(a.input, po);
     r.method = m->name();
     for (const auto& w : r.warnings) {
       // The clipping warning is already there from the geometry.
@@ -64,6 +69,12 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
     a.methods.push_back(m->name());
     a.pc[m->name()] = std::move(r);
   };
+  // Registry order whatever the order asked: the analytic methods (hall3d among them) run
+  // before the Monte Carlo ones, whose sample sizes use the 3-D Nc when it is there.
+  const auto& registry = pc_methods();
+  std::sort(todo.begin(), todo.end(), [&](const PcMethod* x, const PcMethod* y) {
+    return std::find(registry.begin(), registry.end(), x) < std::find(registry.begin(), registry.end(), y);
+  });
   for (const PcMethod* m : todo) run(m);
   const double pc2d = a.pc.at("foster").pc;
   a.usage = check_usage(a.input, pc2d, a.pc.count("hall3d") ? a.pc.at("hall3d").pc : -1.0);

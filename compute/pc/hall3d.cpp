@@ -875,7 +875,29 @@ class Hall3dMethod : public PcMethod {
       r.warnings.push_back("3-D Nc needs both objects' states and 6x6 covariances");
       return r;
     }
-    return nc_hall3d(in).pc;
+    // CARA's default window starts on the Coppola bounds of the linear motion. In slow,
+    // curved encounters (GEO co-location, leader-follower) the collision rate stays high well
+    // outside them: Alfano 2009 case 1 gives 0.150 in that window against 0.218 over the whole
+    // encounter segment (CARA's own test widens it by hand to +-6 h for 0.2168; its Monte Carlo
+    // finds 0.2169). So the whole segment is summed too, which costs about as much, and when
+    // the two differ by more than 1 % the whole segment's value is the one reported.
+    const Hall3dResult cara = nc_hall3d(in);
+    Hall3dOptions whole;
+    whole.tmin_initial = -std::numeric_limits<double>::infinity();
+    whole.tmax_initial = std::numeric_limits<double>::infinity();
+    const Hall3dResult all = nc_hall3d(in, whole);
+    if (std::isfinite(all.nc) && std::isfinite(cara.nc) &&
+        std::fabs(all.nc - cara.nc) > 0.01 * std::max(all.nc, cara.nc)) {
+      PcResult r = all.pc;
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the Coppola window [%.0f, %.0f] s misses part of the encounter: Nc over the "
+                    "whole segment [%.0f, %.0f] s reported (CARA's default window gives %.4g)",
+                    cara.tmin, cara.tmax, all.tmin, all.tmax, cara.nc);
+      r.warnings.push_back(buf);
+      return r;
+    }
+    return cara.pc;
   }
 };
 }  // namespace

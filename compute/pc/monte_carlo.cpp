@@ -141,9 +141,10 @@ PcResult no_states(std::string method) {
   return r;
 }
 
-// Trials for a 95 % interval of +-10 % at the 2-D Pc of the input, clamped to [lo, hi].
-int64_t default_trials(const PcInput& in, double lo, double hi) {
-  const double p = pc_foster(in.plane, in.hbr).pc;
+// Trials for a 95 % interval of +-10 % at the expected Pc (the caller's hint, else the 2-D Pc of
+// the input), clamped to [lo, hi].
+int64_t default_trials(const PcInput& in, const PcOptions& opt, double lo, double hi) {
+  const double p = opt.pc_hint > 0 ? opt.pc_hint : pc_foster(in.plane, in.hbr).pc;
   if (!(p > 0) || !(p < 1)) return static_cast<int64_t>(p >= 1 ? lo : hi);
   const double n = 1.96 * 1.96 * (1.0 - p) / (0.01 * p);
   return static_cast<int64_t>(std::ceil(std::clamp(n, lo, hi)));
@@ -389,9 +390,9 @@ inline Anomaly shifted(const Anomaly& a, double d) {
 
 // The relative state of a trial at one time.
 struct RelState {
-  Vector3d r, v;     // secondary minus primary [m, m/s]
-  double d2 = 0;     // |r|^2 [m^2]
-  double rdot = 0;   // r.v, half the derivative of d2 [m^2/s]
+  Vector3d r, v;    // secondary minus primary [m, m/s]
+  double d2 = 0;    // |r|^2 [m^2]
+  double rdot = 0;  // r.v, half the derivative of d2 [m^2/s]
   double rn1 = 0, rn2 = 0;
   Vector3d r1, r2;
 };
@@ -532,11 +533,11 @@ constexpr double kCoreSigmas = 1.25 * kCoreNorm;
 // error is a shift in time along the same path, not a step along the tangent line. Drawn as a
 // Cartesian normal, such a trial sits on the tangent line, ds^2 / (2 r) off the orbit (19 m for
 // 16 km in LEO), enough to empty the hard-body disk of a thin encounter-plane covariance. So,
-// as CARA's Monte Carlo does (Pc_MC_Kep2body_parallel, and its 3-D Nc), each object is drawn as a normal in the
-// equinoctial elements (n, af, ag, chi, psi, lambda_M) (Broucke and Cefola 1972; Vallado and
-// Alfano 2015), its covariance mapped from the Cartesian one by the Jacobian at the nominal
-// state, and each draw is turned back into a Cartesian state exactly. fr = -1 (the retrograde
-// set) within 9 degrees of i = 180 deg, as CARA chooses.
+// as CARA's Monte Carlo does (Pc_MC_Kep2body_parallel, and its 3-D Nc), each object is drawn as a
+// normal in the equinoctial elements (n, af, ag, chi, psi, lambda_M) (Broucke and Cefola 1972;
+// Vallado and Alfano 2015), its covariance mapped from the Cartesian one by the Jacobian at the
+// nominal state, and each draw is turned back into a Cartesian state exactly. fr = -1 (the
+// retrograde set) within 9 degrees of i = 180 deg, as CARA chooses.
 
 using Elements = Vector6d;
 
@@ -610,8 +611,8 @@ Vector6d cartesian_from_elements(const Elements& e, double fr) {
 struct StateSampler {
   bool equinoctial = false;
   double fr = 1;
-  Vector6d mean;   // elements or Cartesian state
-  Matrix6d factor; // L, L L^T = covariance in the same coordinates
+  Vector6d mean;    // elements or Cartesian state
+  Matrix6d factor;  // L, L L^T = covariance in the same coordinates
 
   Vector6d state(const double* z) const {
     const Vector6d y = mean + factor * Eigen::Map<const Vector6d>(z);
@@ -716,9 +717,8 @@ NodeEval evaluate_node(const TwoBodySetup& s, double t) {
     }
   }
   const Matrix3d jj = j * j.transpose();
-  const double lmax = Eigen::SelfAdjointEigenSolver<Matrix3d>(jj, Eigen::EigenvaluesOnly)
-                          .eigenvalues()
-                          .maxCoeff();
+  const double lmax =
+      Eigen::SelfAdjointEigenSolver<Matrix3d>(jj, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
   e.sigma = std::sqrt(std::max(lmax, 0.0));
   return e;
 }
@@ -805,8 +805,7 @@ TwoBodySetup twobody_setup(const PcInput& in, const EncounterWindow& w, bool* cl
 
 constexpr int64_t kTwoBodyBlock = 4096;
 
-int64_t twobody_hits(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTables& t,
-                     int64_t n) {
+int64_t twobody_hits(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTables& t, int64_t n) {
   int64_t hits = 0;
   for (int64_t i = 0; i < n; ++i) {
     double z[12];
@@ -829,8 +828,8 @@ constexpr double kShareUniform = 0.45, kShareShifted = 0.45, kShareDefensive = 0
 // A 2-D normal: mean, factor and the pieces of its log density.
 struct Normal2 {
   Vector2d mean;
-  Matrix2d factor;   // L, L L^T = cov
-  Matrix2d inverse;  // cov^-1
+  Matrix2d factor;      // L, L L^T = cov
+  Matrix2d inverse;     // cov^-1
   double log_norm = 0;  // -log(2 pi sqrt(det cov))
   double log_density(const Vector2d& x) const {
     const Vector2d d = x - mean;
@@ -851,7 +850,7 @@ Normal2 make_normal2(const Vector2d& mean, const Matrix2d& cov) {
 struct ImportanceSetup {
   Normal2 plane;    // p: the true marginal of xi (plane coordinates of the relative position)
   Normal2 shifted;  // G
-  double radius_u = 0, log_u = 0;  // U: disk radius [m], log of its density
+  double radius_u = 0, log_u = 0;         // U: disk radius [m], log of its density
   Eigen::Matrix<double, 4, 1> cond_mean;  // mean of (z, vx, vy, vz) at xi = plane mean
   Eigen::Matrix<double, 4, 2> gain;       // d(cond mean)/d xi
   Eigen::Matrix<double, 4, 4> cond_factor;
@@ -896,8 +895,9 @@ ImportanceSetup importance_setup(const PcInput& in, std::vector<std::string>& wa
       Vector2d ev = es.eigenvalues().cwiseMax(floor);
       cxi = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
       c.topLeftCorner<2, 2>() = cxi;
-      warnings.push_back("encounter-plane covariance not positive definite: eigenvalues clipped "
-                         "to (1e-4 HBR)^2 as CARA does");
+      warnings.push_back(
+          "encounter-plane covariance not positive definite: eigenvalues clipped "
+          "to (1e-4 HBR)^2 as CARA does");
     }
   }
   ImportanceSetup s;
@@ -931,9 +931,9 @@ ImportanceSetup importance_setup(const PcInput& in, std::vector<std::string>& wa
   const double lu = centre.norm() <= s.radius_u ? s.log_u : -kInf;
   const double lg = s.shifted.log_density(centre);
   const double mx = std::max({lu, lg, lp});
-  s.log_w_ref = lp - (mx + std::log(kShareUniform * std::exp(lu - mx) +
-                                    kShareShifted * std::exp(lg - mx) +
-                                    kShareDefensive * std::exp(lp - mx)));
+  s.log_w_ref =
+      lp - (mx + std::log(kShareUniform * std::exp(lu - mx) + kShareShifted * std::exp(lg - mx) +
+                          kShareDefensive * std::exp(lp - mx)));
   return s;
 }
 
@@ -962,7 +962,7 @@ WeightSums importance_block(const ImportanceSetup& s, Xoshiro256pp& g, const Zig
     standard_normal_pair(g, t, z[0], z[1]);
     standard_normal_pair(g, t, z[2], z[3]);
     const Eigen::Matrix<double, 4, 1> rest = s.cond_mean + s.gain * (xi - s.plane.mean) +
-                                              s.cond_factor * Eigen::Map<const Eigen::Vector4d>(z);
+                                             s.cond_factor * Eigen::Map<const Eigen::Vector4d>(z);
     const Vector3d r(xi(0), xi(1), rest(0));
     const Vector3d v(rest(1), rest(2), rest(3));
     if (r.cross(v).squaredNorm() >= s.hbr2 * v.squaredNorm()) continue;  // a miss scores 0
@@ -971,9 +971,9 @@ WeightSums importance_block(const ImportanceSetup& s, Xoshiro256pp& g, const Zig
     const double lu = xi.squaredNorm() <= s.radius_u * s.radius_u ? s.log_u : -kInf;
     const double lg = s.shifted.log_density(xi);
     const double mx = std::max({lu, lg, lp});
-    const double lq = mx + std::log(kShareUniform * std::exp(lu - mx) +
-                                    kShareShifted * std::exp(lg - mx) +
-                                    kShareDefensive * std::exp(lp - mx));
+    const double lq =
+        mx + std::log(kShareUniform * std::exp(lu - mx) + kShareShifted * std::exp(lg - mx) +
+                      kShareDefensive * std::exp(lp - mx));
     const double w = std::exp(lp - lq - s.log_w_ref);
     out.sum += w;
     out.sum2 += w * w;
@@ -1011,7 +1011,7 @@ PcResult pc_mc(const PcInput& in, const PcOptions& opt) {
   const RelativeGaussian rg = relative_gaussian(in);
   bool clipped = false;
   const Matrix6d l = psd_factor<6>(rg.cov, &clipped);
-  const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, 1e6, 1e8);
+  const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, opt, 1e6, 2e7);
   const int64_t n_blocks = (n + kMcBlock - 1) / kMcBlock;
   const ZigguratTables& tables = ziggurat_tables();
   const double hbr2 = in.hbr > 0 ? in.hbr * in.hbr : 0.0;
@@ -1042,7 +1042,7 @@ PcResult pc_mc_twobody(const PcInput& in, const PcOptions& opt,
   const EncounterWindow w = window ? *window : mc_twobody_default_window(in);
   bool clipped = false;
   const TwoBodySetup s = twobody_setup(in, w, &clipped);
-  const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, 1e5, 3.7e7);
+  const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, opt, 1e5, 4e6);
   const int64_t n_blocks = (n + kTwoBodyBlock - 1) / kTwoBodyBlock;
   const ZigguratTables& tables = ziggurat_tables();
   std::vector<int64_t> hits(n_blocks, 0);

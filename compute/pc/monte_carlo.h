@@ -32,10 +32,11 @@ namespace apsis::compute {
 // mc_twobody, which draws along the orbit, is the faithful estimate.
 //
 // Default number of trials: enough for a 95 % interval of +-10 % of Pc, n = 1.96^2 (1 - p) /
-// (0.1^2 p) (about 384 / p, CARA's EstimateRequiredSamples), with p the 2-D Pc (pc_foster) of
-// the input, clamped to [1e6, 1e8]: Pc >= 3.8e-6 gets its 10 % (Pc > 1e-5 with room to spare);
-// below, 1e8 trials (about a second on two cores) give an upper limit near 3.7e-8 when no trial
-// hits. Interval: Clopper-Pearson 95 % (exact binomial, from Boost.Math's beta quantiles).
+// (0.1^2 p) (about 384 / p, CARA's EstimateRequiredSamples), with p PcOptions::pc_hint or else
+// the 2-D Pc (pc_foster) of the input, clamped to [1e6, 2e7]: Pc >= 1.9e-5 gets its 10 %;
+// below, 2e7 trials (about 0.15 s on two cores) give an upper limit near 1.8e-7 when no trial
+// hits (mc_importance reaches tiny Pc; --samples asks for more). Interval: Clopper-Pearson 95 %
+// (exact binomial, from Boost.Math's beta quantiles).
 PcResult pc_mc(const PcInput& in, const PcOptions& opt = {});
 
 // ---- "mc_twobody": two-body motion over an encounter window (CARA's SDMC) ------------------
@@ -84,9 +85,11 @@ EncounterWindow mc_twobody_default_window(const PcInput& in);
 // so only the core is searched (seconds long in a fast encounter); the others (4.2e-9 of trials,
 // chi-square with 12 degrees of freedom) search the whole window.
 //
-// Default number of trials: the "mc" rule with Pc from pc_foster, clamped to [1e5, 3.7e7].
-// 3.7e7 is CARA's cap and default; where 2-D Pc fails (the encounters this method is for) it
-// understates Pc and the cap applies. Interval: Clopper-Pearson 95 %.
+// Default number of trials: the "mc" rule with Pc from PcOptions::pc_hint (apsis passes the 3-D
+// Nc when it has it: where 2-D Pc fails, the encounters this method is for, it understates Pc),
+// else pc_foster, clamped to [1e5, 4e6]: a few seconds on two cores, so that a briefing with
+// every method stays interactive; Pc >= 1e-4 gets its 10 %. CARA's default and cap is 3.7e7:
+// ask for it with --samples. Interval: Clopper-Pearson 95 %.
 PcResult pc_mc_twobody(const PcInput& in, const PcOptions& opt = {},
                        std::optional<EncounterWindow> window = std::nullopt);
 
@@ -96,23 +99,24 @@ PcResult pc_mc_twobody(const PcInput& in, const PcOptions& opt = {},
 // xi of the relative position (axes x, y of the nominal plane) are drawn from a defensive
 // mixture concentrated on the hard-body disk (Hesterberg 1995, Owen and Zhou 2000):
 //   q(xi) = 0.45 U(xi) + 0.45 G(xi) + 0.10 p(xi),
-// U uniform on the disk of radius HBR + the spread of the trial's own miss about xi (along-
-// track position times velocity tilt), G a normal centred on the point of the disk closest to
-// the mean in the Mahalanobis metric with the plane covariance's principal variances clipped to
-// (HBR/2)^2, and p the true plane marginal itself. The other four coordinates (along-track
-// position, velocity) come from their exact conditional normal given xi, so the likelihood ratio
-// is w = p(xi) / q(xi) and Pc = E_q[w hit] exactly: the estimator is unbiased. U suits a disk
-// small against the covariance, G one far out in the tail or in a thin covariance; since q is
-// at least 0.45 of either, the variance is within a factor 2.2 of the better one, and the p
-// share bounds every weight by 10.
+// U uniform on a disk of radius HBR plus four times the rms spread of a trial's own miss about
+// xi (its along-track position times its velocity tilt; at most 2 HBR in all), G a normal
+// centred on the point of the HBR disk closest to the mean in the Mahalanobis metric, with the
+// plane covariance's principal variances clipped to (HBR/2)^2, and p the true plane marginal. The
+// other four coordinates (along-track position, velocity) come from their exact conditional normal
+// given xi, so the likelihood ratio is w = p(xi) / q(xi) and Pc = E_q[w hit] exactly: the estimator
+// is unbiased. U suits a disk small against the covariance, G one far out in the tail or in a thin
+// covariance; since q is at least 0.45 of either, the second moment of w hit is within a factor 2.2
+// of the better one's, and the p share bounds every weight by 10.
 //
 // Interval: Pc +- 1.96 s / sqrt(n), s the sample standard deviation of w hit (normal
 // approximation, sound here because the weights are bounded and a run holds hundreds of hits).
 // Default number of trials: a pilot of 2^14 trials (its own stream, then discarded, so n does
 // not depend on the trials it scores) estimates the relative variance V of w hit, and
 // n = 1.96^2 V / 0.08^2 aims at +-8 %, so the reported interval is within +-10 % with margin;
-// n is clamped to [2^14, 1e8]. At Pc = 1e-7 that is a few thousand trials (milliseconds) where
-// plain sampling would need 4e9 (about a minute at 1e8 trials a second, hours in two-body SDMC).
+// n is clamped to [2^14, 1e8]. At Pc = 1e-7 the floor of 2^14 trials already gives +-1.5 to
+// +-2.5 % in milliseconds, where plain sampling would need 4e9 trials for +-10 % (40 s of "mc",
+// hours of two-body SDMC); at Pc = 1e-60 in a thin covariance, 7e4 trials give +-8 %.
 PcResult pc_mc_importance(const PcInput& in, const PcOptions& opt = {});
 
 }  // namespace apsis::compute

@@ -38,6 +38,10 @@ struct PcOptions {
   uint64_t seed = 20261214;  // every random draw is seeded; same seed, same result
   int threads = 0;           // worker threads for Monte Carlo; 0 = every core
   int order = 0;             // quadrature order (elrod); 0 = the method's default
+  // An estimate of the Pc for the Monte Carlo sample-size rules; 0 = the method takes the 2-D
+  // Pc. Set it from the 3-D Nc on slow encounters, where the 2-D Pc understates the risk and
+  // would send the trial count to its cap [-].
+  double pc_hint = 0;
 };
 
 class PcMethod {

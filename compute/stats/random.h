@@ -66,12 +66,12 @@ struct ZigguratTables {
   // rather than taken as Marsaglia and Tsang's 12 digits, so that the layers close at x = 0
   // to 1e-15 instead of 5e-12.
   double v = 0;
-  double x[kLayers + 1];      // layer edges, x[0] = V / f(R) > R, x[1] = R, x[256] = 0
-  double ratio[kLayers];      // x[i+1] / x[i]
-  double scale53[kLayers];    // x[i] * 2^-52: a signed 53-bit integer to a value in (-x[i], x[i])
-  double scale24[kLayers];    // x[i] * 2^-23: a signed 24-bit integer to the same
-  int64_t limit53[kLayers];   // ratio[i] * 2^52: the fast test done on the integer
-  int32_t limit24[kLayers];   // ratio[i] * 2^23
+  double x[kLayers + 1];     // layer edges, x[0] = V / f(R) > R, x[1] = R, x[256] = 0
+  double ratio[kLayers];     // x[i+1] / x[i]
+  double scale53[kLayers];   // x[i] * 2^-52: a signed 53-bit integer to a value in (-x[i], x[i])
+  double scale24[kLayers];   // x[i] * 2^-23: a signed 24-bit integer to the same
+  int64_t limit53[kLayers];  // ratio[i] * 2^52: the fast test done on the integer
+  int32_t limit24[kLayers];  // ratio[i] * 2^23
   ZigguratTables();
 };
 

@@ -71,6 +71,58 @@ TEST(Cli, PcJsonContract) {
   EXPECT_NE(text.out.find("verdict"), std::string::npos);
 }
 
+TEST(Cli, PcAllMethodsJson) {
+  const auto r = run(kApsis + " pc " + event() + " --method all --json --seed 11");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* m : {"foster", "elrod", "alfano2005", "chan1997", "patera2005", "laas2015",
+                        "alfriend1999", "alfriend1999max", "square", "hall3d", "mc", "mc_twobody",
+                        "mc_importance", "plausibility"}) {
+    EXPECT_TRUE(j["pc"].contains(m)) << m;
+    EXPECT_TRUE(j["pc_details"].contains(m)) << m;
+  }
+  EXPECT_EQ(j["pc_interval"]["mc"].size(), 2u);
+  EXPECT_LE(j["pc_interval"]["mc"][0].get<double>(), j["pc"]["mc"].get<double>());
+  EXPECT_EQ(j["pc_bounds"]["laas2015"].size(), 2u);
+  EXPECT_TRUE(j["pc_bounds"]["square"][0].is_null());
+  EXPECT_EQ(j["recommended_method"], "foster");
+  EXPECT_FALSE(j["flags"]["extended"]["raised"].get<bool>());
+  // Seeded: the same seed gives the same numbers (with hall3d, whose Nc sets the sample size).
+  const auto again = nlohmann::json::parse(
+      run(kApsis + " pc " + event() + " --method mc,hall3d --json --seed 11").out);
+  EXPECT_EQ(again["pc"]["mc"], j["pc"]["mc"]);
+  // A comma list, and an unknown name is bad input.
+  const auto some = nlohmann::json::parse(run(kApsis + " pc " + event() + " --method elrod,square --json").out);
+  EXPECT_EQ(some["pc"].size(), 3u);  // foster is always there
+  const auto bad = run(kApsis + " pc " + event() + " --method nonsense");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("unknown method 'nonsense'"), std::string::npos) << bad.out;
+}
+
+TEST(Cli, PcAllMethodsOnHardSharedCdms) {
+  APSIS_REQUIRE_SHARED();
+  // The shared CDMs that stress the methods: non-positive-definite covariance, ITRF, slow GEO,
+  // the leader-follower pair, CARA's 3-D case. Exit 0 and sensible flags.
+  const fs::path d = shared_dir() / "cdm-samples";
+  struct Case {
+    std::string file, extra, flag;
+  };
+  const Case cases[] = {
+      {"nasa-cara/sample-cdms/OmitronTestCase_Test07_NonPDCovariance.cdm", "", "covariance_remediated"},
+      {"orekit/ION_SCV8_vs_STARLINK_1233.txt", "", ""},
+      {"orekit/AlfanoTestCase01.cdm", " --hbr 15", "low_relative_velocity"},
+      {"nasa-cara/pc-test-cases/000048901_conj_000048903_20211219_182317_20211217_232706.cdm", "",
+       "extended"},
+      {"nasa-cara/sample-cdms/OmitronTestCase_Test08_3DNc.cdm", " --hbr 20", "low_relative_velocity"}};
+  for (const Case& c : cases) {
+    const auto r = run(kApsis + " pc " + quote((d / c.file).string()) + " --method all --json --lenient-units" + c.extra);
+    ASSERT_EQ(r.code, 0) << c.file << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    if (!c.flag.empty()) EXPECT_TRUE(j["flags"][c.flag]["raised"].get<bool>()) << c.file;
+    EXPECT_TRUE(j["pc"].contains(j["recommended_method"].get<std::string>())) << c.file;
+  }
+}
+
 TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   // A CDM with an impossible TCA.
   std::string text = slurp(source_dir() / "data/events/default.cdm");

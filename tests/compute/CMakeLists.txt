@@ -10,6 +10,7 @@ apsis_test_suite(apsis_compute_tests
     pc/orekit_methods_test.cpp
     pc/hall3d_test.cpp
     pc/monte_carlo_test.cpp
+    pc/reference_cases_test.cpp
     conjunction/coppola_test.cpp
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp

@@ -20,9 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// As `apsis brief` assesses: every method, the default seed.
 compute::Assessment default_assessment() {
-  return compute::assess(compute::conjunction_from_cdm(
-      compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string())));
+  compute::AssessOptions opt;
+  opt.methods = {"all"};
+  return compute::assess(compute::conjunction_from_cdm(compute::read_cdm_file(
+                             (test::source_dir() / "data/events/default.cdm").string())),
+                         {}, opt);
 }
 
 fs::path artefacts() {
@@ -64,7 +68,9 @@ TEST(Brief, DefaultEventPdf) {
   ASSERT_EQ(text.code, 0);
   for (const char* s : {"APSIS DEMO SAT", "DEMO DEBRIS", "2026-12-14T21:35:12.250", "RED",
                         "plan a manoeuvre", "153.1 m", "7736.8 m/s", "20.0 m",
-                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 1"}) {
+                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 1",
+                        "laas2015", "hall3d", "mc_importance", "samples", "Usage checks",
+                        "Recommended method"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
   }
   // The page as a picture.

@@ -253,7 +253,7 @@ TEST(MonteCarloLinear, IntervalCoversFosterInAbout95PercentOfSeeds) {
   // Coverage study: 200 seeds of 1e6 trials (~1200 hits each) on CARA CDM 25994/26132
   // (pc_cara.json, cara_pcmethod_53; 4.5 km/s, 2-D Pc 1.22e-3, where 1e7 trials of "mc" match
   // foster to 0.1 sigma). The Clopper-Pearson interval is exact-conservative, so at least 95 %
-  // of the intervals must hold foster, less the binomial tolerance at 1e-3 (181 of 200); the
+  // of the intervals must hold foster, less the binomial tolerance at 1e-3 (179 of 200); the
   // mean half-width must be the binomial one, 1.96 sqrt(p (1 - p) / n), within 5 %.
   PcInput in;
   for (const auto& c : cara_cases()) {
@@ -336,6 +336,19 @@ TwoBodyCheck check_twobody(const nlohmann::json& c, double ref_hits, double ref_
   return k;
 }
 
+TEST(MonteCarloTwoBody, CaraExampleWhere2dPcFails) {
+  APSIS_REQUIRE_SHARED();
+  // CARA's Pc3D_Hall example 2 (METOP-A, 66.8 m/s, pc_cara.json cara_example2_2D_underestimates):
+  // linear 2-D Pc 2.27e-20, but CARA's two-body Monte Carlo finds 19384 hits in 1e9 trials
+  // (expected.Pc_MC_TwoBody_1e9 = 1.938e-5, 95 % [1.911e-5, 1.966e-5]). 3e6 trials here.
+  for (const auto& c : cara_cases()) {
+    if (c["name"] != "cara_example2_2D_underestimates") continue;
+    const TwoBodyCheck k = check_twobody(c, 19384, 1e9, std::nullopt, 3e6);
+    EXPECT_GT(k.p_value, 1e-3) << k.pc << " vs CARA " << k.ref;
+    EXPECT_GT(k.pc, 1e-6);  // fifteen orders of magnitude above the 2-D Pc
+  }
+}
+
 TEST(MonteCarloTwoBody, Alfano2009AgainstCaraMonteCarlo) {
   APSIS_REQUIRE_SHARED();
   // Expected: CARA's two-body Monte Carlo of the 12 Alfano (2009) cases, 1e8 trials each
@@ -367,11 +380,10 @@ TEST(MonteCarloTwoBody, CaraPcMethod53AgainstSdmc) {
   // - 25994/26980, 27424/41740, 32060/35644: 15 km/s, along-track sigmas of 16-50 km, where
   //   Cartesian draws would find no hit (drawing along the orbit is what makes them agree).
   // Accept when the two-proportion test gives p > 1e-3, as CARA does.
-  const std::vector<std::string> named = {
-      "cara_pcmethod_000035946_conj_000030648_20221210_140311",
-      "cara_pcmethod_000025994_conj_000026980_20220928_223445",
-      "cara_pcmethod_000027424_conj_000041740_20220530_042037",
-      "cara_pcmethod_000032060_conj_000035644_20220303_131758"};
+  const std::vector<std::string> named = {"cara_pcmethod_000035946_conj_000030648_20221210_140311",
+                                          "cara_pcmethod_000025994_conj_000026980_20220928_223445",
+                                          "cara_pcmethod_000027424_conj_000041740_20220530_042037",
+                                          "cara_pcmethod_000032060_conj_000035644_20220303_131758"};
   int n = 0;
   for (const auto& c : cara_cases()) {
     if (c["group"] != "cara_pcmethod_53") continue;

@@ -5,10 +5,8 @@
 // with the exact 2-D Pc (compute::pc_foster) beside every value.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <string>
 
@@ -767,44 +765,6 @@ TEST(OrekitMethods, TermCountsFollowOrekit) {
   EXPECT_TRUE(has_warning(a5, "cap"));
   // Patera: Orekit's 5 stages (33 evaluations) where the integrand is smooth.
   EXPECT_EQ(pc_patera2005_principal(10000, 0, 1000, 3000, 10).terms, 33);
-}
-
-TEST(OrekitMethods, CostPerEvaluation) {
-  // Wall-clock cost of one call (this machine, Release build), printed for the report.
-  struct Case {
-    const char* name;
-    double xm, ym, sx, sy, r;
-  };
-  const Case cases[] = {{"CSM 1", 84.875546, 60.583685, 57.918666, 152.8814468, 10.3},
-                        {"CDM 2", -692.362272, 4475.456261, 193.454603, 562.027293, 13.2},
-                        {"Alfano 5", -1.2217895, 2.1230067, 0.0373279, 177.8109003, 10}};
-  using Fn = std::function<PcResult(double, double, double, double, double)>;
-  const std::pair<const char*, Fn> fns[] = {
-      {"foster", pc_foster_principal},
-      {"alfano2005", pc_alfano2005_principal},
-      {"chan1997", pc_chan1997_principal},
-      {"patera2005", [](double a, double b, double c, double d,
-                        double e) { return pc_patera2005_principal(a, b, c, d, e); }},
-      {"laas2015", [](double a, double b, double c, double d,
-                      double e) { return pc_laas2015_principal(a, b, c, d, e); }},
-      {"alfriend1999", pc_alfriend1999_principal}};
-  for (const Case& c : cases) {
-    for (const auto& [name, fn] : fns) {
-      int reps = 0;
-      double sink = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      auto t1 = t0;
-      do {
-        sink += fn(c.xm, c.ym, c.sx, c.sy, c.r).pc;
-        ++reps;
-        t1 = std::chrono::steady_clock::now();
-      } while (std::chrono::duration<double>(t1 - t0).count() < 0.02);
-      const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() / reps;
-      const PcResult p = fn(c.xm, c.ym, c.sx, c.sy, c.r);
-      std::printf("cost: %-9s %-13s %10.2f us/call (%d terms/evaluations)%s\n", c.name, name, us,
-                  p.terms, sink < 0 ? "!" : "");
-    }
-  }
 }
 
 }  // namespace

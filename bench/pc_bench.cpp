@@ -5,6 +5,7 @@
 // Run: build/bench/apsis_bench_pc [--benchmark_filter=...] [--no-scipy]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -104,6 +105,32 @@ void mc_throughput(benchmark::State& state, const PcMethod* m) {
       benchmark::Counter(static_cast<double>(opt.samples), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// How Foster's cost spreads over the 1000 encounters: the fast path (nested Gauss-Chebyshev)
+// takes most, the adaptive path the hard ones (disk much larger than the minor sigma).
+void foster_distribution() {
+  std::vector<double> us;
+  for (const PcInput& in : encounters()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    int reps = 0;
+    double sink = 0;
+    do {
+      sink += pc_foster(in.plane, in.hbr).pc;
+      ++reps;
+    } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2e-4);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps);
+    benchmark::DoNotOptimize(sink);
+  }
+  std::sort(us.begin(), us.end());
+  double mean = 0;
+  for (double u : us) mean += u;
+  mean /= us.size();
+  const auto at = [&](double q) { return us[static_cast<size_t>(q * (us.size() - 1))]; };
+  std::printf("\nfoster per evaluation over the 1000 encounters: median %.2f us, p75 %.2f, p90 %.2f, "
+              "p99 %.1f, mean %.2f us; %.0f %% at or under 1 us\n",
+              at(0.5), at(0.75), at(0.9), at(0.99), mean,
+              100.0 * (std::upper_bound(us.begin(), us.end(), 1.0) - us.begin()) / us.size());
+}
+
 // Foster against scipy's dblquad on the same 200 encounters, timed in this process.
 void compare_with_scipy() {
   const auto& cases = encounters();
@@ -177,6 +204,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  foster_distribution();
   if (scipy) compare_with_scipy();
   return 0;
 }

@@ -124,7 +124,8 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     res.pc = 1;
     return res;
   }
-  if (foster_fast(xm, ym, sx, sy, hbr, res)) return res;
+  // The nested rules cannot resolve a chord whose erf is a near step (minor sigma far below R).
+  if (sx > 0.1 * hbr && foster_fast(xm, ym, sx, sy, hbr, res)) return res;
   // The adaptive path integrates along the MAJOR axis, where the Gaussian is widest, with the
   // chord across the minor axis in closed form. Every feature of that integrand is known in
   // advance, so breakpoints go straight there instead of being searched for:
@@ -152,13 +153,15 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
       pts[n++] = -std::acos(c);
     }
   }
-  {
-    // Mean beyond the disk along X: the peak sits at the end theta = +-pi/2 nearest to it,
-    // exp(-(|X| - R) R d^2 / (2 sX^2)) in d = pi/2 - |theta|.
+  if (std::fabs(X) > hbr - 3 * sX) {
+    // Mean beyond (or near) the disk's end along X: the peak sits at the end theta = +-pi/2
+    // nearest to it, exp(-(|X| - R) R d^2 / (2 sX^2)) in d = pi/2 - |theta|.
     const double w = std::min(0.3, sX / std::sqrt(hbr * std::max(sX, std::fabs(X) - hbr + sX)));
     const double end = X >= 0 ? hi : lo, dir = X >= 0 ? -1.0 : 1.0;
     for (const double k : {1.0, 4.0, 16.0}) pts[n++] = end + dir * k * w;
-    // Mean beyond the disk along Z: the chord is longest at theta = 0.
+  }
+  if (std::fabs(Z) > hbr - 3 * sZ) {
+    // Mean beyond (or near) the disk's side along Z: the chord is longest at theta = 0.
     const double wz = std::min(0.3, sZ / std::sqrt(hbr * std::max(sZ, std::fabs(Z) - hbr + sZ)));
     for (const double k : {1.0, 4.0}) {
       pts[n++] = k * wz;

@@ -10,6 +10,7 @@
 #include "compute/pc/pc_methods.h"
 #include "compute/conjunction/covariance_repair.h"
 #include "compute/pc/principal_plane.h"
+#include "compute/stats/normal.h"
 
 namespace apsis::compute {
 
@@ -39,12 +40,6 @@ const GcRule& gc_rule(int n) {
   return cache.emplace(n, std::move(r)).first->second;
 }
 
-// erf(a) - erf(b), a >= b, through erfc in the tails so that no digits cancel.
-double erf_diff(double a, double b) {
-  if (b >= 0) return std::erfc(b) - std::erfc(a);
-  if (a <= 0) return std::erfc(-a) - std::erfc(-b);
-  return std::erf(a) - std::erf(b);
-}
 
 }  // namespace
 
@@ -87,7 +82,7 @@ PcResult pc_elrod(const EncounterPlane& plane, double hbr, int order) {
     for (size_t i = 0; i < rule.x.size(); ++i) {
       const double x = (xm + hbr * rule.x[i]) / dx;
       const double h = hbr * rule.y[i];
-      sum += rule.w[i] * std::exp(-x * x) * erf_diff((zm + h) / dz, (zm - h) / dz);
+      sum += rule.w[i] * std::exp(-x * x) * erf_difference((zm + h) / dz, (zm - h) / dz);
     }
     r.pc = hbr / sx * sum;
     r.log10_pc = std::log10(r.pc);

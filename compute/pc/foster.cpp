@@ -31,12 +31,6 @@ struct LogIntegrand {
   }
 };
 
-// erf(a) - erf(b), a >= b, through erfc in the tails so that no digits cancel.
-double erf_diff(double a, double b) {
-  if (b >= 0) return std::erfc(b) - std::erfc(a);
-  if (a <= 0) return std::erfc(-a) - std::erfc(-b);
-  return std::erf(a) - std::erf(b);
-}
 
 // The common case by nested Gauss-Chebyshev rules of the second kind in plain arithmetic, along
 // the major axis (x = xm + R t, the sqrt(1 - t^2) of the chord in the weights; the chord across
@@ -70,7 +64,7 @@ bool foster_fast(double xm_minor, double ym_major, double sx, double sy, double 
   auto eval = [&](int k) {
     const double x = (X + r * nodes[k].first) * inv_dx;
     const double h = r * nodes[k].second;
-    f[k] = nodes[k].second * std::exp(-x * x) * erf_diff((Z + h) * inv_dz, (Z - h) * inv_dz);
+    f[k] = nodes[k].second * std::exp(-x * x) * erf_difference((Z + h) * inv_dz, (Z - h) * inv_dz);
   };
   // Rule with n = 2^m - 1 nodes uses k multiple of 32 / (n + 1); its weight is pi / (n + 1).
   auto rule = [&](int stride) {
@@ -196,7 +190,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     const double norm = 0.5 / (sX * 2.50662827463100050242);
     const auto plain = [&](double t) {
       const double c = hbr * std::cos(t), dx = (hbr * std::sin(t) - X) * inv_sx;
-      return c * std::exp(-0.5 * dx * dx) * erf_diff((Z + c) * inv_dz, (Z - c) * inv_dz);
+      return c * std::exp(-0.5 * dx * dx) * erf_difference((Z + c) * inv_dz, (Z - c) * inv_dz);
     };
     const QuadratureResult q =
         integrate_adaptive(plain, std::span<const double>(pts, n), 1e-13, 0.0, 400);

@@ -56,4 +56,10 @@ double log_normal_interval(double u, double v) {
   return std::log(0.5 * (std::erf(v * kInvSqrt2) + std::erf(-u * kInvSqrt2)));
 }
 
+double erf_difference(double a, double b) {
+  if (b >= 0) return std::erfc(b) - std::erfc(a);
+  if (a <= 0) return std::erfc(-a) - std::erfc(-b);
+  return std::erf(a) - std::erf(b);
+}
+
 }  // namespace apsis::compute

@@ -12,4 +12,8 @@ double log_normal_upper_tail(double z);
 // Returns -infinity for an empty interval.
 double log_normal_interval(double u, double v);
 
+// erf(a) - erf(b) for a >= b, through erfc in the tails so that no digits cancel (both
+// arguments above 5 give erf differences of 1e-12 that erf itself would round to 0) [-].
+double erf_difference(double a, double b);
+
 }  // namespace apsis::compute

@@ -10,12 +10,14 @@
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/propagate/kepler_elements.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-double rel(double a, double b) { return b == 0 ? std::fabs(a) : std::fabs(a - b) / std::fabs(b); }
+using test::rel;
+
 
 TEST(UsageChecks, FastLeoEncounterIsValid) {
   const auto c = conjunction_from_cdm(

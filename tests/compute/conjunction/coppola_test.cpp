@@ -14,12 +14,14 @@
 
 #include "compute/core/constants.h"
 #include "compute/frames/rtn.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
+using test::vec3;
+
 
 nlohmann::json orekit_case(const std::string& name) {
   const auto all = test::load_json(test::shared_dir() / "reference/pc_orekit.json");

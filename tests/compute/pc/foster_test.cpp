@@ -9,29 +9,19 @@
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/conjunction.h"
 #include "compute/conjunction/encounter.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
-Matrix3d mat3(const nlohmann::json& j) {
-  Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) m(i, k) = j[i][k];
-  return m;
-}
+using test::vec3;
+using test::mat3;
+using test::rel;
+using test::cara_as_given;
 
-double rel(double a, double b) { return b == 0 ? std::fabs(a) : std::fabs(a - b) / std::fabs(b); }
 
-// CARA's PcCircle keeps the whole |r2 - r1| as the in-plane miss (along the projected
-// direction) instead of projecting it; this reproduces that convention for comparisons with its
-// "as given" numbers.
-EncounterPlane cara_as_given(const Encounter& e) {
-  EncounterPlane p = e.plane;
-  if (e.miss_projected_m > 0) p.miss *= e.miss_distance_m / e.miss_projected_m;
-  return p;
-}
+
 
 TEST(Foster, ConcentricIsotropicClosedForm) {
   // Zero miss, sigma_x = sigma_y = s: Pc = 1 - exp(-R^2 / (2 s^2)) exactly.

@@ -16,20 +16,17 @@
 #include "compute/pc/pc_methods.h"
 #include "compute/propagate/kepler_elements.h"
 #include "compute/propagate/two_body.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
-Matrix6d mat6(const nlohmann::json& j) {
-  Matrix6d m;
-  for (int i = 0; i < 6; ++i)
-    for (int k = 0; k < 6; ++k) m(i, k) = j[i][k];
-  return m;
-}
+using test::vec3;
+using test::mat6;
+using test::rel;
 
-double rel(double a, double b) { return b == 0 ? std::fabs(a) : std::fabs(a - b) / std::fabs(b); }
+
 
 TEST(Hall3dLebedev, ExactToDegree131) {
   // The rule's defining property: every polynomial of degree <= 131 is integrated exactly.

@@ -12,31 +12,18 @@
 #include "compute/pc/pc_method.h"
 #include "compute/pc/plausibility.h"
 #include "compute/pc/square.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
-Matrix3d mat3(const nlohmann::json& j) {
-  Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) m(i, k) = j[i][k];
-  return m;
-}
-double rel(double a, double b) { return b == 0 ? std::fabs(a) : std::fabs(a - b) / std::fabs(b); }
+using test::rel;
+using test::encounter_of;
+using test::cara_as_given;
 
-Encounter encounter_of(const nlohmann::json& c) {
-  return make_encounter(vec3(c["r1"]), vec3(c["v1"]), mat3(c["C1"]), vec3(c["r2"]), vec3(c["v2"]),
-                        mat3(c["C2"]), c["hbr"]);
-}
 
-// CARA's PcCircle keeps |r2 - r1| as the in-plane miss (its "as given" convention).
-EncounterPlane as_given(const Encounter& e) {
-  EncounterPlane p = e.plane;
-  if (e.miss_projected_m > 0) p.miss *= e.miss_distance_m / e.miss_projected_m;
-  return p;
-}
+
 
 TEST(Elrod, ConvergesToFosterWithOrder) {
   // A chord much wider than the minor sigma: the rule needs its nodes.
@@ -64,7 +51,7 @@ TEST(Elrod, CaraPcCircleGc64Values) {
     if (group != "cara_unit_test" && group != "cara_pcmethod_53") continue;
     const double expected = c["expected"]["Pc2D_PcCircle"];
     const Encounter e = encounter_of(c);
-    const PcResult r = pc_elrod(as_given(e), c["hbr"], 64);
+    const PcResult r = pc_elrod(cara_as_given(e), c["hbr"], 64);
     if (expected == 0) {
       EXPECT_LT(r.pc, 1e-12) << c["name"];
       continue;
@@ -81,7 +68,7 @@ TEST(Elrod, CaraPcCircleGc64Values) {
   for (const auto& c : cases) {
     if (c["name"] != "cara_ut_hbr_sweep_1000") continue;
     const Encounter e = encounter_of(c);
-    const double gc = pc_elrod(as_given(e), 1000, 64).pc, exact = pc_foster(as_given(e), 1000).pc;
+    const double gc = pc_elrod(cara_as_given(e), 1000, 64).pc, exact = pc_foster(cara_as_given(e), 1000).pc;
     EXPECT_GT(rel(gc, exact), 1e-4);
   }
 }
@@ -109,7 +96,7 @@ TEST(Square, BoundsAndCaraValues) {
   for (const auto& c : test::load_json(test::shared_dir() / "reference/pc_cara.json")) {
     if (c["name"] != "cara_ut_omitron01") continue;
     const Encounter enc = encounter_of(c);
-    const PcResult q = pc_square(as_given(enc), c["hbr"]);
+    const PcResult q = pc_square(cara_as_given(enc), c["hbr"]);
     EXPECT_LT(rel(q.pc, c["expected"]["Pc2D_Foster_squareEquArea"]), 1e-6);
     EXPECT_LT(rel(*q.upper_bound, c["expected"]["Pc2D_Foster_square"]), 1e-6);
   }

@@ -24,38 +24,15 @@
 #include "compute/pc/pc_methods.h"
 #include "compute/propagate/two_body.h"
 #include "compute/stats/random.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
-Matrix6d mat6(const nlohmann::json& j) {
-  Matrix6d m;
-  for (int i = 0; i < 6; ++i)
-    for (int k = 0; k < 6; ++k) m(i, k) = j[i][k];
-  return m;
-}
+using test::pc_input_from_case;
 
-// A PcInput from a pc_cara.json case (states, 6x6 covariances, HBR); the plane (projected miss,
-// TCA-adjusted) when the relative velocity allows one.
-PcInput input_from_case(const nlohmann::json& c) {
-  PcInput in;
-  in.has_states = true;
-  in.r1 = vec3(c["r1"]);
-  in.v1 = vec3(c["v1"]);
-  in.r2 = vec3(c["r2"]);
-  in.v2 = vec3(c["v2"]);
-  in.c1 = mat6(c["C1"]);
-  in.c2 = mat6(c["C2"]);
-  in.hbr = c["hbr"];
-  if ((in.v2 - in.v1).norm() > 1e-6) {
-    in.plane = make_encounter(in.r1, in.v1, in.c1.topLeftCorner<3, 3>(), in.r2, in.v2,
-                              in.c2.topLeftCorner<3, 3>(), in.hbr)
-                   .plane;
-  }
-  return in;
-}
+
 
 // The demo event, read as the CLI reads it.
 PcInput default_event(Conjunction* out = nullptr) {
@@ -167,7 +144,7 @@ TEST(MonteCarloLinear, AgreesWithFosterOnFastEncounters) {
     if (c["expected_aux"]["Vrel_mps"].get<double>() < 1000) continue;
     if (c["expected_aux"]["ViolationsPc2D"].get<int>() != 0) continue;
     if (c["expected"]["Pc2D_PcCircle_TCAadj"].get<double>() < 1e-4) continue;
-    cases.emplace_back(c["name"], input_from_case(c));
+    cases.emplace_back(c["name"], pc_input_from_case(c));
   }
   ASSERT_GE(cases.size(), 10u);
   int n = 0, inside95 = 0;
@@ -205,7 +182,7 @@ TEST(MonteCarloLinear, WarnsWhereLinearMotionLeavesTheOrbit) {
   // no hit and must say why. mc_twobody, drawn along the orbit, agrees with CARA (tested below).
   for (const auto& c : cara_cases()) {
     if (c["name"] != "cara_pcmethod_000025994_conj_000026980_20220928_223445") continue;
-    const PcInput in = input_from_case(c);
+    const PcInput in = pc_input_from_case(c);
     PcOptions opt;
     opt.samples = 2000000;
     const PcResult r = pc_mc(in, opt);
@@ -258,7 +235,7 @@ TEST(MonteCarloLinear, IntervalCoversFosterInAbout95PercentOfSeeds) {
   PcInput in;
   for (const auto& c : cara_cases()) {
     if (c["name"] == "cara_pcmethod_000025994_conj_000026132_20220224_100307") {
-      in = input_from_case(c);
+      in = pc_input_from_case(c);
     }
   }
   ASSERT_TRUE(in.has_states);
@@ -318,7 +295,7 @@ struct TwoBodyCheck {
 
 TwoBodyCheck check_twobody(const nlohmann::json& c, double ref_hits, double ref_trials,
                            std::optional<EncounterWindow> window, double max_trials) {
-  const PcInput in = input_from_case(c);
+  const PcInput in = pc_input_from_case(c);
   const double ref = ref_hits / ref_trials;
   PcOptions opt;
   // ~3000 hits where affordable (a +-3.6 % interval), at most max_trials.

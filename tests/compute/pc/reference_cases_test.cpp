@@ -15,28 +15,16 @@
 #include "compute/pc/elrod.h"
 #include "compute/pc/foster.h"
 #include "compute/pc/square.h"
+#include "tests/support/cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
 namespace {
 
-Vector3d vec3(const nlohmann::json& j) { return Vector3d(j[0], j[1], j[2]); }
-Matrix3d mat3(const nlohmann::json& j) {
-  Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) m(i, k) = j[i][k];
-  return m;
-}
-double rel(double a, double b) { return b == 0 ? std::fabs(a) : std::fabs(a - b) / std::fabs(b); }
+using test::rel;
 
-// CARA's as-given convention (|r2 - r1| in the plane), for CARA's 2-D numbers.
-EncounterPlane as_given(const nlohmann::json& c) {
-  const Encounter e = make_encounter(vec3(c["r1"]), vec3(c["v1"]), mat3(c["C1"]), vec3(c["r2"]),
-                                     vec3(c["v2"]), mat3(c["C2"]), c["hbr"]);
-  EncounterPlane p = e.plane;
-  if (e.miss_projected_m > 0) p.miss *= e.miss_distance_m / e.miss_projected_m;
-  return p;
-}
+
+EncounterPlane as_given(const nlohmann::json& c) { return test::cara_as_given(test::encounter_of(c)); }
 
 double tolerance(const nlohmann::json& c, const std::string& key, double floor) {
   double t = 1e-3;

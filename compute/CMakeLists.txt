@@ -36,6 +36,7 @@ add_library(apsis_compute STATIC
   assessment/usage_checks.cpp
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
+  propagate/equinoctial.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

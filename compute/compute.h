@@ -18,6 +18,7 @@
 #include "compute/frames/sun.h"                   // Sun direction (lighting)
 #include "compute/pc/foster.h"                    // 2-D Pc, adaptive reference
 #include "compute/pc/pc_result.h"                 // what every Pc method returns
+#include "compute/propagate/equinoctial.h"        // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian
 #include "compute/propagate/two_body.h"           // Kepler propagation
 #include "compute/stats/normal.h"                 // normal tails in log form

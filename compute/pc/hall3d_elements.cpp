@@ -15,7 +15,6 @@ struct Dual {
 Dual constant(double v) { return Dual{v, Vector6d::Zero()}; }
 Dual operator+(const Dual& a, const Dual& b) { return Dual{a.v + b.v, a.d + b.d}; }
 Dual operator-(const Dual& a, const Dual& b) { return Dual{a.v - b.v, a.d - b.d}; }
-Dual operator-(const Dual& a) { return Dual{-a.v, -a.d}; }
 Dual operator*(const Dual& a, const Dual& b) { return Dual{a.v * b.v, a.d * b.v + b.d * a.v}; }
 Dual operator*(double s, const Dual& a) { return Dual{s * a.v, s * a.d}; }
 Dual operator/(const Dual& a, const Dual& b) {
@@ -37,43 +36,6 @@ Dual cbrt(const Dual& a) {
 }
 
 }  // namespace
-
-std::optional<Equinoctial> equinoctial_from_cartesian(const Vector6d& x, double mu) {
-  const Vector3d r = x.head<3>(), v = x.tail<3>();
-  const double rmag = r.norm();
-  const double v2 = v.squaredNorm();
-  const double den = 2 * mu - v2 * rmag;
-  if (!(den > 0)) return std::nullopt;  // energy >= 0
-  const double a = mu * rmag / den;
-  if (!(a > 0) || !std::isfinite(a)) return std::nullopt;
-  const double n = std::sqrt(mu / (a * a * a));
-  const Vector3d ecc = ((v2 - mu / rmag) * r - r.dot(v) * v) / mu;
-  if (!(ecc.squaredNorm() < 1)) return std::nullopt;
-  const Vector3d h = r.cross(v);
-  const Vector3d w = h.normalized();
-  // The prograde set divides by 1 + cos i: undefined for an exactly retrograde orbit.
-  if (!(w.z() + 1 > 1e-10)) return std::nullopt;
-  const double chi = w.x() / (1 + w.z());
-  const double psi = -w.y() / (1 + w.z());
-  const double c = 1 + chi * chi + psi * psi;
-  const Vector3d f(1 - chi * chi + psi * psi, 2 * chi * psi, -2 * chi);
-  const Vector3d g(2 * chi * psi, 1 + chi * chi - psi * psi, 2 * psi);
-  const Vector3d fhat = f / c, ghat = g / c;
-  const double af = fhat.dot(ecc), ag = ghat.dot(ecc);
-  if (!(af * af + ag * ag < 1)) return std::nullopt;
-  // Eccentric longitude F from the in-plane coordinates, then Kepler's equation for lambda_M.
-  const double X = fhat.dot(r), Y = ghat.dot(r);
-  const double root = std::sqrt(1 - af * af - ag * ag);
-  const double beta = 1 / (1 + root);
-  const double sinF = ag + ((1 - ag * ag * beta) * Y - beta * af * ag * X) / (a * root);
-  const double cosF = af + ((1 - af * af * beta) * X - beta * af * ag * Y) / (a * root);
-  const double F = std::atan2(sinF, cosF);
-  double lm = std::fmod(F + ag * cosF - af * sinF, 2 * kPi);
-  if (lm < 0) lm += 2 * kPi;
-  Equinoctial e;
-  e << n, af, ag, chi, psi, lm;
-  return e;
-}
 
 PropagatedState propagate_equinoctial(const Equinoctial& e0, double dt, double mu) {
   Dual el[6];

@@ -6,18 +6,13 @@
 
 #include "compute/core/constants.h"
 #include "compute/core/types.h"
+#include "compute/propagate/equinoctial.h"
 
 namespace apsis::compute {
 
-// E = (n [rad/s], af, ag [-], chi, psi [-], lambda_M [rad]): af + i ag = e exp(i (w + W)),
-// chi + i psi = tan(i/2) exp(i W) (chi = tan(i/2) sin W, psi = tan(i/2) cos W), lambda_M = M + w +
-// W. Under two-body motion only lambda_M moves: lambda_M(t) = lambda_M(0) + n t.
-using Equinoctial = Vector6d;
-
-// Elements of an inertial state x = (r [m], v [m/s]) under mu [m^3/s^2]; lambda_M in [0, 2 pi).
-// nullopt when the orbit has none: unbound (a <= 0 or e >= 1) or exactly retrograde-equatorial
-// (the prograde set is singular at i = 180 deg).
-std::optional<Equinoctial> equinoctial_from_cartesian(const Vector6d& x, double mu = kMuEarth);
+// The elements themselves and their conversions are compute/propagate/equinoctial.h (the
+// prograde set, fr = +1, is the one used here; retrograde orbits are handled by reorienting
+// the axes, as CARA does).
 
 struct PropagatedState {
   Vector6d x = Vector6d::Zero();    // position [m] and velocity [m/s] at epoch + dt

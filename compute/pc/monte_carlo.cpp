@@ -15,6 +15,7 @@
 #include "compute/core/constants.h"
 #include "compute/pc/foster.h"
 #include "compute/pc/pc_methods.h"
+#include "compute/propagate/equinoctial.h"
 #include "compute/propagate/two_body.h"
 #include "compute/stats/random.h"
 
@@ -539,71 +540,16 @@ constexpr double kCoreSigmas = 1.25 * kCoreNorm;
 // nominal state, and each draw is turned back into a Cartesian state exactly. fr = -1 (the
 // retrograde set) within 9 degrees of i = 180 deg, as CARA chooses.
 
-using Elements = Vector6d;
+using Elements = Equinoctial;
 
-struct EquinoctialFrame {
-  Vector3d f, g;
-};
-
-EquinoctialFrame equinoctial_frame(double chi, double psi, double fr) {
-  const double k = 1.0 / (1.0 + chi * chi + psi * psi);
-  EquinoctialFrame e;
-  e.f = k * Vector3d(1.0 - chi * chi + psi * psi, 2.0 * chi * psi, -2.0 * fr * chi);
-  e.g = k * Vector3d(2.0 * fr * chi * psi, (1.0 + chi * chi - psi * psi) * fr, 2.0 * psi);
-  return e;
-}
-
-// Elements of a bound state x = (r [m], v [m/s]); lambda_M is not wrapped to [0, 2 pi).
+// Elements of a bound state (compute/propagate/equinoctial.h); lambda_M not wrapped, so that
+// central differences of it stay continuous.
 Elements elements_from_cartesian(const Vector6d& x, double fr) {
-  const Vector3d r = x.head<3>(), v = x.tail<3>();
-  const Vector3d h = r.cross(v);
-  const Vector3d w = h.normalized();
-  const double chi = w.x() / (1.0 + fr * w.z()), psi = -w.y() / (1.0 + fr * w.z());
-  const EquinoctialFrame fg = equinoctial_frame(chi, psi, fr);
-  const double rn = r.norm();
-  const Vector3d ev = v.cross(h) / kMuEarth - r / rn;
-  const double af = ev.dot(fg.f), ag = ev.dot(fg.g);
-  const double a = 1.0 / (2.0 / rn - v.squaredNorm() / kMuEarth);
-  const double n = std::sqrt(kMuEarth / (a * a * a));
-  const double X = r.dot(fg.f), Y = r.dot(fg.g);
-  const double beta = std::sqrt(1.0 - af * af - ag * ag);
-  const double b = 1.0 / (1.0 + beta);
-  const double sf = ag + ((1.0 - ag * ag * b) * Y - af * ag * b * X) / (a * beta);
-  const double cf = af + ((1.0 - af * af * b) * X - af * ag * b * Y) / (a * beta);
-  const double big_f = std::atan2(sf, cf);
-  const double lam = big_f + ag * std::cos(big_f) - af * std::sin(big_f);
-  Elements e;
-  e << n, af, ag, chi, psi, lam;
-  return e;
+  return *equinoctial_from_cartesian(x, kMuEarth, fr, false);
 }
 
-// The state of elements e (n must be > 0 and af^2 + ag^2 < 1).
 Vector6d cartesian_from_elements(const Elements& e, double fr) {
-  const double n = e(0), af = e(1), ag = e(2), lam = e(5);
-  const double a = std::cbrt(kMuEarth / (n * n));
-  // Kepler's equation in the eccentric longitude: lambda = F + ag cos F - af sin F.
-  double big_f = lam, s = std::sin(big_f), c = std::cos(big_f);
-  for (int it = 0; it < 50; ++it) {
-    const double fx = big_f + ag * c - af * s - lam;
-    const double fp = 1.0 - ag * s - af * c;
-    const double dx = fx / fp;
-    big_f -= dx;
-    s = std::sin(big_f);
-    c = std::cos(big_f);
-    if (std::fabs(dx) < 1e-15 * (1.0 + std::fabs(big_f))) break;
-  }
-  const double beta = std::sqrt(1.0 - af * af - ag * ag);
-  const double b = 1.0 / (1.0 + beta);
-  const double X = a * ((1.0 - ag * ag * b) * c + af * ag * b * s - af);
-  const double Y = a * ((1.0 - af * af * b) * s + af * ag * b * c - ag);
-  const double rn = a * (1.0 - af * c - ag * s);
-  const double k = n * a * a / rn;
-  const double Xd = k * (af * ag * b * c - (1.0 - ag * ag * b) * s);
-  const double Yd = k * ((1.0 - af * af * b) * c - af * ag * b * s);
-  const EquinoctialFrame fg = equinoctial_frame(e(3), e(4), fr);
-  Vector6d x;
-  x << X * fg.f + Y * fg.g, Xd * fg.f + Yd * fg.g;
-  return x;
+  return cartesian_from_equinoctial(e, kMuEarth, fr);
 }
 
 // How the trials of one object are drawn: a normal in equinoctial elements for a bound orbit,

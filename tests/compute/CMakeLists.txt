@@ -14,5 +14,6 @@ apsis_test_suite(apsis_compute_tests
     conjunction/coppola_test.cpp
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp
+    propagate/equinoctial_test.cpp
   LIBS apsis_compute
   LABELS compute)

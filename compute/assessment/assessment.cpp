@@ -62,9 +62,19 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
     r.method = m->name();
     for (const auto& w : r.warnings) {
       // The clipping warning is already there from the geometry.
-      if (!a.encounter.covariance_repaired || w.find("clipped") == std::string::npos) {
-        a.warnings.push_back(m->name() + ": " + w);
+      if (a.encounter.covariance_repaired && w.find("clipped") != std::string::npos) continue;
+      // The same warning from several methods is said once, naming them all.
+      bool merged = false;
+      for (auto& seen : a.warnings) {
+        const size_t colon = seen.find(": ");
+        if (colon != std::string::npos && seen.compare(colon + 2, std::string::npos, w) == 0 &&
+            seen.find('/') == std::string::npos && seen.find(' ') > colon) {
+          seen.insert(colon, ", " + m->name());
+          merged = true;
+          break;
+        }
       }
+      if (!merged) a.warnings.push_back(m->name() + ": " + w);
     }
     a.methods.push_back(m->name());
     a.pc[m->name()] = std::move(r);

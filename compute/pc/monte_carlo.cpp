@@ -209,13 +209,19 @@ void warn_linear_tilt(const RelativeGaussian& g, std::vector<std::string>& warni
   const double sigma_min = std::sqrt(std::max(es.eigenvalues()(0), 0.0));
   if (rms > 0.1 * sigma_min) {
     char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "linear motion with this velocity covariance moves the encounter-plane miss by "
-                  "%.3g m rms (%.2g of the smaller plane sigma, %.3g m): the along-track error "
-                  "and the velocity turn it carries put the straight line off the orbit; this Pc "
-                  "may differ from 2-D Pc, and mc_twobody (drawn along the orbit) is the faithful "
-                  "one",
-                  rms, rms / sigma_min, sigma_min);
+    if (sigma_min > 0) {
+      std::snprintf(buf, sizeof buf,
+                    "straight lines leave the orbit here (the velocity covariance moves the miss "
+                    "by %.3g m rms, %.2g of the smaller plane sigma %.3g m): mc_twobody is the "
+                    "faithful Monte Carlo",
+                    rms, rms / sigma_min, sigma_min);
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "straight lines leave the orbit here (the velocity covariance moves the miss "
+                    "by %.3g m rms across a degenerate plane covariance): mc_twobody is the "
+                    "faithful Monte Carlo",
+                    rms);
+    }
     warnings.push_back(buf);
   }
 }

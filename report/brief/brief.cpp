@@ -7,9 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "compute/core/input_error.h"
+#include "compute/pc/pc_method.h"
 #include "report/pdf/pdf_document.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
@@ -174,6 +176,33 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       break;
   }
   if (pc.covariance_repaired) reason += " The covariance was repaired (see warnings).";
+  const std::string source_name = std::filesystem::path(c.source).filename().string();
+  // On the page: the event's warnings (CDM, geometry) and the decision method's; the other
+  // methods' notes are marked in the table and kept whole in the JSON (pc_details). Warnings
+  // name the file by its full path; on the page its name is enough.
+  std::vector<std::string> warnings;
+  std::set<std::string> noted;  // methods with a note that is not on the page
+  for (std::string w : a.warnings) {
+    if (!c.source.empty() && w.rfind(c.source, 0) == 0) w = source_name + w.substr(c.source.size());
+    const size_t colon = w.find(": ");
+    bool other_method = false;
+    if (colon != std::string::npos) {
+      std::string names = w.substr(0, colon);
+      bool all_methods = true, has_decision = false;
+      size_t start = 0;
+      while (start <= names.size()) {
+        const size_t comma = names.find(", ", start);
+        const std::string name = names.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (!compute::find_pc_method(name)) all_methods = false;
+        if (name == a.decision_method) has_decision = true;
+        if (all_methods) noted.insert(name);
+        if (comma == std::string::npos) break;
+        start = comma + 2;
+      }
+      other_method = all_methods && !has_decision;
+    }
+    if (!other_method) warnings.push_back(w);
+  }
   // Every method's value, with its interval or bounds and its distance from the reference.
   const double foster = a.pc.at("foster").pc;
   nlohmann::json pcs = nlohmann::json::array();
@@ -191,12 +220,19 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
     }
     std::string vs = "\xE2\x80\x94";
     if (name != "foster" && foster > 0 && std::isfinite(r.pc) && name != "plausibility") {
-      const double d = r.pc / foster - 1;
-      vs = std::fabs(d) < 1e-6 ? "< 10\xE2\x81\xBB\xE2\x81\xB4 %"
-                               : (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
+      const double ratio = r.pc / foster, d = ratio - 1;
+      if (std::fabs(d) < 1e-6) {
+        vs = "< 10\xE2\x81\xBB\xE2\x81\xB4 %";
+      } else if (ratio > 0.5 && ratio < 2) {
+        vs = (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
+      } else {
+        // Orders of magnitude apart (slow encounters, where the 2-D Pc fails): a factor.
+        vs = "\xC3\x97 " + format_probability(ratio, std::log10(ratio), 2);
+      }
     }
     std::string label = name;
     if (name == a.decision_method) label = "**" + name + "** (decision)";
+    else if (noted.count(name)) label += " \xE2\x80\xA0";  // a dagger: see its note in the JSON
     pcs.push_back({{"method", name},
                    {"label", label},
                    {"pc", format_probability(r.pc, r.log10_pc, 4)},
@@ -210,13 +246,6 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
     if (!f.raised) continue;
     flags.push_back({{"name", f.name}, {"note", f.note}});
     flags_text += (flags_text.empty() ? "" : "; ") + f.name + " (" + f.note + ")";
-  }
-  const std::string source_name = std::filesystem::path(c.source).filename().string();
-  // Warnings name the file by its full path; on the page the file's name is enough.
-  std::vector<std::string> warnings;
-  for (std::string w : a.warnings) {
-    if (!c.source.empty() && w.rfind(c.source, 0) == 0) w = source_name + w.substr(c.source.size());
-    warnings.push_back(w);
   }
   return {
       {"version", APSIS_VERSION},
@@ -243,6 +272,7 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       {"flags", flags},
       {"flags_text", flags_text},
       {"has_flags", !flags.empty()},
+      {"has_method_notes", !noted.empty()},
       {"recommended_method", a.usage.recommended_method},
       {"recommendation_reason", a.usage.reason},
       {"cdm_pc", c.cdm_pc ? format_probability(*c.cdm_pc, std::log10(*c.cdm_pc), 4) : "not given"},
@@ -298,8 +328,8 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
   style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 " + fs::path(a.conjunction.source).filename().string() +
                  " \xE2\x80\x94 CDM created " + a.conjunction.creation_date.iso(0) + " UTC";
   // A briefing is one page: when warnings push it over, lay it out again slightly smaller
-  // (down to 82 %) before accepting a second page.
-  for (const double scale : {1.0, 0.94, 0.88, 0.82}) {
+  // (down to 77 %) before accepting a second page.
+  for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
     PdfDocument doc;
     doc.set_info(info);
     style.scale = scale;

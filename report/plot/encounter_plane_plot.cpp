@@ -77,7 +77,7 @@ std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& in, doubl
   // The axes take the data's shape (equal scales), within reason.
   const double left = 44, right = 8, top = 16, below_axes = 30;
   const double aw = width - left - right;
-  const double ah = std::clamp(aw * (y1 - y0) / (x1 - x0), 0.62 * aw, 1.0 * aw);
+  const double ah = std::clamp(aw * (y1 - y0) / (x1 - x0), 0.62 * aw, 0.85 * aw);
   const double legend_h = legend_height(legend.size(), 2);
   const double height = top + ah + below_axes + legend_h + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);

@@ -299,9 +299,14 @@ bool Layout::image_row(cmark_node* para) {
 
 void Layout::paragraph(cmark_node* n, double indent) {
   if (image_row(n)) return;
-  const auto lines = paragraph_lines(n, st_.body_size, content_width() - indent, st_.ink);
-  draw_lines(lines, left() + indent, st_.body_size, content_width() - indent);
-  y_ += st_.body_size * 0.45;
+  // A paragraph that is all emphasis (*...*) is small print: notes and method descriptions.
+  cmark_node* only = cmark_node_first_child(n);
+  const bool small = only && cmark_node_next(only) == nullptr &&
+                     cmark_node_get_type(only) == CMARK_NODE_EMPH;
+  const double size = small ? st_.body_size * 0.84 : st_.body_size;
+  const auto lines = paragraph_lines(n, size, content_width() - indent, small ? st_.muted : st_.ink);
+  draw_lines(lines, left() + indent, size, content_width() - indent);
+  y_ += size * 0.45;
 }
 
 void Layout::table(cmark_node* n) {
@@ -520,8 +525,22 @@ void Layout::finish() {
     HPDF_Page p = doc_.page_at(i);
     const double y = doc_.page_height() - st_.margin_bottom + 20;
     doc_.line(p, left(), y - 10, left() + content_width(), y - 10, st_.rule, 0.5);
-    doc_.text(p, left(), y, FontFace::sans, 7.2, st_.footer, st_.muted);
     const std::string num = "page " + std::to_string(i + 1) + " of " + std::to_string(pages);
+    // The footer text gives way to the page number: cut (at a character) with an ellipsis.
+    std::string footer = st_.footer;
+    const double room = content_width() - doc_.text_width(FontFace::sans, 7.2, num) - 12;
+    if (doc_.text_width(FontFace::sans, 7.2, footer) > room) {
+      const std::string ellipsis = "\xE2\x80\xA6";
+      while (!footer.empty() && doc_.text_width(FontFace::sans, 7.2, footer + ellipsis) > room) {
+        // Drop one UTF-8 character (its continuation bytes first).
+        while (!footer.empty() && (static_cast<unsigned char>(footer.back()) & 0xC0) == 0x80) {
+          footer.pop_back();
+        }
+        if (!footer.empty()) footer.pop_back();
+      }
+      footer += ellipsis;
+    }
+    doc_.text(p, left(), y, FontFace::sans, 7.2, footer, st_.muted);
     doc_.text(p, left() + content_width() - doc_.text_width(FontFace::sans, 7.2, num), y,
               FontFace::sans, 7.2, num, st_.muted);
   }

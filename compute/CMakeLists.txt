@@ -37,6 +37,8 @@ add_library(apsis_compute STATIC
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
   propagate/equinoctial.cpp
+  casi/casi.cpp
+  casi/series.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

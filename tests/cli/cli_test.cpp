@@ -118,7 +118,9 @@ TEST(Cli, PcAllMethodsOnHardSharedCdms) {
     const auto r = run(kApsis + " pc " + quote((d / c.file).string()) + " --method all --json --lenient-units" + c.extra);
     ASSERT_EQ(r.code, 0) << c.file << ": " << r.out;
     const auto j = nlohmann::json::parse(r.out);
-    if (!c.flag.empty()) EXPECT_TRUE(j["flags"][c.flag]["raised"].get<bool>()) << c.file;
+    if (!c.flag.empty()) {
+      EXPECT_TRUE(j["flags"][c.flag]["raised"].get<bool>()) << c.file;
+    }
     EXPECT_TRUE(j["pc"].contains(j["recommended_method"].get<std::string>())) << c.file;
   }
 }

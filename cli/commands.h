@@ -40,5 +40,6 @@ struct MethodOptions {
 std::function<int()> add_pc_command(CLI::App& app);
 std::function<int()> add_render_command(CLI::App& app);
 std::function<int()> add_brief_command(CLI::App& app);
+std::function<int()> add_casi_command(CLI::App& app);
 
 }  // namespace apsis::cli

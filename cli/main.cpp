@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const auto run_pc = apsis::cli::add_pc_command(app);
   const auto run_render = apsis::cli::add_render_command(app);
   const auto run_brief = apsis::cli::add_brief_command(app);
+  const auto run_casi = apsis::cli::add_casi_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (name == "pc") return run_pc();
     if (name == "render") return run_render();
     if (name == "brief") return run_brief();
+    if (name == "casi") return run_casi();
     return 1;
   } catch (const apsis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -2,9 +2,12 @@
 // graphical). Include the topic headers you need; this list is the map.
 #pragma once
 #include "compute/assessment/assessment.h"        // one event assessed: Pc, verdict, JSON
+#include "compute/casi/casi.h"                    // CASI: simulated events per regime
+#include "compute/casi/series.h"                  // CASI: CDM series with k_true
+#include "compute/casi/study.h"                   // CASI: study files (TOML distributions)
 #include "compute/ccsds/cdm.h"                    // CDM data model (SI units)
 #include "compute/ccsds/cdm_reader.h"             // CDM KVN/XML reader
-#include "compute/ccsds/cdm_writer.h"             // CDM KVN writer
+#include "compute/ccsds/cdm_writer.h"             // CDM KVN/XML writer
 #include "compute/ccsds/units.h"                  // CDM unit syntax and SI conversion
 #include "compute/conjunction/conjunction.h"      // the event: states, covariances, HBR
 #include "compute/conjunction/covariance_repair.h"  // CARA eigenvalue clipping

@@ -15,5 +15,6 @@ apsis_test_suite(apsis_compute_tests
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp
     propagate/equinoctial_test.cpp
+    casi/casi_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -17,10 +17,14 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 
 // The spec draws of one event: stream `index` of the seed (xoshiro256++ from
-// compute/stats/random.h), so event i is the same whatever the family's size.
+// compute/stats/random.h), so event i is the same whatever the family's size; the regime is
+// mixed into the seed so that families of different regimes are not drawn from one sequence.
 class Draw {
  public:
-  Draw(uint64_t seed, uint64_t index) : rng_(seed ^ 0xCA51CA51CA51CA51ull, index) {}
+  Draw(Regime regime, uint64_t seed, uint64_t index)
+      : rng_(seed ^ 0xCA51CA51CA51CA51ull ^
+                 ((static_cast<uint64_t>(regime) + 1) * 0x9E3779B97F4A7C15ull),
+             index) {}
   double uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform_open(); }
   double log_uniform(double lo, double hi) {
     return std::exp(uniform(std::log(lo), std::log(hi)));
@@ -90,7 +94,7 @@ double mean_motion(double a) { return std::sqrt(kMuEarth / (a * a * a)); }
 }  // namespace
 
 CasiEventSpec draw_event_spec(Regime regime, uint64_t seed, uint64_t index) {
-  Draw d(seed, index);
+  Draw d(regime, seed, index);
   CasiEventSpec s;
   s.regime = regime;
   char id[32];

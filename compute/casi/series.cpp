@@ -49,25 +49,27 @@ std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& s
       aged.sigma = u.sigma.cwiseProduct(f);
       const Matrix6d cov = aged.covariance();
       CdmObject& o = c.objects[k];
-      // The estimate: the truth plus k_true times a draw of the covariance, in the true state's
-      // RTN frame.
+      o.cov_rtn.topLeftCorner<6, 6>() = cov;
+      // The estimate: the truth plus k_true times a draw of the stated covariance. A CDM states
+      // its covariance in the RTN frame of its own (estimated) state, so the draw is made in
+      // that frame: a fixed point, as the frame depends on the estimate (the tilt is along-track
+      // error / radius, up to 6 mrad for 40 km at 7 days in LEO; each pass squares it, 4 reach
+      // round-off). Drawn in the true state's frame instead, the tilt would leak along-track
+      // variance into the tight radial axis and the stated covariance would be wrong by more
+      // than a k_true test can tell from miscalibration. With the draw in the estimate's frame,
+      // the squared Mahalanobis distance of the position error under the stated covariance is
+      // exactly k_true^2 chi-square(3).
       const Eigen::LLT<Matrix6d> llt(cov);
       Vector6d z;
       for (int j = 0; j < 6; ++j) z(j) = standard_normal(rng, zt);
       const Vector6d err_rtn = k_true * Vector6d(llt.matrixL() * z);
-      const Matrix3d m = rtn_to_inertial(truth.objects[k].r, truth.objects[k].v);
-      o.r = truth.objects[k].r + m * err_rtn.head<3>();
-      o.v = truth.objects[k].v + m * err_rtn.tail<3>();
-      // A CDM states its covariance in the RTN frame of its own (estimated) state. Rotating the
-      // true-frame covariance into that frame keeps the inertial covariance the one the errors
-      // were drawn from; written unrotated, the frame's tilt (along-track error / radius, up
-      // to 6 mrad for 40 km at 7 days in LEO) would leak along-track variance into the tight
-      // radial axis and make the stated covariance wrong by more than k_true tests.
-      const Matrix3d est = rtn_to_inertial(o.r, o.v);
-      Matrix6d rot = Matrix6d::Zero();
-      rot.topLeftCorner<3, 3>() = rot.bottomRightCorner<3, 3>() = est.transpose() * m;
-      const Matrix6d cov_est = rot * cov * rot.transpose();
-      o.cov_rtn.topLeftCorner<6, 6>() = 0.5 * (cov_est + cov_est.transpose());
+      o.r = truth.objects[k].r;
+      o.v = truth.objects[k].v;
+      for (int pass = 0; pass < 6; ++pass) {
+        const Matrix3d m = rtn_to_inertial(o.r, o.v);
+        o.r = truth.objects[k].r + m * err_rtn.head<3>();
+        o.v = truth.objects[k].v + m * err_rtn.tail<3>();
+      }
     }
     const Vector3d dr = c.objects[1].r - c.objects[0].r, dv = c.objects[1].v - c.objects[0].v;
     const Matrix3d m1 = rtn_to_inertial(c.objects[0].r, c.objects[0].v);

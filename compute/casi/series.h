@@ -30,9 +30,9 @@ struct SeriesSpec {
 // The series, oldest first. Every CDM shares the event's TCA; its states are the estimates
 // (so its miss distance, relative state and Pc are the estimates' too). Errors are independent
 // from one CDM to the next (real OD errors are correlated; the realism test assumes them not).
-// Each CDM's covariance is the model's, rotated from the true state's RTN frame into its own
-// estimated state's RTN frame, so that in inertial axes it is exactly the errors' covariance
-// (over k_true^2).
+// Each CDM states the model's RTN covariance for its lead time, in the RTN frame of its own
+// estimated state, and the estimate's error is drawn in that frame: the squared Mahalanobis
+// distance of its position error under the stated covariance is exactly k_true^2 chi2(3).
 std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& spec);
 
 // The factor applied to each RTN sigma (R, T, N, RDOT, TDOT, NDOT) at lead L [d] [-].

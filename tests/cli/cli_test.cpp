@@ -220,3 +220,93 @@ TEST(Cli, EverySharedCdmIsHandled) {
 
 }  // namespace
 }  // namespace apsis::test
+
+namespace apsis::test {
+namespace {
+
+TEST(Cli, CasiWritesFamiliesThatPcAndBriefRead) {
+  const fs::path dir = scratch("casi/family");
+  fs::remove_all(dir);
+  auto r = run(kApsis + " casi --regime geo --count 3 --seed 4 --miss 300 --hbr 20 -o " +
+               quote(dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json index = load_json(dir / "casi.json");
+  ASSERT_EQ(index["events"].size(), 3u);
+  for (const auto& e : index["events"]) {
+    const fs::path cdm = dir / e["file"].get<std::string>();
+    ASSERT_TRUE(fs::exists(cdm)) << cdm;
+    EXPECT_NEAR(e["miss_m"].get<double>(), 300, 1e-6);
+    r = run(kApsis + " pc " + quote(cdm.string()) + " --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const nlohmann::json pc = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(pc["miss_distance_m"].get<double>(), 300, 1e-4);
+    EXPECT_LT(std::fabs(pc["pc"]["foster"].get<double>() / e["pc_foster"].get<double>() - 1), 1e-5);
+  }
+  // XML families read the same way.
+  const fs::path xml = scratch("casi/xml");
+  fs::remove_all(xml);
+  r = run(kApsis + " casi --regime heo --count 2 --seed 4 --format xml -o " + quote(xml.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run(kApsis + " pc " + quote((xml / "heo000001.xml").string()));
+  EXPECT_EQ(r.code, 0) << r.out;
+  // A series: 19 CDMs from 7 to 1 days, in a folder of its own; the last one briefs.
+  const fs::path ser = scratch("casi/series");
+  fs::remove_all(ser);
+  r = run(kApsis + " casi --regime leo --series --k-true-secondary 1.5 -o " + quote(ser.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  int n = 0;
+  for (const auto& f : fs::directory_iterator(ser / "leo000000")) n += f.path().extension() == ".cdm";
+  EXPECT_EQ(n, 19);
+  const fs::path pdf = scratch("casi/series-last.pdf");
+  r = run(kApsis + " brief " + quote((ser / "leo000000/leo000000_018.cdm").string()) + " -o " +
+          quote(pdf.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(pdf).rfind("%PDF-", 0), 0u);
+}
+
+TEST(Cli, CasiBadInputExitsTwo) {
+  const fs::path dir = scratch("casi/bad");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path study = dir / "study.toml";
+  std::ofstream(study) << "regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"uniform\", min = 50, max = 10 }\n";
+  auto r = run(kApsis + " casi --study " + quote(study.string()) + " -o " + quote((dir / "out").string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(study.string() + ":3: miss_m: needs min < max"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  r = run(kApsis + " casi --regime leo --miss -5 -o " + quote((dir / "out").string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--miss"), std::string::npos) << r.out;
+  r = run(kApsis + " casi --regime geo --relative-speed 90000 -o " + quote((dir / "out2").string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("relative speed"), std::string::npos) << r.out;
+  r = run(kApsis + " casi --regime lunar -o " + quote((dir / "out3").string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
+TEST(Cli, CasiFamilyIsReproduced) {
+  const fs::path out = scratch("casi/reproduced");
+  fs::remove_all(out);
+  const auto r = run("cd " + quote(source_dir().string()) + " && data/generate/make_casi_family.sh " +
+                     quote(kApsis) + " " + quote(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const fs::path ref = source_dir() / "data/events/casi";
+  int compared = 0;
+  for (const auto& f : fs::recursive_directory_iterator(ref)) {
+    if (!f.is_regular_file()) continue;
+    const fs::path rel = fs::relative(f.path(), ref);
+    ASSERT_TRUE(fs::exists(out / rel)) << rel;
+    EXPECT_EQ(slurp(out / rel), slurp(f.path()))
+        << rel << " differs: data/events/casi is generated; rerun data/generate/make_casi_family.sh";
+    ++compared;
+  }
+  for (const auto& f : fs::recursive_directory_iterator(out)) {
+    if (f.is_regular_file()) {
+      EXPECT_TRUE(fs::exists(ref / fs::relative(f.path(), out))) << f.path();
+    }
+  }
+  EXPECT_EQ(compared, 16 + 4 + 19 + 1);
+}
+
+}  // namespace
+}  // namespace apsis::test

@@ -11,6 +11,9 @@ add_library(apsis_report STATIC
   plot/figure.cpp
   plot/axes.cpp
   plot/encounter_plane_plot.cpp
+  plot/colormap.cpp
+  plot/contour.cpp
+  plot/scaled_pc_plots.cpp
   pdf/pdf_document.cpp
   template/mustache_fill.cpp
   template/markdown_layout.cpp

@@ -2,6 +2,7 @@
 // and the primitives plots draw in data units.
 #pragma once
 #include <Eigen/Dense>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,10 +28,25 @@ class Axes {
   Axes(Figure& fig, Rect area) : fig_(fig), area_(area) {}
 
   void set_limits(double x0, double x1, double y0, double y1);
+  // Logarithmic axes: data stay in their own units (limits and points > 0), the axis is spaced
+  // in log10, ticks at decades (with 2 and 5 when the range is short) labelled 0.1, 1, 10 or
+  // 10^k. Call before set_limits.
+  void set_log(bool log_x, bool log_y) {
+    log_x_ = log_x;
+    log_y_ = log_y;
+  }
   // Widens one range so that a metre is as long on both axes (for geometry).
   void set_equal_aspect();
-  double px(double x) const { return area_.x + (x - x0_) / (x1_ - x0_) * area_.w; }
-  double py(double y) const { return area_.y + area_.h - (y - y0_) / (y1_ - y0_) * area_.h; }
+  double px(double x) const {
+    return area_.x + (tx(x) - tx(x0_)) / (tx(x1_) - tx(x0_)) * area_.w;
+  }
+  double py(double y) const {
+    return area_.y + area_.h - (ty(y) - ty(y0_)) / (ty(y1_) - ty(y0_)) * area_.h;
+  }
+  double x0() const { return x0_; }
+  double x1() const { return x1_; }
+  double y0() const { return y0_; }
+  double y1() const { return y1_; }
   double scale_x() const { return area_.w / (x1_ - x0_); }  // [pt per data unit]
   const Rect& area() const { return area_; }
 
@@ -51,9 +67,13 @@ class Axes {
   void legend(const std::vector<LegendEntry>& entries, int corner = 1);
 
  private:
+  double tx(double x) const { return log_x_ ? std::log10(x) : x; }
+  double ty(double y) const { return log_y_ ? std::log10(y) : y; }
+
   Figure& fig_;
   Rect area_;
   double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
+  bool log_x_ = false, log_y_ = false;
 };
 
 // A legend without a box, in `columns` columns from (x, y) [pt] across `width`; returns its

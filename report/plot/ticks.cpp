@@ -54,6 +54,48 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return out;
 }
 
+std::vector<double> log_ticks(double lo, double hi) {
+  std::vector<double> out;
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi)) return out;
+  const int k0 = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
+  const int k1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
+  int decades_inside = 0;
+  for (int k = k0; k <= k1; ++k) {
+    const double t = std::pow(10.0, k);
+    if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) ++decades_inside;
+  }
+  const bool with_2_5 = decades_inside < 3;
+  for (int k = k0; k <= k1 && out.size() < 100; ++k) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m != 1.0 && !with_2_5) continue;
+      const double t = m * std::pow(10.0, k);
+      if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) out.push_back(t);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> log_tick_labels(const std::vector<double>& ticks) {
+  std::vector<std::string> out;
+  for (double t : ticks) {
+    const double e = std::log10(t);
+    const long k = std::lround(std::floor(e + 1e-9));
+    const double m = t / std::pow(10.0, static_cast<double>(k));
+    if (k >= -3 && k <= 3) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.*f", k < 0 ? static_cast<int>(-k) : 0, t);
+      out.push_back(buf);
+    } else {
+      std::string sup;
+      for (char c : std::to_string(k)) sup += superscript(c);
+      char buf[16] = "";
+      if (std::fabs(m - 1) > 1e-6) std::snprintf(buf, sizeof buf, "%.0f\xC3\x97", m);
+      out.push_back(std::string(buf) + "10" + sup);
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> tick_labels(const std::vector<double>& ticks) {
   std::vector<std::string> out;
   if (ticks.empty()) return out;

@@ -1,0 +1,362 @@
+#include "report/plot/scaled_pc_plots.h"
+
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "report/plot/axes.h"
+#include "report/plot/colormap.h"
+#include "report/plot/contour.h"
+#include "report/plot/ticks.h"
+
+namespace apsis::report {
+
+namespace {
+const Color kInk{0.13, 0.13, 0.16, 1};
+const Color kWhite{1, 1, 1, 1};
+const Color kSwatch{0.72, 0.73, 0.76, 1};
+const Color kBox = {0.84, 0.15, 0.16, 1};  // #d62728: the realistic box, readable on viridis
+
+std::string power_label(double v) {  // "10⁻⁴" for thresholds
+  return format_number(v, 2, true);
+}
+
+// A line drawn twice, dark and wide under light and narrow, so that it reads on the whole
+// colour map (dark purple to yellow).
+void haloed(Axes& ax, const std::vector<Eigen::Vector2d>& pts, const Color& c, double w,
+            bool dashed, Color halo = Color{0.05, 0.05, 0.08, 0.55}) {
+  ax.polyline(pts, halo, w + 1.2, dashed);
+  ax.polyline(pts, c, w, dashed);
+}
+
+// A colour bar for [lo, hi] (log10 Pc) at rect r, ticks at whole decades.
+void colour_bar(Figure& fig, const Rect& r, double lo, double hi, const std::string& label,
+                bool clipped_low) {
+  cairo_t* cr = fig.cr();
+  const int steps = 128;
+  for (int i = 0; i < steps; ++i) {
+    const double t0 = double(i) / steps;
+    fig.set_color(viridis(t0 + 0.5 / steps));
+    cairo_rectangle(cr, r.x, r.y + r.h * (1 - t0 - 1.0 / steps), r.w, r.h / steps + 0.3);
+    cairo_fill(cr);
+  }
+  fig.set_color(kInk);
+  cairo_set_line_width(cr, 0.6);
+  cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+  cairo_stroke(cr);
+  TextStyle ts = tick_style();
+  ts.valign = VAlign::middle;
+  const double span = hi - lo;
+  const int step = span > 24 ? 5 : span > 12 ? 2 : 1;
+  for (int k = static_cast<int>(std::ceil(lo)); k <= static_cast<int>(std::floor(hi)); ++k) {
+    if (k % step != 0) continue;
+    const double y = r.y + r.h * (1 - (k - lo) / span);
+    cairo_move_to(cr, r.x + r.w, y);
+    cairo_line_to(cr, r.x + r.w + 2.5, y);
+    cairo_stroke(cr);
+    std::string s = std::to_string(k);
+    if (k < 0) s = "\xE2\x88\x92" + std::to_string(-k);
+    if (clipped_low && k == static_cast<int>(std::ceil(lo))) s = "\xE2\x89\xA4" + s;
+    fig.text(r.x + r.w + 4, y, s, ts);
+  }
+  TextStyle ls = label_style();
+  ls.angle_deg = 90;
+  ls.align = Align::center;
+  ls.valign = VAlign::top;
+  fig.text(r.x + r.w + 20, r.y + r.h / 2, label, ls);
+}
+}  // namespace
+
+std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double width, double scale) {
+  const long ny = d.pc.rows(), nx = d.pc.cols();
+  // log10 Pc, and its colour range: from the map's top decade down at most 8 decades (the
+  // decisions live within a few decades of the maximum; deeper values share the bottom colour).
+  Eigen::MatrixXd lg(ny, nx);
+  double hi = -std::numeric_limits<double>::infinity();
+  double lo = std::numeric_limits<double>::infinity();
+  for (long i = 0; i < ny; ++i) {
+    for (long j = 0; j < nx; ++j) {
+      const double p = d.pc(i, j);
+      lg(i, j) = p > 0 ? std::log10(p) : -400;
+      hi = std::max(hi, lg(i, j));
+      lo = std::min(lo, lg(i, j));
+    }
+  }
+  const double c_hi = std::ceil(hi + 1e-9);
+  double c_lo = std::floor(lo);
+  const bool clipped = c_lo < c_hi - 8;
+  if (clipped) c_lo = c_hi - 8;
+  if (c_lo >= c_hi) c_lo = c_hi - 1;
+
+  std::vector<LegendEntry> legend = {
+      // The contours are white on the map; grey swatches say so on white paper.
+      {LegendEntry::Kind::line, "Pc = " + power_label(d.red) + " (red)", kSwatch},
+      {LegendEntry::Kind::line, "Pc = " + power_label(d.yellow) + " (yellow)", kSwatch, {}, true},
+      {LegendEntry::Kind::marker, "nominal (1, 1)", kInk, kWhite}};
+  if (d.dilution_sum.size() > 0) {
+    legend.push_back({LegendEntry::Kind::line, "D2 boundary (both diluted)", kInk});
+  }
+  if (!d.ridge_ks_of_kp.empty() || !d.ridge_kp_of_ks.empty()) {
+    legend.push_back({LegendEntry::Kind::line, "ridges: D1 boundaries", kInk, {}, true});
+  }
+  if (d.box) legend.push_back({LegendEntry::Kind::patch, "realistic box", kBox, Color{0, 0, 0, 0}});
+  if (d.box_max) legend.push_back({LegendEntry::Kind::marker, "box maximum", kInk, kBox});
+  if (d.k_star) legend.push_back({LegendEntry::Kind::marker, "K* (both scaled)", kInk, hex("#e69f00")});
+
+  const double left = 38, top = 16, bar_w = 9, bar_gap = 8, right = 34;
+  const double aw = width - left - bar_gap - bar_w - right;
+  const double ah = aw;
+  const double below = 30;
+  const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
+  auto fig = std::make_unique<Figure>(width, height, scale);
+  Axes ax(*fig, Rect{left, top, aw, ah});
+  const bool log_axes = d.kp.front() > 0 && d.ks.front() > 0 &&
+                        std::fabs((d.kp[1] / d.kp[0]) - (d.kp.back() / d.kp[nx - 2])) < 1e-6;
+  ax.set_log(log_axes, log_axes);
+  ax.set_limits(d.kp.front(), d.kp.back(), d.ks.front(), d.ks.back());
+
+  // The heat map: one pixel a node, scaled onto the axes (the nodes are evenly spaced in the
+  // axes' own spacing), smoothed bilinearly.
+  {
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, nx, ny);
+    unsigned char* data = cairo_image_surface_get_data(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    cairo_surface_flush(img);
+    for (long i = 0; i < ny; ++i) {
+      uint32_t* row = reinterpret_cast<uint32_t*>(data + (ny - 1 - i) * stride);  // ks up
+      for (long j = 0; j < nx; ++j) {
+        const Color c = viridis((lg(i, j) - c_lo) / (c_hi - c_lo));
+        const auto b = [](double v) { return static_cast<uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+        row[j] = (b(c.r) << 16) | (b(c.g) << 8) | b(c.b);
+      }
+    }
+    cairo_surface_mark_dirty(img);
+    cairo_t* cr = fig->cr();
+    ax.clip();
+    cairo_save(cr);
+    // Node j sits at the centre of pixel j: pixel edges half a step beyond the outer nodes.
+    const double px0 = ax.px(d.kp.front()), px1 = ax.px(d.kp.back());
+    const double py0 = ax.py(d.ks.back()), py1 = ax.py(d.ks.front());
+    const double sx = (px1 - px0) / (nx - 1), sy = (py1 - py0) / (ny - 1);
+    cairo_translate(cr, px0 - 0.5 * sx, py0 - 0.5 * sy);
+    cairo_scale(cr, sx, sy);
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_BILINEAR);
+    cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(img);
+
+    // Threshold contours on log10 Pc, dilution boundary, ridges, box, markers.
+    for (const double level : {d.yellow, d.red}) {
+      for (const auto& line : contour_lines(lg, d.kp, d.ks, std::log10(level))) {
+        haloed(ax, line, kWhite, 1.1, level == d.yellow);
+      }
+    }
+    if (d.dilution_sum.size() > 0) {
+      for (const auto& line : contour_lines(d.dilution_sum, d.kp, d.ks, 0.0)) {
+        haloed(ax, line, kInk, 1.0, false, kWhite);
+      }
+    }
+    if (!d.ridge_ks_of_kp.empty()) haloed(ax, d.ridge_ks_of_kp, kInk, 0.8, true, kWhite);
+    if (!d.ridge_kp_of_ks.empty()) haloed(ax, d.ridge_kp_of_ks, kInk, 0.8, true, kWhite);
+    if (d.box) {
+      const auto& b = *d.box;
+      ax.polyline({{b[0], b[2]}, {b[1], b[2]}, {b[1], b[3]}, {b[0], b[3]}}, kWhite, 2.4, false,
+                  std::nullopt, true);
+      ax.polyline({{b[0], b[2]}, {b[1], b[2]}, {b[1], b[3]}, {b[0], b[3]}}, kBox, 1.3, false,
+                  std::nullopt, true);
+    }
+    if (d.k_star) ax.marker({*d.k_star, *d.k_star}, 2.6, hex("#e69f00"), kInk);
+    if (d.box_max) ax.marker(*d.box_max, 2.6, kBox, kInk);
+    ax.marker({1, 1}, 2.8, kWhite, kInk);
+    ax.unclip();
+  }
+  ax.draw_frame("Kp, primary's sigma scale factor [\xE2\x88\x92]",
+                "Ks, secondary's sigma scale factor [\xE2\x88\x92]");
+  ax.title("Scaled Pc over Kp and Ks");
+  colour_bar(*fig, Rect{left + aw + bar_gap, top, bar_w, ah}, c_lo, c_hi,
+             "log\xE2\x82\x81\xE2\x82\x80 Pc [\xE2\x88\x92]", clipped);
+  draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
+  return fig;
+}
+
+std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width, double scale) {
+  double k0 = std::numeric_limits<double>::infinity(), k1 = 0, p_hi = 0;
+  for (const auto& c : d.curves) {
+    for (size_t i = 0; i < c.k.size(); ++i) {
+      k0 = std::min(k0, c.k[i]);
+      k1 = std::max(k1, c.k[i]);
+      if (c.pc[i] > 0) p_hi = std::max(p_hi, c.pc[i]);
+    }
+  }
+  if (!(p_hi > 0)) p_hi = 1e-10;
+  // Four decades under the highest curve, the action threshold always inside.
+  const double y1 = std::pow(10.0, std::ceil(std::log10(std::max(p_hi, d.red)) + 0.05));
+  const double y0 = std::min(y1 * 1e-4, d.red / 10);
+  std::vector<LegendEntry> legend;
+  for (const auto& c : d.curves) {
+    legend.push_back({LegendEntry::Kind::line, c.label, hex(c.color), {}, c.dashed});
+  }
+  legend.push_back({LegendEntry::Kind::marker, "maximum, K*", kInk, kWhite});
+  legend.push_back({LegendEntry::Kind::line, "red threshold " + power_label(d.red), kBox, {}, false});
+  const double left = 46, top = 16, right = 10, below = 30;
+  const double aw = width - left - right, ah = 0.62 * aw;
+  const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
+  auto fig = std::make_unique<Figure>(width, height, scale);
+  Axes ax(*fig, Rect{left, top, aw, ah});
+  ax.set_log(true, true);
+  ax.set_limits(k0, k1, y0, y1);
+  ax.draw_frame("K, sigma scale factor [\xE2\x88\x92]", "Pc [\xE2\x88\x92]");
+  ax.title("Pc against covariance scaling");
+  ax.clip();
+  ax.polyline({{k0, d.red}, {k1, d.red}}, kBox, 0.9, false);
+  if (d.yellow > y0) ax.polyline({{k0, d.yellow}, {k1, d.yellow}}, hex("#e69f00"), 0.9, true);
+  ax.polyline({{1, y0}, {1, y1}}, Color{0.5, 0.5, 0.55, 1}, 0.6, true);
+  for (const auto& c : d.curves) {
+    std::vector<Eigen::Vector2d> pts;
+    for (size_t i = 0; i < c.k.size(); ++i) {
+      // Below the axis floor the curve is held at it (log axes have no zero).
+      pts.push_back({c.k[i], std::max(c.pc[i], y0 * 0.5)});
+    }
+    ax.polyline(pts, hex(c.color), 1.3, c.dashed);
+  }
+  for (const auto& c : d.curves) {
+    if (c.k_star && c.pc_max) ax.marker({*c.k_star, *c.pc_max}, 2.4, kWhite, hex(c.color));
+  }
+  ax.unclip();
+  draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
+  return fig;
+}
+
+std::unique_ptr<Figure> ks_plot(const KsPlotData& d, double width, double scale) {
+  const boost::math::chi_squared_distribution<double> chi2(d.nu);
+  std::vector<double> s = d.m2;
+  std::sort(s.begin(), s.end());
+  double x1 = boost::math::quantile(chi2, 0.995);
+  for (const auto& [name, k] : d.ks) {
+    if (!s.empty()) x1 = std::max(x1, std::min(s.back() / (k * k), 4 * x1));
+  }
+  const char* colors[] = {"#440154", "#21918c", "#3b528b", "#5ec962", "#fde725"};
+  std::vector<LegendEntry> legend = {
+      {LegendEntry::Kind::line, "\xCF\x87\xC2\xB2(" + std::to_string(d.nu) + ") CDF", kInk},
+      {LegendEntry::Kind::patch,
+       "KS band \xC2\xB1" + format_number(d.d_crit, 3) + " (\xCE\xB1 = " +
+           format_number(d.alpha, 2) + ")",
+       Color{0.6, 0.6, 0.65, 1}, Color{0.6, 0.6, 0.65, 0.25}}};
+  for (size_t i = 0; i < d.ks.size(); ++i) {
+    legend.push_back({LegendEntry::Kind::line, d.ks[i].first, hex(colors[i % 5]), {}, i == 0});
+  }
+  const double left = 40, top = 16, right = 10, below = 30;
+  const double aw = width - left - right, ah = 0.62 * aw;
+  const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
+  auto fig = std::make_unique<Figure>(width, height, scale);
+  Axes ax(*fig, Rect{left, top, aw, ah});
+  ax.set_limits(0, x1, 0, 1.0);
+  ax.draw_frame("M\xC2\xB2 / k\xC2\xB2 [\xE2\x88\x92]", "cumulative fraction [\xE2\x88\x92]");
+  ax.title("Covariance realism: KS test (n = " + std::to_string(s.size()) + ")");
+  ax.clip();
+  std::vector<Eigen::Vector2d> cdf, upper, lower;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = x1 * i / 200.0, f = boost::math::cdf(chi2, x);
+    cdf.push_back({x, f});
+    upper.push_back({x, std::min(1.0, f + d.d_crit)});
+    lower.push_back({x, std::max(0.0, f - d.d_crit)});
+  }
+  std::vector<Eigen::Vector2d> band = upper;
+  band.insert(band.end(), lower.rbegin(), lower.rend());
+  ax.polyline(band, Color{0, 0, 0, 0}, 0.1, false, Color{0.6, 0.6, 0.65, 0.25}, true);
+  ax.polyline(cdf, kInk, 1.2, false);
+  const double n = static_cast<double>(s.size());
+  for (size_t c = 0; c < d.ks.size(); ++c) {
+    const double k2 = d.ks[c].second * d.ks[c].second;
+    std::vector<Eigen::Vector2d> steps = {{0, 0}};
+    for (size_t i = 0; i < s.size(); ++i) {
+      steps.push_back({s[i] / k2, i / n});
+      steps.push_back({s[i] / k2, (i + 1) / n});
+    }
+    steps.push_back({x1 * 2, 1.0});
+    ax.polyline(steps, hex(colors[c % 5]), 1.0, c == 0);
+  }
+  ax.unclip();
+  draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
+  return fig;
+}
+
+std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, double scale) {
+  double t0 = 0, t1 = 1;
+  for (double t : d.days_to_tca) t1 = std::max(t1, t);
+  t1 = std::ceil(t1);
+  double p_hi = d.red, p_lo = d.yellow;
+  for (const auto* v : {&d.pc, &d.pc_box_max}) {
+    for (double p : *v) {
+      if (p > 0) {
+        p_hi = std::max(p_hi, p);
+        p_lo = std::min(p_lo, p);
+      }
+    }
+  }
+  const double y1 = std::pow(10.0, std::ceil(std::log10(p_hi) + 0.05));
+  const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
+  std::vector<LegendEntry> legend = {
+      {LegendEntry::Kind::line, "nominal Pc", hex("#3b528b")},
+      {LegendEntry::Kind::line, "red " + power_label(d.red) + ", yellow " + power_label(d.yellow), kBox}};
+  if (!d.pc_box_max.empty()) {
+    legend.insert(legend.begin() + 1, {LegendEntry::Kind::line, "box maximum Pc", hex("#21918c"), {}, true});
+  }
+  legend.push_back({LegendEntry::Kind::line, "miss distance", hex("#440154")});
+  legend.push_back({LegendEntry::Kind::line, "covariance size (major \xCF\x83)", hex("#5ec962"), {}, true});
+  const double left = 46, top = 16, right = 10, gap = 30, below = 30;
+  const double aw = width - left - right, ah = 0.42 * aw, ah2 = 0.30 * aw;
+  const double height = top + ah + gap + ah2 + below + legend_height(legend.size(), 2) + 4;
+  auto fig = std::make_unique<Figure>(width, height, scale);
+  // Time runs left to right towards TCA: x = -days to TCA.
+  auto xs = [&](const std::vector<double>& y, double floor) {
+    std::vector<Eigen::Vector2d> pts;
+    for (size_t i = 0; i < y.size() && i < d.days_to_tca.size(); ++i) {
+      pts.push_back({-d.days_to_tca[i], std::max(y[i], floor)});
+    }
+    return pts;
+  };
+  {
+    Axes ax(*fig, Rect{left, top, aw, ah});
+    ax.set_log(false, true);
+    ax.set_limits(-t1, -t0, y0, y1);
+    ax.draw_frame("", "Pc [\xE2\x88\x92]");
+    ax.title("Event history");
+    ax.clip();
+    ax.polyline({{-t1, d.red}, {-t0, d.red}}, kBox, 0.9, false);
+    ax.polyline({{-t1, d.yellow}, {-t0, d.yellow}}, hex("#e69f00"), 0.9, true);
+    ax.polyline(xs(d.pc, y0 * 0.5), hex("#3b528b"), 1.3, false);
+    for (const auto& p : xs(d.pc, y0 * 0.5)) ax.marker(p, 1.6, hex("#3b528b"), hex("#3b528b"));
+    if (!d.pc_box_max.empty()) ax.polyline(xs(d.pc_box_max, y0 * 0.5), hex("#21918c"), 1.1, true);
+    ax.unclip();
+  }
+  {
+    double m_hi = 1;
+    for (const auto* v : {&d.miss_m, &d.sigma_m}) {
+      for (double m : *v) m_hi = std::max(m_hi, m);
+    }
+    double m_lo = m_hi;
+    for (const auto* v : {&d.miss_m, &d.sigma_m}) {
+      for (double m : *v) {
+        if (m > 0) m_lo = std::min(m_lo, m);
+      }
+    }
+    Axes ax(*fig, Rect{left, top + ah + gap, aw, ah2});
+    ax.set_log(false, true);
+    ax.set_limits(-t1, -t0, std::pow(10.0, std::floor(std::log10(m_lo))),
+                  std::pow(10.0, std::ceil(std::log10(m_hi) + 1e-9)));
+    ax.draw_frame("time to TCA [d] (TCA at 0)", "distance [m]");
+    ax.clip();
+    ax.polyline(xs(d.miss_m, 1e-3), hex("#440154"), 1.2, false);
+    ax.polyline(xs(d.sigma_m, 1e-3), hex("#5ec962"), 1.2, true);
+    ax.unclip();
+  }
+  draw_legend(*fig, legend, 8, top + ah + gap + ah2 + below, width - 12, 2);
+  return fig;
+}
+
+}  // namespace apsis::report

@@ -1,0 +1,77 @@
+// report/plot/scaled_pc_plots.h: the figures of scaled Pc and covariance realism: the Kp-Ks map
+// (log10 Pc over both scale factors, viridis, threshold contours, dilution boundaries, the
+// realistic box), the 1-D Pc-versus-K curves, and the KS plot of M^2/k^2 against chi-square(3).
+#pragma once
+#include <Eigen/Dense>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/plot/figure.h"
+
+namespace apsis::report {
+
+struct ScaledPcMapData {
+  std::vector<double> kp, ks;  // grid axes, increasing [-]
+  Eigen::MatrixXd pc;          // Pc at (kp[j], ks[i]) in row i, column j [-]
+  // g_p + g_s = dln Pc/dln Kp + dln Pc/dln Ks at the nodes: its zero line is the D2 boundary
+  // (combined dilution where negative). Empty: not drawn.
+  Eigen::MatrixXd dilution_sum;
+  // The ridges Ks*(Kp) and Kp*(Ks) (D1 boundaries) as (kp, ks) polylines; empty: not drawn.
+  std::vector<Eigen::Vector2d> ridge_ks_of_kp, ridge_kp_of_ks;
+  double yellow = 1e-7, red = 1e-4;  // contour levels [-]
+  std::optional<std::array<double, 4>> box;  // realistic box kp_lo, kp_hi, ks_lo, ks_hi [-]
+  std::optional<Eigen::Vector2d> box_max;    // (kp, ks) of the box maximum
+  std::optional<double> k_star;              // combined maximiser, drawn at (K*, K*)
+};
+
+// A figure `width_pt` wide; the map is square, a colour bar on its right, the legend below.
+std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double width_pt = 260,
+                                           double scale = 4.0);
+
+struct PcCurve {
+  std::string label;     // Pango markup
+  std::vector<double> k, pc;
+  std::optional<double> k_star, pc_max;  // marked
+  const char* color = "#21918c";
+  bool dashed = false;
+};
+
+struct PcCurvesData {
+  std::vector<PcCurve> curves;
+  double yellow = 1e-7, red = 1e-4;  // drawn as horizontal lines [-]
+};
+
+// Pc against the scale factor, both axes logarithmic.
+std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width_pt = 260,
+                                             double scale = 4.0);
+
+struct KsPlotData {
+  std::vector<double> m2;  // the unscaled squared Mahalanobis distances [-]
+  int nu = 3;              // chi-square degrees of freedom
+  double d_crit = 0;       // the KS acceptance half-width at the test's alpha
+  double alpha = 0.05;
+  // Scale factors to draw the empirical CDF of m2/k^2 for, with their names ("k = 1", ...).
+  std::vector<std::pair<std::string, double>> ks;
+};
+
+// Empirical CDFs of M^2/k^2 (steps) over the chi-square(nu) CDF and its +-d_crit band.
+std::unique_ptr<Figure> ks_plot(const KsPlotData& d, double width_pt = 260, double scale = 4.0);
+
+struct HistoryPlotData {
+  std::vector<double> days_to_tca;  // per CDM, decreasing as TCA approaches [d]
+  std::vector<double> pc;           // nominal Pc [-]
+  std::vector<double> pc_box_max;   // the realistic box's maximum (empty: none) [-]
+  std::vector<double> miss_m;       // [m]
+  std::vector<double> sigma_m;      // covariance size: sqrt of the plane's major eigenvalue [m]
+  double yellow = 1e-7, red = 1e-4;
+};
+
+// Two panels over time to TCA (TCA on the right): Pc with the thresholds; miss distance and
+// covariance size.
+std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width_pt = 260,
+                                     double scale = 4.0);
+
+}  // namespace apsis::report

@@ -17,6 +17,8 @@ add_library(apsis_compute STATIC
   conjunction/coppola.cpp
   stats/normal.cpp
   stats/random.cpp
+  stats/kolmogorov.cpp
+  stats/goodness_of_fit.cpp
   pc/pc_method.cpp
   pc/principal_plane.cpp
   pc/foster.cpp

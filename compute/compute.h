@@ -21,5 +21,7 @@
 #include "compute/propagate/equinoctial.h"        // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian
 #include "compute/propagate/two_body.h"           // Kepler propagation
+#include "compute/stats/goodness_of_fit.h"        // KS, CvM, AD statistics; chi-square
+#include "compute/stats/kolmogorov.h"             // exact Kolmogorov distribution
 #include "compute/stats/normal.h"                 // normal tails in log form
 #include "compute/time/epoch.h"                   // UTC epochs

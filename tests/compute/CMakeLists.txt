@@ -4,6 +4,8 @@ apsis_test_suite(apsis_compute_tests
     ccsds/units_test.cpp
     ccsds/cdm_reader_test.cpp
     stats/normal_test.cpp
+    stats/kolmogorov_test.cpp
+    stats/goodness_of_fit_test.cpp
     conjunction/encounter_test.cpp
     pc/foster_test.cpp
     pc/methods_2d_test.cpp

@@ -41,6 +41,8 @@ add_library(apsis_compute STATIC
   propagate/equinoctial.cpp
   casi/casi.cpp
   casi/series.cpp
+  realism/scale_interval.cpp
+  realism/mahalanobis_samples.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

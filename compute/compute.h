@@ -21,6 +21,8 @@
 #include "compute/propagate/equinoctial.h"        // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian
 #include "compute/propagate/two_body.h"           // Kepler propagation
+#include "compute/realism/mahalanobis_samples.h"  // M^2 from CDM series or residual CSV
+#include "compute/realism/scale_interval.h"       // KS/CvM/AD interval [k_min, k_max]
 #include "compute/stats/goodness_of_fit.h"        // KS, CvM, AD statistics; chi-square
 #include "compute/stats/kolmogorov.h"             // exact Kolmogorov distribution
 #include "compute/stats/normal.h"                 // normal tails in log form

@@ -6,6 +6,8 @@ apsis_test_suite(apsis_compute_tests
     stats/normal_test.cpp
     stats/kolmogorov_test.cpp
     stats/goodness_of_fit_test.cpp
+    realism/scale_interval_test.cpp
+    realism/mahalanobis_samples_test.cpp
     conjunction/encounter_test.cpp
     pc/foster_test.cpp
     pc/methods_2d_test.cpp

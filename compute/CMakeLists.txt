@@ -17,6 +17,8 @@ add_library(apsis_compute STATIC
   conjunction/coppola.cpp
   stats/normal.cpp
   stats/random.cpp
+  stats/kolmogorov.cpp
+  stats/goodness_of_fit.cpp
   pc/pc_method.cpp
   pc/principal_plane.cpp
   pc/foster.cpp
@@ -40,6 +42,9 @@ add_library(apsis_compute STATIC
   casi/casi.cpp
   casi/series.cpp
   casi/study.cpp
+  realism/scale_interval.cpp
+  realism/mahalanobis_samples.cpp
+  history/event_history.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -44,7 +44,6 @@ add_library(apsis_compute STATIC
   casi/study.cpp
   realism/scale_interval.cpp
   realism/mahalanobis_samples.cpp
-  history/event_history.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -39,6 +39,10 @@ add_library(apsis_compute STATIC
   propagate/equinoctial.cpp
   casi/casi.cpp
   casi/series.cpp
+  scaling/pc_gradient.cpp
+  scaling/scaled_encounter.cpp
+  scaling/dilution.cpp
+  scaling/kp_ks_map.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -21,5 +21,8 @@
 #include "compute/propagate/equinoctial.h"        // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"    // orbital elements -> Cartesian
 #include "compute/propagate/two_body.h"           // Kepler propagation
+#include "compute/scaling/dilution.h"             // CARA dilution flag (PcDilution, D3)
+#include "compute/scaling/kp_ks_map.h"            // scaled-Pc Kp-Ks map, D1/D2/D4, box
+#include "compute/scaling/scaled_encounter.h"     // Pc(Kp, Ks) with separate covariances
 #include "compute/stats/normal.h"                 // normal tails in log form
 #include "compute/time/epoch.h"                   // UTC epochs

@@ -15,5 +15,8 @@ apsis_test_suite(apsis_compute_tests
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp
     propagate/equinoctial_test.cpp
+    scaling/scaled_encounter_test.cpp
+    scaling/kp_ks_map_test.cpp
+    scaling/dilution_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -1,0 +1,429 @@
+#include "compute/scaling/pc_gradient.h"
+
+#include <algorithm>
+#include <array>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "compute/conjunction/covariance_repair.h"
+#include "compute/core/constants.h"
+#include "compute/stats/normal.h"
+
+namespace apsis::compute {
+namespace {
+
+constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+constexpr double kLogSqrt2Pi = 0.91893853320467274178;
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The principal axes of A in closed form (this runs once per map node, where Eigen's iterative
+// solver would cost a fifth of the budget): minor axis e_z with sigma_z <= sigma_x along e_x.
+// The minor eigenvalue is det / lambda_max, which does not cancel for elongated ellipses.
+// Eigenvalues below (1e-4 R)^2 are clipped as CARA (and pc_foster) do.
+struct Principal {
+  double sz = 0, sx = 0;  // standard deviations, minor and major [m]
+  Vector2d ez = Vector2d::Zero(), ex = Vector2d::Zero();
+  bool usable = true, repaired = false, zero = false;
+};
+
+Principal principal_axes(const Matrix2d& cov, double hbr) {
+  Principal p;
+  const double a = cov(0, 0), c = cov(1, 1), b = 0.5 * (cov(0, 1) + cov(1, 0));
+  if (a == 0 && b == 0 && c == 0) {
+    p.zero = true;
+    return p;
+  }
+  const double mean = 0.5 * (a + c), h = 0.5 * (a - c), r = std::hypot(h, b);
+  const double lmax = mean + r;
+  double lmin = mean - r;
+  const double det = a * c - b * b;
+  if (lmax > 0 && det > 0) lmin = det / lmax;
+  if (!(lmax > 0)) {
+    p.usable = false;
+    return p;
+  }
+  Vector2d v = r == 0 ? Vector2d(1, 0) : (h >= 0 ? Vector2d(h + r, b) : Vector2d(b, r - h));
+  v.normalize();
+  p.ex = v;
+  p.ez = Vector2d(-v.y(), v.x());
+  const double clip = (kClipFactor * hbr) * (kClipFactor * hbr);
+  double l0 = lmin, l1 = lmax;
+  if (l0 < clip) {
+    l0 = clip;
+    p.repaired = true;
+  }
+  if (l1 < clip) {
+    l1 = clip;
+    p.repaired = true;
+  }
+  p.sz = std::sqrt(l0);
+  p.sx = std::sqrt(l1);
+  return p;
+}
+
+// The chord across the minor axis, in standard units: z in [m - d, m + d], mu = |m|, d >= 0.
+// Returns I0 = Phi(m+d) - Phi(m-d) (caller computes it), and, without cancellation (factoring
+// phi(mu - d) and e = expm1(-2 mu d) out):
+//   I1 = phi(m-d) - phi(m+d)               = sgn(m) phi(mu-d) (-e)
+//   I2 = (m-d)phi(m-d) - (m+d)phi(m+d)     = phi(mu-d) (-2d - (mu+d) e)
+// (the integrals of z phi and (z^2 - 1) phi over the chord; I1 is odd in m, I2 even).
+struct ChordMoments {
+  double i1_over_phi, i2_over_phi;  // I1 / phi(mu - d), I2 / phi(mu - d)
+  double base_exponent;             // -(mu - d)^2 / 2, so phi(mu - d) = exp(it) / sqrt(2 pi)
+};
+
+inline ChordMoments chord_moments(double m, double d) {
+  const double mu = std::fabs(m);
+  const double e = std::expm1(-2.0 * mu * d);
+  const double s = m < 0 ? -1.0 : 1.0;
+  const double q = mu - d;
+  return {s * -e, -2.0 * d - (mu + d) * e, -0.5 * q * q};
+}
+
+// Gauss-Chebyshev nodes of the second kind, cos(k pi / 32), k = 1..31 (nested rules 7/15/31).
+constexpr int kNodes = 31;
+const std::array<std::pair<double, double>, kNodes + 1>& gc_nodes() {
+  static const auto nodes = [] {
+    std::array<std::pair<double, double>, kNodes + 1> t{};
+    for (int k = 1; k <= kNodes; ++k) {
+      t[k] = {std::cos(k * kPi / (kNodes + 1)), std::sin(k * kPi / (kNodes + 1))};
+    }
+    return t;
+  }();
+  return nodes;
+}
+
+// The four integrals over the disk, in principal standard units (z_x along the major axis,
+// z_z along the minor): P = int p, Jxx = int p (z_x^2 - 1), Jzz = int p (z_z^2 - 1),
+// Jxz = int p z_x z_z; all carry the same scale (exp(shift) in the log-scaled path).
+struct Moments {
+  double p = 0, jxx = 0, jzz = 0, jxz = 0;
+};
+
+// Fast path: along the major axis x = R t (disk centre at the origin, mean at (Z, X)), nested
+// Gauss-Chebyshev rules of the second kind as pc_foster's fast path, with the same trust region
+// (major sigma >= R/4, the disk inside a 4-sigma window of the major axis, nearest point within
+// 30 sigma, minor sigma > R/10 so the chord is no step). Accepts when two successive rules agree
+// to 1e-7 on P and on every J (relative to |J| + P, the size that matters for d ln Pc): the
+// finer rule is then ~1e-13 off (its error is about the square of the coarser one's).
+bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments& out,
+                  int& used) {
+  const double X = std::fabs(xc);
+  if (!(sz > 0.1 * r) || sx < 0.25 * r) return false;
+  const double xlo = X - r, xhi = X + r;
+  if (!(xlo > -4 * sx && xhi < std::max(xlo, 0.0) + 4 * sx)) return false;
+  if (std::max(0.0, X - r) / sx > 30) return false;
+
+  const auto& nodes = gc_nodes();
+  std::array<Moments, kNodes + 1> f{};
+  const double inv_sx = 1.0 / sx, inv_sz = 1.0 / sz, m = -zc * inv_sz;
+  auto eval = [&](int k) {
+    const double zx = (r * nodes[k].first - xc) * inv_sx;
+    const double y = nodes[k].second;
+    const double d = r * y * inv_sz;
+    const double w = y * std::exp(-0.5 * zx * zx);  // GC weight's y times the outer Gaussian
+    const double mu = std::fabs(m);
+    const double i0 = 0.5 * erf_difference((mu + d) * kInvSqrt2, (mu - d) * kInvSqrt2);
+    const ChordMoments cm = chord_moments(m, d);
+    const double phi = std::exp(cm.base_exponent) * kInvSqrt2Pi;
+    f[k].p = w * i0;
+    f[k].jxx = w * (zx * zx - 1.0) * i0;
+    f[k].jzz = w * phi * cm.i2_over_phi;
+    f[k].jxz = w * zx * phi * cm.i1_over_phi;
+  };
+  auto rule = [&](int stride) {
+    Moments s;
+    for (int k = stride; k <= kNodes; k += stride) {
+      s.p += f[k].p;
+      s.jxx += f[k].jxx;
+      s.jzz += f[k].jzz;
+      s.jxz += f[k].jxz;
+    }
+    const double wgt = kPi / (kNodes + 1) * stride * r * inv_sx * kInvSqrt2Pi;
+    s.p *= wgt;
+    s.jxx *= wgt;
+    s.jzz *= wgt;
+    s.jxz *= wgt;
+    return s;
+  };
+  auto agree = [](const Moments& a, const Moments& b) {
+    const double tol = 1e-7;
+    const double p = std::fabs(b.p);
+    return std::fabs(a.p - b.p) <= tol * p && std::fabs(a.jxx - b.jxx) <= tol * (std::fabs(b.jxx) + p) &&
+           std::fabs(a.jzz - b.jzz) <= tol * (std::fabs(b.jzz) + p) &&
+           std::fabs(a.jxz - b.jxz) <= tol * (std::fabs(b.jxz) + p);
+  };
+  for (int k = 4; k <= kNodes; k += 4) eval(k);
+  Moments coarse = rule(4);
+  for (int k = 2; k <= kNodes; k += 4) eval(k);
+  Moments fine = rule(2);
+  used = 15;
+  if (!agree(coarse, fine)) {
+    for (int k = 1; k <= kNodes; k += 2) eval(k);
+    coarse = fine;
+    fine = rule(1);
+    used = 31;
+    if (!agree(coarse, fine)) return false;
+  }
+  if (!(fine.p > 1e-280) || !std::isfinite(fine.p)) return false;
+  out = fine;
+  return true;
+}
+
+// Adaptive path: theta in [-pi/2, pi/2], x = R sin(theta) along the major axis, chord half
+// length c = R cos(theta); every integrand is exp(log-scaled part - shift) times a bounded
+// factor, so Pc from 1 down to far below the double range keeps its relative accuracy. Globally
+// adaptive 21-point Kronrod on all four integrands at once, bisecting the piece with the largest
+// error (measured against P for P, |J| + P for each J) until the total is below 1e-12.
+struct AdaptiveIntegrand {
+  double zc, xc, sz, sx, r;
+  double shift = 0;
+  double log_common(double theta, double& zx, double& m, double& d) const {
+    const double c = r * std::cos(theta);
+    if (!(c > 0)) return -kInf;
+    zx = (r * std::sin(theta) - xc) / sx;
+    m = -zc / sz;
+    d = c / sz;
+    return std::log(c) - 0.5 * zx * zx - std::log(sx) - kLogSqrt2Pi;
+  }
+  double log_p(double theta) const {  // log of the P integrand (for the scale)
+    double zx, m, d;
+    const double l = log_common(theta, zx, m, d);
+    if (!std::isfinite(l)) return l;
+    const double mu = std::fabs(m);
+    return l + log_normal_interval(mu - d, mu + d);
+  }
+  Moments operator()(double theta) const {
+    double zx = 0, m = 0, d = 0;
+    const double l = log_common(theta, zx, m, d);
+    Moments v;
+    if (!std::isfinite(l)) return v;
+    const double mu = std::fabs(m);
+    const double p = std::exp(l - shift + log_normal_interval(mu - d, mu + d));
+    const ChordMoments cm = chord_moments(m, d);
+    const double phi = std::exp(l - shift + cm.base_exponent - kLogSqrt2Pi);
+    v.p = p;
+    v.jxx = (zx * zx - 1.0) * p;
+    v.jzz = phi * cm.i2_over_phi;
+    v.jxz = zx * phi * cm.i1_over_phi;
+    return v;
+  }
+};
+
+struct Piece {
+  double a, b;
+  Moments value, error;
+  double weight;  // the error that drives bisection (set after the scale is known)
+  bool operator<(const Piece& o) const { return weight < o.weight; }
+};
+
+Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, double& shift,
+                         int& used) {
+  AdaptiveIntegrand g{zc, xc, sz, sx, r};
+  // Breakpoints where the integrand's features are (as pc_foster's adaptive path): the major-axis
+  // Gaussian's peak and +-1, 3, 8 sigma; the chord's edges passing the minor-axis mean +-2, 6
+  // sigma (where the erf and the phi terms are near steps); the end and side peaks of a mean
+  // outside the disk.
+  const double lo = -0.5 * kPi, hi = 0.5 * kPi;
+  double pts[48];
+  int n = 0;
+  pts[n++] = lo;
+  pts[n++] = hi;
+  for (const double k : {-8.0, -3.0, -1.0, 0.0, 1.0, 3.0, 8.0}) {
+    const double u = (xc + k * sx) / r;
+    if (u > -1 && u < 1) pts[n++] = std::asin(u);
+  }
+  for (const double k : {-6.0, -2.0, 0.0, 2.0, 6.0}) {
+    const double c = (std::fabs(zc) + k * sz) / r;
+    if (c > 0 && c < 1) {
+      pts[n++] = std::acos(c);
+      pts[n++] = -std::acos(c);
+    }
+  }
+  if (std::fabs(xc) > r - 3 * sx) {
+    const double w = std::min(0.3, sx / std::sqrt(r * std::max(sx, std::fabs(xc) - r + sx)));
+    const double end = xc >= 0 ? hi : lo, dir = xc >= 0 ? -1.0 : 1.0;
+    for (const double k : {1.0, 4.0, 16.0}) pts[n++] = end + dir * k * w;
+  }
+  if (std::fabs(zc) > r - 3 * sz) {
+    const double wz = std::min(0.3, sz / std::sqrt(r * std::max(sz, std::fabs(zc) - r + sz)));
+    for (const double k : {1.0, 4.0}) {
+      pts[n++] = k * wz;
+      pts[n++] = -k * wz;
+    }
+  }
+  for (int i = 0; i < n; ++i) pts[i] = std::clamp(pts[i], lo, hi);
+  std::sort(pts, pts + n);
+  n = static_cast<int>(
+      std::unique(pts, pts + n, [](double a, double b) { return std::fabs(a - b) < 1e-13; }) -
+      pts);
+  double best = -kInf;
+  for (int i = 0; i + 1 < n; ++i) {
+    best = std::max({best, g.log_p(pts[i]), g.log_p(0.5 * (pts[i] + pts[i + 1]))});
+  }
+  best = std::max(best, g.log_p(pts[n - 1]));
+  shift = best;
+  used = 0;
+  if (!std::isfinite(best)) return Moments{kNan, kNan, kNan, kNan};
+  g.shift = best;
+
+  using Kronrod = boost::math::quadrature::gauss_kronrod<double, 21>;
+  using Gauss = boost::math::quadrature::gauss<double, 10>;
+  const auto& xk = Kronrod::abscissa();
+  const auto& wk = Kronrod::weights();
+  const auto& wg = Gauss::weights();
+  // One 21-point Kronrod rule per piece, with QUADPACK's error scaling per component.
+  auto eval = [&](double a, double b) {
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    std::array<Moments, 21> fv;
+    fv[0] = g(c);
+    for (size_t j = 1; j < xk.size(); ++j) {
+      fv[2 * j - 1] = g(c - h * xk[j]);
+      fv[2 * j] = g(c + h * xk[j]);
+    }
+    used += 21;
+    Piece pc{a, b, {}, {}, 0};
+    auto component = [&](auto get, double& value, double& error) {
+      double resk = wk[0] * get(fv[0]), resg = 0, resabs = 0;
+      for (size_t j = 1; j < xk.size(); ++j) {
+        const double s = get(fv[2 * j - 1]) + get(fv[2 * j]);
+        resk += wk[j] * s;
+        if (j % 2 == 1) resg += wg[(j - 1) / 2] * s;
+      }
+      const double mean = 0.5 * resk;
+      double resasc = wk[0] * std::fabs(get(fv[0]) - mean);
+      for (size_t j = 1; j < xk.size(); ++j) {
+        resasc += wk[j] * (std::fabs(get(fv[2 * j - 1]) - mean) + std::fabs(get(fv[2 * j]) - mean));
+        resabs += wk[j] * (std::fabs(get(fv[2 * j - 1])) + std::fabs(get(fv[2 * j])));
+      }
+      (void)resabs;
+      resk *= h;
+      resg *= h;
+      resasc *= h;
+      double err = std::fabs(resk - resg);
+      if (resasc != 0 && err != 0) err = resasc * std::min(1.0, std::pow(200 * err / resasc, 1.5));
+      if (!std::isfinite(err)) err = std::fabs(resk);
+      // Rounding floor of one rule: the integrand values carry ~eps (1 + |shift|) relative error.
+      value = resk;
+      error = std::max(err, 50 * std::numeric_limits<double>::epsilon() * std::fabs(resk));
+    };
+    component([](const Moments& m) { return m.p; }, pc.value.p, pc.error.p);
+    component([](const Moments& m) { return m.jxx; }, pc.value.jxx, pc.error.jxx);
+    component([](const Moments& m) { return m.jzz; }, pc.value.jzz, pc.error.jzz);
+    component([](const Moments& m) { return m.jxz; }, pc.value.jxz, pc.error.jxz);
+    return pc;
+  };
+  std::vector<Piece> pieces;
+  Moments total;
+  for (int i = 0; i + 1 < n; ++i) {
+    if (!(pts[i + 1] > pts[i])) continue;
+    pieces.push_back(eval(pts[i], pts[i + 1]));
+    total.p += pieces.back().value.p;
+  }
+  // The scale against which every error is measured: P (the J's enter d ln Pc divided by P).
+  auto weight = [&](const Piece& p, double scale) {
+    return std::max({p.error.p, p.error.jxx, p.error.jzz, p.error.jxz}) / scale;
+  };
+  const double noise = std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(best));
+  const double tol = std::max(1e-12, 100 * noise);
+  std::priority_queue<Piece> queue;
+  double err_sum = 0;
+  for (Piece& p : pieces) {
+    p.weight = weight(p, total.p);
+    err_sum += p.weight;
+    queue.push(p);
+  }
+  int count = static_cast<int>(queue.size());
+  while (!queue.empty() && err_sum > tol && count < 400) {
+    const Piece worst = queue.top();
+    const double mid = 0.5 * (worst.a + worst.b);
+    if (!(mid > worst.a && mid < worst.b)) break;
+    queue.pop();
+    Piece left = eval(worst.a, mid), right = eval(mid, worst.b);
+    left.weight = weight(left, total.p);
+    right.weight = weight(right, total.p);
+    err_sum += left.weight + right.weight - worst.weight;
+    queue.push(left);
+    queue.push(right);
+    ++count;
+  }
+  Moments sum;
+  while (!queue.empty()) {
+    const Piece& p = queue.top();
+    sum.p += p.value.p;
+    sum.jxx += p.value.jxx;
+    sum.jzz += p.value.jzz;
+    sum.jxz += p.value.jxz;
+    queue.pop();
+  }
+  return sum;
+}
+
+}  // namespace
+
+PcGradient pc_gradient(const Vector2d& miss, const Matrix2d& cov, double hbr) {
+  PcGradient out;
+  if (std::isnan(hbr) || !miss.allFinite() || !cov.allFinite()) {
+    out.pc = out.log_pc = kNan;
+    out.dlnpc_dcov.setConstant(kNan);
+    return out;
+  }
+  if (!(hbr > 0)) {  // no area, no collision (CARA sets a negative HBR to 0)
+    out.pc = 0;
+    out.log_pc = -kInf;
+    return out;
+  }
+  if (std::isinf(hbr)) {
+    out.pc = 1;
+    return out;
+  }
+  const Principal pa = principal_axes(cov, hbr);
+  if (pa.zero) {  // both objects exactly known: the hard-body limit
+    const double d = miss.norm();
+    out.pc = d < hbr ? 1.0 : (d == hbr ? 0.5 : 0.0);
+    out.log_pc = std::log(out.pc);
+    return out;
+  }
+  if (!pa.usable) {
+    out.pc = out.log_pc = kNan;
+    out.dlnpc_dcov.setConstant(kNan);
+    return out;
+  }
+  out.repaired = pa.repaired;
+  const double zc = pa.ez.dot(miss), xc = pa.ex.dot(miss);
+  Moments mo;
+  int used = 0;
+  double shift = 0;
+  if (moments_fast(zc, xc, pa.sz, pa.sx, hbr, mo, used)) {
+    out.fast = true;
+    out.pc = std::min(mo.p, 1.0);
+    out.log_pc = std::log(out.pc);
+  } else {
+    mo = moments_adaptive(zc, xc, pa.sz, pa.sx, hbr, shift, used);
+    out.log_pc = std::min(shift + std::log(mo.p), 0.0);
+    out.pc = std::exp(out.log_pc);
+  }
+  out.nodes = used;
+  if (!(mo.p > 0) || !std::isfinite(mo.p)) {
+    out.dlnpc_dcov.setConstant(mo.p == 0 ? 0.0 : kNan);
+    return out;
+  }
+  // G in principal axes: G'_ij = J_ij / (2 s_i s_j P), then rotated back, G = E G' E'.
+  const double gzz = mo.jzz / (2 * pa.sz * pa.sz * mo.p);
+  const double gxx = mo.jxx / (2 * pa.sx * pa.sx * mo.p);
+  const double gxz = mo.jxz / (2 * pa.sz * pa.sx * mo.p);
+  Matrix2d e;
+  e.col(0) = pa.ez;
+  e.col(1) = pa.ex;
+  Matrix2d gp;
+  gp << gzz, gxz, gxz, gxx;
+  out.dlnpc_dcov = e * gp * e.transpose();
+  return out;
+}
+
+}  // namespace apsis::compute

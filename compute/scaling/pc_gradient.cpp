@@ -324,10 +324,17 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
     if (!(pts[i + 1] > pts[i])) continue;
     pieces.push_back(eval(pts[i], pts[i + 1]));
     total.p += pieces.back().value.p;
+    total.jxx += pieces.back().value.jxx;
+    total.jzz += pieces.back().value.jzz;
+    total.jxz += pieces.back().value.jxz;
   }
-  // The scale against which every error is measured: P (the J's enter d ln Pc divided by P).
-  auto weight = [&](const Piece& p, double scale) {
-    return std::max({p.error.p, p.error.jxx, p.error.jzz, p.error.jxz}) / scale;
+  // Every error relative to the size that matters: P for P, |J| + P for a J (the J's enter
+  // d ln Pc divided by P; far in the tails |J| >> P, and J's relative accuracy is what is
+  // reachable there).
+  const double sp = total.p, sxx = std::fabs(total.jxx) + sp, szz = std::fabs(total.jzz) + sp,
+               sxz = std::fabs(total.jxz) + sp;
+  auto weight = [&](const Piece& p, double) {
+    return std::max({p.error.p / sp, p.error.jxx / sxx, p.error.jzz / szz, p.error.jxz / sxz});
   };
   const double noise = std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(best));
   const double tol = std::max(1e-12, 100 * noise);

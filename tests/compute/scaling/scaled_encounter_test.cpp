@@ -185,10 +185,11 @@ TEST(ScaledPc, AnisotropicScipyOracle) {
 
 TEST(ScaledPc, NominalEqualsFosterOfTheEncounterPlane) {
   // Pc(1, 1) from separate projections is pc_foster of make_encounter's plane: a real CDM event
-  // (CARA's 53-case set, first case) and the frames agree (rel 1e-12).
+  // (CARA's 53-case set) and the frames agree, to the rounding of the projection.
   APSIS_REQUIRE_SHARED();
   const auto cases = test::load_json(test::shared_dir() / "reference/pc_cara.json");
   int n = 0;
+  double worst = 0;
   for (const auto& c : cases) {
     if (c["group"] != "cara_pcmethod_53") continue;
     ScaledEncounter se;
@@ -203,12 +204,22 @@ TEST(ScaledPc, NominalEqualsFosterOfTheEncounterPlane) {
     }
     const double ref = pc_foster(enc.plane, c["hbr"]).pc;
     if (!(ref > 1e-300)) continue;
-    EXPECT_LT(rel(scaled_pc(se, 1, 1).pc, ref), 1e-12) << c["name"];
-    EXPECT_LT(rel(scaled_pc_point(se, 1, 1).pc, ref), 1e-9) << c["name"];
+    // Projecting Cp and Cs apart and summing differs from projecting Cp + Cs by rounding,
+    // eps |C| absolute [m^2]; on the minor eigenvalue that moves ln Pc by about
+    // (1 + m^2) eps |C| / lambda_min, which reaches 1e-8 for the elongated 43613 events: the
+    // tolerance is ten times that bound (and 1e-12 where it is smaller).
+    const double c_norm = test::mat3(c["C1"]).norm() + test::mat3(c["C2"]).norm();
+    const double lmin = enc.cov_plane_used.eigenvalues().real().minCoeff();
+    const double m2 = enc.mahalanobis * enc.mahalanobis;
+    const double tol = 1e-12 + 10 * (1 + m2) * 2.2e-16 * c_norm / lmin;
+    EXPECT_LT(rel(scaled_pc(se, 1, 1).pc, ref), tol) << c["name"];
+    EXPECT_LT(rel(scaled_pc_point(se, 1, 1).pc, ref), tol + 1e-9) << c["name"];
+    worst = std::max(worst, rel(scaled_pc(se, 1, 1).pc, ref) / tol);
     EXPECT_LT((se.miss - enc.plane.miss).norm(), 1e-9 * enc.plane.miss.norm() + 1e-9);
     ++n;
   }
   EXPECT_GT(n, 40);
+  std::printf("nominal vs pc_foster of make_encounter: worst error / tolerance %.2f\n", worst);
 }
 
 TEST(ScaledPc, EdgeCasesAndBadInput) {

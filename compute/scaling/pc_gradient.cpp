@@ -38,7 +38,9 @@ Principal principal_axes(const Matrix2d& cov, double hbr) {
     p.zero = true;
     return p;
   }
-  const double mean = 0.5 * (a + c), h = 0.5 * (a - c), r = std::hypot(h, b);
+  // sqrt, not hypot (a third of the decomposition's cost): h^2 + b^2 of covariances [m^4] cannot
+  // overflow.
+  const double mean = 0.5 * (a + c), h = 0.5 * (a - c), r = std::sqrt(h * h + b * b);
   const double lmax = mean + r;
   double lmin = mean - r;
   const double det = a * c - b * b;
@@ -79,14 +81,31 @@ struct ChordMoments {
 
 inline ChordMoments chord_moments(double m, double d) {
   const double mu = std::fabs(m);
-  const double e = std::expm1(-2.0 * mu * d);
+  // exp(-40) = 4e-18 is below half an ulp of 1: expm1 is -1 to double precision. expm1 is only
+  // needed where exp(-x) - 1 cancels (x < 1/2: at most 1.5 eps there otherwise); exp is the
+  // cheaper call (a sixth of a map's time went to expm1).
+  const double x = 2.0 * mu * d;
+  const double e = x > 40 ? -1.0 : (x < 0.5 ? std::expm1(-x) : std::exp(-x) - 1.0);
   const double s = m < 0 ? -1.0 : 1.0;
   const double q = mu - d;
   return {s * -e, -2.0 * d - (mu + d) * e, -0.5 * q * q};
 }
 
-// Gauss-Chebyshev nodes of the second kind, cos(k pi / 32), k = 1..31 (nested rules 7/15/31).
-constexpr int kNodes = 31;
+// I0 = Phi(mu + d) - Phi(mu - d), mu, d >= 0, as erf_difference does (erfc on the far side, no
+// cancellation), skipping the term that cannot change the result: erfc(a) against erfc(b) when
+// a^2 - b^2 = 2 mu d > 40 (their ratio is below exp(-40) = 4e-18), erf(a) = 1 for a >= 6
+// (erfc(6) = 2e-17). The chord's far end is beyond those bounds at most nodes of a map, and one
+// erfc is a third of a node's cost.
+inline double chord_probability(double mu, double d) {
+  const double a = (mu + d) * kInvSqrt2, b = (mu - d) * kInvSqrt2;
+  if (b >= 0) return 0.5 * (2.0 * mu * d > 40 ? std::erfc(b) : std::erfc(b) - std::erfc(a));
+  return 0.5 * ((a >= 6 ? 1.0 : std::erf(a)) + std::erf(-b));
+}
+
+// Gauss-Chebyshev nodes of the second kind, cos(k pi / 128), k = 1..127: the nested rules
+// 7/15/31/63/127 (stride 16, 8, 4, 2, 1) reuse every node of the rule before.
+constexpr int kNodes = 127;
+constexpr double kJTol = 1e-7;
 const std::array<std::pair<double, double>, kNodes + 1>& gc_nodes() {
   static const auto nodes = [] {
     std::array<std::pair<double, double>, kNodes + 1> t{};
@@ -120,29 +139,44 @@ bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments&
   if (std::max(0.0, X - r) / sx > 30) return false;
 
   const auto& nodes = gc_nodes();
-  std::array<Moments, kNodes + 1> f{};
+  // Node values, left uninitialised on purpose: only the nodes evaluated are ever summed, and
+  // zeroing 4 kB per call would cost a fifth of a typical call.
+  double fp[kNodes + 1], fxx[kNodes + 1], fzz[kNodes + 1], fxz[kNodes + 1];
   const double inv_sx = 1.0 / sx, inv_sz = 1.0 / sz, m = -zc * inv_sz;
+  // Nodes k and 128 - k sit at t = +-cos(k pi / 128) with the same y = sin(k pi / 128): the same
+  // chord, so its probability and moments (the costly erfc, exp, expm1) serve both; only the
+  // outer Gaussian differs. Nested rules add nodes in such pairs (k = 64, t = 0, is alone).
+  const double mu = std::fabs(m);
   auto eval = [&](int k) {
-    const double zx = (r * nodes[k].first - xc) * inv_sx;
     const double y = nodes[k].second;
     const double d = r * y * inv_sz;
-    const double w = y * std::exp(-0.5 * zx * zx);  // GC weight's y times the outer Gaussian
-    const double mu = std::fabs(m);
-    const double i0 = 0.5 * erf_difference((mu + d) * kInvSqrt2, (mu - d) * kInvSqrt2);
+    const double i0 = chord_probability(mu, d);
     const ChordMoments cm = chord_moments(m, d);
     const double phi = std::exp(cm.base_exponent) * kInvSqrt2Pi;
-    f[k].p = w * i0;
-    f[k].jxx = w * (zx * zx - 1.0) * i0;
-    f[k].jzz = w * phi * cm.i2_over_phi;
-    f[k].jxz = w * zx * phi * cm.i1_over_phi;
+    const double c2 = phi * cm.i2_over_phi, c1 = phi * cm.i1_over_phi;
+    // Outer Gaussian at zx = (+-R t - xc) / sx: exp(-(b^2 + a^2)/2) exp(-+ab), a = R t / sx,
+    // b = xc / sx: one exp and one division for the pair instead of two exps. |ab| <= 136 in the
+    // trust region (|X| - R <= 30 sx, R <= 4 sx), so neither factor overflows.
+    const double ta = r * nodes[k].first * inv_sx, tb = xc * inv_sx;
+    const double common = std::exp(-0.5 * (ta * ta + tb * tb));
+    const double f = std::exp(ta * tb);
+    auto store = [&](int j, double zx, double g) {
+      const double w = y * g;  // GC weight's y times the outer Gaussian
+      fp[j] = w * i0;
+      fxx[j] = w * (zx * zx - 1.0) * i0;
+      fzz[j] = w * c2;
+      fxz[j] = w * zx * c1;
+    };
+    store(k, ta - tb, common * f);
+    if (k != (kNodes + 1) / 2) store(kNodes + 1 - k, -ta - tb, common / f);
   };
   auto rule = [&](int stride) {
     Moments s;
     for (int k = stride; k <= kNodes; k += stride) {
-      s.p += f[k].p;
-      s.jxx += f[k].jxx;
-      s.jzz += f[k].jzz;
-      s.jxz += f[k].jxz;
+      s.p += fp[k];
+      s.jxx += fxx[k];
+      s.jzz += fzz[k];
+      s.jxz += fxz[k];
     }
     const double wgt = kPi / (kNodes + 1) * stride * r * inv_sx * kInvSqrt2Pi;
     s.p *= wgt;
@@ -151,25 +185,33 @@ bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments&
     s.jxz *= wgt;
     return s;
   };
+  // Pc as pc_foster (successive rules within 1e-7: the finer ~1e-14 off); the weighted integrals
+  // within kJTol of |J| + P, which leaves d ln Pc / d ln K ~kJTol^2 off on the same argument.
   auto agree = [](const Moments& a, const Moments& b) {
-    const double tol = 1e-7;
     const double p = std::fabs(b.p);
-    return std::fabs(a.p - b.p) <= tol * p && std::fabs(a.jxx - b.jxx) <= tol * (std::fabs(b.jxx) + p) &&
-           std::fabs(a.jzz - b.jzz) <= tol * (std::fabs(b.jzz) + p) &&
-           std::fabs(a.jxz - b.jxz) <= tol * (std::fabs(b.jxz) + p);
+    return std::fabs(a.p - b.p) <= 1e-7 * p &&
+           std::fabs(a.jxx - b.jxx) <= kJTol * (std::fabs(b.jxx) + p) &&
+           std::fabs(a.jzz - b.jzz) <= kJTol * (std::fabs(b.jzz) + p) &&
+           std::fabs(a.jxz - b.jxz) <= kJTol * (std::fabs(b.jxz) + p);
   };
-  for (int k = 4; k <= kNodes; k += 4) eval(k);
-  Moments coarse = rule(4);
-  for (int k = 2; k <= kNodes; k += 4) eval(k);
-  Moments fine = rule(2);
-  used = 15;
-  if (!agree(coarse, fine)) {
-    for (int k = 1; k <= kNodes; k += 2) eval(k);
+  // 7 nodes, then 15, 31, 63 and 127 until two successive rules agree. pc_foster stops at 31:
+  // the weighted integrals (z^2 - 1 weights) converge later than Pc itself, and a 63- or
+  // 127-node rule costs 1.5-3 us where the adaptive path costs ~100 us.
+  for (int k = 16; k <= (kNodes + 1) / 2; k += 16) eval(k);
+  Moments coarse = rule(16), fine = coarse;
+  used = 7;
+  bool ok = false;
+  for (int stride = 8; stride >= 1; stride /= 2) {
+    for (int k = stride; k < (kNodes + 1) / 2; k += 2 * stride) eval(k);
     coarse = fine;
-    fine = rule(1);
-    used = 31;
-    if (!agree(coarse, fine)) return false;
+    fine = rule(stride);
+    used = 2 * used + 1;
+    if (agree(coarse, fine)) {
+      ok = true;
+      break;
+    }
   }
+  if (!ok) return false;
   if (!(fine.p > 1e-280) || !std::isfinite(fine.p)) return false;
   out = fine;
   return true;

@@ -28,8 +28,8 @@ ScaledEncounter default_event() {
   static const ScaledEncounter e = [] {
     CdmReadOptions ro;
     ro.lenient_units = true;
-    const Cdm cdm =
-        read_cdm_file((std::filesystem::path(APSIS_SOURCE_DIR) / "data/events/default.cdm").string(), ro);
+    const Cdm cdm = read_cdm_file(
+        (std::filesystem::path(APSIS_SOURCE_DIR) / "data/events/default.cdm").string(), ro);
     ConjunctionOptions co;
     if (!cdm.hbr_comment_m) co.hbr_m = 10.0;
     return make_scaled_encounter(conjunction_from_cdm(cdm, co));
@@ -50,9 +50,9 @@ void BM_MapGrid(benchmark::State& state) {
     benchmark::DoNotOptimize(m.pc.data());
   }
   state.counters["adaptive_nodes"] = m.adaptive_nodes;
-  state.counters["ns_per_node"] = benchmark::Counter(
-      static_cast<double>(n) * n, benchmark::Counter::kIsIterationInvariantRate |
-                                      benchmark::Counter::kInvert);
+  state.counters["ns_per_node"] =
+      benchmark::Counter(static_cast<double>(n) * n, benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 
 void BM_FosterBaseline(benchmark::State& state) {
@@ -66,9 +66,9 @@ void BM_FosterBaseline(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["ns_per_node"] = benchmark::Counter(
-      static_cast<double>(n) * n, benchmark::Counter::kIsIterationInvariantRate |
-                                      benchmark::Counter::kInvert);
+  state.counters["ns_per_node"] =
+      benchmark::Counter(static_cast<double>(n) * n, benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 
 void BM_MapFull(benchmark::State& state) {
@@ -87,7 +87,11 @@ void BM_MapFull(benchmark::State& state) {
 // Arguments: (encounter: 0 case A, 1 default event; grid side).
 BENCHMARK(BM_MapGrid)->Args({0, 256})->Args({1, 256})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FosterBaseline)->Args({0, 256})->Args({1, 256})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MapFull)->Args({0, 81})->Args({1, 81})->Args({0, 256})->Args({1, 256})
+BENCHMARK(BM_MapFull)
+    ->Args({0, 81})
+    ->Args({1, 81})
+    ->Args({0, 256})
+    ->Args({1, 256})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

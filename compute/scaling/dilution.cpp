@@ -36,8 +36,8 @@ DilutionSweep pc_dilution(const ScaledEncounter& enc, DilutionScaling scaling,
   if (!(o.sf_init_lo > 0) || !(o.sf_init_hi > o.sf_init_lo)) {
     throw InputError("dilution: the initial sigma-factor range needs 0 < lo < hi");
   }
-  if (o.dlog10_levels.empty() ||
-      std::any_of(o.dlog10_levels.begin(), o.dlog10_levels.end(), [](double d) { return !(d > 0); })) {
+  if (o.dlog10_levels.empty() || std::any_of(o.dlog10_levels.begin(), o.dlog10_levels.end(),
+                                             [](double d) { return !(d > 0); })) {
     throw InputError("dilution: the log10 spacing levels must be > 0");
   }
   DilutionSweep out;
@@ -84,8 +84,8 @@ DilutionSweep pc_dilution(const ScaledEncounter& enc, DilutionScaling scaling,
   // Robust region: Pc falls when Sf drops below 1 (exact derivative sign, see the header).
   if (o.stop_if_robust) {
     const ScaledPcPoint p = scaled_pc_point(enc, 1, 1);
-    const double slope = both ? p.g_p + p.g_s
-                              : (scaling == DilutionScaling::primary ? p.g_p : p.g_s);
+    const double slope =
+        both ? p.g_p + p.g_s : (scaling == DilutionScaling::primary ? p.g_p : p.g_s);
     if (slope > 0) {
       out.pc_max = out.pc_one;
       out.sf = {1.0};
@@ -115,13 +115,15 @@ DilutionSweep pc_dilution(const ScaledEncounter& enc, DilutionScaling scaling,
     for (const auto& [s, p] : buf) pc0 = std::max(pc0, p);
     const double red = pc0 / o.red_fact;
     std::vector<double> top;  // the Pc of the n largest Sf in the buffer
-    for (size_t i = buf.size() - std::min(buf.size(), static_cast<size_t>(n)); i < buf.size(); ++i) {
+    for (size_t i = buf.size() - std::min(buf.size(), static_cast<size_t>(n)); i < buf.size();
+         ++i) {
       top.push_back(buf[i].second);
     }
     if (pc0 == 0) {  // every Pc so far is 0: widen both ways
       lf1 -= kLog10Two;
       lf2 += kLog10Two;
-    } else if (buf.front().second > red && !is_constant({buf.front().second, pc_zero}, o.const_tol)) {
+    } else if (buf.front().second > red &&
+               !is_constant({buf.front().second, pc_zero}, o.const_tol)) {
       lf2 = std::log10(buf.front().first) - dlf;  // extend below
       lf1 = lf2 - kLog10Two;
     } else if (buf.back().second > red && !is_constant(top, o.const_tol)) {
@@ -196,9 +198,9 @@ DilutionMaxPc dilution_max_pc(const ScaledEncounter& enc, const std::string& mod
   } else if (mode == "secondary") {
     s = DilutionScaling::secondary, code = 1;
   } else {
-    throw InputError("", 0, "PriSecScaling",
-                     "dilution mode must be both, separate, primary or secondary, not '" + mode +
-                         "'");
+    throw InputError(
+        "", 0, "PriSecScaling",
+        "dilution mode must be both, separate, primary or secondary, not '" + mode + "'");
   }
   const DilutionSweep run = pc_dilution(enc, s, options);
   r.primary = r.secondary = run;

@@ -13,11 +13,11 @@ namespace apsis::compute {
 enum class DilutionScaling { both, primary, secondary };
 
 struct DilutionOptions {
-  double sf_init_lo = 0.5, sf_init_hi = 2.0;  // SfInit, the first sweep's range [-]
+  double sf_init_lo = 0.5, sf_init_hi = 2.0;               // SfInit, the first sweep's range [-]
   std::vector<double> dlog10_levels{0.02, 0.002, 0.0002};  // dLfLevel: spacing per level [-]
-  double red_fact = 1.1;    // RedFact: end points must fall below PcMax / RedFact (> 1) [-]
-  double const_tol = 1e-6;  // ConstTol: Pc "constant" at a bound (no point expanding) [-]
-  double dilut_tol = 1e-3;  // DilutTol: PcMax/PcOne must differ from 1 by more than this [-]
+  double red_fact = 1.1;       // RedFact: end points must fall below PcMax / RedFact (> 1) [-]
+  double const_tol = 1e-6;     // ConstTol: Pc "constant" at a bound (no point expanding) [-]
+  double dilut_tol = 1e-3;     // DilutTol: PcMax/PcOne must differ from 1 by more than this [-]
   double miss_hbr_tol = 1e-8;  // MissDist2HbrTol: |miss - HBR| below this x HBR means equal [-]
   int iter_max = 100;          // itermax
   bool stop_if_robust = true;  // StopCalcIfRobust: not diluted when Pc falls as Sf drops below 1
@@ -50,10 +50,10 @@ DilutionSweep pc_dilution(const ScaledEncounter& enc, DilutionScaling scaling,
 // secondary and reports the larger diluted maximum; "primary"/"secondary" one of them.
 struct DilutionMaxPc {
   std::string mode = "both";
-  int code = 0;          // 0, 1, 10, 11
-  double pc_max = 0;     // PcMax when diluted, else the nominal Pc (CARA's rule) [-]
-  double sf_max = 1;     // the sigma factor of pc_max (1 when not diluted) [-]
-  double pc_one = 0;     // nominal Pc [-]
+  int code = 0;                      // 0, 1, 10, 11
+  double pc_max = 0;                 // PcMax when diluted, else the nominal Pc (CARA's rule) [-]
+  double sf_max = 1;                 // the sigma factor of pc_max (1 when not diluted) [-]
+  double pc_one = 0;                 // nominal Pc [-]
   DilutionSweep primary, secondary;  // the runs (both the same run for the one-run modes)
 };
 // mode: "both", "separate", "primary" or "secondary"; anything else throws InputError.

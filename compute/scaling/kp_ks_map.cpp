@@ -47,8 +47,8 @@ KpKsPoint refine_in_box(const ScaledEncounter& enc, const RealisticBox& b, KpKsP
       const double lo = along_kp ? b.kp_lo : b.ks_lo, hi = along_kp ? b.kp_hi : b.ks_hi;
       if (!(hi > lo)) continue;
       const Matrix2d a_scaled = along_kp ? enc.cov_primary : enc.cov_secondary;
-      const Matrix2d a_fixed =
-          along_kp ? Matrix2d(p.ks * p.ks * enc.cov_secondary) : Matrix2d(p.kp * p.kp * enc.cov_primary);
+      const Matrix2d a_fixed = along_kp ? Matrix2d(p.ks * p.ks * enc.cov_secondary)
+                                        : Matrix2d(p.kp * p.kp * enc.cov_primary);
       const ScaleMaximum m =
           sign > 0 ? maximize_over_scale(enc.miss, a_scaled, a_fixed, enc.hbr, lo, hi, 9)
                    : minimize_over_scale(enc.miss, a_scaled, a_fixed, enc.hbr, lo, hi, 9);
@@ -94,16 +94,19 @@ nlohmann::json max_json(const ScaleMaximum& m) {
 }
 
 nlohmann::json sweep_json(const DilutionSweep& s) {
-  return {{"pc_one", s.pc_one},        {"diluted", s.diluted},       {"pc_max", number(s.pc_max)},
-          {"sf_max", number(s.sf_max)}, {"converged", s.converged},   {"iterations", s.iterations},
-          {"sf", s.sf},                {"pc", s.pc}};
+  return {{"pc_one", s.pc_one},
+          {"diluted", s.diluted},
+          {"pc_max", number(s.pc_max)},
+          {"sf_max", number(s.sf_max)},
+          {"converged", s.converged},
+          {"iterations", s.iterations},
+          {"sf", s.sf},
+          {"pc", s.pc}};
 }
 
 const char* spacing_name(AxisSpacing s) { return s == AxisSpacing::log ? "log" : "linear"; }
 
-nlohmann::json matrix_json(const Matrix2d& m) {
-  return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};
-}
+nlohmann::json matrix_json(const Matrix2d& m) { return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}; }
 
 }  // namespace
 
@@ -143,7 +146,8 @@ void fill_kp_ks_grid(const ScaledEncounter& enc, KpKsMap& map) {
       const double gs = 2 * g.dlnpc_dcov.cwiseProduct(as).sum();
       map.g_p[i] = gp;
       map.g_s[i] = gs;
-      map.flags[i] = static_cast<uint8_t>((gp < 0 ? 1 : 0) | (gs < 0 ? 2 : 0) | (gp + gs < 0 ? 4 : 0));
+      map.flags[i] =
+          static_cast<uint8_t>((gp < 0 ? 1 : 0) | (gs < 0 ? 2 : 0) | (gp + gs < 0 ? 4 : 0));
       if (!g.fast) ++map.adaptive_nodes;
     }
   }
@@ -161,7 +165,8 @@ BoxSummary summarize_box(const ScaledEncounter& enc, const RealisticBox& b, Axis
   for (int i = 0; i < kSub; ++i) {
     const double ks = b.ks_hi > b.ks_lo ? axis_value(b.ks_lo, b.ks_hi, i, kSub, spacing) : b.ks_lo;
     for (int j = 0; j < kSub; ++j) {
-      const double kp = b.kp_hi > b.kp_lo ? axis_value(b.kp_lo, b.kp_hi, j, kSub, spacing) : b.kp_lo;
+      const double kp =
+          b.kp_hi > b.kp_lo ? axis_value(b.kp_lo, b.kp_hi, j, kSub, spacing) : b.kp_lo;
       const double v = pc_of(enc, kp, ks);
       if (v > best.pc) best = {kp, ks, v};
       if (v < worst.pc) worst = {kp, ks, v};
@@ -196,8 +201,8 @@ BoxSummary summarize_box(const ScaledEncounter& enc, const RealisticBox& b, Axis
                                      Matrix2d::Zero(), enc.hbr, dlo, dhi);
   }
   if (b.ks_lo <= 1 && 1 <= b.ks_hi) {
-    s.primary = maximize_over_scale(enc.miss, enc.cov_primary, enc.cov_secondary, enc.hbr,
-                                    b.kp_lo, b.kp_hi);
+    s.primary = maximize_over_scale(enc.miss, enc.cov_primary, enc.cov_secondary, enc.hbr, b.kp_lo,
+                                    b.kp_hi);
   }
   if (b.kp_lo <= 1 && 1 <= b.kp_hi) {
     s.secondary = maximize_over_scale(enc.miss, enc.cov_secondary, enc.cov_primary, enc.hbr,

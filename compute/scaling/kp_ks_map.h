@@ -49,7 +49,7 @@ struct KpKsPoint {
 
 struct BoxSummary {
   RealisticBox box;
-  KpKsPoint max, min;     // max and min of Pc over B, refined beyond the grid [-]
+  KpKsPoint max, min;  // max and min of Pc over B, refined beyond the grid [-]
   // Fractions of B's area (measured in the map's spacing: log K for log axes) where the flags
   // hold, by the midpoint rule on box_cells x box_cells cells [-].
   double fraction_d1p = 0, fraction_d1s = 0, fraction_d2 = 0;
@@ -80,7 +80,7 @@ struct KpKsMap {
 
   ScaledPcPoint nominal;  // (1, 1): pc, g_p, g_s, d1p, d1s, d2
   double threshold = 1e-4;
-  double factor_lo = 1e-3, factor_hi = 1e3;  // range of the one-factor maxima [-]
+  double factor_lo = 1e-3, factor_hi = 1e3;   // range of the one-factor maxima [-]
   ScaleMaximum combined, primary, secondary;  // one-factor maxima over [factor_lo, factor_hi]
   DilutionMaxPc d3;
   std::optional<BoxSummary> box;

@@ -130,8 +130,7 @@ struct Moments {
 // 30 sigma, minor sigma > R/10 so the chord is no step). Accepts when two successive rules agree
 // to 1e-7 on P and on every J (relative to |J| + P, the size that matters for d ln Pc): the
 // finer rule is then ~1e-13 off (its error is about the square of the coarser one's).
-bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments& out,
-                  int& used) {
+bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments& out, int& used) {
   const double X = std::fabs(xc);
   if (!(sz > 0.1 * r) || sx < 0.25 * r) return false;
   const double xlo = X - r, xhi = X + r;
@@ -302,8 +301,7 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
   for (int i = 0; i < n; ++i) pts[i] = std::clamp(pts[i], lo, hi);
   std::sort(pts, pts + n);
   n = static_cast<int>(
-      std::unique(pts, pts + n, [](double a, double b) { return std::fabs(a - b) < 1e-13; }) -
-      pts);
+      std::unique(pts, pts + n, [](double a, double b) { return std::fabs(a - b) < 1e-13; }) - pts);
   double best = -kInf;
   for (int i = 0; i + 1 < n; ++i) {
     best = std::max({best, g.log_p(pts[i]), g.log_p(0.5 * (pts[i] + pts[i + 1]))});

@@ -38,8 +38,8 @@ ScaledEncounter make_scaled_encounter(const Vector3d& r1, const Vector3d& v1, co
   // The axes and miss do not depend on the covariances: make_encounter with unit covariances
   // gives exactly its frame (and its checks on the states) even when the true ones are zero,
   // which make_encounter itself rejects.
-  const Encounter frame = make_encounter(r1, v1, Matrix3d::Identity(), r2, v2,
-                                         Matrix3d::Identity(), std::max(hbr, 1.0));
+  const Encounter frame = make_encounter(r1, v1, Matrix3d::Identity(), r2, v2, Matrix3d::Identity(),
+                                         std::max(hbr, 1.0));
   ScaledEncounter e;
   e.axes = frame.plane.axes;
   e.miss = frame.plane.miss;
@@ -53,10 +53,9 @@ ScaledEncounter make_scaled_encounter(const Vector3d& r1, const Vector3d& v1, co
 }
 
 ScaledEncounter make_scaled_encounter(const Conjunction& c) {
-  return make_scaled_encounter(c.primary.r_eci, c.primary.v_eci,
-                               c.primary.cov_eci.topLeftCorner<3, 3>(), c.secondary.r_eci,
-                               c.secondary.v_eci, c.secondary.cov_eci.topLeftCorner<3, 3>(),
-                               c.hbr_m);
+  return make_scaled_encounter(
+      c.primary.r_eci, c.primary.v_eci, c.primary.cov_eci.topLeftCorner<3, 3>(), c.secondary.r_eci,
+      c.secondary.v_eci, c.secondary.cov_eci.topLeftCorner<3, 3>(), c.hbr_m);
 }
 
 ScaledEncounter make_scaled_encounter(const Vector2d& miss, const Matrix2d& cov_primary,
@@ -143,9 +142,8 @@ struct ScaleLine {
 };
 
 // sign = +1 maximises ln Pc, -1 minimises it.
-ScaleMaximum optimize_scale(const Vector2d& miss, const Matrix2d& a_scaled,
-                            const Matrix2d& a_fixed, double hbr, double k_lo, double k_hi,
-                            int scan_points, double sign) {
+ScaleMaximum optimize_scale(const Vector2d& miss, const Matrix2d& a_scaled, const Matrix2d& a_fixed,
+                            double hbr, double k_lo, double k_hi, int scan_points, double sign) {
   if (!(k_lo > 0) || !(k_hi >= k_lo) || !std::isfinite(k_hi)) {
     throw InputError("a scale-factor range must satisfy 0 < k_lo <= k_hi < inf");
   }
@@ -154,9 +152,10 @@ ScaleMaximum optimize_scale(const Vector2d& miss, const Matrix2d& a_scaled,
   const double u_lo = std::log(k_lo), u_hi = std::log(k_hi);
   // A grid no coarser than 0.05 decade: a local maximum of ln Pc in ln K is wider than that
   // (ln Pc ~ -2 u - m^2 e^{-2u} / 2 near it has curvature ~4 per u^2).
-  const int n = u_hi == u_lo ? 1
-                             : std::max(scan_points,
-                                        static_cast<int>(std::ceil((u_hi - u_lo) / kLn10 / 0.05)) + 1);
+  const int n =
+      u_hi == u_lo
+          ? 1
+          : std::max(scan_points, static_cast<int>(std::ceil((u_hi - u_lo) / kLn10 / 0.05)) + 1);
   std::vector<double> u(n), v(n), s(n);
   for (int i = 0; i < n; ++i) {
     u[i] = n == 1 ? u_lo : u_lo + (u_hi - u_lo) * i / (n - 1);

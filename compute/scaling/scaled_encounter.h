@@ -13,11 +13,12 @@
 namespace apsis::compute {
 
 struct ScaledEncounter {
-  Vector2d miss = Vector2d::Zero();            // b, relative position on the plane [m]
-  Matrix2d cov_primary = Matrix2d::Zero();     // Ap = P Cp P' [m^2]
-  Matrix2d cov_secondary = Matrix2d::Zero();   // As = P Cs P' [m^2]
-  double hbr = 0;                              // combined hard-body radius R [m]
-  Eigen::Matrix<double, 2, 3> axes = Eigen::Matrix<double, 2, 3>::Zero();  // P: rows x, y (inertial)
+  Vector2d miss = Vector2d::Zero();           // b, relative position on the plane [m]
+  Matrix2d cov_primary = Matrix2d::Zero();    // Ap = P Cp P' [m^2]
+  Matrix2d cov_secondary = Matrix2d::Zero();  // As = P Cs P' [m^2]
+  double hbr = 0;                             // combined hard-body radius R [m]
+  Eigen::Matrix<double, 2, 3> axes =
+      Eigen::Matrix<double, 2, 3>::Zero();  // P: rows x, y (inertial)
   // The inertial 3x3 position covariances were exactly zero (CARA's edge cases of D3).
   bool primary_cov_zero = false, secondary_cov_zero = false;
 };
@@ -46,14 +47,14 @@ PcResult scaled_pc(const ScaledEncounter& enc, double kp, double ks);
 
 // Pc and its log-derivatives at one (Kp, Ks), from one quadrature pass (pc_gradient).
 struct ScaledPcPoint {
-  double kp = 1, ks = 1;          // sigma scale factors [-]
-  double pc = 0;                  // [-]
-  double log10_pc = 0;            // finite where pc underflows [-]
-  double g_p = 0, g_s = 0;        // d ln Pc / d ln Kp, d ln Pc / d ln Ks [-]
+  double kp = 1, ks = 1;            // sigma scale factors [-]
+  double pc = 0;                    // [-]
+  double log10_pc = 0;              // finite where pc underflows [-]
+  double g_p = 0, g_s = 0;          // d ln Pc / d ln Kp, d ln Pc / d ln Ks [-]
   double dpc_dkp = 0, dpc_dks = 0;  // dPc/dKp, dPc/dKs [-]
-  bool d1p = false;  // primary-diluted: g_p < 0 (spec 2.3 D1)
-  bool d1s = false;  // secondary-diluted: g_s < 0
-  bool d2 = false;   // combined-diluted: g_p + g_s < 0 (D2, a directional derivative)
+  bool d1p = false;                 // primary-diluted: g_p < 0 (spec 2.3 D1)
+  bool d1s = false;                 // secondary-diluted: g_s < 0
+  bool d2 = false;        // combined-diluted: g_p + g_s < 0 (D2, a directional derivative)
   bool repaired = false;  // the scaled covariance was clipped
 };
 ScaledPcPoint scaled_pc_point(const ScaledEncounter& enc, double kp, double ks);
@@ -64,10 +65,10 @@ ScaledPcPoint scaled_pc_point(const ScaledEncounter& enc, double kp, double ks);
 // secant to |d ln K| < 1e-10; golden section on ln Pc where the derivative does not bracket.
 // combined scaling: A_scaled = Ap + As, A_fixed = 0; primary only: Ap, As; secondary: As, Ap.
 struct ScaleMaximum {
-  double k_star = 1;     // argmax [-]
-  double pc_max = 0;     // [-]
+  double k_star = 1;                                               // argmax [-]
+  double pc_max = 0;                                               // [-]
   double log10_pc_max = -std::numeric_limits<double>::infinity();  // [-]
-  bool at_bound = false; // the maximum is at k_lo or k_hi (Pc still rising outward)
+  bool at_bound = false;  // the maximum is at k_lo or k_hi (Pc still rising outward)
   int evaluations = 0;
 };
 ScaleMaximum maximize_over_scale(const Vector2d& miss, const Matrix2d& a_scaled,

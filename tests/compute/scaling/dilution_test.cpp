@@ -25,7 +25,7 @@ ScaledEncounter case_a() {
 TEST(Dilution, CaraDilutionMaxPcCases) {
   // CARA DilutionMaxPc_UnitTest (Omitron Test01..05 CDMs), ../shared/reference/pc_cara.json:
   // Diluted = 11 and PcMax within CARA's RelTol 5e-3 of its 3-digit expected value; and within
-  // 1e-3 of CARA's own functions run under Octave (crosscheck.octave_cara: PcCircle's 64-point
+  // 1e-4 of CARA's own functions run under Octave (crosscheck.octave_cara: PcCircle's 64-point
   // Gauss-Chebyshev, where we integrate accurately).
   APSIS_REQUIRE_SHARED();
   const auto cases = test::load_json(test::shared_dir() / "reference/pc_cara.json");
@@ -42,7 +42,7 @@ TEST(Dilution, CaraDilutionMaxPcCases) {
     EXPECT_EQ(d.code, c["expected_aux"]["Diluted"].get<int>()) << name;
     EXPECT_LT(rel(d.pc_max, expected), tol) << name << " " << d.pc_max;
     const double octave = c["crosscheck"]["octave_cara"]["DilutionMaxPc"];
-    EXPECT_LT(rel(d.pc_max, octave), 1e-3) << name << " " << d.pc_max << " vs " << octave;
+    EXPECT_LT(rel(d.pc_max, octave), 1e-4) << name << " " << d.pc_max << " vs " << octave;
     EXPECT_TRUE(d.primary.converged) << name;
     worst = std::max(worst, rel(d.pc_max, expected));
     worst_octave = std::max(worst_octave, rel(d.pc_max, octave));
@@ -78,8 +78,9 @@ TEST(Dilution, CaseASweepFindsTheCombinedMaximum) {
 TEST(Dilution, RobustRegionAndEdgeCases) {
   // A miss of 5 combined sigmas (m > sqrt 2): Pc rises as Sf drops, not diluted, CARA reports
   // the nominal Pc as max and SfMax = 1.
-  const ScaledEncounter robust = make_scaled_encounter(Vector2d(500, 0), 1e4 * Matrix2d::Identity(),
-                                                       Matrix2d::Zero() + 1e-6 * Matrix2d::Identity(), 10.0);
+  const ScaledEncounter robust =
+      make_scaled_encounter(Vector2d(500, 0), 1e4 * Matrix2d::Identity(),
+                            Matrix2d::Zero() + 1e-6 * Matrix2d::Identity(), 10.0);
   const DilutionMaxPc r = dilution_max_pc(robust);
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.pc_max, r.pc_one);

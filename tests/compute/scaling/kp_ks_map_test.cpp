@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "compute/ccsds/cdm_reader.h"
 #include "compute/core/input_error.h"
 #include "tests/support/cases.h"
 #include "tests/support/shared.h"
@@ -36,6 +37,16 @@ std::vector<ScaledEncounter> oracle_cases() {
   return out;
 }
 
+// The bundled default event (data/events/default.cdm), HBR 10 m where the file gives none.
+ScaledEncounter default_event() {
+  CdmReadOptions ro;
+  ro.lenient_units = true;
+  const Cdm cdm = read_cdm_file((test::source_dir() / "data/events/default.cdm").string(), ro);
+  ConjunctionOptions co;
+  if (!cdm.hbr_comment_m) co.hbr_m = 10.0;
+  return make_scaled_encounter(conjunction_from_cdm(cdm, co));
+}
+
 TEST(KpKsMap, GridOrientationRowsOverKs) {
   // Different axes on purpose (5 kp, 7 ks, linear kp): pc[i_ks][i_kp] must be Pc(kp[i_kp],
   // ks[i_ks]) in the struct and in the JSON.
@@ -47,7 +58,7 @@ TEST(KpKsMap, GridOrientationRowsOverKs) {
   const KpKsMap m = kp_ks_map(e, o);
   ASSERT_EQ(m.kp.size(), 5u);
   ASSERT_EQ(m.ks.size(), 7u);
-  EXPECT_DOUBLE_EQ(m.kp[1] - m.kp[0], m.kp[4] - m.kp[3]);  // linear
+  EXPECT_DOUBLE_EQ(m.kp[1] - m.kp[0], m.kp[4] - m.kp[3]);    // linear
   EXPECT_NEAR(m.ks[1] / m.ks[0], m.ks[6] / m.ks[5], 1e-12);  // log
   EXPECT_EQ(m.ks.front(), 0.1);
   EXPECT_EQ(m.ks.back(), 10.0);
@@ -66,11 +77,13 @@ TEST(KpKsMap, GridOrientationRowsOverKs) {
 }
 
 TEST(KpKsMap, EveryNodeMatchesFoster) {
-  // Default 81 x 81 log grid 0.1..10, case A and the three oracle encounters: every node's Pc
+  // Default 81 x 81 log grid 0.1..10, case A, the three oracle encounters and the bundled default
+  // event (real CDM geometry): every node's Pc
   // against pc_foster (the 1e-10 reference), worst relative error reported; D2 at every node
   // equals D1 sum's sign (g_sum grid).
   std::vector<ScaledEncounter> es = oracle_cases();
   es.push_back(case_a());
+  es.push_back(default_event());
   KpKsMapOptions o;
   o.ridges = false;
   double worst = 0;
@@ -90,8 +103,8 @@ TEST(KpKsMap, EveryNodeMatchesFoster) {
     }
     adaptive += m.adaptive_nodes;
   }
-  std::printf("map nodes vs pc_foster: worst rel %.2e (%d adaptive nodes of %d)\n", worst,
-              adaptive, 4 * 81 * 81);
+  std::printf("map nodes vs pc_foster: worst rel %.2e (%d adaptive nodes of %d)\n", worst, adaptive,
+              5 * 81 * 81);
 }
 
 TEST(KpKsMap, FlagsFlipWhereFosterPeaks) {
@@ -159,7 +172,8 @@ TEST(KpKsMap, BoxMaximumBeatsEveryNodeAndBruteForce) {
   // brute-force grid over B (to 1e-12 relative), for boxes off the grid's nodes.
   std::vector<ScaledEncounter> es = oracle_cases();
   es.push_back(case_a());
-  const RealisticBox boxes[] = {{0.37, 1.9, 0.55, 2.7}, {0.13, 0.61, 1.3, 6.2}, {1.1, 4.3, 0.2, 0.9}};
+  const RealisticBox boxes[] = {
+      {0.37, 1.9, 0.55, 2.7}, {0.13, 0.61, 1.3, 6.2}, {1.1, 4.3, 0.2, 0.9}};
   for (const ScaledEncounter& e : es) {
     for (const RealisticBox& b : boxes) {
       KpKsMapOptions o;
@@ -241,9 +255,9 @@ TEST(KpKsMap, JsonContract) {
   o.kp.n = o.ks.n = 9;
   o.box = RealisticBox{0.5, 2, 0.5, 2};
   const nlohmann::json j = to_json(kp_ks_map(case_a(), o));
-  for (const char* k : {"pc_nominal", "kp", "ks", "pc", "log10_pc", "g_p", "g_s", "g_sum", "flags",
-                        "combined", "primary", "secondary", "d3", "box", "d4", "d1p", "d1s", "d2",
-                        "threshold", "ridges"}) {
+  for (const char* k : {"pc_nominal", "kp",    "ks",       "pc",      "log10_pc",  "g_p",   "g_s",
+                        "g_sum",      "flags", "combined", "primary", "secondary", "d3",    "box",
+                        "d4",         "d1p",   "d1s",      "d2",      "threshold", "ridges"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["d3"]["code"], 11);

@@ -49,8 +49,9 @@ TEST(ScaledPc, GradientPcMatchesFortyDigitOracle) {
   for (const auto& c : cases["cases"]) {
     const std::string text = c["pc"];
     const size_t epos = text.find('e');
-    const double expected_log10 = std::log10(std::stod(text.substr(0, epos))) +
-                                  (epos == std::string::npos ? 0 : std::stoi(text.substr(epos + 1)));
+    const double expected_log10 =
+        std::log10(std::stod(text.substr(0, epos))) +
+        (epos == std::string::npos ? 0 : std::stoi(text.substr(epos + 1)));
     const double sx = c["sx"], sy = c["sy"];
     Matrix2d a = Matrix2d::Zero();
     a(0, 0) = sx * sx;
@@ -63,6 +64,44 @@ TEST(ScaledPc, GradientPcMatchesFortyDigitOracle) {
   }
   std::printf("pc_gradient vs 40-digit oracle: worst |d log10 Pc| %.2e (%d fast of %zu)\n", worst,
               fast, cases["cases"].size());
+}
+
+TEST(ScaledPc, GradientAgreesWithDifferencesOfFosterOnBothPaths) {
+  // d ln Pc / d ln sigma on each principal axis of the 197 encounters of pc_oracle.json (down
+  // to Pc 1e-329, both quadrature paths) against a Richardson-extrapolated central difference of
+  // pc_foster's log10 Pc (an independent code; its 1e-12 accuracy over a 1e-3 step leaves ~1e-9):
+  // |g - fd| <= 1e-7 (1 + |g|).
+  const auto cases = test::load_json(test::source_dir() / "tests/fixtures/pc_oracle.json");
+  double worst = 0;
+  int adaptive = 0;
+  for (const auto& c : cases["cases"]) {
+    const double xm = c["xm"], ym = c["ym"], sx = c["sx"], sy = c["sy"], r = c["r"];
+    Matrix2d ax = Matrix2d::Zero(), ay = Matrix2d::Zero();
+    ax(0, 0) = sx * sx;
+    ay(1, 1) = sy * sy;
+    const PcGradient g = pc_gradient(Vector2d(xm, ym), ax + ay, r);
+    adaptive += !g.fast;
+    const double gx = 2 * g.dlnpc_dcov.cwiseProduct(ax).sum();
+    const double gy = 2 * g.dlnpc_dcov.cwiseProduct(ay).sum();
+    auto lnpc = [&](double fx, double fy) {
+      return pc_foster_principal(xm, ym, sx * fx, sy * fy, r).log10_pc * std::log(10.0);
+    };
+    auto fd = [&](bool along_x) {
+      auto d = [&](double h) {
+        const double up = std::exp(h), dn = std::exp(-h);
+        return along_x ? (lnpc(up, 1) - lnpc(dn, 1)) / (2 * h)
+                       : (lnpc(1, up) - lnpc(1, dn)) / (2 * h);
+      };
+      return (4 * d(5e-4) - d(1e-3)) / 3;
+    };
+    const double ex = std::fabs(gx - fd(true)) / (1 + std::fabs(gx));
+    const double ey = std::fabs(gy - fd(false)) / (1 + std::fabs(gy));
+    EXPECT_LT(ex, 1e-7) << c.dump() << " g_x " << gx;
+    EXPECT_LT(ey, 1e-7) << c.dump() << " g_y " << gy;
+    worst = std::max({worst, ex, ey});
+  }
+  std::printf("gradient vs differences of pc_foster: worst %.2e (%d adaptive of %zu)\n", worst,
+              adaptive, cases["cases"].size());
 }
 
 TEST(ScaledPc, CaseAPointValues) {
@@ -123,8 +162,8 @@ TEST(ScaledPc, IsotropicExactMaxima) {
                             {1000, 10, 707.089, 3.678794e-05},
                             {1000, 20, 707.036, 1.471518e-04}};
   for (const auto& r : rows) {
-    const ScaleMaximum m =
-        maximize_over_scale(Vector2d(r[0], 0), Matrix2d::Identity(), Matrix2d::Zero(), r[1], 1, 1e5);
+    const ScaleMaximum m = maximize_over_scale(Vector2d(r[0], 0), Matrix2d::Identity(),
+                                               Matrix2d::Zero(), r[1], 1, 1e5);
     EXPECT_LT(rel(m.k_star, r[2]), 1e-4) << "d " << r[0] << " R " << r[1] << " got " << m.k_star;
     EXPECT_LT(rel(m.pc_max, r[3]), 1e-6) << "d " << r[0] << " R " << r[1] << " got " << m.pc_max;
   }
@@ -134,8 +173,8 @@ TEST(ScaledPc, AlfanoAspectRatioMaxima) {
   // Spec 2.2 [O] table, d = 1000 m, R = 10 m: exact max over sigma_major of Pc with
   // A = diag(smaj^2, smaj^2 / AR^2), miss on the major axis (rel 1e-6). AR = inf is the rank-1
   // covariance (CARA's clipping leaves a 1e-3 m minor sigma): sigma* = 999.9833, 4.839414e-03.
-  const double rows[][2] = {{1, 3.678794e-05},  {2, 7.357037e-05},   {5, 1.838295e-04},
-                            {10, 3.669723e-04}, {20, 7.285275e-04},  {50, 1.734183e-03},
+  const double rows[][2] = {{1, 3.678794e-05},   {2, 7.357037e-05},    {5, 1.838295e-04},
+                            {10, 3.669723e-04},  {20, 7.285275e-04},   {50, 1.734183e-03},
                             {100, 3.000628e-03}, {1000, 4.815156e-03}, {INFINITY, 4.839414e-03}};
   double worst = 0;
   for (const auto& r : rows) {

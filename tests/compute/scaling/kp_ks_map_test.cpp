@@ -163,6 +163,11 @@ TEST(KpKsMap, CaseANominalFlagsAndMaxima) {
   EXPECT_LT(rel(m.pc_at(40, 40), 4.065493e-04), 1e-6);
   // D3 (CARA, both): SfMax = K* < 1 and PcMax/PcOne = 1.0054 > 1 + 1e-3: code 11.
   EXPECT_EQ(m.d3.code, 11);
+  // The ridges through (1, 1): Kp*(Ks = 1) and Ks*(Kp = 1) are the one-factor optima.
+  ASSERT_EQ(m.ridge_kp_of_ks.size(), 81u);
+  EXPECT_EQ(m.ridge_kp_of_ks[40][1], m.ks[40]);
+  EXPECT_LT(rel(m.ridge_kp_of_ks[40][0], 0.705336), 1e-4);
+  EXPECT_LT(rel(m.ridge_ks_of_kp[40][1], 0.935080), 1e-4);
   // D4 at the default T = 1e-4: nominal above T, so not threshold-diluted.
   EXPECT_FALSE(m.d4.diluted);
 }

@@ -15,8 +15,10 @@ double axis_value(double lo, double hi, int i, int n, AxisSpacing s) {
   if (i == 0) return lo;
   if (i == n - 1) return hi;
   const double t = static_cast<double>(i) / (n - 1);
-  return s == AxisSpacing::log ? std::exp(std::log(lo) + t * (std::log(hi) - std::log(lo)))
-                               : lo + t * (hi - lo);
+  // In log10 so that decades land exactly (0.1..10 with an odd count puts 1 on a node exactly).
+  return s == AxisSpacing::log
+             ? std::pow(10.0, std::log10(lo) + t * (std::log10(hi) - std::log10(lo)))
+             : lo + t * (hi - lo);
 }
 
 void check_box(const RealisticBox& b) {
@@ -333,11 +335,17 @@ nlohmann::json to_json(const KpKsMap& m) {
   j["log10_pc"] = grid_json(m, m.log10_pc);
   j["g_p"] = grid_json(m, m.g_p);
   j["g_s"] = grid_json(m, m.g_s);
-  std::vector<double> sum(m.g_p.size()), flags(m.flags.size());
+  std::vector<double> sum(m.g_p.size());
   for (size_t i = 0; i < sum.size(); ++i) sum[i] = m.g_p[i] + m.g_s[i];
-  for (size_t i = 0; i < flags.size(); ++i) flags[i] = m.flags[i];
   j["g_sum"] = grid_json(m, sum);
-  j["flags"] = grid_json(m, flags);
+  nlohmann::json flags = nlohmann::json::array();
+  for (size_t r = 0; r < m.ks.size(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (size_t c = 0; c < m.kp.size(); ++c)
+      row.push_back(static_cast<int>(m.flags[m.index(r, c)]));
+    flags.push_back(std::move(row));
+  }
+  j["flags"] = std::move(flags);
   j["flag_bits"] = {{"d1p", 1}, {"d1s", 2}, {"d2", 4}};
   j["adaptive_nodes"] = m.adaptive_nodes;
   j["combined"] = max_json(m.combined);

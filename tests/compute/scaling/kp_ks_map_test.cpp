@@ -165,7 +165,9 @@ TEST(KpKsMap, CaseANominalFlagsAndMaxima) {
   EXPECT_EQ(m.d3.code, 11);
   // The ridges through (1, 1): Kp*(Ks = 1) and Ks*(Kp = 1) are the one-factor optima.
   ASSERT_EQ(m.ridge_kp_of_ks.size(), 81u);
-  EXPECT_EQ(m.ridge_kp_of_ks[40][1], m.ks[40]);
+  EXPECT_EQ(m.ks[40], 1.0);
+  EXPECT_EQ(m.kp[40], 1.0);
+  EXPECT_EQ(m.ridge_kp_of_ks[40][1], 1.0);
   EXPECT_LT(rel(m.ridge_kp_of_ks[40][0], 0.705336), 1e-4);
   EXPECT_LT(rel(m.ridge_ks_of_kp[40][1], 0.935080), 1e-4);
   // D4 at the default T = 1e-4: nominal above T, so not threshold-diluted.
@@ -275,6 +277,7 @@ TEST(KpKsMap, JsonContract) {
   EXPECT_TRUE(j["box"].contains("fraction_d2"));
   EXPECT_EQ(j["ridges"]["ks_of_kp"].size(), 9u);
   EXPECT_TRUE(j["d1p"].get<bool>());
+  EXPECT_EQ(j["flags"][8][8].get<int>(), 7);  // kp = ks = 10: D1p, D1s and D2 (bits 1 + 2 + 4)
   EXPECT_DOUBLE_EQ(j["threshold"].get<double>(), 1e-4);
 }
 

@@ -329,7 +329,7 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
     used += 21;
     Piece pc{a, b, {}, {}, 0};
     auto component = [&](auto get, double& value, double& error) {
-      double resk = wk[0] * get(fv[0]), resg = 0, resabs = 0;
+      double resk = wk[0] * get(fv[0]), resg = 0;
       for (size_t j = 1; j < xk.size(); ++j) {
         const double s = get(fv[2 * j - 1]) + get(fv[2 * j]);
         resk += wk[j] * s;
@@ -339,9 +339,7 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
       double resasc = wk[0] * std::fabs(get(fv[0]) - mean);
       for (size_t j = 1; j < xk.size(); ++j) {
         resasc += wk[j] * (std::fabs(get(fv[2 * j - 1]) - mean) + std::fabs(get(fv[2 * j]) - mean));
-        resabs += wk[j] * (std::fabs(get(fv[2 * j - 1])) + std::fabs(get(fv[2 * j])));
       }
-      (void)resabs;
       resk *= h;
       resg *= h;
       resasc *= h;

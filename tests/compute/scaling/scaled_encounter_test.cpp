@@ -161,12 +161,16 @@ TEST(ScaledPc, IsotropicExactMaxima) {
                             {50, 10, 34.9951, 1.471619e-02},
                             {1000, 10, 707.089, 3.678794e-05},
                             {1000, 20, 707.036, 1.471518e-04}};
+  double worst_k = 0, worst_pc = 0;
   for (const auto& r : rows) {
     const ScaleMaximum m = maximize_over_scale(Vector2d(r[0], 0), Matrix2d::Identity(),
                                                Matrix2d::Zero(), r[1], 1, 1e5);
     EXPECT_LT(rel(m.k_star, r[2]), 1e-4) << "d " << r[0] << " R " << r[1] << " got " << m.k_star;
     EXPECT_LT(rel(m.pc_max, r[3]), 1e-6) << "d " << r[0] << " R " << r[1] << " got " << m.pc_max;
+    worst_k = std::max(worst_k, rel(m.k_star, r[2]));
+    worst_pc = std::max(worst_pc, rel(m.pc_max, r[3]));
   }
+  std::printf("isotropic maxima: worst rel sigma* %.2e, Pc_max %.2e\n", worst_k, worst_pc);
 }
 
 TEST(ScaledPc, AlfanoAspectRatioMaxima) {

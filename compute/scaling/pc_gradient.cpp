@@ -193,14 +193,16 @@ bool moments_fast(double zc, double xc, double sz, double sx, double r, Moments&
            std::fabs(a.jzz - b.jzz) <= kJTol * (std::fabs(b.jzz) + p) &&
            std::fabs(a.jxz - b.jxz) <= kJTol * (std::fabs(b.jxz) + p);
   };
-  // 7 nodes, then 15, 31, 63 and 127 until two successive rules agree. pc_foster stops at 31:
-  // the weighted integrals (z^2 - 1 weights) converge later than Pc itself, and a 63- or
-  // 127-node rule costs 1.5-3 us where the adaptive path costs ~100 us.
-  for (int k = 16; k <= (kNodes + 1) / 2; k += 16) eval(k);
-  Moments coarse = rule(16), fine = coarse;
-  used = 7;
+  // 3 nodes, then 7, 15, 31, 63 and 127 until two successive rules agree. pc_foster starts at
+  // 7: where sigma >> R the integrand is nearly a low polynomial and 3 and 7 nodes already agree
+  // (Chebyshev coefficients past degree 5 below 1e-7 leave the 7-node rule, exact to degree 13,
+  // ~1e-16 off). It stops at 31: the weighted integrals (z^2 - 1 weights) converge later than Pc
+  // itself, and a 63- or 127-node rule costs 1.5-3 us where the adaptive path costs ~100 us.
+  for (int k = 32; k <= (kNodes + 1) / 2; k += 32) eval(k);
+  Moments coarse = rule(32), fine = coarse;
+  used = 3;
   bool ok = false;
-  for (int stride = 8; stride >= 1; stride /= 2) {
+  for (int stride = 16; stride >= 1; stride /= 2) {
     for (int k = stride; k < (kNodes + 1) / 2; k += 2 * stride) eval(k);
     coarse = fine;
     fine = rule(stride);

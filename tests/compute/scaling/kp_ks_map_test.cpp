@@ -86,7 +86,7 @@ TEST(KpKsMap, EveryNodeMatchesFoster) {
   es.push_back(default_event());
   KpKsMapOptions o;
   o.ridges = false;
-  double worst = 0;
+  double worst = 0, worst_g = 0;
   int adaptive = 0;
   for (const ScaledEncounter& e : es) {
     const KpKsMap m = kp_ks_map(e, o);
@@ -99,12 +99,30 @@ TEST(KpKsMap, EveryNodeMatchesFoster) {
         worst = std::max(worst, err);
         EXPECT_LT(err, 1e-9) << r << "," << c;
         EXPECT_EQ((m.flags[m.index(r, c)] & 4) != 0, m.g_sum_at(r, c) < 0);
+        // Every 5th node in both directions: g_p, g_s against Richardson differences of
+        // pc_foster's ln Pc in ln K (steps 1e-3, 5e-4): |g - fd| <= 1e-7 (1 + |g|).
+        if (r % 5 != 0 || c % 5 != 0) continue;
+        for (int axis = 0; axis < 2; ++axis) {
+          auto lnpc = [&](double f) {
+            return scaled_pc(e, m.kp[c] * (axis == 0 ? f : 1), m.ks[r] * (axis == 1 ? f : 1))
+                       .log10_pc *
+                   std::log(10.0);
+          };
+          auto d = [&](double h) { return (lnpc(std::exp(h)) - lnpc(std::exp(-h))) / (2 * h); };
+          const double fd = (4 * d(5e-4) - d(1e-3)) / 3;
+          const double g = axis == 0 ? m.g_p[m.index(r, c)] : m.g_s[m.index(r, c)];
+          const double eg = std::fabs(g - fd) / (1 + std::fabs(g));
+          EXPECT_LT(eg, 1e-7) << "axis " << axis << " node " << r << "," << c;
+          worst_g = std::max(worst_g, eg);
+        }
       }
     }
     adaptive += m.adaptive_nodes;
   }
-  std::printf("map nodes vs pc_foster: worst rel %.2e (%d adaptive nodes of %d)\n", worst, adaptive,
-              5 * 81 * 81);
+  std::printf(
+      "map nodes vs pc_foster: worst rel %.2e, worst g vs differences %.2e (%d adaptive nodes of "
+      "%d)\n",
+      worst, worst_g, adaptive, 5 * 81 * 81);
 }
 
 TEST(KpKsMap, FlagsFlipWhereFosterPeaks) {

@@ -103,7 +103,7 @@ inline double chord_probability(double mu, double d) {
 }
 
 // Gauss-Chebyshev nodes of the second kind, cos(k pi / 128), k = 1..127: the nested rules
-// 7/15/31/63/127 (stride 16, 8, 4, 2, 1) reuse every node of the rule before.
+// 3/7/15/31/63/127 (stride 32, 16, 8, 4, 2, 1) reuse every node of the rule before.
 constexpr int kNodes = 127;
 constexpr double kJTol = 1e-7;
 const std::array<std::pair<double, double>, kNodes + 1>& gc_nodes() {

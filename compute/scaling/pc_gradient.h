@@ -22,8 +22,8 @@ struct PcGradient {
 // miss b [m], covariance A [m^2] (symmetric), hbr R [m]. In the principal axes of A the chord
 // across the minor axis is integrated in closed form for all three weights (1, z, z^2 - 1 of a
 // standard normal: Phi differences, phi differences, z phi differences), the major axis by the
-// nested Gauss-Chebyshev rules of pc_foster's fast path (7/15/31, then 63/127 nodes; accepted when
-// two successive rules agree to 1e-7 on Pc and on every weighted integral), else by globally
+// nested Gauss-Chebyshev rules of pc_foster's fast path (3/7/15/31, then 63/127 nodes; accepted
+// when two successive rules agree to 1e-7 on Pc and on every weighted integral), else by globally
 // adaptive Gauss-Kronrod in log-scaled form at foster's breakpoints. Relative accuracy ~1e-12 on Pc
 // and ~1e-10 absolute on d ln Pc / d ln K. Edge cases: R <= 0 gives Pc 0 (log -inf), R = inf gives
 // 1; A == 0 is the hard-body limit (1 inside the disk, 1/2 on its edge, 0 outside, gradient 0); A

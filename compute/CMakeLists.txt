@@ -44,6 +44,11 @@ add_library(apsis_compute STATIC
   casi/study.cpp
   realism/scale_interval.cpp
   realism/mahalanobis_samples.cpp
+  scaling/pc_gradient.cpp
+  scaling/scaled_encounter.cpp
+  scaling/dilution.cpp
+  scaling/kp_ks_map.cpp
+  history/event_history.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -28,5 +28,8 @@
 #include "compute/realism/scale_interval.h"       // KS/CvM/AD interval [k_min, k_max]
 #include "compute/stats/goodness_of_fit.h"        // KS, CvM, AD statistics; chi-square
 #include "compute/stats/kolmogorov.h"             // exact Kolmogorov distribution
+#include "compute/scaling/dilution.h"             // CARA dilution flag (PcDilution, D3)
+#include "compute/scaling/kp_ks_map.h"            // scaled-Pc Kp-Ks map, D1/D2/D4, box
+#include "compute/scaling/scaled_encounter.h"     // Pc(Kp, Ks) with separate covariances
 #include "compute/stats/normal.h"                 // normal tails in log form
 #include "compute/time/epoch.h"                   // UTC epochs

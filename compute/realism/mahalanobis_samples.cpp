@@ -124,7 +124,9 @@ MahalanobisSeries mahalanobis_samples_from_series(const std::vector<Conjunction>
   out.reference_source = cr.source;
   out.reference_creation_date = cr.creation_date;
   out.tca = cr.tca;
-  out.covariance_used = o.add_reference_covariance ? "C_i + C_ref" : "C_i";
+  out.covariance_used = !o.add_reference_covariance ? "C_i"
+                        : o.decorrelate           ? "C_i + C_ref, decorrelated"
+                                                  : "C_i + C_ref";
   for (const Conjunction& c : series) {
     for (const auto& [mine, theirs, which] : {std::tuple{&c.primary, &cr.primary, "OBJECT1"},
                                               {&c.secondary, &cr.secondary, "OBJECT2"}}) {
@@ -146,6 +148,7 @@ MahalanobisSeries mahalanobis_samples_from_series(const std::vector<Conjunction>
     return series[a].creation_date < series[b].creation_date;
   });
   bool frame_warned = false;
+  std::vector<Matrix3d> own_covs;  // C_i at the reference TCA, for the decorrelation
   for (const size_t i : order) {
     const Conjunction& c = series[i];
     if (!(c.creation_date < cr.creation_date)) {
@@ -172,7 +175,32 @@ MahalanobisSeries mahalanobis_samples_from_series(const std::vector<Conjunction>
     s.source = c.source;
     s.creation_date = c.creation_date;
     s.lead_time_s = cr.tca.seconds_since(c.creation_date);
+    own_covs.push_back(a.cov.topLeftCorner<3, 3>());
     out.samples.push_back(std::move(s));
+  }
+  if (o.decorrelate && o.add_reference_covariance && out.samples.size() > 1) {
+    // The differences d_i = e_i - e_ref share e_ref: jointly they are N(0, k^2 S) with
+    // S_ij = delta_ij C_i + C_ref (3x3 blocks). With S = L L', the blocks of z = L^-1 d are
+    // independent N(0, k^2 I3), so |z_j|^2 / k^2 are i.i.d. chi2(3), as the KS test assumes.
+    // z_j is the innovation of d_j given d_1..d_(j-1) (Cholesky in creation order), so the
+    // first sample is unchanged and each later one is what it adds to the earlier ones.
+    const size_t m = out.samples.size();
+    Eigen::MatrixXd big(3 * m, 3 * m);
+    Eigen::VectorXd d(3 * m);
+    for (size_t i = 0; i < m; ++i) {
+      d.segment<3>(3 * i) = out.samples[i].dr;
+      for (size_t j = 0; j < m; ++j) {
+        big.block<3, 3>(3 * i, 3 * j) = c_ref;
+        if (i == j) big.block<3, 3>(3 * i, 3 * j) += own_covs[i];
+      }
+    }
+    const Eigen::LLT<Eigen::MatrixXd> llt(big);
+    if (llt.info() != Eigen::Success) {
+      throw InputError(cr.source, 0, "COVARIANCE",
+                       "the joint covariance of the series' differences is not positive definite");
+    }
+    const Eigen::VectorXd z = llt.matrixL().solve(d);
+    for (size_t i = 0; i < m; ++i) out.samples[i].m2 = z.segment<3>(3 * i).squaredNorm();
   }
   return out;
 }

@@ -75,6 +75,13 @@ struct SeriesSamplesOptions {
   // critical value is too small; the shortfall grows as the reference's sigmas approach the
   // samples'. Read the interval as approximate for CDM series.
   bool add_reference_covariance = true;
+  // With add_reference_covariance: remove the shared reference error's correlation by whitening
+  // the differences jointly (their covariance has blocks delta_ij C_i + C_ref), so the M^2 are
+  // i.i.d. k^2 chi2(3) under H0(k) and the KS interval is a proper (1 - alpha) set. Default:
+  // the coverage study (500 CASI series) puts it within the binomial error of 1 - alpha, where
+  // C_i + C_ref alone reaches 0.84 at 95 % and C_i 0.65. Sample i's M^2 is then its innovation
+  // given the earlier CDMs (the first is unchanged).
+  bool decorrelate = true;
   double mu = kMuEarth;  // gravitational parameter for the TCA alignment [m^3/s^2]
 };
 

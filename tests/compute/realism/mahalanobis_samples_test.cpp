@@ -61,11 +61,27 @@ TEST(MahalanobisSamples, ExactCase) {
   EXPECT_EQ(a.reference_source, "ref.cdm");
   EXPECT_EQ(a.designator, "22222");
   o.add_reference_covariance = true;
+  o.decorrelate = false;
   const MahalanobisSeries b = mahalanobis_samples_from_series(s, o);
   EXPECT_NEAR(b.samples[0].m2, 25.0 / 5.0, 1e-12);
   EXPECT_NEAR(b.samples[1].m2, 900.0 / 104 + 1600.0 / 409 + 144.0 / 52, 1e-12);
   EXPECT_EQ(to_json(b)["samples"][1]["source"], "c.cdm");
   EXPECT_EQ(b.covariance_used, "C_i + C_ref");
+  // Decorrelated: the first sample is unchanged; the second is its innovation given the first,
+  // axis by axis here (diagonal covariances): e = d2 - r / (s1 + r) d1 with variance
+  // (s2 + r) - r^2 / (s1 + r), for variances s1, s2 of the two CDMs and r of the reference.
+  o.decorrelate = true;
+  const MahalanobisSeries c = mahalanobis_samples_from_series(s, o);
+  EXPECT_EQ(c.covariance_used, "C_i + C_ref, decorrelated");
+  EXPECT_NEAR(c.samples[0].m2, 25.0 / 5.0, 1e-12);
+  const double d1[3] = {-5, 0, 0}, d2[3] = {30, -40, 12}, s1[3] = {1, 1, 1}, s2[3] = {100, 400, 36},
+               r[3] = {4, 9, 16};
+  double m2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = d2[k] - r[k] / (s1[k] + r[k]) * d1[k];
+    m2 += e * e / ((s2[k] + r[k]) - r[k] * r[k] / (s1[k] + r[k]));
+  }
+  EXPECT_NEAR(c.samples[1].m2, m2, 1e-10);
 }
 
 TEST(MahalanobisSamples, TcaShiftIsPropagated) {
@@ -121,10 +137,11 @@ TEST(MahalanobisSamples, MixedEventsAreAnInputError) {
 }
 
 // The coverage study: over many simulated series, how often the (1 - alpha) interval holds
-// k_true, for three references: the latest CDM with C_i, the latest CDM with C_i + C_ref, and
-// (a control only a simulation has) the true state, against which the samples are i.i.d.
+// k_true, for four references: the latest CDM with C_i, with C_i + C_ref, with C_i + C_ref and
+// the shared reference error decorrelated (the default), and (a control only a simulation has)
+// the true state, against which the samples are i.i.d.
 struct Coverage {
-  int covered[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // [C_i, C_i + C_ref, truth][alpha 5 %, 10 %]
+  int covered[4][2] = {};  // [C_i, C_i + C_ref, decorrelated, truth][alpha 5 %, 10 %]
 };
 
 Coverage coverage_study(double k_true, int n_series, uint64_t seed0, double first_lead_days) {
@@ -137,11 +154,12 @@ Coverage coverage_study(double k_true, int n_series, uint64_t seed0, double firs
     ss.first_lead_days = first_lead_days;
     ss.seed = seed0 * 7919 + static_cast<uint64_t>(j);
     std::vector<Cdm> cdms = make_cdm_series(ev, ss);
-    for (int mode = 0; mode < 3; ++mode) {
+    for (int mode = 0; mode < 4; ++mode) {
       SeriesSamplesOptions o;
-      o.add_reference_covariance = mode == 1;
+      o.add_reference_covariance = mode == 1 || mode == 2;
+      o.decorrelate = mode == 2;
       std::vector<Cdm> input = cdms;
-      if (mode == 2) input.push_back(make_casi_cdm(ev, 0.5 * 86400.0));  // the truth, created last
+      if (mode == 3) input.push_back(make_casi_cdm(ev, 0.5 * 86400.0));  // the truth, created last
       const std::vector<double> m2 = mahalanobis_samples_from_cdms(input, o).m2();
       for (int a = 0; a < 2; ++a) {
         ScaleIntervalOptions so;
@@ -158,39 +176,33 @@ TEST(MahalanobisSamples, CoverageStudyOverCasiSeries) {
   // 500 LEO CASI series for each k_true of the secondary (1.0 and 1.5), CDMs every 8 h to 1 d
   // before TCA, first at 7 d (the series default: 19 CDMs) and at 3 d (7 CDMs). Expected
   // coverage 1 - alpha; binomial standard error sqrt(alpha (1 - alpha) / 500) (0.0097 at 5 %,
-  // 0.0134 at 10 %). Three references:
-  //  - the truth (a control only a simulation has): samples i.i.d. k^2 chi2(3) if the series
-  //    is self-consistent; then the whole chain (CDM states, RTN-to-inertial covariances,
-  //    Cholesky M^2, exact D_crit, inversion) must cover within 3 standard errors. It does from
-  //    3 d; from 7 d it falls short for a reason in the generator, not here: make_cdm_series
-  //    draws the error in the TRUE state's RTN frame but states the covariance in the CDM's
-  //    (estimated) RTN frame; at 7 d the along-track error is several km, which turns the
-  //    frame by e_T / r ~ 1e-3 rad, and for the thin R-T-correlated covariances drawn here
-  //    that leaks along-track variance across the thin axis (mean M^2 at 7 d is 5.2, not 3).
-  //    Hence the truth control is asserted only for the 3-day series.
-  //  - the latest CDM with C_i: ignores the reference's own error, M^2 / k^2 too large, the
-  //    interval sits above k_true.
-  //  - the latest CDM with C_i + C_ref (the default): each M^2 / k^2 is chi2(3), but all share
-  //    e_ref; the reference's radial and normal sigmas are 65-90 % of the samples' (they grow
-  //    only 10 %/day), so the samples are strongly correlated, the EDF strays further from F
-  //    than an i.i.d. sample's, and the i.i.d. KS critical value is too small: coverage falls
-  //    short. Measured and printed; asserted only in order (C_i < C_i + C_ref), not tuned.
+  // 0.0134 at 10 %). Four references:
+  //  - the truth (a control only a simulation has): samples i.i.d. k^2 chi2(3); the whole chain
+  //    (CDM states, RTN-to-inertial covariances, Cholesky M^2, exact D_crit, inversion) must
+  //    cover within 3 standard errors.
+  //  - the latest CDM, decorrelated (the default): the differences' joint covariance (blocks
+  //    delta_ij C_i + C_ref) whitened, so the M^2 are i.i.d. again: within 3 standard errors.
+  //  - the latest CDM with C_i + C_ref: each M^2 / k^2 is chi2(3), but all share e_ref (the
+  //    reference's radial and normal sigmas are 65-90 % of the samples'), the EDF strays further
+  //    than an i.i.d. sample's and the i.i.d. critical value is too small: coverage falls short.
+  //  - the latest CDM with C_i: ignores the reference's own error; shorter still.
+  // The last two are printed and asserted only in order.
   const auto t0 = std::chrono::steady_clock::now();
   const int n = 500;
   const double se05 = std::sqrt(0.05 * 0.95 / n), se10 = std::sqrt(0.10 * 0.90 / n);
   for (const double first : {7.0, 3.0}) {
     for (const double k : {1.0, 1.5}) {
       const Coverage c = coverage_study(k, n, k == 1.0 ? 101 : 202, first);
-      double f[3][2];
-      for (int m = 0; m < 3; ++m)
+      double f[4][2];
+      for (int m = 0; m < 4; ++m)
         for (int a = 0; a < 2; ++a) f[m][a] = c.covered[m][a] / double(n);
       std::printf(
           "[coverage] first CDM %.0f d, k_true %.1f, %d series, alpha 5 %% / 10 %%: "
-          "C_i %.3f / %.3f; C_i + C_ref %.3f / %.3f; truth %.3f / %.3f\n",
-          first, k, n, f[0][0], f[0][1], f[1][0], f[1][1], f[2][0], f[2][1]);
-      if (first == 3.0) {
-        EXPECT_NEAR(f[2][0], 0.95, 3 * se05) << "k_true " << k;
-        EXPECT_NEAR(f[2][1], 0.90, 3 * se10) << "k_true " << k;
+          "C_i %.3f / %.3f; C_i + C_ref %.3f / %.3f; decorrelated %.3f / %.3f; truth %.3f / %.3f\n",
+          first, k, n, f[0][0], f[0][1], f[1][0], f[1][1], f[2][0], f[2][1], f[3][0], f[3][1]);
+      for (int m : {2, 3}) {
+        EXPECT_NEAR(f[m][0], 0.95, 3 * se05) << "k_true " << k << " mode " << m;
+        EXPECT_NEAR(f[m][1], 0.90, 3 * se10) << "k_true " << k << " mode " << m;
       }
       for (int a = 0; a < 2; ++a) EXPECT_LT(f[0][a], f[1][a]) << "k_true " << k;
     }

@@ -36,10 +36,19 @@ struct MethodOptions {
   compute::AssessOptions assess_options() const;
 };
 
+// Reads CDM files (a folder stands for the CDMs in it, in name order) as events. need_hbr: a
+// CDM without a hard-body radius is an error (else it is read with HBR 0, for realism).
+std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& paths,
+                                            std::optional<double> hbr_m, bool lenient_units,
+                                            bool need_hbr);
+
 // Each returns the callback that runs the subcommand after parsing.
 std::function<int()> add_pc_command(CLI::App& app);
 std::function<int()> add_render_command(CLI::App& app);
 std::function<int()> add_brief_command(CLI::App& app);
 std::function<int()> add_casi_command(CLI::App& app);
+std::function<int()> add_dilution_command(CLI::App& app);
+std::function<int()> add_realism_command(CLI::App& app);
+std::function<int()> add_history_command(CLI::App& app);
 
 }  // namespace apsis::cli

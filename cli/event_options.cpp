@@ -1,4 +1,7 @@
 #include "cli/commands.h"
+#include <algorithm>
+#include <filesystem>
+
 #include "compute/core/input_error.h"
 
 namespace apsis::cli {
@@ -57,6 +60,46 @@ compute::AssessOptions MethodOptions::assess_options() const {
   o.pc.seed = seed;
   o.pc.threads = threads;
   return o;
+}
+
+}  // namespace apsis::cli
+
+namespace apsis::cli {
+
+std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& paths,
+                                            std::optional<double> hbr_m, bool lenient_units,
+                                            bool need_hbr) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    // A folder stands for its CDM files (*.cdm, *.xml, *.txt, *.kvn), in name order.
+    if (fs::is_directory(p)) {
+      std::vector<std::string> in;
+      for (const auto& f : fs::directory_iterator(p)) {
+        const std::string ext = f.path().extension().string();
+        if (f.is_regular_file() && (ext == ".cdm" || ext == ".xml" || ext == ".txt" || ext == ".kvn")) {
+          in.push_back(f.path().string());
+        }
+      }
+      std::sort(in.begin(), in.end());
+      if (in.empty()) throw InputError(p, 0, "", "no CDM files (*.cdm, *.xml, *.kvn, *.txt) in this folder");
+      files.insert(files.end(), in.begin(), in.end());
+    } else {
+      files.push_back(p);
+    }
+  }
+  std::vector<compute::Conjunction> out;
+  compute::CdmReadOptions ro;
+  ro.lenient_units = lenient_units;
+  for (const std::string& f : files) {
+    compute::ConjunctionOptions co;
+    co.hbr_m = hbr_m;
+    const compute::Cdm cdm = compute::read_cdm_file(f, ro);
+    // The realism test does not use the hard-body radius: a CDM without one is still read.
+    if (!need_hbr && !co.hbr_m && !cdm.hbr_comment_m) co.hbr_m = 0.0;
+    out.push_back(compute::conjunction_from_cdm(cdm, co));
+  }
+  return out;
 }
 
 }  // namespace apsis::cli

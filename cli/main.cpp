@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   const auto run_render = apsis::cli::add_render_command(app);
   const auto run_brief = apsis::cli::add_brief_command(app);
   const auto run_casi = apsis::cli::add_casi_command(app);
+  const auto run_dilution = apsis::cli::add_dilution_command(app);
+  const auto run_realism = apsis::cli::add_realism_command(app);
+  const auto run_history = apsis::cli::add_history_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +36,9 @@ int main(int argc, char** argv) {
     if (name == "render") return run_render();
     if (name == "brief") return run_brief();
     if (name == "casi") return run_casi();
+    if (name == "dilution") return run_dilution();
+    if (name == "realism") return run_realism();
+    if (name == "history") return run_history();
     return 1;
   } catch (const apsis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -44,6 +44,7 @@ add_library(apsis_compute STATIC
   casi/study.cpp
   realism/scale_interval.cpp
   realism/mahalanobis_samples.cpp
+  realism/realistic_box.cpp
   scaling/pc_gradient.cpp
   scaling/scaled_encounter.cpp
   scaling/dilution.cpp

@@ -18,6 +18,7 @@ add_library(apsis_report STATIC
   template/mustache_fill.cpp
   template/markdown_layout.cpp
   brief/brief.cpp
+  brief/scaled_pc_figures.cpp
   image/golden.cpp
 )
 target_include_directories(apsis_report PUBLIC ${PROJECT_SOURCE_DIR})

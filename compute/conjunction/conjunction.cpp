@@ -50,6 +50,8 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
   c.cdm_miss_distance_m = cdm.miss_distance;
   c.cdm_pc = cdm.collision_probability;
   c.cdm_pc_method = cdm.collision_probability_method;
+  c.cscale_factor_min = cdm.cscale_factor_min;
+  c.cscale_factor_max = cdm.cscale_factor_max;
   c.warnings = cdm.warnings;
   c.primary = object_from_cdm(cdm, cdm.objects[0]);
   c.secondary = object_from_cdm(cdm, cdm.objects[1]);

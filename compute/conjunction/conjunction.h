@@ -30,6 +30,8 @@ struct Conjunction {
   double cdm_miss_distance_m = 0;           // MISS_DISTANCE as written [m]
   std::optional<double> cdm_pc;             // COLLISION_PROBABILITY as written [-]
   std::string cdm_pc_method;
+  // CSCALE_FACTOR_MIN / MAX when the CDM gives them: a realistic sigma-scale interval [-].
+  std::optional<double> cscale_factor_min, cscale_factor_max;
   std::string inertial_frame;  // frame of r_eci/v_eci: EME2000, GCRF, or "TOD (from ITRF)"
   std::vector<std::string> warnings;
 };

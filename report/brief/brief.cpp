@@ -17,6 +17,10 @@
 #include "report/plot/figure.h"
 #include "report/plot/ticks.h"
 #include "report/template/mustache_fill.h"
+#include "report/brief/scaled_pc_figures.h"
+#include "compute/history/event_history.h"
+#include "compute/realism/realistic_box.h"
+#include "compute/scaling/kp_ks_map.h"
 #include "render/views/orbits_view.h"
 
 #ifndef APSIS_TEMPLATE_DIR
@@ -139,6 +143,68 @@ std::string read_text(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+
+nlohmann::json scaled_fields(const compute::KpKsMap& m, const std::string& box_source,
+                             const compute::RealisticBoxResult* realism,
+                             const compute::EventHistory* trend) {
+  auto p = [](double v) { return format_probability(v, v > 0 ? std::log10(v) : -INFINITY, 3); };
+  auto k = [](double v) { return format_number(v, 3, false); };
+  const char* d3_text[] = {"not diluted", "secondary diluted", "primary diluted", "both diluted"};
+  const int d3_index = m.d3.code == 1 ? 1 : m.d3.code == 10 ? 2 : m.d3.code == 11 ? 3 : 0;
+  nlohmann::json j = {
+      {"pc_nominal", p(m.nominal.pc)},
+      {"combined_k", k(m.combined.k_star)},
+      {"combined_pc", p(m.combined.pc_max)},
+      {"primary_k", k(m.primary.k_star)},
+      {"primary_pc", p(m.primary.pc_max)},
+      {"secondary_k", k(m.secondary.k_star)},
+      {"secondary_pc", p(m.secondary.pc_max)},
+      {"d1p", m.nominal.d1p ? "yes" : "no"},
+      {"d1s", m.nominal.d1s ? "yes" : "no"},
+      {"d2", m.nominal.d2 ? "yes" : "no"},
+      {"d3_code", m.d3.code},
+      {"d3_text", d3_text[d3_index]},
+      {"d3_pc", p(m.d3.pc_max)},
+      {"d3_sf", k(m.d3.sf_max)},
+      {"d4", m.d4.diluted ? "yes" : "no"},
+      {"d4_basis", m.d4.basis},
+      {"d4_sup", p(m.d4.sup)},
+      {"has_box", m.box.has_value()},
+      {"box_source", box_source.empty() ? "none known" : box_source},
+  };
+  if (m.box) {
+    j["box_kp"] = k(m.box->box.kp_lo) + " \xE2\x80\x93 " + k(m.box->box.kp_hi);
+    j["box_ks"] = k(m.box->box.ks_lo) + " \xE2\x80\x93 " + k(m.box->box.ks_hi);
+    j["box_max"] = p(m.box->max.pc);
+    j["box_max_at"] = "(" + k(m.box->max.kp) + ", " + k(m.box->max.ks) + ")";
+    j["box_min"] = p(m.box->min.pc);
+    j["box_d2"] = format_number(100 * m.box->fraction_d2, 2, false) + " %";
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  if (realism) {
+    for (const auto* iv : {realism->primary ? &*realism->primary : nullptr,
+                           realism->secondary ? &*realism->secondary : nullptr}) {
+      if (!iv) continue;
+      rows.push_back({{"object", iv == (realism->primary ? &*realism->primary : nullptr) ? "primary" : "secondary"},
+                      {"n", iv->n},
+                      {"interval", iv->consistent ? "[" + k(iv->k_min) + ", " + k(iv->k_max) + "]"
+                                                  : std::string("none consistent")},
+                      {"k_hat", k(iv->k_hat_ks)},
+                      {"k_mom", k(iv->k_hat_mom)},
+                      {"p1", format_number(iv->p_at_1, 2, true)}});
+    }
+  }
+  j["realism"] = rows;
+  j["has_realism"] = !rows.empty();
+  j["has_ks_plot"] = realism && realism->secondary;
+  j["has_history"] = trend != nullptr;
+  if (trend) {
+    j["history_count"] = trend->entries.size();
+    j["pc_trend"] = trend->pc_trend;
+  }
+  return j;
 }
 
 }  // namespace
@@ -302,7 +368,82 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
   b.figures["orbits"] = orbits_figure(a, opt, b.warnings);
   compute::Assessment with_render_warnings = a;
   with_render_warnings.warnings = b.warnings;
-  b.fields = brief_fields(with_render_warnings);
+
+  // The second page: scaled Pc, dilution, realism and history.
+  const compute::Thresholds& t = a.thresholds;
+  compute::KpKsMapOptions mo;
+  mo.threshold = t.red;
+  std::string box_source, box_note;
+  std::optional<compute::RealisticBoxResult> realism;
+  std::vector<compute::Conjunction> history = opt.history;
+  if (history.size() >= 3) {
+    try {
+      realism = compute::realistic_box_from_series(history);
+      mo.box = realism->box;
+      box_source = "each object's 95 % KS interval from the event's " + std::to_string(history.size()) + " CDMs";
+      for (const auto& n : realism->notes) b.warnings.push_back(n);
+    } catch (const InputError& e) {
+      b.warnings.push_back(std::string("no realism test on the history: ") + e.what());
+      realism.reset();
+    }
+  }
+  if (!mo.box) {
+    if (const auto cb = compute::realistic_box_from_cdm(a.conjunction)) {
+      mo.box = cb;
+      box_source = "the CDM's CSCALE_FACTOR_MIN/MAX";
+    }
+  }
+  const compute::KpKsMap map = compute::kp_ks_map(compute::make_scaled_encounter(a.conjunction), mo);
+  auto fig_map = kp_ks_map_figure(map, t.yellow, t.red, 250, 4.0);
+  b.figures["kp_ks_map"] = {fig_map->png(), fig_map->height() / fig_map->width()};
+  auto fig_curves = pc_curves_figure(map, t.yellow, t.red, 250, 4.0);
+  b.figures["pc_curves"] = {fig_curves->png(), fig_curves->height() / fig_curves->width()};
+  if (realism && realism->secondary) {
+    auto f = ks_figure(*realism->secondary, 250, 4.0);
+    b.figures["ks_secondary"] = {f->png(), f->height() / f->width()};
+  }
+  std::optional<compute::EventHistory> trend;
+  if (history.size() >= 2) {
+    compute::HistoryOptions ho;
+    ho.box = mo.box;
+    const auto groups = compute::group_into_events(history, ho);
+    for (const auto& g : groups) {
+      if (g.primary == a.conjunction.primary.designator && g.secondary == a.conjunction.secondary.designator) {
+        trend = g;
+        break;
+      }
+    }
+    if (trend) {
+      auto f = history_figure(*trend, t.yellow, t.red, 250, 4.0);
+      b.figures["history"] = {f->png(), f->height() / f->width()};
+    }
+  }
+  // The verdict on the box maximum: raised, never lowered.
+  compute::Assessment decided = with_render_warnings;
+  decided.warnings = b.warnings;
+  std::string box_line;
+  if (map.box) {
+    const double nominal = a.pc.at(a.decision_method).pc;
+    const compute::Verdict vbox = compute::verdict_for(map.box->max.pc, t);
+    if (static_cast<int>(vbox) > static_cast<int>(a.verdict)) {
+      decided.verdict = vbox;
+      box_line = "Raised to " + std::string(compute::verdict_name(vbox)) + " on the realistic box: Pc reaches " +
+                 format_probability(map.box->max.pc, std::log10(map.box->max.pc), 3) + " at Kp " +
+                 format_number(map.box->max.kp, 3, false) + ", Ks " + format_number(map.box->max.ks, 3, false) +
+                 " (" + box_source + "), nominal " + format_probability(nominal, std::log10(nominal), 3) + ".";
+    } else {
+      box_line = "The realistic box (" + box_source + ") keeps Pc between " +
+                 format_probability(map.box->min.pc, std::log10(map.box->min.pc), 3) + " and " +
+                 format_probability(map.box->max.pc, std::log10(map.box->max.pc), 3) + ": same verdict.";
+    }
+  } else if (map.d4.diluted) {
+    box_line = "Diluted: with smaller covariances Pc could reach " +
+               format_probability(map.d4.sup, std::log10(map.d4.sup), 3) +
+               " (above the action threshold); no realistic box is known, so the verdict stays on the nominal Pc.";
+  }
+  b.fields = brief_fields(decided);
+  if (!box_line.empty()) b.fields["verdict_reason"] = b.fields["verdict_reason"].get<std::string>() + " " + box_line;
+  b.fields["scaled"] = scaled_fields(map, box_source, realism ? &*realism : nullptr, trend ? &*trend : nullptr);
 
   EncounterPlaneData d;
   d.miss = a.encounter.plane.miss;
@@ -327,15 +468,20 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
   LayoutStyle style;
   style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 " + fs::path(a.conjunction.source).filename().string() +
                  " \xE2\x80\x94 CDM created " + a.conjunction.creation_date.iso(0) + " UTC";
-  // A briefing is one page: when warnings push it over, lay it out again slightly smaller
-  // (down to 77 %) before accepting a second page.
+  // A briefing has as many pages as the template asks (<!-- page --> breaks): when warnings push
+  // it over, lay it out again slightly smaller (down to 77 %) before accepting one more.
+  int pages = 1;
+  for (size_t at = markdown.find("<!-- page -->"); at != std::string::npos;
+       at = markdown.find("<!-- page -->", at + 1)) {
+    ++pages;
+  }
   for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
     PdfDocument doc;
     doc.set_info(info);
     style.scale = scale;
     layout_markdown(doc, markdown, b.figures, style, md.string());
     b.pdf = doc.bytes();
-    if (doc.page_count() <= 1) break;
+    if (doc.page_count() <= pages) break;
   }
   return b;
 }

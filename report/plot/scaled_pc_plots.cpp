@@ -243,8 +243,7 @@ std::unique_ptr<Figure> ks_plot(const KsPlotData& d, double width, double scale)
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line, "\xCF\x87\xC2\xB2(" + std::to_string(d.nu) + ") CDF", kInk},
       {LegendEntry::Kind::patch,
-       "KS band \xC2\xB1" + format_number(d.d_crit, 3) + " (\xCE\xB1 = " +
-           format_number(d.alpha, 2) + ")",
+       "band \xC2\xB1" + format_number(d.d_crit, 3) + ", \xCE\xB1 " + format_number(d.alpha, 2),
        Color{0.6, 0.6, 0.65, 1}, Color{0.6, 0.6, 0.65, 0.25}}};
   for (size_t i = 0; i < d.ks.size(); ++i) {
     legend.push_back({LegendEntry::Kind::line, d.ks[i].first, hex(colors[i % 5]), {}, i == 0});

@@ -489,6 +489,10 @@ void Layout::block(cmark_node* n, double indent) {
     case CMARK_NODE_PARAGRAPH: paragraph(n, indent); break;
     case CMARK_NODE_BLOCK_QUOTE: callout(n); break;
     case CMARK_NODE_LIST: list(n, indent); break;
+    case CMARK_NODE_HTML_BLOCK:
+      // <!-- page --> starts a new page (a briefing's second page); other HTML is not PDF.
+      if (std::strstr(cmark_node_get_literal(n), "<!-- page -->") && !first_on_page_) new_page();
+      break;
     case CMARK_NODE_THEMATIC_BREAK:
       space(3);
       doc_.line(doc_.page(), left(), y_, left() + content_width(), y_, st_.rule, 0.6);

@@ -2,7 +2,7 @@
 // What a briefing template can use: # ## ### headings, paragraphs with **bold**, *italic* and
 // `code`, GFM tables (with :--: alignment), bullet lists, --- rules, images of named figures
 // (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side),
-// small print (a paragraph that is all *emphasis*),
+// small print (a paragraph that is all *emphasis*), page breaks (a line <!-- page -->),
 // and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
 #pragma once
 #include <map>

@@ -1,0 +1,25 @@
+// report/brief/scaled_pc_figures.h: the scaled-Pc and realism figures from compute's results
+// (the Kp-Ks map, the Pc-versus-K curves, the KS plot, the event history), as the briefing's
+// second page and `apsis dilution|realism|history --png` draw them.
+#pragma once
+#include <memory>
+
+#include "compute/history/event_history.h"
+#include "compute/realism/scale_interval.h"
+#include "compute/scaling/kp_ks_map.h"
+#include "report/plot/figure.h"
+
+namespace apsis::report {
+
+std::unique_ptr<Figure> kp_ks_map_figure(const compute::KpKsMap& map, double yellow, double red,
+                                         double width_pt = 260, double scale = 4.0);
+// Combined, primary-only and secondary-only Pc over [0.1, 10] with their maxima.
+std::unique_ptr<Figure> pc_curves_figure(const compute::KpKsMap& map, double yellow, double red,
+                                         double width_pt = 260, double scale = 4.0);
+// The empirical CDFs for k = 1, k_hat (KS), and the interval's ends when consistent.
+std::unique_ptr<Figure> ks_figure(const compute::ScaleInterval& r, double width_pt = 260,
+                                  double scale = 4.0);
+std::unique_ptr<Figure> history_figure(const compute::EventHistory& h, double yellow, double red,
+                                       double width_pt = 260, double scale = 4.0);
+
+}  // namespace apsis::report

@@ -53,10 +53,10 @@ TEST(Brief, DefaultEventPdf) {
   const fs::path pdf = artefacts() / "brief_default.pdf";
   write_file_atomically(pdf.string(), b.pdf);
 
-  // One page, A4.
+  // Two pages (the decision, then scaled Pc), A4.
   const auto info = test::run("pdfinfo " + test::quote(pdf.string()));
   ASSERT_EQ(info.code, 0) << info.out;
-  EXPECT_NE(info.out.find("Pages:           1\n"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("Pages:           2\n"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("(A4)"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("CreationDate:"), std::string::npos) << info.out;
   // DejaVu embedded.
@@ -68,7 +68,8 @@ TEST(Brief, DefaultEventPdf) {
   ASSERT_EQ(text.code, 0);
   for (const char* s : {"APSIS DEMO SAT", "DEMO DEBRIS", "2026-12-14T21:35:12.250", "RED",
                         "plan a manoeuvre", "153.1 m", "7736.8 m/s", "20.0 m",
-                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 1",
+                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 2",
+                        "page 2 of 2", "Scaled Pc, dilution", "CARA D3 code", "Threshold dilution (D4)",
                         "laas2015", "hall3d", "mc_importance", "samples", "Usage checks",
                         "Recommended method"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
@@ -79,6 +80,12 @@ TEST(Brief, DefaultEventPdf) {
                              test::quote(stem.string()));
   ASSERT_EQ(ras.code, 0) << ras.out;
   test::expect_golden(render::read_png(stem.string() + ".png"), "pdf", "brief_default",
+                      scene_tolerance());
+  const fs::path stem2 = artefacts() / "brief_default_page2";
+  const auto ras2 = test::run("pdftoppm -r 50 -png -f 2 -l 2 -singlefile " +
+                              test::quote(pdf.string()) + " " + test::quote(stem2.string()));
+  ASSERT_EQ(ras2.code, 0) << ras2.out;
+  test::expect_golden(render::read_png(stem2.string() + ".png"), "pdf", "brief_default_page2",
                       scene_tolerance());
 }
 

@@ -1,0 +1,121 @@
+// Tests of the scaled-Pc figures: marching squares against a closed form, log ticks, and the
+// Kp-Ks map, Pc-vs-K curves, KS plot and history (goldens), drawn from compute's own results
+// for the spec's case A and for the bundled CASI series.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "compute/ccsds/cdm_reader.h"
+#include "compute/history/event_history.h"
+#include "compute/realism/realistic_box.h"
+#include "compute/scaling/kp_ks_map.h"
+#include "report/brief/scaled_pc_figures.h"
+#include "report/plot/colormap.h"
+#include "report/plot/contour.h"
+#include "report/plot/ticks.h"
+#include "tests/support/golden.h"
+
+namespace apsis::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Contour, CircleOfRadiusTwo) {
+  // z = x^2 + y^2 on [-3, 3]^2: the level 4 is the circle of radius 2, one closed line; linear
+  // interpolation on a 61-node grid puts every point within 0.01 of it.
+  std::vector<double> x;
+  for (int i = 0; i <= 60; ++i) x.push_back(-3 + 0.1 * i);
+  Eigen::MatrixXd z(61, 61);
+  for (int i = 0; i <= 60; ++i)
+    for (int j = 0; j <= 60; ++j) z(i, j) = x[j] * x[j] + x[i] * x[i];
+  const auto lines = contour_lines(z, x, x, 4.0);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_GT(lines[0].size(), 100u);
+  EXPECT_LT((lines[0].front() - lines[0].back()).norm(), 1e-12);  // closed
+  for (const auto& p : lines[0]) EXPECT_NEAR(p.norm(), 2.0, 0.01);
+  // A level outside the field: nothing; two separate bumps: two lines.
+  EXPECT_TRUE(contour_lines(z, x, x, 100.0).empty());
+  for (int i = 0; i <= 60; ++i)
+    for (int j = 0; j <= 60; ++j)
+      z(i, j) = std::exp(-((x[j] - 1.5) * (x[j] - 1.5) + x[i] * x[i]) * 4) +
+                std::exp(-((x[j] + 1.5) * (x[j] + 1.5) + x[i] * x[i]) * 4);
+  EXPECT_EQ(contour_lines(z, x, x, 0.5).size(), 2u);
+}
+
+TEST(Ticks, LogAxes) {
+  EXPECT_EQ(log_ticks(0.1, 10), (std::vector<double>{0.1, 1, 10}));  // three decades: no 2, 5
+  EXPECT_EQ(log_ticks(0.5, 20), (std::vector<double>{0.5, 1, 2, 5, 10, 20}));
+  EXPECT_EQ(log_ticks(1e-8, 1e-2).size(), 7u);
+  const auto l = log_tick_labels({0.1, 1, 10, 1e-5});
+  EXPECT_EQ(l[0], "0.1");
+  EXPECT_EQ(l[1], "1");
+  EXPECT_EQ(l[2], "10");
+  EXPECT_EQ(l[3], "10\xE2\x81\xBB\xE2\x81\xB5");
+}
+
+TEST(Colormap, ViridisEnds) {
+  // matplotlib's first and last entries.
+  EXPECT_NEAR(viridis(0).r, 0.267004, 1e-6);
+  EXPECT_NEAR(viridis(1).g, 0.906157, 1e-6);
+  EXPECT_NEAR(viridis(1).b, 0.143936, 1e-6);
+  // Lightness rises monotonically (it prints in grey): Rec. 709 luma on 256 steps.
+  double last = -1;
+  for (int i = 0; i <= 255; ++i) {
+    const Color c = viridis(i / 255.0);
+    const double y = 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+    EXPECT_GT(y, last) << i;
+    last = y;
+  }
+}
+
+compute::KpKsMap case_a_map() {
+  // Spec case A: b = (300, 0) m, Ap = 100^2 I, As = 200^2 I, R = 10 m; a box around (1, 1).
+  const auto enc = compute::make_scaled_encounter(compute::Vector2d(300, 0),
+                                                  compute::Matrix2d::Identity() * 1e4,
+                                                  compute::Matrix2d::Identity() * 4e4, 10);
+  compute::KpKsMapOptions o;
+  o.box = compute::RealisticBox{0.8, 1.6, 0.7, 2.0};
+  return compute::kp_ks_map(enc, o);
+}
+
+TEST(ScaledPcPlots, KpKsMapCaseAGolden) {
+  const auto m = case_a_map();
+  auto fig = kp_ks_map_figure(m, 1e-7, 1e-4, 260, 2.0);
+  test::expect_golden(fig->image(), "plot", "kp_ks_map_case_a", plot_tolerance());
+}
+
+TEST(ScaledPcPlots, CurvesCaseAGolden) {
+  auto fig = pc_curves_figure(case_a_map(), 1e-7, 1e-4, 260, 2.0);
+  test::expect_golden(fig->image(), "plot", "pc_curves_case_a", plot_tolerance());
+}
+
+std::vector<compute::Conjunction> bundled_series() {
+  std::vector<std::string> files;
+  for (const auto& f : fs::directory_iterator(test::source_dir() / "data/events/casi/series-leo/leo000000")) {
+    files.push_back(f.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<compute::Conjunction> out;
+  for (const auto& f : files) out.push_back(compute::conjunction_from_cdm(compute::read_cdm_file(f)));
+  return out;
+}
+
+TEST(ScaledPcPlots, KsAndHistoryOfTheBundledSeriesGolden) {
+  const auto series = bundled_series();
+  ASSERT_EQ(series.size(), 19u);
+  const auto box = compute::realistic_box_from_series(series);
+  ASSERT_TRUE(box.secondary.has_value());
+  auto ks = ks_figure(*box.secondary, 260, 2.0);
+  test::expect_golden(ks->image(), "plot", "ks_series_leo", plot_tolerance());
+  compute::HistoryOptions ho;
+  ho.box = box.box;
+  const auto events = compute::group_into_events(series, ho);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].entries.size(), 19u);
+  auto h = history_figure(events[0], 1e-7, 1e-4, 260, 2.0);
+  test::expect_golden(h->image(), "plot", "history_series_leo", plot_tolerance());
+}
+
+}  // namespace
+}  // namespace apsis::report

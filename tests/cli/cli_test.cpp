@@ -310,3 +310,80 @@ TEST(Cli, CasiFamilyIsReproduced) {
 
 }  // namespace
 }  // namespace apsis::test
+
+namespace apsis::test {
+namespace {
+
+const fs::path kSeries = source_dir() / "data/events/casi/series-leo/leo000000";
+
+TEST(Cli, DilutionJsonContract) {
+  const fs::path png = scratch("dilution/map.png");
+  fs::remove(png);
+  auto r = run(kApsis + " dilution " + event() + " --kp 0.1:10:41 --ks 0.2:5:31 --box 0.8:1.5,0.7:2 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* k : {"pc_nominal", "kp", "ks", "pc", "combined", "primary", "secondary", "d3", "box", "d4"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["kp"].size(), 41u);
+  EXPECT_EQ(j["ks"].size(), 31u);
+  ASSERT_EQ(j["pc"].size(), 31u);  // rows over ks
+  EXPECT_EQ(j["pc"][0].size(), 41u);
+  EXPECT_TRUE(j["combined"].contains("k_star") && j["combined"].contains("pc_max"));
+  EXPECT_TRUE(j["d3"].contains("code") && j["d3"].contains("pc_max") && j["d3"].contains("sf_max"));
+  EXPECT_TRUE(j["box"].contains("pc_max") && j["box"].contains("at") && j["box"].contains("pc_min"));
+  EXPECT_GE(j["box"]["pc_max"].get<double>(), j["pc_nominal"].get<double>());
+  r = run(kApsis + " dilution " + event() + " --png " + quote(png.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_GT(fs::file_size(png), 10000u);
+  r = run(kApsis + " dilution " + event() + " --kp 1:0.5:9");
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run(kApsis + " dilution " + event() + " --box 2:1,1:2");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--box"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RealismOnTheBundledSeries) {
+  // The bundled series was drawn with k_true 1.3 for the secondary and 1.0 for the primary.
+  auto r = run(kApsis + " realism " + quote(kSeries.string()) + " --object 2 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* k : {"n", "alpha", "d_crit", "k_min", "k_max", "k_hat_ks", "k_hat_mom", "d_at_1", "p_at_1", "consistent"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["n"], 18);
+  EXPECT_TRUE(j["consistent"].get<bool>());
+  EXPECT_LE(j["k_min"].get<double>(), 1.3);
+  EXPECT_GE(j["k_max"].get<double>(), 1.3);
+  r = run(kApsis + " realism " + quote(kSeries.string()) + " --object 1 --statistic ad --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["statistic"], "ad");
+  // CDMs of two different events: exit 2 naming the file.
+  r = run(kApsis + " realism " + quote((kSeries / "leo000000_000.cdm").string()) + " " +
+          quote((source_dir() / "data/events/casi/leo/leo000001.cdm").string()) + " " +
+          quote((kSeries / "leo000000_001.cdm").string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("OBJECT_DESIGNATOR"), std::string::npos) << r.out;
+}
+
+TEST(Cli, HistoryAndTheTwoPageBrief) {
+  auto r = run(kApsis + " history " + quote(kSeries.string()) + " " +
+               quote((source_dir() / "data/events/casi/geo").string()) + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 5u);  // the series' event and four GEO events
+  size_t biggest = 0;
+  for (const auto& e : j) biggest = std::max<size_t>(biggest, e["cdms"].size());
+  EXPECT_EQ(biggest, 19u);
+  const fs::path pdf = scratch("history/brief.pdf");
+  r = run(kApsis + " brief " + quote((kSeries / "leo000000_018.cdm").string()) + " --history " +
+          quote(kSeries.string()) + " -o " + quote(pdf.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
+  for (const char* s : {"page 2 of 2", "Covariance realism", "Realistic box", "Threshold dilution"}) {
+    EXPECT_NE(text.out.find(s), std::string::npos) << s;
+  }
+}
+
+}  // namespace
+}  // namespace apsis::test

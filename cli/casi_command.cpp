@@ -12,6 +12,7 @@
 #include "compute/casi/study.h"
 #include "compute/ccsds/cdm_writer.h"
 #include "compute/core/atomic_file.h"
+#include "compute/core/constants.h"
 #include "compute/core/input_error.h"
 
 namespace apsis::cli {
@@ -27,7 +28,7 @@ struct CasiArgs {
   std::optional<double> first_lead, last_lead, step_hours, k_true_primary, k_true_secondary;
 };
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
+constexpr double kRad = compute::kPi / 180.0;  // [rad per degree]
 
 nlohmann::json event_summary(const compute::CasiEventSpec& e, const compute::Cdm& cdm,
                              const std::string& file) {

@@ -254,22 +254,8 @@ std::function<int()> add_history_command(CLI::App& app) {
     const auto all = load_cdms(a->cdms, a->hbr_m, a->lenient_units, true);
     compute::HistoryOptions ho;
     ho.tca_window_s = a->window_s;
-    std::vector<compute::EventHistory> events = compute::group_into_events(all, ho);
-    if (a->box_from_series) {
-      // Each event again, with the box its own history gives.
-      for (auto& h : events) {
-        std::vector<compute::Conjunction> mine;
-        for (const auto& e : h.entries) {
-          for (const auto& c : all) {
-            if (c.source == e.source) mine.push_back(c);
-          }
-        }
-        if (mine.size() < 3) continue;
-        compute::HistoryOptions hb = ho;
-        hb.box = compute::realistic_box_from_series(mine).box;
-        if (hb.box) h = compute::group_into_events(mine, hb).front();
-      }
-    }
+    ho.box_from_series = a->box_from_series;
+    const std::vector<compute::EventHistory> events = compute::group_into_events(all, ho);
     if (!a->png.empty() && !events.empty()) {
       write_png(a->png, *report::history_figure(events.front(), a->yellow, a->red, 300));
     }

@@ -117,12 +117,9 @@ double number(const toml::node& n, const std::string& src, const std::string& ke
 ParameterDistribution read_distribution(const toml::node& n, const std::string& src,
                                         const std::string& key) {
   ParameterDistribution d;
+  if (n.is_number()) d = ParameterDistribution::fixed_value(number(n, src, key));
   d.line = line_of(n);
-  if (n.is_number()) {
-    d = ParameterDistribution::fixed_value(number(n, src, key));
-    d.line = line_of(n);
-    return d;
-  }
+  if (n.is_number()) return d;
   const toml::table* t = n.as_table();
   if (!t) throw InputError(src, d.line, key, "must be a number or a distribution table");
   const auto* kind_node = t->get("distribution");

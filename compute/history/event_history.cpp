@@ -7,6 +7,7 @@
 
 #include "compute/conjunction/encounter.h"
 #include "compute/pc/foster.h"
+#include "compute/realism/realistic_box.h"
 
 namespace apsis::compute {
 
@@ -37,28 +38,40 @@ std::vector<EventHistory> group_into_events(const std::vector<Conjunction>& even
   std::stable_sort(sorted.begin(), sorted.end(), [](const Conjunction* a, const Conjunction* b) {
     return a->creation_date < b->creation_date;
   });
+  // The events' CDMs first (by creation date), their entries after (an entry's box may come
+  // from its whole event).
   std::vector<EventHistory> groups;
+  std::vector<std::vector<const Conjunction*>> members;
   for (const Conjunction* c : sorted) {
-    EventHistory* g = nullptr;
-    for (auto& h : groups) {
+    size_t g = groups.size();
+    for (size_t k = 0; k < groups.size(); ++k) {
+      const EventHistory& h = groups[k];
       if (h.primary == c->primary.designator && h.secondary == c->secondary.designator &&
           std::fabs(c->tca.seconds_since(h.tca)) < o.tca_window_s) {
-        g = &h;
+        g = k;
         break;
       }
     }
-    if (!g) {
+    if (g == groups.size()) {
       groups.emplace_back();
-      g = &groups.back();
-      g->primary = c->primary.designator;
-      g->secondary = c->secondary.designator;
-      g->primary_name = c->primary.name;
-      g->secondary_name = c->secondary.name;
+      members.emplace_back();
+      groups[g].primary = c->primary.designator;
+      groups[g].secondary = c->secondary.designator;
+      groups[g].primary_name = c->primary.name;
+      groups[g].secondary_name = c->secondary.name;
     }
-    g->tca = c->tca;
-    g->entries.push_back(entry_of(*c, o));
+    groups[g].tca = c->tca;
+    members[g].push_back(c);
   }
-  for (auto& h : groups) {
+  for (size_t g = 0; g < groups.size(); ++g) {
+    HistoryOptions mine = o;
+    if (o.box_from_series && members[g].size() >= 3) {
+      std::vector<Conjunction> series;
+      for (const Conjunction* c : members[g]) series.push_back(*c);
+      mine.box = realistic_box_from_series(series).box;
+    }
+    for (const Conjunction* c : members[g]) groups[g].entries.push_back(entry_of(*c, mine));
+    EventHistory& h = groups[g];
     const size_t n = h.entries.size();
     if (n < 2) {
       h.pc_trend = "single CDM";

@@ -39,6 +39,9 @@ struct EventHistory {
 struct HistoryOptions {
   double tca_window_s = 600;  // TCAs of one event differ by less than this [s]
   std::optional<RealisticBox> box;  // when given, each CDM's Pc maximum over it is computed
+  // Instead of one box for all: each event's own box from its CDMs (both objects' KS intervals,
+  // compute/realism/realistic_box.h), for events of 3 or more CDMs.
+  bool box_from_series = false;
 };
 
 // Groups events by (primary, secondary designators) and TCA (a CDM joins the group whose latest

@@ -264,35 +264,32 @@ KpKsMap kp_ks_map(const ScaledEncounter& enc, const KpKsMapOptions& o) {
 
   if (o.ridges) {
     // For each grid line, the best node, refined between its neighbours by the 1-D search.
-    const size_t nkp = m.kp.size(), nks = m.ks.size();
-    for (size_t c = 0; c < nkp; ++c) {
-      size_t rb = 0;
-      for (size_t r = 1; r < nks; ++r) {
-        if (m.log10_pc[m.index(r, c)] > m.log10_pc[m.index(rb, c)]) rb = r;
+    // along_ks: the ridge Ks*(Kp) (a maximum over Ks on each Kp column); else Kp*(Ks).
+    auto ridge = [&](bool along_ks) {
+      const std::vector<double>& fixed = along_ks ? m.kp : m.ks;
+      const std::vector<double>& free = along_ks ? m.ks : m.kp;
+      const Matrix2d& a_free = along_ks ? enc.cov_secondary : enc.cov_primary;
+      const Matrix2d& a_fixed = along_ks ? enc.cov_primary : enc.cov_secondary;
+      auto at = [&](size_t f, size_t v) { return m.log10_pc[along_ks ? m.index(v, f) : m.index(f, v)]; };
+      std::vector<std::array<double, 2>>& out = along_ks ? m.ridge_ks_of_kp : m.ridge_kp_of_ks;
+      const size_t nfree = free.size();
+      for (size_t f = 0; f < fixed.size(); ++f) {
+        size_t best = 0;
+        for (size_t v = 1; v < nfree; ++v) {
+          if (at(f, v) > at(f, best)) best = v;
+        }
+        double k = free[best];
+        const double lo = free[best > 0 ? best - 1 : 0], hi = free[std::min(best + 1, nfree - 1)];
+        if (lo > 0) {
+          const ScaleMaximum s = maximize_over_scale(enc.miss, a_free, fixed[f] * fixed[f] * a_fixed,
+                                                     enc.hbr, lo, hi, 3);
+          if (std::isfinite(s.k_star)) k = s.k_star;
+        }
+        out.push_back(along_ks ? std::array<double, 2>{fixed[f], k} : std::array<double, 2>{k, fixed[f]});
       }
-      double ks = m.ks[rb];
-      const double lo = m.ks[rb > 0 ? rb - 1 : 0], hi = m.ks[std::min(rb + 1, nks - 1)];
-      if (lo > 0) {
-        const ScaleMaximum s = maximize_over_scale(
-            enc.miss, enc.cov_secondary, m.kp[c] * m.kp[c] * enc.cov_primary, enc.hbr, lo, hi, 3);
-        if (std::isfinite(s.k_star)) ks = s.k_star;
-      }
-      m.ridge_ks_of_kp.push_back({m.kp[c], ks});
-    }
-    for (size_t r = 0; r < nks; ++r) {
-      size_t cb = 0;
-      for (size_t c = 1; c < nkp; ++c) {
-        if (m.log10_pc[m.index(r, c)] > m.log10_pc[m.index(r, cb)]) cb = c;
-      }
-      double kp = m.kp[cb];
-      const double lo = m.kp[cb > 0 ? cb - 1 : 0], hi = m.kp[std::min(cb + 1, nkp - 1)];
-      if (lo > 0) {
-        const ScaleMaximum s = maximize_over_scale(
-            enc.miss, enc.cov_primary, m.ks[r] * m.ks[r] * enc.cov_secondary, enc.hbr, lo, hi, 3);
-        if (std::isfinite(s.k_star)) kp = s.k_star;
-      }
-      m.ridge_kp_of_ks.push_back({kp, m.ks[r]});
-    }
+    };
+    ridge(true);
+    ridge(false);
   }
   return m;
 }

@@ -184,16 +184,18 @@ nlohmann::json scaled_fields(const compute::KpKsMap& m, const std::string& box_s
   }
   nlohmann::json rows = nlohmann::json::array();
   if (realism) {
-    for (const auto* iv : {realism->primary ? &*realism->primary : nullptr,
-                           realism->secondary ? &*realism->secondary : nullptr}) {
-      if (!iv) continue;
-      rows.push_back({{"object", iv == (realism->primary ? &*realism->primary : nullptr) ? "primary" : "secondary"},
-                      {"n", iv->n},
-                      {"interval", iv->consistent ? "[" + k(iv->k_min) + ", " + k(iv->k_max) + "]"
-                                                  : std::string("none consistent")},
-                      {"k_hat", k(iv->k_hat_ks)},
-                      {"k_mom", k(iv->k_hat_mom)},
-                      {"p1", format_number(iv->p_at_1, 2, true)}});
+    const std::pair<const char*, const std::optional<compute::ScaleInterval>*> objects[] = {
+        {"primary", &realism->primary}, {"secondary", &realism->secondary}};
+    for (const auto& [name, iv] : objects) {
+      if (!*iv) continue;
+      const compute::ScaleInterval& r = **iv;
+      rows.push_back({{"object", name},
+                      {"n", r.n},
+                      {"interval", r.consistent ? "[" + k(r.k_min) + ", " + k(r.k_max) + "]"
+                                                : std::string("none consistent")},
+                      {"k_hat", k(r.k_hat_ks)},
+                      {"k_mom", k(r.k_hat_mom)},
+                      {"p1", format_number(r.p_at_1, 2, true)}});
     }
   }
   j["realism"] = rows;

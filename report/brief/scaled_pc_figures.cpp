@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "compute/scaling/scaled_encounter.h"
+#include "compute/stats/kolmogorov.h"
 #include "report/plot/scaled_pc_plots.h"
 #include "report/plot/ticks.h"
 
@@ -13,6 +14,8 @@ std::unique_ptr<Figure> kp_ks_map_figure(const compute::KpKsMap& m, double yello
   ScaledPcMapData d;
   d.kp = m.kp;
   d.ks = m.ks;
+  d.log_kp = m.spacing_kp == compute::AxisSpacing::log;
+  d.log_ks = m.spacing_ks == compute::AxisSpacing::log;
   const long nx = static_cast<long>(m.kp.size()), ny = static_cast<long>(m.ks.size());
   d.pc.resize(ny, nx);
   d.dilution_sum.resize(ny, nx);
@@ -77,8 +80,9 @@ std::unique_ptr<Figure> ks_figure(const compute::ScaleInterval& r, double width,
   d.m2 = r.samples;
   d.nu = static_cast<int>(std::lround(r.nu));
   d.alpha = r.alpha;
-  // The band is the KS statistic's (the plot shows the KS distance whatever test was chosen).
-  d.d_crit = r.statistic == compute::EdfStatistic::ks ? r.d_crit : 0;
+  // The band is the KS statistic's, whatever test chose the interval: the plot shows distances
+  // between CDFs, which is what KS measures.
+  d.d_crit = compute::kolmogorov_critical_value(r.n, r.alpha);
   d.ks.push_back({"k = 1 (as stated)", 1.0});
   d.ks.push_back({"k\xCC\x82 (least D) = " + format_number(r.k_hat_ks, 3, false), r.k_hat_ks});
   if (r.consistent && std::isfinite(r.k_min) && std::isfinite(r.k_max)) {

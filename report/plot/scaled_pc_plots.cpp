@@ -19,10 +19,6 @@ const Color kWhite{1, 1, 1, 1};
 const Color kSwatch{0.72, 0.73, 0.76, 1};
 const Color kBox = {0.84, 0.15, 0.16, 1};  // #d62728: the realistic box, readable on viridis
 
-std::string power_label(double v) {  // "10⁻⁴" for thresholds
-  return format_number(v, 2, true);
-}
-
 // A line drawn twice, dark and wide under light and narrow, so that it reads on the whole
 // colour map (dark purple to yellow).
 void haloed(Axes& ax, const std::vector<Eigen::Vector2d>& pts, const Color& c, double w,
@@ -92,8 +88,8 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
 
   std::vector<LegendEntry> legend = {
       // The contours are white on the map; grey swatches say so on white paper.
-      {LegendEntry::Kind::line, "Pc = " + power_label(d.red) + " (red)", kSwatch},
-      {LegendEntry::Kind::line, "Pc = " + power_label(d.yellow) + " (yellow)", kSwatch, {}, true},
+      {LegendEntry::Kind::line, "Pc = " + format_number(d.red, 2) + " (red)", kSwatch},
+      {LegendEntry::Kind::line, "Pc = " + format_number(d.yellow, 2) + " (yellow)", kSwatch, {}, true},
       {LegendEntry::Kind::marker, "nominal (1, 1)", kInk, kWhite}};
   if (d.dilution_sum.size() > 0) {
     legend.push_back({LegendEntry::Kind::line, "D2 boundary (both diluted)", kInk});
@@ -112,9 +108,7 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
   const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  const bool log_axes = d.kp.front() > 0 && d.ks.front() > 0 &&
-                        std::fabs((d.kp[1] / d.kp[0]) - (d.kp.back() / d.kp[nx - 2])) < 1e-6;
-  ax.set_log(log_axes, log_axes);
+  ax.set_log(d.log_kp, d.log_ks);
   ax.set_limits(d.kp.front(), d.kp.back(), d.ks.front(), d.ks.back());
 
   // The heat map: one pixel a node, scaled onto the axes (the nodes are evenly spaced in the
@@ -201,7 +195,7 @@ std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width
     legend.push_back({LegendEntry::Kind::line, c.label, hex(c.color), {}, c.dashed});
   }
   legend.push_back({LegendEntry::Kind::marker, "maximum, K*", kInk, kWhite});
-  legend.push_back({LegendEntry::Kind::line, "red threshold " + power_label(d.red), kBox, {}, false});
+  legend.push_back({LegendEntry::Kind::line, "red threshold " + format_number(d.red, 2), kBox, {}, false});
   const double left = 46, top = 16, right = 10, below = 30;
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
@@ -301,7 +295,7 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
   const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line, "nominal Pc", hex("#3b528b")},
-      {LegendEntry::Kind::line, "red " + power_label(d.red) + ", yellow " + power_label(d.yellow), kBox}};
+      {LegendEntry::Kind::line, "red " + format_number(d.red, 2) + ", yellow " + format_number(d.yellow, 2), kBox}};
   if (!d.pc_box_max.empty()) {
     legend.insert(legend.begin() + 1, {LegendEntry::Kind::line, "box maximum Pc", hex("#21918c"), {}, true});
   }

@@ -14,7 +14,8 @@
 namespace apsis::report {
 
 struct ScaledPcMapData {
-  std::vector<double> kp, ks;  // grid axes, increasing [-]
+  std::vector<double> kp, ks;  // grid axes, increasing, evenly spaced in their own scale [-]
+  bool log_kp = true, log_ks = true;  // log10 spacing (else linear)
   Eigen::MatrixXd pc;          // Pc at (kp[j], ks[i]) in row i, column j [-]
   // g_p + g_s = dln Pc/dln Kp + dln Pc/dln Ks at the nodes: its zero line is the D2 boundary
   // (combined dilution where negative). Empty: not drawn.

@@ -15,6 +15,7 @@
 #include "report/plot/contour.h"
 #include "report/plot/ticks.h"
 #include "tests/support/golden.h"
+#include "tests/support/scaling_cases.h"
 
 namespace apsis::report {
 namespace {
@@ -70,13 +71,10 @@ TEST(Colormap, ViridisEnds) {
 }
 
 compute::KpKsMap case_a_map() {
-  // Spec case A: b = (300, 0) m, Ap = 100^2 I, As = 200^2 I, R = 10 m; a box around (1, 1).
-  const auto enc = compute::make_scaled_encounter(compute::Vector2d(300, 0),
-                                                  compute::Matrix2d::Identity() * 1e4,
-                                                  compute::Matrix2d::Identity() * 4e4, 10);
+  // Spec case A (tests/support/scaling_cases.h) with a box around (1, 1).
   compute::KpKsMapOptions o;
   o.box = compute::RealisticBox{0.8, 1.6, 0.7, 2.0};
-  return compute::kp_ks_map(enc, o);
+  return compute::kp_ks_map(test::scaling_case_a(), o);
 }
 
 TEST(ScaledPcPlots, KpKsMapCaseAGolden) {

@@ -10,6 +10,7 @@
 
 #include "compute/core/input_error.h"
 #include "tests/support/cases.h"
+#include "tests/support/scaling_cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
@@ -17,10 +18,7 @@ namespace {
 
 using test::rel;
 
-ScaledEncounter case_a() {
-  return make_scaled_encounter(Vector2d(300, 0), 1e4 * Matrix2d::Identity(),
-                               4e4 * Matrix2d::Identity(), 10.0);
-}
+ScaledEncounter case_a() { return test::scaling_case_a(); }
 
 TEST(Dilution, CaraDilutionMaxPcCases) {
   // CARA DilutionMaxPc_UnitTest (Omitron Test01..05 CDMs), ../shared/reference/pc_cara.json:

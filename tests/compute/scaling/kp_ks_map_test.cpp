@@ -13,6 +13,7 @@
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/input_error.h"
 #include "tests/support/cases.h"
+#include "tests/support/scaling_cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
@@ -20,10 +21,7 @@ namespace {
 
 using test::rel;
 
-ScaledEncounter case_a() {
-  return make_scaled_encounter(Vector2d(300, 0), 1e4 * Matrix2d::Identity(),
-                               4e4 * Matrix2d::Identity(), 10.0);
-}
+ScaledEncounter case_a() { return test::scaling_case_a(); }
 
 // The anisotropic rotated encounters of the scipy oracle (the map must not be tuned to case A).
 std::vector<ScaledEncounter> oracle_cases() {

@@ -14,6 +14,7 @@
 #include "compute/pc/foster.h"
 #include "compute/scaling/pc_gradient.h"
 #include "tests/support/cases.h"
+#include "tests/support/scaling_cases.h"
 #include "tests/support/shared.h"
 
 namespace apsis::compute {
@@ -21,11 +22,7 @@ namespace {
 
 using test::rel;
 
-// Spec 2.5 case A: b = (300, 0) m, Ap = 100^2 I, As = 200^2 I, R = 10 m.
-ScaledEncounter case_a() {
-  return make_scaled_encounter(Vector2d(300, 0), 1e4 * Matrix2d::Identity(),
-                               4e4 * Matrix2d::Identity(), 10.0);
-}
+ScaledEncounter case_a() { return test::scaling_case_a(); }
 
 TEST(ScaledPc, BaselineIsotropicOracle) {
   // Spec 1.4 [O]: isotropic, d = 100 m, R = 10 m, Pc(sigma) to rel 1e-6 (7 digits given).

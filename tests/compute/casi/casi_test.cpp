@@ -359,9 +359,16 @@ TEST(CasiStudy, DistributionsAndErrors) {
   // log-uniform: mean of log = (ln 10 + ln 1000) / 2, sd of the mean (ln 100)/sqrt(12 n).
   EXPECT_NEAR(log_sum / s.count, 0.5 * (std::log(10.0) + std::log(1000.0)),
               4 * std::log(100.0) / std::sqrt(12.0 * s.count));
-  // Normal truncated to [150, 400] with mean 200, sd 30: mean 201.7 (closed form for the
-  // truncated normal: mu + sd (phi(a) - phi(b)) / (Phi(b) - Phi(a)) with a = -5/3, b = 20/3).
-  EXPECT_NEAR(speed_sum / s.count, 201.7, 4 * 30 / std::sqrt(double(s.count)));
+  // Normal truncated to [150, 400] with mean 200, sd 30: mean 203.134, sd 27.083
+  // (scipy.stats.truncnorm(-5/3, 20/3, loc=200, scale=30)). 20,000 draws (4 SE = 0.77) tell the
+  // truncation's +3.1 shift from an untruncated normal.
+  EXPECT_NEAR(speed_sum / s.count, 203.134, 4 * 27.083 / std::sqrt(double(s.count)));
+  {
+    double sum = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) sum += *draw_study_event(s, 1000 + i).relative_speed_mps;
+    EXPECT_NEAR(sum / n, 203.134, 4 * 27.083 / std::sqrt(double(n)));
+  }
 
   auto error_of = [&](const std::string& text) {
     std::ofstream(path) << text;

@@ -50,5 +50,6 @@ std::function<int()> add_casi_command(CLI::App& app);
 std::function<int()> add_dilution_command(CLI::App& app);
 std::function<int()> add_realism_command(CLI::App& app);
 std::function<int()> add_history_command(CLI::App& app);
+std::function<int()> add_mav_command(CLI::App& app);
 
 }  // namespace apsis::cli

@@ -12,7 +12,7 @@
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF)"};
+  CLI::App app{"apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF) and the MAV uncertainty study"};
   app.set_version_flag("--version", std::string("apsis ") + APSIS_VERSION);
   app.require_subcommand(1);
   app.footer("Exit codes: 0 done, 2 bad input (the message names file, line and keyword), "
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const auto run_dilution = apsis::cli::add_dilution_command(app);
   const auto run_realism = apsis::cli::add_realism_command(app);
   const auto run_history = apsis::cli::add_history_command(app);
+  const auto run_mav = apsis::cli::add_mav_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (name == "dilution") return run_dilution();
     if (name == "realism") return run_realism();
     if (name == "history") return run_history();
+    if (name == "mav") return run_mav();
     return 1;
   } catch (const apsis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -12,8 +12,10 @@ add_library(apsis_render STATIC
   scene/camera.cpp
   scene/sphere_mesh.cpp
   scene/flat_batch.cpp
+  scene/background.cpp
   assets/texture.cpp
   views/orbits_view.cpp
+  views/mav_ascent_view.cpp
 )
 target_include_directories(apsis_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_render PUBLIC apsis_compute PRIVATE PkgConfig::OSMESA PNG::PNG JPEG::JPEG)

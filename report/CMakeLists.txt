@@ -14,11 +14,13 @@ add_library(apsis_report STATIC
   plot/colormap.cpp
   plot/contour.cpp
   plot/scaled_pc_plots.cpp
+  plot/uq_plots.cpp
   pdf/pdf_document.cpp
   template/mustache_fill.cpp
   template/markdown_layout.cpp
   brief/brief.cpp
   brief/scaled_pc_figures.cpp
+  mav_report/mav_report.cpp
   image/golden.cpp
 )
 target_include_directories(apsis_report PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,3 +22,10 @@ add_subdirectory(compute)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)
+
+# Acceptance criterion 6 of uq-mav.md 4.11: the MAV runs give the same bytes with g++ and
+# clang++ (a build of its own, so it is a script test, not a GoogleTest).
+add_test(NAME MavReproducibility.SameBytesWithGccAndClang
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/repro/two_compilers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/repro)
+set_tests_properties(MavReproducibility.SameBytesWithGccAndClang PROPERTIES
+  SKIP_RETURN_CODE 77 LABELS compute TIMEOUT 900)

@@ -72,26 +72,7 @@ FigureImage orbits_figure(const compute::Assessment& a, const BriefOptions& opt,
   const double scale = vo.width / 250.0;  // the figure is 250 pt wide, as laid out
   Figure fig(250, 250.0 * vo.height / vo.width, scale);
   cairo_t* cr = fig.cr();
-  // Paint the render into the figure (RGB to Cairo's xRGB).
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, vo.width, vo.height);
-  cairo_surface_flush(img);
-  unsigned char* data = cairo_image_surface_get_data(img);
-  const int stride = cairo_image_surface_get_stride(img);
-  for (int y = 0; y < vo.height; ++y) {
-    auto* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * stride);
-    const uint8_t* src = view.image.row(y);
-    for (int x = 0; x < vo.width; ++x) {
-      row[x] = (static_cast<uint32_t>(src[3 * x]) << 16) | (static_cast<uint32_t>(src[3 * x + 1]) << 8) |
-               src[3 * x + 2];
-    }
-  }
-  cairo_surface_mark_dirty(img);
-  cairo_save(cr);
-  cairo_scale(cr, 1.0 / scale, 1.0 / scale);
-  cairo_set_source_surface(cr, img, 0, 0);
-  cairo_paint(cr);
-  cairo_restore(cr);
-  cairo_surface_destroy(img);
+  fig.paint_raster(view.image);
 
   TextStyle ts;
   ts.size_pt = 7.2;

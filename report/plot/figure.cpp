@@ -95,6 +95,28 @@ double Figure::text(double x, double y, const std::string& markup, const TextSty
   return w;
 }
 
+void Figure::paint_raster(const render::RgbImage& src) {
+  if (src.width <= 0 || src.height <= 0) return;
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, src.width, src.height);
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int y = 0; y < src.height; ++y) {  // RGB to Cairo's native-endian xRGB
+    auto* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * stride);
+    const uint8_t* in = src.row(y);
+    for (int x = 0; x < src.width; ++x) {
+      row[x] = (static_cast<uint32_t>(in[3 * x]) << 16) | (static_cast<uint32_t>(in[3 * x + 1]) << 8) | in[3 * x + 2];
+    }
+  }
+  cairo_surface_mark_dirty(img);
+  cairo_save(cr_);
+  cairo_scale(cr_, width_ / src.width, height_ / src.height);
+  cairo_set_source_surface(cr_, img, 0, 0);
+  cairo_paint(cr_);
+  cairo_restore(cr_);
+  cairo_surface_destroy(img);
+}
+
 render::RgbImage Figure::image() {
   cairo_surface_flush(surface_);
   const int w = cairo_image_surface_get_width(surface_), h = cairo_image_surface_get_height(surface_);

@@ -44,6 +44,8 @@ class Figure {
   void measure(const std::string& markup, const TextStyle& style, double& w, double& h);
 
   void set_color(const Color& c) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a); }
+  // Paints an RGB raster (a 3-D render) over the whole figure, scaled to its size.
+  void paint_raster(const render::RgbImage& img);
   render::RgbImage image();  // flattened onto white
   std::string png();         // PNG bytes of image()
 

@@ -23,5 +23,8 @@ apsis_test_suite(apsis_compute_tests
     scaling/scaled_encounter_test.cpp
     scaling/kp_ks_map_test.cpp
     scaling/dilution_test.cpp
+    uq/sample_csv_test.cpp
+    mav/study_test.cpp
+    mav/acceptance_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -1,0 +1,713 @@
+#include "report/mav_report/mav_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "compute/core/constants.h"
+#include "compute/core/input_error.h"
+#include "compute/mav/inputs.h"
+#include "compute/mav/mav_uq.h"
+#include "compute/propagate/two_body.h"
+#include "render/views/mav_ascent_view.h"
+#include "report/pdf/pdf_document.h"
+#include "report/plot/figure.h"
+#include "report/plot/ticks.h"
+#include "report/plot/uq_plots.h"
+#include "report/template/mustache_fill.h"
+
+#ifndef APSIS_TEMPLATE_DIR
+#define APSIS_TEMPLATE_DIR "templates"
+#endif
+#ifndef APSIS_VERSION
+#define APSIS_VERSION "0.0.0"
+#endif
+
+namespace apsis::report {
+
+namespace fs = std::filesystem;
+using compute::UqVariable;
+
+namespace {
+
+// Table numbers: significant digits chosen so a column of percentiles of one output reads
+// at one resolution (decimals from the output's spread).
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string s = buf;
+  if (s == "-0" || s.find_first_not_of("-0.") == std::string::npos) s = s[0] == '-' ? s.substr(1) : s;
+  if (!s.empty() && s[0] == '-') s = "\xE2\x88\x92" + s.substr(1);
+  return s;
+}
+
+// Decimals that show a spread `sd` with about 3 significant digits (0 to 6).
+int decimals_for(double sd) {
+  if (!(sd > 0)) return 3;
+  return std::clamp(2 - static_cast<int>(std::floor(std::log10(sd))), 0, 6);
+}
+
+std::string idx(double x) { return fixed(x, 3); }
+
+std::string unit_suffix(const std::string& unit) { return unit.empty() ? "[\xE2\x88\x92]" : "[" + unit + "]"; }
+
+std::string label(const UqVariable& v) {
+  std::string name = v.description.empty() ? v.name : v.description;
+  return name + " " + unit_suffix(v.unit == "deg" ? "\xC2\xB0" : v.unit);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(p.string(), 0, "", "cannot be read (the MAV report template)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+FigureImage image_of(Figure& f) { return {f.png(), f.height() / f.width()}; }
+
+// The 3-D fan: the first `count` runs of the sample (a Latin hypercube's rows are in random
+// order, so the first rows are a fair draw) re-run with their trajectories recorded.
+FigureImage fan_figure(const MavReportInput& in, const MavReportOptions& opt, int& drawn, int& failed,
+                       std::vector<std::string>& warnings) {
+  using namespace compute;
+  render::MavAscentViewInput view;
+  const double lat = in.study.model.launch_latitude;
+  view.launch_site = Eigen::Vector3d(kMarsRadius * std::cos(lat), 0, kMarsRadius * std::sin(lat));
+  view.planet_radius = kMarsRadius;
+  auto track_of = [&](const MavInputs& x, int& status) {
+    MavTrajectory t;
+    const MavOutputs o = run_mav(x, in.study.model, &t);
+    status = o.status;
+    render::AscentTrack track;
+    for (const auto& p : t.points) {
+      track.r.push_back(p.r);
+      track.phase.push_back(p.phase);
+    }
+    track.failed = o.status != 0;
+    return std::make_pair(track, t);
+  };
+  int status = 0;
+  auto [nominal, nominal_trajectory] = track_of(MavInputs{}, status);
+  view.nominal = nominal;
+  // The target orbit: one revolution of the nominal's final state (two-body).
+  if (!nominal_trajectory.points.empty()) {
+    const auto& last = nominal_trajectory.points.back();
+    const CartesianState s{last.r, last.v};
+    const double period = orbital_period(s, kMuMars);
+    if (std::isfinite(period)) {
+      for (int k = 0; k <= 360; ++k) view.target_orbit.push_back(propagate_two_body(s, period * k / 360.0, kMuMars).r);
+    }
+  }
+  drawn = 0;
+  failed = 0;
+  const int n = std::min<int>(opt.fan_runs, static_cast<int>(in.sample.x.rows()));
+  for (int r = 0; r < n; ++r) {
+    const Eigen::VectorXd row = in.sample.x.row(r).transpose();
+    auto [track, traj] = track_of(mav_inputs_from(row.data()), status);
+    (void)traj;
+    failed += track.failed ? 1 : 0;
+    view.tracks.push_back(std::move(track));
+    ++drawn;
+  }
+  render::ViewOptions vo;
+  vo.width = opt.render_width;
+  vo.height = opt.render_height;
+  const render::ViewResult rendered = render::render_mav_ascent_view(view, vo);
+  for (const auto& w : rendered.warnings) warnings.push_back(w);
+  const double width_pt = 500;
+  Figure fig(width_pt, width_pt * vo.height / vo.width, vo.width / width_pt);
+  fig.paint_raster(rendered.image);
+  // Legend, top left, on a dark panel.
+  TextStyle ts;
+  ts.size_pt = 7.5;
+  ts.color = {0.93, 0.94, 0.96, 1};
+  ts.valign = VAlign::middle;
+  const struct {
+    const float* c;
+    const char* name;
+  } items[] = {{render::kBurn1Color, "burn 1 (ascent)"},
+               {render::kCoastColor, "coast to apoapsis"},
+               {render::kBurn2Color, "burn 2 (circularisation)"},
+               {render::kFailedColor, "failed run"}};
+  cairo_t* cr = fig.cr();
+  cairo_rectangle(cr, 6, 6, 128, 4 * 11 + 8);
+  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
+  cairo_fill(cr);
+  double y = 14;
+  for (const auto& it : items) {
+    cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
+    cairo_set_line_width(cr, 1.8);
+    cairo_move_to(cr, 11, y);
+    cairo_line_to(cr, 27, y);
+    cairo_stroke(cr);
+    fig.text(32, y, it.name, ts);
+    y += 11;
+  }
+  TextStyle site = ts;
+  site.bold = true;
+  fig.text(rendered.tca_x * width_pt / vo.width + 9, rendered.tca_y * width_pt / vo.width - 9, "Jezero (launch)", site);
+  return image_of(fig);
+}
+
+std::string p_text(double p) {
+  if (p < 1e-300) return "< 10\xE2\x81\xBB\xC2\xB3\xE2\x81\xB0\xE2\x81\xB0";
+  return format_number(p, 2, true);
+}
+
+std::string predicate_rule(const compute::UqPredicate& p) {
+  const auto outs = compute::mav_output_variables();
+  std::string s;
+  for (const auto& c : p.conditions) {
+    const UqVariable& v = outs[c.output];
+    const std::string unit = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "" : " " + v.unit;
+    if (!s.empty()) s += " and ";
+    if (std::isfinite(c.min) && std::isfinite(c.max)) s += fixed(c.min, 1) + " \xE2\x89\xA4 " + v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
+    else if (std::isfinite(c.min)) s += v.name + " \xE2\x89\xA5 " + fixed(c.min, 1) + unit;
+    else s += v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
+  }
+  if (p.require_nominal) s += (s.empty() ? "" : ", ") + std::string("status nominal");
+  return s;
+}
+
+std::string threshold_text(double t, const UqVariable& v) {
+  const double mag = std::abs(t);
+  const int dec = mag >= 100 ? 1 : mag >= 10 ? 2 : mag >= 1 ? 3 : 4;
+  const std::string unit = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "" : " " + v.unit;
+  return fixed(t, dec) + unit;
+}
+
+void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavReport& rep) {
+  using namespace compute;
+  const std::vector<UqVariable> ins = mav_input_variables();
+  const UqAnalysis& a = in.analysis;
+  nlohmann::json pred = {{"name", "none"}, {"description", "no predicate given"}, {"rule", ""}};
+  nlohmann::json fj;
+  fj["rows"] = nlohmann::json::array();
+  fj["figures"] = nlohmann::json::array();
+  if (!a.predicates.empty()) {
+    const PredicateAnalysis& pa = a.predicates[0];
+    pred = {{"name", pa.predicate.name}, {"description", pa.predicate.description}, {"rule", predicate_rule(pa.predicate)}};
+    const FilteringResult& r = pa.filtering;
+    fj["n"] = std::to_string(r.n_behavioural);
+    fj["m"] = std::to_string(r.n_other);
+    fj["alpha"] = format_number(r.alpha, 2, false);
+    fj["d_crit"] = fixed(r.d_critical, 4);
+    fj["method"] = ks2_method_name(r.method);
+    if (r.computable) {
+      std::vector<int> order(r.inputs.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return r.inputs[x].rank < r.inputs[y].rank; });
+      for (size_t k = 0; k < order.size() && k < 10; ++k) {
+        const FilteringInput& fi = r.inputs[order[k]];
+        fj["rows"].push_back({{"rank", std::to_string(fi.rank)}, {"name", fi.name}, {"d", fixed(fi.d, 3)},
+                              {"p", p_text(fi.p)}, {"p_holm", p_text(fi.p_holm)},
+                              {"significant", fi.significant ? "yes" : "no"}});
+      }
+      // The classic MCF picture for the two leading inputs.
+      std::vector<bool> beh(static_cast<size_t>(in.sample.x.rows()));
+      for (Eigen::Index row = 0; row < in.sample.x.rows(); ++row) {
+        const Eigen::VectorXd y = in.sample.y.row(row).transpose();
+        beh[static_cast<size_t>(row)] = pa.predicate.holds(y.data(), in.sample.status[row]);
+      }
+      for (size_t k = 0; k < 2 && k < order.size(); ++k) {
+        const int j = order[k];
+        FilteringCdfData d;
+        d.title = "<b>" + ins[j].name + "</b>: behavioural vs not";
+        d.xlabel = label(ins[j]);
+        for (Eigen::Index row = 0; row < in.sample.x.rows(); ++row) {
+          (beh[static_cast<size_t>(row)] ? d.behavioural : d.non_behavioural).push_back(in.sample.x(row, j));
+        }
+        d.d = r.inputs[j].d;
+        d.p = r.inputs[j].p;
+        auto fig = filtering_cdf_plot(d, 250, 4.0);
+        const std::string name = "mcf_" + ins[j].name;
+        rep.figures[name] = image_of(*fig);
+        fj["figures"].push_back({{"name", name}, {"caption", "CDFs of " + ins[j].name + " in the two classes"}});
+      }
+    } else {
+      fj["rows"].push_back({{"rank", ""}, {"name", r.reason}, {"d", ""}, {"p", ""}, {"p_holm", ""}, {"significant", ""}});
+    }
+  }
+  f["predicate"] = pred;
+  f["filtering"] = fj;
+
+  f["has_tree"] = a.tree.has_value();
+  if (a.tree) {
+    const CartTree& t = *a.tree;
+    TreeDiagramData td;
+    td.title = "<b>Classification tree</b> of the " + std::string(a.predicates[0].predicate.name) + " predicate";
+    td.class_name = "behavioural";
+    td.max_depth = in.study.analysis.tree_depth;
+    for (const CartNode& n : t.nodes) {
+      TreeDiagramNode d;
+      if (n.input >= 0) d.split = ins[n.input].name + " \xE2\x89\xA4 " + threshold_text(n.threshold, ins[n.input]);
+      d.n = n.n;
+      d.behavioural_fraction = n.n > 0 && n.class_count.size() > 1 ? static_cast<double>(n.class_count[1]) / n.n : 0;
+      d.left = n.left;
+      d.right = n.right;
+      td.nodes.push_back(d);
+    }
+    auto fig = tree_diagram(td, 500, 4.0);
+    rep.figures["tree"] = image_of(*fig);
+    std::vector<std::string> names;
+    for (const UqVariable& v : ins) names.push_back(v.name);
+    nlohmann::json tj;
+    tj["caption"] = "CART tree (entropy criterion, depth \xE2\x89\xA4 " + std::to_string(td.max_depth) +
+                    ", leaves \xE2\x89\xA5 " + format_number(100 * in.study.analysis.tree_min_leaf_fraction, 2, false) +
+                    " % of the runs); left branch: condition true";
+    tj["rules"] = cart_rules(t, names, {"non-behavioural", "behavioural"});
+    std::vector<int> order(t.importance.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return t.importance[x] > t.importance[y]; });
+    std::string imp;
+    for (size_t k = 0; k < order.size() && k < 5; ++k) {
+      if (t.importance[order[k]] <= 0) break;
+      imp += (k ? ", " : "") + names[order[k]] + " " + fixed(t.importance[order[k]], 2);
+    }
+    tj["importances"] = imp.empty() ? "no split" : imp;
+    f["tree"] = tj;
+  }
+}
+
+std::string percent_label(double p) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", 100 * p);
+  std::string s = b;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s + " %";
+}
+
+std::string unit_text(const UqVariable& v) { return v.unit == "deg" ? "\xC2\xB0" : v.unit; }
+
+// "att_pitch known within +-0.21 deg keeps ..." from the solve, honest about its status.
+std::string requirement_sentence(const compute::RequirementAnalysis& r) {
+  using namespace compute;
+  const auto ins = mav_input_variables(), outs = mav_output_variables();
+  const UqVariable& in = ins[r.requirement.input];
+  const UqVariable& out = outs[r.requirement.output];
+  const RequirementFit& f = r.solve.chosen();
+  const std::string iu = unit_text(in), ou = unit_text(out);
+  const std::string band = "[" + fixed(r.requirement.min, 1) + ", " + fixed(r.requirement.max, 1) + "] " + ou;
+  const int dec = decimals_for(r.solve.sampled_max - r.solve.sampled_min) + 1;
+  switch (f.status) {
+    case RequirementStatus::NotMetAtNominal:
+      return "**" + r.requirement.name + "**: not met even with " + in.name + " at its nominal; the other inputs alone push the " +
+             percent_label(r.requirement.p_lo) + "/" + percent_label(r.requirement.p_hi) + " tails of " + out.name + " out of " + band + ".";
+    case RequirementStatus::Bounded:
+      return "**" + r.requirement.name + "**: " + in.name + " must stay within \xC2\xB1" + fixed(f.d_max, dec) + " " + iu +
+             " of " + fixed(r.solve.centre, dec) + " " + iu + " (" + (r.solve.used_abs ? "fit on |" + in.name + "|" : "signed fit") +
+             ") for the tails of " + out.name + " to stay in " + band + ".";
+    default:
+      return "**" + r.requirement.name + "**: met over the whole sampled range of " + in.name + " (\xC2\xB1" + fixed(f.d_max, dec) + " " + iu +
+             "): the study does not bound this input.";
+  }
+}
+
+void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavReport& rep) {
+  using namespace compute;
+  const auto ins = mav_input_variables(), outs = mav_output_variables();
+  nlohmann::json list = nlohmann::json::array();
+  f["trend_bins"] = std::to_string(in.study.analysis.trend_bins);
+  for (size_t i = 0; i < in.analysis.requirements.size(); ++i) {
+    const RequirementAnalysis& r = in.analysis.requirements[i];
+    const UqVariable& iv = ins[r.requirement.input];
+    const UqVariable& ov = outs[r.requirement.output];
+    const RequirementFit& fit = r.solve.chosen();
+    nlohmann::json j;
+    j["name"] = r.requirement.name;
+    j["output"] = ov.name;
+    j["unit"] = unit_text(ov);
+    j["input"] = iv.name;
+    j["p_lo"] = percent_label(r.requirement.p_lo);
+    j["p_hi"] = percent_label(r.requirement.p_hi);
+    j["min"] = fixed(r.requirement.min, 1);
+    j["max"] = fixed(r.requirement.max, 1);
+    j["verdict"] = requirement_sentence(r);
+    // The figure: the tails over bins of |x - c| (or x for a signed fit), the fitted lines, the band.
+    TrendPlotData d;
+    d.title = "<b>" + (ov.description.empty() ? ov.name : ov.description) + "</b> against " +
+              (r.solve.used_abs ? "|" + iv.name + " \xE2\x88\x92 median|" : iv.name);
+    d.xlabel = (r.solve.used_abs ? "|" + iv.name + " \xE2\x88\x92 median|" : iv.name) + " " + unit_suffix(unit_text(iv));
+    d.ylabel = label(ov);
+    const char* names[3] = {"", "50 %", ""};
+    const std::string lo_name = percent_label(r.requirement.p_lo), hi_name = percent_label(r.requirement.p_hi);
+    names[0] = lo_name.c_str();
+    names[2] = hi_name.c_str();
+    if (r.solve.used_abs) {
+      for (int l = 0; l < 3; ++l) {
+        TrendPlotLine line;
+        line.label = names[l];
+        line.x = r.abs_bins.x;
+        line.q = r.abs_bins.q[l];
+        const LineFit lf = l == 0 ? fit.low : l == 2 ? fit.high : fit_line(r.abs_bins.x, r.abs_bins.q[1]);
+        line.slope = lf.slope;
+        line.intercept = lf.intercept;
+        d.lines.push_back(line);
+      }
+    } else {
+      for (int l = 0; l < 3; ++l) {
+        TrendPlotLine line;
+        line.label = names[l];
+        line.x = r.trend.lines[l].x;
+        line.q = r.trend.lines[l].q;
+        line.slope = r.trend.lines[l].fit.slope;
+        line.intercept = r.trend.lines[l].fit.intercept;
+        d.lines.push_back(line);
+      }
+    }
+    if (std::isfinite(r.requirement.min)) d.requirement_lo = r.requirement.min;
+    if (std::isfinite(r.requirement.max)) d.requirement_hi = r.requirement.max;
+    if (fit.status != RequirementStatus::NotMetAtNominal) {
+      d.solved = r.solve.used_abs ? std::make_pair(0.0, fit.d_max) : std::make_pair(fit.x_lo, fit.x_hi);
+      d.solved_label = "allowed: " + (r.solve.used_abs ? "|" + iv.name + "| \xE2\x89\xA4 " + fixed(fit.d_max, 3)
+                                                         : fixed(fit.x_lo, 3) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " + fixed(fit.x_hi, 3)) +
+                       " " + unit_text(iv);
+    }
+    // A faint cloud of the runs behind the bins (every 4th, to keep the picture light).
+    for (Eigen::Index row = 0; row < in.sample.x.rows(); row += 4) {
+      const double x = in.sample.x(row, r.requirement.input);
+      d.scatter_x.push_back(r.solve.used_abs ? std::abs(x - r.solve.centre) : x);
+      d.scatter_y.push_back(in.sample.y(row, r.requirement.output));
+    }
+    auto fig = trend_plot(d, 330, 4.0);
+    const std::string fname = "requirement_" + std::to_string(i);
+    rep.figures[fname] = image_of(*fig);
+    j["figure"] = fname;
+    j["caption"] = "The " + lo_name + ", 50 % and " + hi_name + " percentiles of " + ov.name + " in " +
+                   std::to_string(r.abs_bins.x.size()) + " equiprobable bins (dots) with their least-squares lines; red: the requirement; shaded: the allowed range";
+    nlohmann::json ranking = nlohmann::json::array();
+    const double range = std::max(1e-300, 0.0);
+    (void)range;
+    for (size_t k = 0; k < r.ranking.size() && k < 8; ++k) {
+      const InputTrend& t = r.ranking[k];
+      const int jn = mav_input_index(t.name);
+      const std::string per = " " + ov.unit + "/" + (jn >= 0 ? unit_text(ins[jn]) : "");
+      bool nonlinear = false;
+      for (const auto& l : t.lines) nonlinear = nonlinear || l.nonlinear;
+      ranking.push_back({{"rank", std::to_string(t.rank)}, {"input", t.name},
+                         {"s_lo", format_number(t.lines[0].fit.slope, 3, true)},
+                         {"s_mid", format_number(t.lines[1].fit.slope, 3, true)},
+                         {"s_hi", format_number(t.lines[2].fit.slope, 3, true)},
+                         {"r2", fixed(t.lines[1].fit.r2, 2)},
+                         {"swing", fixed(t.max_normalised_swing, 3)},
+                         {"flag", nonlinear ? "nonlinear" : ""}});
+    }
+    j["ranking"] = ranking;
+    list.push_back(j);
+  }
+  f["requirements"] = list;
+}
+
+std::string interval(double lo, double hi) { return "[" + idx(lo) + ", " + idx(hi) + "]"; }
+
+std::vector<int> order_by(const Eigen::VectorXd& v) {
+  std::vector<int> o(static_cast<size_t>(v.size()));
+  std::iota(o.begin(), o.end(), 0);
+  std::stable_sort(o.begin(), o.end(), [&](int a, int b) { return v[a] > v[b]; });
+  return o;
+}
+
+void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavReport& rep) {
+  using namespace compute;
+  const std::vector<UqVariable> ins = mav_input_variables(), outs = mav_output_variables();
+  const UqAnalysisSettings& st = in.study.analysis;
+  const bool have_sobol = in.sobol.has_value() && !in.sobol_indices.empty();
+  if (have_sobol) {
+    nlohmann::json s;
+    s["n"] = std::to_string(in.sobol->n);
+    s["runs"] = std::to_string(in.sobol->table.x.rows());
+    s["bootstrap"] = std::to_string(st.bootstrap);
+    nlohmann::json rows = nlohmann::json::array(), sums = nlohmann::json::array(), figs = nlohmann::json::array();
+    nlohmann::json row_figs = nlohmann::json::array();
+    for (int o : st.outputs) {
+      const SobolIndices& si = in.sobol_indices[o];
+      const std::vector<int> order = order_by(si.ST);
+      const std::string oname = outs[o].description.empty() ? outs[o].name : outs[o].description;
+      for (int r = 0; r < 4 && r < static_cast<int>(order.size()); ++r) {
+        const int j = order[r];
+        rows.push_back({{"output", r == 0 ? oname : ""}, {"input", ins[j].name}, {"s", idx(si.S[j])},
+                        {"s_ci", interval(si.S_lo[j], si.S_hi[j])}, {"st", idx(si.ST[j])},
+                        {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])}});
+      }
+      sums.push_back(oname + ": \xCE\xA3S = " + idx(si.sum_S) + ", \xCE\xA3S_T = " + idx(si.sum_ST) +
+                     (si.sum_ST - si.sum_S > 0.2 ? " (interactions)" : si.sum_S > 0.85 ? " (close to additive)" : ""));
+      SobolBarsData bd;
+      bd.title = "<b>" + oname + "</b>";
+      for (const UqVariable& v : ins) bd.names.push_back(v.name);
+      bd.s.assign(si.S.data(), si.S.data() + si.S.size());
+      bd.st.assign(si.ST.data(), si.ST.data() + si.ST.size());
+      bd.s_lo.assign(si.S_lo.data(), si.S_lo.data() + si.S_lo.size());
+      bd.s_hi.assign(si.S_hi.data(), si.S_hi.data() + si.S_hi.size());
+      bd.st_lo.assign(si.ST_lo.data(), si.ST_lo.data() + si.ST_lo.size());
+      bd.st_hi.assign(si.ST_hi.data(), si.ST_hi.data() + si.ST_hi.size());
+      bd.top = 8;
+      auto fig = sobol_bars_plot(bd, 250, 4.0);
+      const std::string name = "sobol_" + outs[o].name;
+      rep.figures[name] = image_of(*fig);
+      row_figs.push_back({{"name", name}, {"caption", "Sobol indices of " + outs[o].name}});
+      if (row_figs.size() == 2) {
+        figs.push_back({{"figures", row_figs}});
+        row_figs = nlohmann::json::array();
+      }
+    }
+    if (!row_figs.empty()) figs.push_back({{"figures", row_figs}});
+    s["rows"] = rows;
+    s["sums"] = sums;
+    s["figure_rows"] = figs;
+    f["sobol"] = s;
+  }
+  const UqAnalysis& a = in.analysis;
+  f["has_pce"] = a.pce.has_value();
+  if (a.pce) {
+    const PceFit& p = *a.pce;
+    nlohmann::json j;
+    j["degree"] = std::to_string(st.pce_degree);
+    j["interaction"] = std::to_string(st.pce_interaction);
+    j["terms"] = std::to_string(p.indices.size());
+    j["oversampling"] = fixed(static_cast<double>(p.n) / static_cast<double>(p.indices.size()), 1);
+    nlohmann::json rows = nlohmann::json::array();
+    for (size_t c = 0; c < st.outputs.size(); ++c) {
+      const int o = st.outputs[c];
+      const Eigen::VectorXd pst = p.ST.col(static_cast<Eigen::Index>(c));
+      const std::vector<int> order = order_by(pst);
+      std::string top;
+      for (int r = 0; r < 3; ++r) {
+        const int k = order[r];
+        top += (r ? ", " : "") + ins[k].name + " " + idx(pst[k]);
+        if (have_sobol) top += " (" + idx(in.sobol_indices[o].ST[k]) + ")";
+      }
+      rows.push_back({{"output", outs[o].description.empty() ? outs[o].name : outs[o].description},
+                      {"loo", format_number(p.loo_error[static_cast<Eigen::Index>(c)], 2, true)},
+                      {"top", top}});
+    }
+    j["rows"] = rows;
+    f["pce"] = j;
+  }
+}
+
+// One sentence an output, a predicate and a requirement, from the numbers themselves.
+nlohmann::json findings(const MavReportInput& in, const std::vector<compute::AcceptanceCheck>& criteria) {
+  using namespace compute;
+  (void)criteria;
+  const std::vector<UqVariable> ins = mav_input_variables(), outs = mav_output_variables();
+  const UqAnalysis& a = in.analysis;
+  const UqAnalysisSettings& st = in.study.analysis;
+  const bool have_sobol = in.sobol.has_value() && !in.sobol_indices.empty();
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t c = 0; c < st.outputs.size(); ++c) {
+    const int o = st.outputs[c];
+    Eigen::VectorXd total;
+    std::string source;
+    if (have_sobol) {
+      total = in.sobol_indices[o].ST;
+      source = "pick-freeze";
+    } else if (a.pce) {
+      total = a.pce->ST.col(static_cast<Eigen::Index>(c));
+      source = "PCE";
+    } else {
+      continue;
+    }
+    const std::vector<int> order = order_by(total);
+    const std::string oname = outs[o].description.empty() ? outs[o].name : outs[o].description;
+    std::string s = "**" + oname + "**: " + ins[order[0]].name + " (S_T " + idx(total[order[0]]) + ")";
+    if (total[order[1]] > 0.05) s += ", then " + ins[order[1]].name + " (" + idx(total[order[1]]) + ")";
+    if (total[order[2]] > 0.05) s += " and " + ins[order[2]].name + " (" + idx(total[order[2]]) + ")";
+    s += ".";
+    out.push_back(s);
+  }
+  if (!a.predicates.empty() && a.predicates[0].filtering.computable) {
+    const FilteringResult& r = a.predicates[0].filtering;
+    const int top = top_ks_input(r);
+    const double share = 100.0 * r.n_behavioural / std::max(1, r.n_behavioural + r.n_other);
+    out.push_back(fixed(share, 1) + " % of the runs meet **" + a.predicates[0].predicate.name + "**; the KS ranking puts " +
+                  ins[top].name + " first (D = " + fixed(r.inputs[top].d, 3) + ").");
+  }
+  for (const RequirementAnalysis& r : a.requirements) {
+    out.push_back(requirement_sentence(r));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string default_mav_template_dir() {
+  if (const char* d = std::getenv("APSIS_TEMPLATE_DIR")) return (fs::path(d) / "mav").string();
+  return (fs::path(APSIS_TEMPLATE_DIR) / "mav").string();
+}
+
+MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt) {
+  using namespace compute;
+  MavReport rep;
+  const fs::path md = fs::path(opt.template_dir.empty() ? default_mav_template_dir() : opt.template_dir) / "report.md";
+  const std::vector<UqVariable> ins = mav_input_variables(), outs = mav_output_variables();
+  const UqAnalysis& a = in.analysis;
+  const UqAnalysisSettings& st = in.study.analysis;
+  nlohmann::json f;
+  const bool have_sobol = in.sobol.has_value() && !in.sobol_indices.empty();
+  f["has_sobol"] = have_sobol;
+  f["runs"] = std::to_string(a.runs);
+  f["seed"] = std::to_string(in.study.seed);
+  f["bootstrap"] = std::to_string(st.bootstrap);
+  f["target"] = fixed(in.study.model.target_altitude / 1000.0, 0) + " km circular, " +
+                fixed(in.study.model.target_inclination * 180.0 / kPi, 1) + "\xC2\xB0";
+  f["input_count"] = std::to_string(ins.size());
+  f["model_description"] =
+      "single-stage restartable vehicle with liquid-injection TVC, 3-DOF RK4; burn 1 cut off on the navigated "
+      "apoapsis, coast to it, burn 2 cut off on the navigated circular speed; guidance on an inertial navigation "
+      "solution with attitude-knowledge and IMU errors";
+  {
+    int normals = 0, uniforms = 0, others = 0;
+    for (const Distribution& d : in.study.inputs) {
+      if (d.kind() == Distribution::Kind::Normal) ++normals;
+      else if (d.kind() == Distribution::Kind::Uniform) ++uniforms;
+      else ++others;
+    }
+    f["input_kinds"] = std::to_string(normals) + " normal, " + std::to_string(uniforms) + " uniform" +
+                       (others ? ", " + std::to_string(others) + " other" : "");
+  }
+  f["lhs_kind"] = in.study.centred_lhs ? "centred" : "random";
+  {
+    std::string t = a.failures == 0 ? "no failed runs" : std::to_string(a.failures) + " failed runs (";
+    if (a.failures > 0) {
+      bool first = true;
+      for (const auto& [s, c] : a.status_counts) {
+        if (s == 0) continue;
+        t += (first ? "" : ", ") + std::to_string(c) + " " + mav_status_name(s);
+        first = false;
+      }
+      t += "), kept in every statistic and counted non-behavioural";
+    }
+    f["failures_text"] = t;
+  }
+  f["sensitivity_design"] =
+      have_sobol ? "pick-freeze Sobol, N = " + std::to_string(in.sobol->n) + " (" + std::to_string(in.sobol->table.x.rows()) +
+                       " runs), and a polynomial chaos metamodel on the LHS runs"
+                 : "polynomial chaos metamodel on the LHS runs (no pick-freeze design given)";
+
+  // Table 1 and the distribution figures.
+  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::json cdf_rows = nlohmann::json::array();
+  nlohmann::json pending = nlohmann::json::array();
+  std::optional<double> band_median;
+  for (const OutputAnalysis& o : a.outputs) {
+    const UqVariable& v = outs[o.output];
+    const int dec = decimals_for(o.summary.sd);
+    nlohmann::json r;
+    r["name"] = v.description.empty() ? v.name : v.description;
+    r["unit"] = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "\xE2\x88\x92" : v.unit;
+    for (size_t i = 0; i < o.summary.q.size() && i < 7; ++i) {
+      r["p" + std::to_string(i)] = fixed(o.summary.q[i], dec);
+      const double sd = o.bootstrap.percentiles.sd.size() > i ? o.bootstrap.percentiles.sd[i] : 0;
+      r["b" + std::to_string(i)] = fixed(3 * sd, dec);
+    }
+    r["mean"] = fixed(o.summary.mean, dec);
+    r["sd"] = fixed(o.summary.sd, dec + 1);
+    rows.push_back(r);
+    // The requirement band drawn on this output, if one is set on it.
+    std::optional<std::pair<double, double>> req;
+    for (const UqRequirement& q : st.requirements) {
+      if (q.output == o.output) req = std::make_pair(q.min, q.max);
+    }
+    for (const UqPredicate& p : st.predicates) {
+      for (const auto& c : p.conditions) {
+        if (!req && c.output == o.output) req = std::make_pair(c.min, c.max);
+      }
+    }
+    CdfBandPlotData cd;
+    cd.title = "<b>" + (v.description.empty() ? v.name : v.description) + "</b>";
+    cd.xlabel = label(v);
+    cd.values.assign(in.sample.y.col(o.output).data(), in.sample.y.col(o.output).data() + in.sample.y.rows());
+    cd.grid = o.bootstrap.cdf.at;
+    cd.lo = o.bootstrap.cdf.lower;
+    cd.hi = o.bootstrap.cdf.upper;
+    cd.markers = {{o.summary.q.front(), "0.135 %"}, {o.summary.q.back(), "99.865 %"}};
+    cd.requirement = req;
+    auto cdf = cdf_band_plot(cd, 250, 4.0);
+    const std::string cname = "cdf_" + v.name;
+    rep.figures[cname] = image_of(*cdf);
+    HistogramPlotData hd;
+    hd.title = "<b>" + (v.description.empty() ? v.name : v.description) + "</b>";
+    hd.xlabel = label(v);
+    hd.values = cd.values;
+    hd.bins = 40;
+    hd.requirement = req;
+    auto hist = histogram_plot(hd, 250, 4.0);
+    const std::string hname = "hist_" + v.name;
+    rep.figures[hname] = image_of(*hist);
+    cdf_rows.push_back({{"figures", {{{"name", cname}, {"caption", "CDF of " + v.name}},
+                                     {{"name", hname}, {"caption", "histogram of " + v.name}}}}});
+    if (!band_median) {
+      // Half-width of the band at the median, for the caption's check against 3 sqrt(F(1-F)/n).
+      const auto& b = o.bootstrap.cdf;
+      for (size_t g = 0; g + 1 < b.estimate.size(); ++g) {
+        if (b.estimate[g] <= 0.5 && b.estimate[g + 1] > 0.5) band_median = 3 * b.sd[g];
+      }
+    }
+  }
+  (void)pending;
+  f["percentiles"] = rows;
+  f["cdf_rows"] = cdf_rows;
+  f["hist_bins"] = "40";
+  f["band_median"] = band_median ? "\xC2\xB1" + fixed(*band_median, 4) + " (theory \xC2\xB1" +
+                                       fixed(3 * std::sqrt(0.25 / std::max(1, a.runs)), 4) + ")"
+                                 : "n/a";
+
+  // The 3-D fan.
+  {
+    int drawn = 0, failed = 0;
+    rep.figures["fan"] = fan_figure(in, opt, drawn, failed, rep.warnings);
+    f["fan_count"] = std::to_string(drawn);
+    f["fan_failed"] = failed ? ", failed runs red (" + std::to_string(failed) + ")" : "";
+  }
+
+  fill_filtering_fields(in, f, rep);
+  fill_sensitivity_fields(in, f, rep);
+  fill_requirement_fields(in, f, rep);
+
+  // Acceptance criteria.
+  rep.criteria = mav_acceptance(in.study, in.sample, a, in.sobol_indices);
+  nlohmann::json crit = nlohmann::json::array();
+  for (const AcceptanceCheck& c : rep.criteria) {
+    crit.push_back({{"id", std::to_string(c.id)}, {"text", c.text}, {"measured", c.measured},
+                    {"result", acceptance_result_name(c.result)}});
+  }
+  f["criteria"] = crit;
+
+  // Inputs table.
+  nlohmann::json inputs = nlohmann::json::array();
+  for (size_t i = 0; i < ins.size(); ++i) {
+    const std::string unit = ins[i].unit.empty() ? "" : " " + ins[i].unit;
+    inputs.push_back({{"index", std::to_string(i + 1)}, {"name", ins[i].name}, {"description", ins[i].description},
+                      {"distribution", in.study.inputs[i].describe() + unit}});
+  }
+  f["inputs"] = inputs;
+  f["findings"] = findings(in, rep.criteria);
+
+  rep.fields = f;
+  const std::string markdown = fill_template(read_text(md), f, md.string());
+  PdfInfo info;
+  info.title = "Mars ascent vehicle: uncertainty and sensitivity study";
+  info.subject = "MAV-lite, " + std::to_string(a.runs) + " LHS runs, seed " + std::to_string(in.study.seed);
+  info.author = "apsis " APSIS_VERSION;
+  info.creation_unix_seconds = 0;
+  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(sde, &end, 10);
+    if (end != sde && *end == '\0') info.creation_unix_seconds = v;
+  }
+  LayoutStyle style;
+  style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 MAV-lite study \xE2\x80\x94 " + in.run_name;
+  PdfDocument doc;
+  doc.set_info(info);
+  layout_markdown(doc, markdown, rep.figures, style, md.string());
+  rep.pdf = doc.bytes();
+  return rep;
+}
+
+}  // namespace apsis::report

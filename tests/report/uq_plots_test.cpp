@@ -1,0 +1,136 @@
+// Tests of report/plot/uq_plots.h: the UQ figures drawn from compute's own results on cases
+// with known answers (a normal sample's CDF and bootstrap band, Ishigami's exact Sobol indices,
+// a tree fitted to a two-input rule, a linear trend), as goldens, plus checks that do not need
+// a picture (the bars are sorted by total effect, a constant sample does not crash).
+#include "report/plot/uq_plots.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "compute/stats/random.h"
+#include "compute/uq/cart.h"
+#include "compute/uq/empirical.h"
+#include "compute/uq/test_functions.h"
+#include "tests/support/golden.h"
+
+namespace apsis::report {
+namespace {
+
+std::vector<double> normal_sample(int n, uint64_t seed) {
+  compute::Xoshiro256pp g(seed);
+  const auto& t = compute::ziggurat_tables();
+  std::vector<double> v(n);
+  for (double& x : v) x = 470 + 4 * compute::standard_normal(g, t);
+  return v;
+}
+
+TEST(UqPlots, CdfWithBootstrapBandGolden) {
+  const std::vector<double> v = normal_sample(2000, 3);
+  const Eigen::Map<const Eigen::VectorXd> y(v.data(), static_cast<Eigen::Index>(v.size()));
+  compute::BootstrapOptions bo;
+  bo.replicates = 300;
+  const compute::BootstrapResult b = compute::bootstrap_bands(y, compute::cdf_grid(y, 200), compute::paper_percentile_levels(), bo);
+  CdfBandPlotData d;
+  d.title = "<b>apoapsis altitude</b>";
+  d.xlabel = "apoapsis altitude [km]";
+  d.values = v;
+  d.grid = b.cdf.at;
+  d.lo = b.cdf.lower;
+  d.hi = b.cdf.upper;
+  d.markers = {{b.percentiles.estimate.front(), "0.135 %"}, {b.percentiles.estimate.back(), "99.865 %"}};
+  d.requirement = std::make_pair(460.0, 480.0);
+  auto fig = cdf_band_plot(d, 250, 3.0);
+  test::expect_golden(fig->image(), "plot", "uq_cdf_band", plot_tolerance());
+  HistogramPlotData h;
+  h.title = "<b>apoapsis altitude</b>";
+  h.xlabel = "apoapsis altitude [km]";
+  h.values = v;
+  h.requirement = d.requirement;
+  auto hist = histogram_plot(h, 250, 3.0);
+  test::expect_golden(hist->image(), "plot", "uq_histogram", plot_tolerance());
+  // A constant sample draws without dividing by zero.
+  h.values.assign(50, 1.0);
+  EXPECT_GT(histogram_plot(h, 250, 1.0)->width(), 0);
+}
+
+TEST(UqPlots, SobolBarsOfIshigamiGolden) {
+  const compute::ExactIndices e = compute::ishigami_indices(7, 0.1);
+  SobolBarsData d;
+  d.title = "<b>Ishigami (a = 7, b = 0.1)</b>: exact indices";
+  d.names = {"x1", "x2", "x3"};
+  d.s = e.S;
+  d.st = e.ST;
+  for (size_t i = 0; i < 3; ++i) {  // a fixed +-0.03 interval, to show the whiskers
+    d.s_lo.push_back(e.S[i] - 0.03);
+    d.s_hi.push_back(e.S[i] + 0.03);
+    d.st_lo.push_back(e.ST[i] - 0.03);
+    d.st_hi.push_back(e.ST[i] + 0.03);
+  }
+  auto fig = sobol_bars_plot(d, 250, 3.0);
+  test::expect_golden(fig->image(), "plot", "uq_sobol_bars_ishigami", plot_tolerance());
+}
+
+TEST(UqPlots, TreeDiagramGolden) {
+  // Behavioural when x0 <= 0.6 and x1 > 0.3: a depth-2 tree finds both splits.
+  compute::Xoshiro256pp g(9);
+  Eigen::MatrixXd x(2000, 3);
+  std::vector<int> y(2000);
+  for (int i = 0; i < 2000; ++i) {
+    for (int j = 0; j < 3; ++j) x(i, j) = g.uniform_open();
+    y[i] = (x(i, 0) <= 0.6 && x(i, 1) > 0.3) ? 1 : 0;
+  }
+  compute::CartOptions o;
+  o.max_depth = 2;
+  o.min_samples_leaf = 20;
+  const compute::CartTree t = compute::fit_cart(x, y, 2, o);
+  ASSERT_GE(t.nodes.size(), 5u);
+  EXPECT_EQ(t.nodes[0].input, 0);
+  EXPECT_NEAR(t.nodes[0].threshold, 0.6, 0.02);
+  TreeDiagramData d;
+  d.title = "<b>Classification tree</b>: x0 \xE2\x89\xA4 0.6 and x1 > 0.3";
+  d.max_depth = 2;
+  const char* names[] = {"x0", "x1", "x2"};
+  for (const compute::CartNode& n : t.nodes) {
+    TreeDiagramNode e;
+    if (n.input >= 0) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%s \xE2\x89\xA4 %.3f", names[n.input], n.threshold);
+      e.split = b;
+    }
+    e.n = n.n;
+    e.behavioural_fraction = static_cast<double>(n.class_count[1]) / n.n;
+    e.left = n.left;
+    e.right = n.right;
+    d.nodes.push_back(e);
+  }
+  auto fig = tree_diagram(d, 500, 2.0);
+  test::expect_golden(fig->image(), "plot", "uq_tree", plot_tolerance());
+}
+
+TEST(UqPlots, TrendLinesGolden) {
+  TrendPlotData d;
+  d.title = "<b>apoapsis altitude</b> against |att_pitch|";
+  d.xlabel = "|att_pitch \xE2\x88\x92 median| [\xC2\xB0]";
+  d.ylabel = "apoapsis altitude [km]";
+  TrendPlotLine lo{"0.135 %", {}, {}, -40, 474}, mid{"50 %", {}, {}, -8, 475}, hi{"99.865 %", {}, {}, 30, 476};
+  for (int b = 0; b < 10; ++b) {
+    const double x = 0.01 + 0.03 * b;
+    lo.x.push_back(x);
+    lo.q.push_back(474 - 40 * x + 0.5 * std::sin(b));
+    mid.x.push_back(x);
+    mid.q.push_back(475 - 8 * x);
+    hi.x.push_back(x);
+    hi.q.push_back(476 + 30 * x - 0.4 * std::cos(b));
+  }
+  d.lines = {lo, mid, hi};
+  d.requirement_lo = 465;
+  d.requirement_hi = 482;
+  d.solved = std::make_pair(0.0, 0.2);
+  d.solved_label = "|att_pitch| \xE2\x89\xA4 0.20\xC2\xB0 meets it";
+  auto fig = trend_plot(d, 250, 3.0);
+  test::expect_golden(fig->image(), "plot", "uq_trend", plot_tolerance());
+}
+
+}  // namespace
+}  // namespace apsis::report

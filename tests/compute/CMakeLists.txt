@@ -25,5 +25,6 @@ apsis_test_suite(apsis_compute_tests
     scaling/dilution_test.cpp
     stats/normal_quantile_test.cpp
     uq/distribution_test.cpp
+    uq/design_test.cpp
   LIBS apsis_compute
   LABELS compute)

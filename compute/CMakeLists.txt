@@ -52,7 +52,8 @@ add_library(apsis_compute STATIC
   history/event_history.cpp
   uq/distribution.cpp
   uq/design.cpp
+  uq/runner.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
+target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE pugixml::pugixml tomlplusplus::tomlplusplus)

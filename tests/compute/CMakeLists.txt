@@ -26,5 +26,6 @@ apsis_test_suite(apsis_compute_tests
     stats/normal_quantile_test.cpp
     uq/distribution_test.cpp
     uq/design_test.cpp
+    uq/runner_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -27,5 +27,6 @@ apsis_test_suite(apsis_compute_tests
     uq/distribution_test.cpp
     uq/design_test.cpp
     uq/runner_test.cpp
+    uq/empirical_test.cpp
   LIBS apsis_compute
   LABELS compute)

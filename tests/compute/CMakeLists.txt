@@ -28,5 +28,6 @@ apsis_test_suite(apsis_compute_tests
     uq/design_test.cpp
     uq/runner_test.cpp
     uq/empirical_test.cpp
+    uq/ks2_test.cpp
   LIBS apsis_compute
   LABELS compute)

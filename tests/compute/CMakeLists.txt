@@ -29,5 +29,6 @@ apsis_test_suite(apsis_compute_tests
     uq/runner_test.cpp
     uq/empirical_test.cpp
     uq/ks2_test.cpp
+    uq/filtering_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -56,6 +56,7 @@ add_library(apsis_compute STATIC
   uq/empirical.cpp
   uq/ks2.cpp
   uq/filtering.cpp
+  uq/trend.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads

@@ -30,5 +30,6 @@ apsis_test_suite(apsis_compute_tests
     uq/empirical_test.cpp
     uq/ks2_test.cpp
     uq/filtering_test.cpp
+    uq/trend_test.cpp
   LIBS apsis_compute
   LABELS compute)

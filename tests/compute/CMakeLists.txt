@@ -26,5 +26,13 @@ apsis_test_suite(apsis_compute_tests
     uq/sample_csv_test.cpp
     mav/study_test.cpp
     mav/acceptance_test.cpp
+    stats/normal_quantile_test.cpp
+    uq/distribution_test.cpp
+    uq/design_test.cpp
+    uq/runner_test.cpp
+    uq/empirical_test.cpp
+    uq/ks2_test.cpp
+    uq/filtering_test.cpp
+    uq/trend_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -50,6 +50,13 @@ add_library(apsis_compute STATIC
   scaling/dilution.cpp
   scaling/kp_ks_map.cpp
   history/event_history.cpp
+  mav/atmosphere.cpp
+  mav/aero.cpp
+  mav/vehicle.cpp
+  mav/guidance.cpp
+  mav/inputs.cpp
+  mav/model.cpp
+  mav/mav_uq.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

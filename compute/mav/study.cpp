@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
-#include <toml++/toml.hpp>
+#include <toml++/toml.h>
 
 #include "compute/core/constants.h"
 #include "compute/core/input_error.h"
@@ -46,6 +46,18 @@ std::vector<Distribution> mav_default_distributions() {
       D::normal(0, 50),        // b_az
       D::normal(0, 100),       // s_a [ppm]
   };
+}
+
+const char* mav_status_name(int status) {
+  switch (status) {
+    case kMavOk: return "nominal";
+    case kMavExhaustedBurn2: return "propellant exhausted in burn 2";
+    case kMavExhaustedBurn1: return "propellant exhausted in burn 1";
+    case kMavGroundImpact: return "ground impact";
+    case kMavTimeout: return "time-out";
+    case kMavNumerical: return "non-finite state";
+    default: return "unknown status";
+  }
 }
 
 int mav_output_index(const std::string& name) {

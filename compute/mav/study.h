@@ -74,6 +74,9 @@ MavStudy default_mav_study();
 // Reads a study file over the defaults.
 MavStudy read_mav_study(const std::string& path);
 
+// A run status (MavStatus) in words for tables and JSON: "propellant exhausted in burn 2", ...
+const char* mav_status_name(int status);
+
 // Index of an output or input by name; -1 when unknown.
 int mav_output_index(const std::string& name);
 int mav_input_index(const std::string& name);

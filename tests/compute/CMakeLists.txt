@@ -23,5 +23,6 @@ apsis_test_suite(apsis_compute_tests
     scaling/scaled_encounter_test.cpp
     scaling/kp_ks_map_test.cpp
     scaling/dilution_test.cpp
+    uq/test_functions_test.cpp
   LIBS apsis_compute
   LABELS compute)

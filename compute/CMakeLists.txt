@@ -51,6 +51,7 @@ add_library(apsis_compute STATIC
   scaling/kp_ks_map.cpp
   history/event_history.cpp
   uq/test_functions.cpp
+  uq/sobol.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -24,5 +24,6 @@ apsis_test_suite(apsis_compute_tests
     scaling/kp_ks_map_test.cpp
     scaling/dilution_test.cpp
     uq/test_functions_test.cpp
+    uq/sobol_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -25,5 +25,6 @@ apsis_test_suite(apsis_compute_tests
     scaling/dilution_test.cpp
     uq/test_functions_test.cpp
     uq/sobol_test.cpp
+    uq/pce_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -26,5 +26,6 @@ apsis_test_suite(apsis_compute_tests
     uq/test_functions_test.cpp
     uq/sobol_test.cpp
     uq/pce_test.cpp
+    uq/openturns_peer_test.cpp
   LIBS apsis_compute
   LABELS compute)

@@ -54,6 +54,7 @@ add_library(apsis_compute STATIC
   uq/sobol.cpp
   uq/pce.cpp
   uq/design_io.cpp
+  uq/cart.cpp
 )
 target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

@@ -27,5 +27,6 @@ apsis_test_suite(apsis_compute_tests
     uq/sobol_test.cpp
     uq/pce_test.cpp
     uq/openturns_peer_test.cpp
+    uq/cart_test.cpp
   LIBS apsis_compute
   LABELS compute)

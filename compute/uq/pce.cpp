@@ -158,8 +158,10 @@ PceFit fit_pce(const Eigen::MatrixXd& xi, const std::vector<Germ>& germs, const 
   fit.n = static_cast<int>(n);
 
   Eigen::MatrixXd psi = pce_design_matrix(xi, germs, indices);
-  // In place: Psi's storage becomes the factorisation (no second N x P copy).
-  Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(psi);
+  // Factorised in place in a copy: Psi itself is needed below for the fitted values and the
+  // hat diagonal.
+  Eigen::MatrixXd factor = psi;
+  Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(factor);
   const auto R = qr.matrixQR().topLeftCorner(P, P).triangularView<Eigen::Upper>();
   const double rmax = qr.matrixQR().diagonal().cwiseAbs().maxCoeff();
   for (Eigen::Index t = 0; t < P; ++t) {
@@ -168,14 +170,15 @@ PceFit fit_pce(const Eigen::MatrixXd& xi, const std::vector<Germ>& germs, const 
                                   std::to_string(t) + "); use more or better-spread points");
     }
   }
-  // Thin Q (N x P) by applying the Householder reflectors to the first P unit vectors.
-  Eigen::MatrixXd q1 = Eigen::MatrixXd::Identity(n, P);
-  q1.applyOnTheLeft(qr.householderQ());
-  const Eigen::MatrixXd qty = q1.transpose() * y;  // P x outputs
-  fit.coefficients = R.solve(qty);
-  const Eigen::VectorXd h = q1.rowwise().squaredNorm();  // hat diagonal
+  // c = R^-1 (Q^T y)_(1..P): the reflectors applied to the outputs only (4 N P flops each).
+  const Eigen::MatrixXd qty = qr.householderQ().adjoint() * y;
+  fit.coefficients = R.solve(qty.topRows(P));
+  const Eigen::MatrixXd resid = y - psi * fit.coefficients;
+  // Hat diagonal h_jj = |row j of Q_1|^2 with the thin Q_1 = Psi R^-1, by a triangular solve
+  // on the right (N P^2 flops; forming Q_1 from the reflectors took twice as long as the QR).
+  R.solveInPlace<Eigen::OnTheRight>(psi);
+  const Eigen::VectorXd h = psi.rowwise().squaredNorm();
   fit.max_leverage = h.maxCoeff();
-  const Eigen::MatrixXd resid = y - q1 * qty;
 
   fit.mean.resize(outputs);
   fit.variance.resize(outputs);

@@ -145,6 +145,34 @@ TEST(Pce, LooOfNoiseIsAboutOne) {
   EXPECT_LT(fit.empirical_error[0], fit.loo_error[0]);  // in-sample error is optimistic
 }
 
+TEST(Pce, LooMatchesBruteForceRefits) {
+  // The hat-diagonal shortcut against its definition: refit without point j (Eigen's
+  // column-pivoting QR on the design matrix minus row j), predict y_j, average the squared
+  // misses, divide by the sample variance. Ishigami, degree 3 (20 terms), 45 points.
+  const int n = 45;
+  const Eigen::MatrixXd xi = (test_uq::mc_uniform(n, 3, 12, 0).array() * 2 - 1).matrix();
+  const Eigen::MatrixXd y = test_uq::evaluate(ishigami_model(), (xi * kPi).eval());
+  const std::vector<Germ> g(3, Germ::Legendre);
+  const auto idx = total_degree_indices(3, 3);
+  const Eigen::MatrixXd psi = pce_design_matrix(xi, g, idx);
+  double sum = 0;
+  for (int j = 0; j < n; ++j) {
+    Eigen::MatrixXd a(n - 1, psi.cols());
+    Eigen::VectorXd b(n - 1);
+    for (int r = 0, q = 0; r < n; ++r) {
+      if (r == j) continue;
+      a.row(q) = psi.row(r);
+      b[q++] = y(r, 0);
+    }
+    const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
+    sum += std::pow(y(j, 0) - psi.row(j).dot(c), 2);
+  }
+  const double var = (y.col(0).array() - y.col(0).mean()).square().sum() / (n - 1);
+  const PceFit fit = fit_pce(xi, g, y, idx);
+  EXPECT_NEAR(fit.loo_error[0], sum / n / var, 1e-10 * (sum / n / var));
+  EXPECT_GT(fit.loo_error[0], 0.01);  // a degree-3 fit of Ishigami is poor: the check has teeth
+}
+
 TEST(Pce, MultipleOutputsAndErrors) {
   // Two outputs fitted together equal the single fits (one factorisation, column by column).
   const Eigen::MatrixXd xi = (test_uq::mc_uniform(60, 3, 9, 0).array() * 2 - 1).matrix();

@@ -28,5 +28,6 @@ apsis_test_suite(apsis_compute_tests
     uq/pce_test.cpp
     uq/openturns_peer_test.cpp
     uq/cart_test.cpp
+    uq/design_io_test.cpp
   LIBS apsis_compute
   LABELS compute)

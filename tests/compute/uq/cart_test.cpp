@@ -39,6 +39,44 @@ TEST(Cart, SpecOracle) {
   EXPECT_EQ(cart_leaf(t, x), 2);
 }
 
+TEST(Cart, SpecOracleDepth2Rules) {
+  // By hand on the spec 2.6 data: the left child {x1 = 1..5}, classes {0,0,0,1,0}, is split
+  // best by x2 <= 2 (x2 = 1 isolates the one 1: gain H(0.2) = 0.721928 bits, both sides pure),
+  // beating x1 <= 3.5 (gain 0.721928 - 0.4 = 0.321928); the right child is pure.
+  Eigen::MatrixXd X(10, 2);
+  X << 1, 5, 2, 3, 3, 8, 4, 1, 5, 7, 6, 2, 7, 9, 8, 4, 9, 6, 10, 10;
+  const std::vector<int> y = {0, 0, 0, 1, 0, 1, 1, 1, 1, 1};
+  CartOptions o;
+  o.max_depth = 2;
+  const CartTree t = fit_cart(X, y, 2, o);
+  ASSERT_EQ(t.nodes.size(), 5u);
+  EXPECT_EQ(t.nodes[1].input, 1);
+  EXPECT_EQ(t.nodes[1].threshold, 2);  // midpoint of x2 = 1 and 3
+  EXPECT_NEAR(t.nodes[1].gain, 0.721928, 5e-7);
+  EXPECT_EQ(cart_rules(t, {"x1", "x2"}, {"ok", "bad"}),
+            (std::vector<std::string>{"x1 <= 5.5 and x2 <= 2 -> bad, 1 of 1",
+                                      "x1 <= 5.5 and x2 > 2 -> ok, 4 of 4",
+                                      "x1 > 5.5 -> bad, 5 of 5"}));
+  // Importances: root (10/10)(0.970951 - 0.5 * 0.721928) and node 1 (5/10) 0.721928 (both
+  // children pure), normalised: x1 0.609987 / 0.970951, x2 0.360964 / 0.970951.
+  EXPECT_NEAR(t.importance[0], 0.609987 / 0.970951, 1e-6);
+  EXPECT_NEAR(t.importance[1], 0.360964 / 0.970951, 1e-6);
+}
+
+TEST(Cart, RulesKeepTheTightestBounds) {
+  // x = 1..6 with classes 0 0 1 1 0 0: the root's x <= 2.5 and x <= 4.5 tie (gain
+  // H(1/3) - 4/6 = 0.2516 bits each), the lower wins; the right child then cuts x <= 4.5, so the
+  // last leaf's path "x > 2.5 and x > 4.5" reads "x > 4.5".
+  Eigen::MatrixXd X(6, 1);
+  X << 1, 2, 3, 4, 5, 6;
+  CartOptions o;
+  o.max_depth = 2;
+  const CartTree t = fit_cart(X, {0, 0, 1, 1, 0, 0}, 2, o);
+  EXPECT_EQ(cart_rules(t, {"x"}, {"a", "b"}),
+            (std::vector<std::string>{"x <= 2.5 -> a, 2 of 2", "x > 2.5 and x <= 4.5 -> b, 2 of 2",
+                                      "x > 4.5 -> a, 2 of 2"}));
+}
+
 TEST(Cart, TieBreakLowestInputThenThreshold) {
   // Two identical columns, and a label with two equally good thresholds on each (x <= 1.5 and
   // x <= 4.5 each cut off one pure sample of class 1): input 0 and the lower threshold win.

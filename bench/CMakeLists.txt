@@ -14,3 +14,5 @@ target_compile_definitions(apsis_bench_scaling PRIVATE
   APSIS_SHARED_DIR_DEFAULT="${APSIS_SHARED_DIR}")
 add_executable(apsis_bench_mav_study mav_study_bench.cpp)
 target_link_libraries(apsis_bench_mav_study PRIVATE apsis_compute benchmark::benchmark)
+add_executable(apsis_bench_uq uq_bench.cpp)
+target_link_libraries(apsis_bench_uq PRIVATE apsis_compute benchmark::benchmark)

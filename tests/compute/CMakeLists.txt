@@ -34,5 +34,11 @@ apsis_test_suite(apsis_compute_tests
     uq/ks2_test.cpp
     uq/filtering_test.cpp
     uq/trend_test.cpp
+    uq/test_functions_test.cpp
+    uq/sobol_test.cpp
+    uq/pce_test.cpp
+    uq/openturns_peer_test.cpp
+    uq/cart_test.cpp
+    uq/design_io_test.cpp
   LIBS apsis_compute
   LABELS compute)

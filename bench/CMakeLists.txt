@@ -12,3 +12,5 @@ target_link_libraries(apsis_bench_scaling PRIVATE apsis_compute benchmark::bench
 target_compile_definitions(apsis_bench_scaling PRIVATE
   APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   APSIS_SHARED_DIR_DEFAULT="${APSIS_SHARED_DIR}")
+add_executable(apsis_bench_mav mav_bench.cpp)
+target_link_libraries(apsis_bench_mav PRIVATE apsis_compute benchmark::benchmark)

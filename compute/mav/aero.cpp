@@ -28,7 +28,7 @@ AeroResult mav_aerodynamics(const Vector3d& x_body, const Vector3d& up, const Ve
   if (!(rho > 0.0) || !(speed > 1e-3)) return a;
   a.q = 0.5 * rho * speed * speed;
   a.mach = speed / sound_speed;
-  const Vector3d v_hat = v_rel / speed;
+  const Vector3d v_hat = v_rel * (1.0 / speed);
   Vector3d y_b = up.cross(x_body);
   const double ny = y_b.norm();
   // Exactly vertical body axis: any horizontal y_b will do (the roll angle is then arbitrary);
@@ -40,7 +40,7 @@ AeroResult mav_aerodynamics(const Vector3d& x_body, const Vector3d& up, const Ve
     any[imin] = 1.0;
     y_b = up.cross(any).normalized();
   } else {
-    y_b /= ny;
+    y_b *= 1.0 / ny;
   }
   const Vector3d z_b = x_body.cross(y_b);
   const double vx = v_hat.dot(x_body);

@@ -33,12 +33,13 @@ GuidanceTarget make_guidance_target(double altitude, double inclination, const V
 }
 
 Vector3d guidance_heading(const GuidanceTarget& target, const Vector3d& up, const Vector3d& v) {
-  const Vector3d in_plane = target.plane_normal.cross(up).normalized();
+  Vector3d in_plane = target.plane_normal.cross(up);
+  in_plane *= 1.0 / in_plane.norm();  // one division, not Eigen's three
   const Vector3d v_h = v - v.dot(up) * up;
   Vector3d dv = target.circular_speed * in_plane - v_h;
   dv -= dv.dot(up) * up;  // already horizontal up to rounding; keep it exact
   const double n = dv.norm();
-  return n > 1e-9 ? Vector3d(dv / n) : in_plane;
+  return n > 1e-9 ? Vector3d(dv * (1.0 / n)) : in_plane;
 }
 
 void AscentProfile::set_tangents() {

@@ -90,7 +90,7 @@ State Flight::derivative(int phase, double t, const State& y, Aux* aux) const {
   Vector3d u = Vector3d::Zero();  // true thrust axis (unit)
   double steering = 0;            // |d^2 u_cmd / dt^2| [rad/s^2]
   if (thrusting) {
-    const Vector3d up_n = rn.normalized();
+    const Vector3d up_n = rn * (1.0 / rn.norm());
     Vector3d u_cmd;
     if (phase == kBurn1) {
       const Vector3d g = guidance_heading(target, up_n, vn);
@@ -102,10 +102,12 @@ State Flight::derivative(int phase, double t, const State& y, Aux* aux) const {
       steering = (u_p - 2.0 * u_cmd + u_m).norm() / (kSteeringHalfStep * kSteeringHalfStep);
     } else {
       // Burn 2: prograde horizontal on the navigated state.
-      u_cmd = (vn - vn.dot(up_n) * up_n).normalized();
+      u_cmd = vn - vn.dot(up_n) * up_n;
+      u_cmd *= 1.0 / u_cmd.norm();
     }
     // Commands are in the navigation frame; true = (I + [dtheta x]) nav.
-    u = (u_cmd + dtheta.cross(u_cmd)).normalized();
+    u = u_cmd + dtheta.cross(u_cmd);
+    u *= 1.0 / u.norm();
   }
 
   const double rnorm = r.norm();
@@ -122,7 +124,7 @@ State Flight::derivative(int phase, double t, const State& y, Aux* aux) const {
   }
   double m_aero_p = 0, m_aero_y = 0;  // [N m]
   if (in_air && atm.rho > 0.0) {
-    const Vector3d up = r / rnorm;
+    const Vector3d up = r * (1.0 / rnorm);
     // Air-relative velocity: the atmosphere co-rotates with Mars, plus the wind.
     Vector3d v_rel = v - kMarsRotationRate * Vector3d(-r.y(), r.x(), 0.0);
     if (h < 30000.0 && (w_e != 0.0 || w_n != 0.0)) {
@@ -184,9 +186,10 @@ double Flight::event_value(int ev, const State& y) const {
   }
 }
 
-struct PhaseResult {
-  int event = kEvNone;
-};
+void record(MavTrajectory* traj, double t, const State& y, int phase) {
+  traj->points.push_back({t, y.segment<3>(kR), y.segment<3>(kV), y[kMass], phase,
+                          y.segment<3>(kRn), y.segment<3>(kVn)});
+}
 
 // Integrates one phase from (t, y) with step dt until one of `events` happens or the phase has
 // lasted `max_time`. Events are located by a secant on the event function's values at the step
@@ -202,7 +205,12 @@ int integrate_phase(const Flight& fl, int phase, double dt, double max_time,
   // (e.g. a burn-1 cutoff past the apoapsis: no coast).
   for (int ev : events)
     if (fl.event_value(ev, y) > 0.0) return ev;
-  double g0[8];
+  // Event values at the step start (those of the previous step's end).
+  double g0[8], g1s[8];
+  {
+    int k = 0;
+    for (int ev : events) g0[k++] = fl.event_value(ev, y);
+  }
   for (;;) {
     // Step ends on a grid of the phase start (no drift of the phase boundaries at 4 and 20 s).
     double t_next = t_start + static_cast<double>(step + 1) * dt;
@@ -221,7 +229,6 @@ int integrate_phase(const Flight& fl, int phase, double dt, double max_time,
     double first_tau = h;
     int k = 0;
     for (int ev : events) {
-      g0[k] = fl.event_value(ev, y);
       const double g1 = fl.event_value(ev, y1);
       if (g0[k] <= 0.0 && g1 > 0.0) {
         const double tau = h * (-g0[k]) / (g1 - g0[k]);
@@ -230,11 +237,17 @@ int integrate_phase(const Flight& fl, int phase, double dt, double max_time,
           first_tau = tau;
         }
       }
-      ++k;
+      g1s[k++] = g1;
     }
     if (first != kEvNone) {
-      double a = 0, ga = fl.event_value(first, y);
-      double b = h, gb = fl.event_value(first, y1);
+      double a = 0, ga = 0, b = h, gb = 0;
+      {
+        int k = 0;
+        for (int ev : events) {
+          if (ev == first) ga = g0[k], gb = g1s[k];
+          ++k;
+        }
+      }
       double tau = first_tau;
       State yt = fl.rk4(phase, t, y, tau, nullptr);
       int side = 0;
@@ -258,13 +271,14 @@ int integrate_phase(const Flight& fl, int phase, double dt, double max_time,
       if (!yt.allFinite()) return kEvNonFinite;
       t += tau;
       y = yt;
-      if (traj) traj->points.push_back({t, y.segment<3>(kR), y.segment<3>(kV), y[kMass], phase});
+      if (traj) record(traj, t, y, phase);
       return first;
     }
     t = t_next;
     y = y1;
+    std::copy(g1s, g1s + events.size(), g0);
     ++step;
-    if (traj) traj->points.push_back({t, y.segment<3>(kR), y.segment<3>(kV), y[kMass], phase});
+    if (traj) record(traj, t, y, phase);
     if (capped) return kEvTimeLimit;
   }
 }
@@ -272,6 +286,19 @@ int integrate_phase(const Flight& fl, int phase, double dt, double max_time,
 }  // namespace
 
 MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* traj) {
+  {
+    // A non-finite input has no flight: report it as a numerical failure, outputs all zero.
+    double x[kMavInputCount];
+    mav_inputs_to(in, x);
+    for (double xi : x) {
+      if (!std::isfinite(xi)) {
+        if (traj) traj->points.clear();
+        MavOutputs bad;
+        bad.status = kMavNumerical;
+        return bad;
+      }
+    }
+  }
   Flight fl;
   fl.opt = opt;
   fl.j2 = opt.j2 ? kMarsJ2 : 0.0;
@@ -329,7 +356,7 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   if (traj) {
     traj->points.clear();
     traj->points.reserve(2048);
-    traj->points.push_back({0.0, r0, v0, y[kMass], kBurn1});
+    record(traj, 0.0, y, kBurn1);
   }
 
   MavOutputs out;

@@ -64,6 +64,8 @@ struct MavTrajectory {
     Eigen::Vector3d v;  // [m/s]
     double mass;       // [kg]
     int phase;         // 0 = burn 1, 1 = coast, 2 = burn 2
+    Eigen::Vector3d r_nav;  // navigated position [m] (what the guidance believes)
+    Eigen::Vector3d v_nav;  // navigated velocity [m/s]
   };
   std::vector<Point> points;
 };

@@ -23,5 +23,7 @@ apsis_test_suite(apsis_compute_tests
     scaling/scaled_encounter_test.cpp
     scaling/kp_ks_map_test.cpp
     scaling/dilution_test.cpp
+    mav/mav_environment_test.cpp
+    mav/mav_model_test.cpp
   LIBS apsis_compute
   LABELS compute)

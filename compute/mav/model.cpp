@@ -2,12 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "compute/mav/aero.h"
 #include "compute/mav/gravity.h"
 #include "compute/mav/guidance.h"
 #include "compute/mav/vehicle.h"
 
+// Readings of spec 4 where it leaves a choice (what a flight-dynamics engineer would expect):
+// - Events: the spec's secant on the step-end values, then regula falsi (Illinois) on
+//   re-integrations of the step fraction from the step start, so that cutoffs land on their
+//   targets to ~1e-9 of the step's change instead of O(dt^2).
+// - dtheta = dtheta0 + b_g t in closed form (constant rate: exactly what RK4 would integrate).
+// - The navigation integrates the accelerometers in the coast too (f = drag only): the biases
+//   act over the whole flight, as in a free-inertial INS.
+// - Steering term I_t |u_cmd''|: the burn-1 law evaluated at t -+ 0.5 s with the navigated
+//   state frozen ("time dependence only"); near t = 4 s and 20 s the difference sees the law's
+//   kinks. Measured share of LITVC: 0.7 % at dpsi_L = 0, 1.3 % at 90 deg, 3.2 % at 180 deg
+//   (the spec says < 1 %).
+// - Coast aerodynamics: zero incidence, drag only (no thrust axis to define a body attitude).
+// - Ground impact is h < -1 mm (the pad itself, |r0| = R_eq to rounding, is not an impact).
+// - Failure statuses beyond 4.8: a coast that finds no apoapsis in max_coast_time is a time-out
+//   (4); a non-finite state or input is status 5. The worst status wins in this order: 3 and 5
+//   override an earlier 1, 2 or 4.
+// - Unbound final orbit: apoapsis reported as 1e9 m (finite, far outside any real result).
+// - Inputs that would make the arithmetic undefined are clamped: Isp >= 1 s, K >= 0.05,
+//   arm >= 0.05 m, thrust >= 0, temperature >= 10 K, mass >= 1 kg as a divisor.
 namespace apsis::compute {
 namespace {
 

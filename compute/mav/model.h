@@ -71,6 +71,10 @@ struct MavTrajectory {
 };
 
 // One flight. Never throws; outputs are always finite (a failed flight sets `status`).
+// Nominal (all inputs at their defaults): 469.3 x 477.2 km, i = 92.756 deg (the 4.5 guidance
+// nulls the cross-plane velocity, not the ~30 km cross-plane drift the planet's rotation gives,
+// hence -0.24 deg), 10.26 kg propellant left, 0.50 kg LITVC, burn 1 197.2 s to 79.0 km,
+// coast 1121 s, burn 2 10.2 s, max q 1435 Pa. About 1 ms of CPU a run.
 MavOutputs run_mav(const MavInputs& inputs, const MavOptions& options = {},
                    MavTrajectory* trajectory = nullptr);
 

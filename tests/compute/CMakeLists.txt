@@ -40,5 +40,7 @@ apsis_test_suite(apsis_compute_tests
     uq/openturns_peer_test.cpp
     uq/cart_test.cpp
     uq/design_io_test.cpp
+    mav/mav_environment_test.cpp
+    mav/mav_model_test.cpp
   LIBS apsis_compute
   LABELS compute)

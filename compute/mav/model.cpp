@@ -346,7 +346,7 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   const double phi = opt.launch_latitude;
   const Vector3d r0 = kMarsRadius * Vector3d(std::cos(phi), 0.0, std::sin(phi));
   const Vector3d v0 = kMarsRotationRate * Vector3d(-r0.y(), r0.x(), 0.0);
-  fl.target = make_guidance_target(opt.target_altitude, opt.target_inclination, r0);
+  fl.target = make_guidance_target(opt.target_altitude, opt.target_inclination + opt.inclination_aim_offset, r0);
 
   // Launch attitude toward the lander-fixed heading, and the attitude-knowledge errors in the
   // launch local-level frame aligned with the guidance heading (not the body: 4.6).
@@ -456,6 +456,26 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
     }
   }
   return out;
+}
+
+MavOptions calibrate_inclination_aim(MavOptions o) {
+  // Secant on the aim offset: the final inclination is close to linear in it (slope ~1), so
+  // two or three nominal runs reach 1e-8 deg.
+  const auto miss = [&](double offset) {
+    o.inclination_aim_offset = offset;
+    return run_mav(MavInputs{}, o).inclination - o.target_inclination;
+  };
+  double x0 = 0, f0 = miss(x0);
+  double x1 = -f0, f1 = miss(x1);
+  for (int it = 0; it < 8 && std::abs(f1) > 1e-8 * kDeg && f1 != f0; ++it) {
+    const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    x0 = x1;
+    f0 = f1;
+    x1 = x2;
+    f1 = miss(x1);
+  }
+  o.inclination_aim_offset = x1;
+  return o;
 }
 
 }  // namespace apsis::compute

@@ -27,6 +27,12 @@ struct MavOptions {
   double max_coast_time = 20000.0;               // coast time-out [s] (about 3 orbits)
   MarsAtmosphere atmosphere = MarsAtmosphere::Glenn;
   bool j2 = true;                                // J2 in the true and the navigated gravity
+  // Added to target_inclination when the guidance builds its target plane [rad]. The spec's
+  // guidance nulls the cross-plane velocity but not the cross-plane position that the planet's
+  // rotation builds up during the near-vertical rise, so it ends 0.24 deg below the target;
+  // calibrate_inclination_aim() sets this offset so that the nominal ascent ends on it, as a
+  // real targeting process would.
+  double inclination_aim_offset = 0;
 };
 
 // Status flags (4.8). Every value is reported with finite outputs.
@@ -75,6 +81,10 @@ struct MavTrajectory {
 // nulls the cross-plane velocity, not the ~30 km cross-plane drift the planet's rotation gives,
 // hence -0.24 deg), 10.26 kg propellant left, 0.50 kg LITVC, burn 1 197.2 s to 79.0 km,
 // coast 1121 s, burn 2 10.2 s, max q 1435 Pa. About 1 ms of CPU a run.
+// Options whose inclination_aim_offset makes the nominal ascent (all errors zero) end on
+// target_inclination to 1e-6 deg (a few secant steps, each one nominal run).
+MavOptions calibrate_inclination_aim(MavOptions options);
+
 MavOutputs run_mav(const MavInputs& inputs, const MavOptions& options = {},
                    MavTrajectory* trajectory = nullptr);
 

@@ -115,6 +115,7 @@ void set_default_orbit_checks(MavStudy& s, bool predicate, bool requirement) {
 
 MavStudy default_mav_study() {
   MavStudy s;
+  s.model = calibrate_inclination_aim(s.model);
   s.inputs = mav_default_distributions();
   for (const char* name : {"periapsis_alt", "apoapsis_alt", "inclination", "litvc_propellant",
                            "propellant_remaining"}) {
@@ -164,8 +165,9 @@ Distribution read_distribution(const toml::node& n, const std::string& src, cons
   const int line = line_of(n);
   try {
     if (n.is_number()) {
-      const double v = number(n, src, key);
-      return Distribution::uniform(v, v);  // a fixed value: a point mass
+      // Every method here needs each input to vary (a constant column has no germ, no KS
+      // distance, no bins); an input to leave out gets a distribution too narrow to matter.
+      throw InputError(src, line, key, "must be a distribution table (inputs cannot be fixed: give a narrow distribution instead)");
     }
     const toml::table* t = n.as_table();
     if (!t) throw InputError(src, line, key, "must be a number or a distribution table");
@@ -388,7 +390,9 @@ MavStudy read_mav_study(const std::string& path) {
     }
   }
   (void)inputs;
-  // Defaults follow a changed target.
+  // The guidance aims so that the nominal ends on the (possibly changed) target; defaults
+  // follow a changed target.
+  s.model = calibrate_inclination_aim(s.model);
   if (!predicates_given || !requirements_given) set_default_orbit_checks(s, !predicates_given, !requirements_given);
   if (!within_conditions.empty() || !within_requirements.empty()) {
     const UqModel model = mav_uq_model(s.model);

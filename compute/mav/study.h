@@ -15,7 +15,7 @@
 //   altitude_km = 475
 //   inclination_deg = 93
 //
-//   [inputs]               # any of the 28 inputs: a number fixes it, a table is a distribution
+//   [inputs]               # any of the 28 inputs: its distribution (inputs cannot be fixed)
 //   att_roll = { distribution = "normal", mean = 0, sd = 0.3 }
 //   K        = { distribution = "uniform", min = 1.8, max = 2.2 }
 //   k_rho    = { distribution = "lognormal", mean = 1, sd = 0.1 }       # of the variable

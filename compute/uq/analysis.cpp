@@ -53,6 +53,20 @@ SobolSample run_sobol_sample(const UqModel& model, const std::vector<Distributio
   return s;
 }
 
+std::vector<int> sobol_failed_base_rows(const SobolSample& s) {
+  const Eigen::Index k = s.table.x.cols();
+  std::vector<int> failed;
+  for (int j = 0; j < s.n; ++j) {
+    for (Eigen::Index b = 0; b < k + 2; ++b) {
+      if (s.table.status[static_cast<size_t>(b * s.n + j)] != 0) {
+        failed.push_back(j);
+        break;
+      }
+    }
+  }
+  return failed;
+}
+
 std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstrap, uint64_t seed) {
   SobolOptions o;
   o.bootstrap = bootstrap;
@@ -61,7 +75,21 @@ std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstra
   uint64_t state = seed ^ (kStreamSobolBootstrap * 0x9E3779B97F4A7C15ull);
   o.seed = splitmix64_next(state);
   const int k = static_cast<int>(s.table.x.cols());
-  return sobol_indices(s.table.y, k, o);
+  const std::vector<int> failed = sobol_failed_base_rows(s);
+  if (failed.empty()) return sobol_indices(s.table.y, k, o);
+  // Keep the layout: the same base rows in every block.
+  std::vector<bool> drop(static_cast<size_t>(s.n), false);
+  for (int j : failed) drop[static_cast<size_t>(j)] = true;
+  const int kept = s.n - static_cast<int>(failed.size());
+  if (kept < 2) throw std::invalid_argument("Sobol design: fewer than 2 base rows without a failed run");
+  Eigen::MatrixXd y(static_cast<Eigen::Index>(kept) * (k + 2), s.table.y.cols());
+  Eigen::Index r = 0;
+  for (int b = 0; b < k + 2; ++b) {
+    for (int j = 0; j < s.n; ++j) {
+      if (!drop[static_cast<size_t>(j)]) y.row(r++) = s.table.y.row(static_cast<Eigen::Index>(b) * s.n + j);
+    }
+  }
+  return sobol_indices(y, k, o);
 }
 
 int top_ks_input(const FilteringResult& f) {
@@ -163,16 +191,26 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
   if (st.pce) {
     const int k = static_cast<int>(inputs.size());
     const std::vector<MultiIndex> basis = total_degree_indices(k, st.pce_degree, st.pce_interaction);
-    if (static_cast<Eigen::Index>(2 * basis.size()) <= n) {
-      Eigen::MatrixXd xi(n, k);
+    // Fitted on the nominal runs only: a smooth metamodel cannot follow a failed run's jump,
+    // and one such run would spread its residual over every coefficient.
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index r = 0; r < n; ++r) {
+      if (sample.status[static_cast<size_t>(r)] == 0) rows.push_back(r);
+    }
+    const Eigen::Index m = static_cast<Eigen::Index>(rows.size());
+    if (static_cast<Eigen::Index>(2 * basis.size()) <= m) {
+      Eigen::MatrixXd xi(m, k);
       std::vector<Germ> germs;
       for (int j = 0; j < k; ++j) {
         germs.push_back(inputs[j].germ());
-        for (Eigen::Index r = 0; r < n; ++r) xi(r, j) = inputs[j].to_germ(sample.x(r, j));
+        for (Eigen::Index r = 0; r < m; ++r) xi(r, j) = inputs[j].to_germ(sample.x(rows[r], j));
       }
-      Eigen::MatrixXd y(n, static_cast<Eigen::Index>(st.outputs.size()));
-      for (size_t i = 0; i < st.outputs.size(); ++i) y.col(i) = sample.y.col(st.outputs[i]);
+      Eigen::MatrixXd y(m, static_cast<Eigen::Index>(st.outputs.size()));
+      for (size_t i = 0; i < st.outputs.size(); ++i) {
+        for (Eigen::Index r = 0; r < m; ++r) y(r, static_cast<Eigen::Index>(i)) = sample.y(rows[r], st.outputs[i]);
+      }
       a.pce = fit_pce(xi, germs, y, basis);
+      a.pce_runs = static_cast<int>(m);
     }
   }
   return a;
@@ -320,7 +358,7 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     p["degree"] = st.pce_degree;
     p["interaction"] = st.pce_interaction;
     p["terms"] = a.pce->indices.size();
-    p["runs"] = a.pce->n;
+    p["runs"] = a.pce->n;  // the nominal runs it was fitted on
     nlohmann::json po = nlohmann::json::object();
     for (size_t c = 0; c < st.outputs.size(); ++c) {
       const Eigen::Index cc = static_cast<Eigen::Index>(c);
@@ -348,6 +386,9 @@ nlohmann::json sobol_json(const UqModel& model, const SobolSample& s, const std:
   int failures = 0;
   for (int st : s.table.status) failures += st != 0;
   design["failures"] = failures;
+  const std::vector<int> excluded = sobol_failed_base_rows(s);
+  design["excluded_base_rows"] = excluded;
+  design["N_used"] = s.n - static_cast<int>(excluded.size());
   design["layout"] = "rows [A; B; AB_1..AB_k], AB_i = A with column i from B";
   design["estimators"] = "S: Saltelli 2010 on outputs centred by the pooled mean of A and B; ST: Jansen 1999; "
                          "intervals: bootstrap percentile 2.5/97.5 % of the base rows";

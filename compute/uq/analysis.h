@@ -85,7 +85,14 @@ struct SobolSample {
 SobolSample run_sobol_sample(const UqModel& model, const std::vector<Distribution>& inputs, int n,
                              uint64_t seed, const RunOptions& run = {});
 
-// Sobol indices of every output of a pick-freeze sample (bootstrap on `seed`'s stream 4).
+// The base rows j (0..N-1) of which any of the k + 2 runs failed (status != 0).
+std::vector<int> sobol_failed_base_rows(const SobolSample& s);
+
+// Sobol indices of every output of a pick-freeze sample (bootstrap on `seed`'s stream 4), over
+// the base rows whose k + 2 runs all flew nominally: a failed run's outputs (an orbit hundreds
+// of km low) are real but belong to another population, and one of them in an AB block would
+// give its input an index of 0.5 at N = 512. The rows left out are listed by
+// sobol_failed_base_rows and reported, never silently dropped.
 std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstrap, uint64_t seed);
 
 // The input ranked first by the filtering's KS statistic; -1 when not computable.
@@ -119,7 +126,8 @@ struct UqAnalysis {
   std::vector<PredicateAnalysis> predicates;
   std::optional<CartTree> tree;                    // on the first predicate (when both classes)
   std::vector<RequirementAnalysis> requirements;
-  std::optional<PceFit> pce;                       // every reported output
+  std::optional<PceFit> pce;                       // every reported output, on the nominal runs
+  int pce_runs = 0;                                // the runs it was fitted on (status 0)
 };
 
 // Everything above, deterministic for the same sample and settings.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -44,9 +45,12 @@ TEST(MavStudy, BundledFileIsTheDefault) {
   for (size_t i = 0; i < d.inputs.size(); ++i) expect_same_distribution(f.inputs[i], d.inputs[i], std::to_string(i));
   ASSERT_EQ(f.analysis.predicates.size(), 1u);
   ASSERT_EQ(f.analysis.predicates[0].conditions.size(), 2u);
-  for (int c = 0; c < 2; ++c) {
-    EXPECT_NEAR(f.analysis.predicates[0].conditions[c].min, d.analysis.predicates[0].conditions[c].min, 1e-9);
-    EXPECT_NEAR(f.analysis.predicates[0].conditions[c].max, d.analysis.predicates[0].conditions[c].max, 1e-9);
+  for (const auto& dc : d.analysis.predicates[0].conditions) {  // TOML orders the keys by name
+    const auto& fcs = f.analysis.predicates[0].conditions;
+    const auto fc = std::find_if(fcs.begin(), fcs.end(), [&](const auto& c) { return c.output == dc.output; });
+    ASSERT_NE(fc, fcs.end());
+    EXPECT_NEAR(fc->min, dc.min, 1e-9);
+    EXPECT_NEAR(fc->max, dc.max, 1e-9);
   }
   ASSERT_EQ(f.analysis.requirements.size(), 1u);
   EXPECT_EQ(f.analysis.requirements[0].input, compute::mav_input_index("att_pitch"));

@@ -20,9 +20,11 @@ const char* acceptance_result_name(AcceptanceCheck::Result r) {
 
 namespace {
 
+// Three decimals, or two significant digits below 0.001 (a non-influential input's 5e-4).
 std::string f3(double x) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.3f", x);
+  if (x != 0 && std::abs(x) < 0.001) std::snprintf(b, sizeof b, "%.1e", x);
+  else std::snprintf(b, sizeof b, "%.3f", x);
   return b;
 }
 

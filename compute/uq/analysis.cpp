@@ -155,6 +155,14 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
     to.max_depth = st.tree_depth;
     to.min_samples_leaf = std::max(1, static_cast<int>(std::lround(st.tree_min_leaf_fraction * n)));
     to.min_impurity_decrease = 1e-3;  // [bits], spec 2.6: splits below this explain nothing
+    // Balanced class weights (N / (2 n_c)): with 98 % behavioural runs an unweighted tree
+    // ends in leaves that are all "behavioural" and explains nothing of the rare class the
+    // study is about (spec 2.6 allows class-weighted counts for it). Leaves still report the
+    // plain counts.
+    int n1 = 0;
+    for (int l : labels) n1 += l;
+    const int n0 = static_cast<int>(n) - n1;
+    to.class_weight = {static_cast<double>(n) / (2.0 * n0), static_cast<double>(n) / (2.0 * n1)};
     a.tree = fit_cart(sample.x, labels, 2, to);
   }
 

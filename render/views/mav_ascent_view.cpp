@@ -29,14 +29,16 @@ void main() {
 })";
 
 // A butterscotch globe lit from the camera's upper left, a graticule every 15 deg (darker every
-// 45 deg) computed per fragment so it stays one pixel wide at any zoom, pale polar caps
-// (schematic, beyond 82 deg), and a thin warm limb.
+// 45 deg; every 1 deg when `fine`, for close-ups) computed per fragment so it stays one pixel
+// wide at any zoom, and a thin warm limb. No surface features: none ships with Debian, and
+// invented ones would read as data.
 const char* kMarsFragment = R"(#version 330 core
 in vec3 v_normal;
 uniform vec3 sun;
 uniform vec3 eye;
 uniform vec3 pole;
 uniform vec3 meridian;
+uniform float step_deg;
 out vec4 frag;
 const float PI = 3.14159265358979;
 float grid_line(float angle_deg, float step_deg) {
@@ -51,9 +53,8 @@ void main() {
   float lat = degrees(asin(clamp(dot(n, pole), -1.0, 1.0)));
   float lon = degrees(atan(dot(n, east0), dot(n, meridian)));
   vec3 base = vec3(0.74, 0.46, 0.30);
-  if (abs(lat) > 82.0) base = vec3(0.90, 0.88, 0.86);
-  float g = max(0.55 * grid_line(lat, 15.0), 0.55 * grid_line(lon, 15.0));
-  g = max(g, 0.9 * max(grid_line(lat, 45.0), grid_line(lon, 45.0)));
+  float g = max(0.55 * grid_line(lat, step_deg), 0.55 * grid_line(lon, step_deg));
+  g = max(g, 0.9 * max(grid_line(lat, 3.0 * step_deg), grid_line(lon, 3.0 * step_deg)));
   base = mix(base, vec3(0.36, 0.20, 0.12), 0.45 * g);
   float diffuse = max(dot(n, sun), 0.0);
   vec3 color = base * (0.22 + 0.85 * diffuse);
@@ -99,51 +100,54 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
   const Vector3d site = in.launch_site.norm() > 0 ? Vector3d(in.launch_site * scale)
                                                   : Vector3d(1, 0, 0);
 
-  // Frame the nominal ascent (or the whole fan when there is no nominal) and the launch site.
-  Vector3d lo = site, hi = site;
-  const auto grow = [&](const AscentTrack& t) {
-    for (const Vector3d& p : t.r) {
-      lo = lo.cwiseMin(p * scale);
-      hi = hi.cwiseMax(p * scale);
+  // Frame the nominal ascent (or the whole fan when there is no nominal) and the launch site;
+  // for burn 1 only the burn-1 points of every track.
+  const bool burn1 = in.framing == MavAscentViewInput::Framing::burn1;
+  std::vector<Vector3d> framed = {site};
+  const auto take = [&](const AscentTrack& t) {
+    for (size_t i = 0; i < t.r.size(); ++i) {
+      if (!burn1 || t.phase.empty() || t.phase[i] == 0) framed.push_back(t.r[i] * scale);
     }
   };
-  if (!in.nominal.r.empty()) {
-    grow(in.nominal);
+  if (!in.nominal.r.empty() && !burn1) {
+    take(in.nominal);
   } else {
-    for (const AscentTrack& t : in.tracks) grow(t);
+    take(in.nominal);
+    for (const AscentTrack& t : in.tracks) take(t);
+  }
+  Vector3d lo = site, hi = site;
+  for (const Vector3d& p : framed) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
   const Vector3d center = 0.5 * (lo + hi);
-  double radius = 0.3;
-  const auto reach = [&](const AscentTrack& t) {
-    for (const Vector3d& p : t.r) radius = std::max(radius, (p * scale - center).norm());
-  };
-  if (!in.nominal.r.empty()) reach(in.nominal);
-  else for (const AscentTrack& t : in.tracks) reach(t);
-  radius = std::max(radius, (site - center).norm());
+  double radius = burn1 ? 0.005 : 0.3;
+  for (const Vector3d& p : framed) radius = std::max(radius, (p - center).norm());
 
-  // Camera: outside the arc, looking back at it from above its mid point and a little to the
-  // side of the flight plane, so the climb, the coast and the circularisation read as a curve
-  // over the limb.
-  Vector3d plane_normal = Vector3d::UnitZ();
+  // The flight plane's normal, from the nominal's first and last points.
+  Vector3d plane_normal = in.spin_axis;
   if (in.nominal.r.size() > 2) {
-    plane_normal = in.nominal.r.front().cross(in.nominal.r.back());
-    if (plane_normal.norm() < 1e-6) plane_normal = in.spin_axis;
-    plane_normal.normalize();
+    const Vector3d n = in.nominal.r.front().cross(in.nominal.r.back());
+    if (n.norm() > 1e-6 * in.nominal.r.front().squaredNorm()) plane_normal = n.normalized();
   }
   const Vector3d out_dir = center.norm() > 1e-6 ? center.normalized() : Vector3d(site.normalized());
-  const Vector3d dir = (0.80 * out_dir + 0.55 * plane_normal).normalized();
+  // Whole ascent: from the side of the flight plane, a little above it, so the arc's height
+  // over the limb reads as altitude. Burn 1: from above and to the side of the pad, looking
+  // down the climb.
+  const Vector3d downrange = plane_normal.cross(out_dir).normalized();
+  const Vector3d dir = burn1 ? (0.55 * out_dir + 0.65 * plane_normal - 0.5 * downrange).normalized()
+                             : (0.25 * out_dir + 0.97 * plane_normal).normalized();
   Camera cam;
   cam.fov_y_rad = 30.0 * 3.14159265358979 / 180.0;
   cam.aspect = static_cast<double>(opt.width) / opt.height;
   const double half_fov =
       0.5 * std::min(cam.fov_y_rad, 2 * std::atan(std::tan(0.5 * cam.fov_y_rad) * cam.aspect));
-  const double distance = radius / std::sin(half_fov) * 1.08;
+  const double distance = radius / std::sin(half_fov) * 1.10;
   cam.target = center;
   cam.eye = center + distance * dir;
-  const Vector3d up_hint = out_dir;
-  Vector3d up = up_hint - up_hint.dot(dir) * dir;
+  Vector3d up = out_dir - out_dir.dot(dir) * dir;
   cam.up = up.norm() > 1e-3 ? up.normalized() : in.spin_axis;
-  cam.near_plane = std::max(0.01, distance - 3.0);
+  cam.near_plane = std::max(1e-4, distance - 3.0);
   cam.far_plane = distance + 3.0;
 
   const std::unique_ptr<ShaderProgram> flat = make_flat_program();
@@ -151,7 +155,7 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
 
   {
     ShaderProgram mars(kMarsVertex, kMarsFragment);
-    SphereMesh sphere(192, 96);
+    SphereMesh sphere(burn1 ? 720 : 192, burn1 ? 360 : 96);
     const Eigen::Matrix4f mvp = cam.view_projection().cast<float>();
     // Light from behind the camera's left shoulder and above, so the arc's ground track is lit.
     const Vector3d right = dir.cross(cam.up).normalized();
@@ -167,6 +171,7 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
     glUniform3fv(mars.uniform("eye"), 1, eye.data());
     glUniform3fv(mars.uniform("pole"), 1, pole.data());
     glUniform3fv(mars.uniform("meridian"), 1, mer.data());
+    glUniform1f(mars.uniform("step_deg"), burn1 ? 1.0f : 15.0f);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);
@@ -189,7 +194,7 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
   }
   // The fan: many thin translucent lines so that density shows where most runs went.
   FlatBatch fan(cam, opt.width, opt.height);
-  for (const AscentTrack& t : in.tracks) add_track(fan, t, scale, line_px, t.failed ? 0.9f : 0.35f);
+  for (const AscentTrack& t : in.tracks) add_track(fan, t, scale, 1.3 * line_px, t.failed ? 0.95f : 0.45f);
   fan.draw(*flat, true);
   if (!in.nominal.r.empty()) {
     FlatBatch nominal(cam, opt.width, opt.height);

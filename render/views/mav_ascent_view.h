@@ -26,6 +26,10 @@ struct MavAscentViewInput {
   Eigen::Vector3d launch_site = Eigen::Vector3d::Zero();  // [m]
   Eigen::Vector3d spin_axis = Eigen::Vector3d::UnitZ();   // Mars' pole in the same frame
   double planet_radius = 3396190.0;                        // [m]
+  // What the camera frames: the whole ascent seen from the side of the flight plane (the
+  // climb, the coast arc and the circularisation over the limb), or burn 1 alone, close up
+  // from above and behind the pad, where the fan spreads most (the lander-fixed azimuth).
+  enum class Framing { whole_ascent, burn1 } framing = Framing::whole_ascent;
 };
 
 // Phase colours (Okabe-Ito: orange, grey, sky blue; vermillion for failed runs), 0..1 RGB.

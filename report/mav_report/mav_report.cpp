@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -55,8 +56,15 @@ std::string idx(double x) { return fixed(x, 3); }
 
 std::string unit_suffix(const std::string& unit) { return unit.empty() ? "[\xE2\x88\x92]" : "[" + unit + "]"; }
 
+// The description without its parenthesis: "periapsis altitude" for tables and titles.
+std::string short_name(const UqVariable& v) {
+  std::string d = v.description.empty() ? v.name : v.description;
+  const size_t p = d.find(" (");
+  return p == std::string::npos ? d : d.substr(0, p);
+}
+
 std::string label(const UqVariable& v) {
-  std::string name = v.description.empty() ? v.name : v.description;
+  std::string name = short_name(v);
   return name + " " + unit_suffix(v.unit == "deg" ? "\xC2\xB0" : v.unit);
 }
 
@@ -71,29 +79,27 @@ std::string read_text(const fs::path& p) {
 FigureImage image_of(Figure& f) { return {f.png(), f.height() / f.width()}; }
 
 // The 3-D fan: the first `count` runs of the sample (a Latin hypercube's rows are in random
-// order, so the first rows are a fair draw) re-run with their trajectories recorded.
-FigureImage fan_figure(const MavReportInput& in, const MavReportOptions& opt, int& drawn, int& failed,
-                       std::vector<std::string>& warnings) {
+// order, so the first rows are a fair draw) re-run with their trajectories recorded, drawn
+// twice: the whole ascent from the side of the flight plane, and burn 1 close up.
+std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const MavReportOptions& opt, int& drawn,
+                                                int& failed, std::vector<std::string>& warnings) {
   using namespace compute;
   render::MavAscentViewInput view;
   const double lat = in.study.model.launch_latitude;
   view.launch_site = Eigen::Vector3d(kMarsRadius * std::cos(lat), 0, kMarsRadius * std::sin(lat));
   view.planet_radius = kMarsRadius;
-  auto track_of = [&](const MavInputs& x, int& status) {
-    MavTrajectory t;
+  auto track_of = [&](const MavInputs& x, MavTrajectory& t) {
     const MavOutputs o = run_mav(x, in.study.model, &t);
-    status = o.status;
     render::AscentTrack track;
     for (const auto& p : t.points) {
       track.r.push_back(p.r);
       track.phase.push_back(p.phase);
     }
     track.failed = o.status != 0;
-    return std::make_pair(track, t);
+    return track;
   };
-  int status = 0;
-  auto [nominal, nominal_trajectory] = track_of(MavInputs{}, status);
-  view.nominal = nominal;
+  MavTrajectory nominal_trajectory;
+  view.nominal = track_of(MavInputs{}, nominal_trajectory);
   // The target orbit: one revolution of the nominal's final state (two-body).
   if (!nominal_trajectory.points.empty()) {
     const auto& last = nominal_trajectory.points.back();
@@ -108,50 +114,62 @@ FigureImage fan_figure(const MavReportInput& in, const MavReportOptions& opt, in
   const int n = std::min<int>(opt.fan_runs, static_cast<int>(in.sample.x.rows()));
   for (int r = 0; r < n; ++r) {
     const Eigen::VectorXd row = in.sample.x.row(r).transpose();
-    auto [track, traj] = track_of(mav_inputs_from(row.data()), status);
-    (void)traj;
+    MavTrajectory t;
+    render::AscentTrack track = track_of(mav_inputs_from(row.data()), t);
     failed += track.failed ? 1 : 0;
     view.tracks.push_back(std::move(track));
     ++drawn;
   }
-  render::ViewOptions vo;
-  vo.width = opt.render_width;
-  vo.height = opt.render_height;
-  const render::ViewResult rendered = render::render_mav_ascent_view(view, vo);
-  for (const auto& w : rendered.warnings) warnings.push_back(w);
-  const double width_pt = 500;
-  Figure fig(width_pt, width_pt * vo.height / vo.width, vo.width / width_pt);
-  fig.paint_raster(rendered.image);
-  // Legend, top left, on a dark panel.
-  TextStyle ts;
-  ts.size_pt = 7.5;
-  ts.color = {0.93, 0.94, 0.96, 1};
-  ts.valign = VAlign::middle;
-  const struct {
-    const float* c;
-    const char* name;
-  } items[] = {{render::kBurn1Color, "burn 1 (ascent)"},
-               {render::kCoastColor, "coast to apoapsis"},
-               {render::kBurn2Color, "burn 2 (circularisation)"},
-               {render::kFailedColor, "failed run"}};
-  cairo_t* cr = fig.cr();
-  cairo_rectangle(cr, 6, 6, 128, 4 * 11 + 8);
-  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
-  cairo_fill(cr);
-  double y = 14;
-  for (const auto& it : items) {
-    cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
-    cairo_set_line_width(cr, 1.8);
-    cairo_move_to(cr, 11, y);
-    cairo_line_to(cr, 27, y);
-    cairo_stroke(cr);
-    fig.text(32, y, it.name, ts);
-    y += 11;
-  }
-  TextStyle site = ts;
-  site.bold = true;
-  fig.text(rendered.tca_x * width_pt / vo.width + 9, rendered.tca_y * width_pt / vo.width - 9, "Jezero (launch)", site);
-  return image_of(fig);
+  const auto draw = [&](render::MavAscentViewInput::Framing framing, bool legend, const char* note) {
+    view.framing = framing;
+    render::ViewOptions vo;
+    vo.width = opt.render_width;
+    vo.height = opt.render_height;
+    const render::ViewResult rendered = render::render_mav_ascent_view(view, vo);
+    for (const auto& w : rendered.warnings) warnings.push_back(w);
+    const double width_pt = 250;
+    Figure fig(width_pt, width_pt * vo.height / vo.width, vo.width / width_pt);
+    fig.paint_raster(rendered.image);
+    TextStyle ts;
+    ts.size_pt = 6.2;
+    ts.color = {0.93, 0.94, 0.96, 1};
+    ts.valign = VAlign::middle;
+    cairo_t* cr = fig.cr();
+    if (legend) {
+      const struct {
+        const float* c;
+        const char* name;
+      } items[] = {{render::kBurn1Color, "burn 1"}, {render::kCoastColor, "coast"},
+                   {render::kBurn2Color, "burn 2"}, {render::kFailedColor, "failed run"}};
+      cairo_rectangle(cr, 4, 4, 62, 4 * 9 + 6);
+      cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
+      cairo_fill(cr);
+      double y = 10.5;
+      for (const auto& it : items) {
+        cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
+        cairo_set_line_width(cr, 1.5);
+        cairo_move_to(cr, 8, y);
+        cairo_line_to(cr, 20, y);
+        cairo_stroke(cr);
+        fig.text(24, y, it.name, ts);
+        y += 9;
+      }
+    }
+    TextStyle site = ts;
+    site.bold = true;
+    const double sx = rendered.tca_x * width_pt / vo.width, sy = rendered.tca_y * width_pt / vo.width;
+    if (sx > 0 && sx < width_pt && sy > 0 && sy < fig.height()) fig.text(sx + 7, sy + 8, "launch", site);
+    TextStyle ns = ts;
+    ns.size_pt = 5.8;
+    ns.color = {0.72, 0.75, 0.82, 1};
+    ns.valign = VAlign::bottom;
+    ns.align = Align::right;
+    fig.text(width_pt - 5, fig.height() - 4, note, ns);
+    return image_of(fig);
+  };
+  FigureImage whole = draw(render::MavAscentViewInput::Framing::whole_ascent, true, "graticule 15\xC2\xB0");
+  FigureImage close = draw(render::MavAscentViewInput::Framing::burn1, false, "burn 1 close up; graticule 1\xC2\xB0 (59 km)");
+  return {whole, close};
 }
 
 std::string p_text(double p) {
@@ -257,10 +275,39 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
     std::vector<std::string> names;
     for (const UqVariable& v : ins) names.push_back(v.name);
     nlohmann::json tj;
-    tj["caption"] = "CART tree (entropy criterion, depth \xE2\x89\xA4 " + std::to_string(td.max_depth) +
+    tj["caption"] = "CART tree (entropy criterion, classes weighted to balance, depth \xE2\x89\xA4 " + std::to_string(td.max_depth) +
                     ", leaves \xE2\x89\xA5 " + format_number(100 * in.study.analysis.tree_min_leaf_fraction, 2, false) +
-                    " % of the runs); left branch: condition true";
-    tj["rules"] = cart_rules(t, names, {"non-behavioural", "behavioural"});
+                    " % of the runs); yes: the condition holds; boxes give the runs and their behavioural share";
+    // The main leaves: those richest in non-behavioural runs first, each with its lift over the
+    // base rate (the conditions from cart_rules, in the order of the leaves it lists).
+    {
+      const std::vector<std::string> rules = cart_rules(t, names, {"non-behavioural", "behavioural"});
+      const std::vector<int> leaves = cart_leaves(t);
+      const CartNode& root = t.nodes[0];
+      const double base = root.n > 0 ? static_cast<double>(root.class_count[0]) / root.n : 0;
+      std::vector<size_t> order(leaves.size());
+      std::iota(order.begin(), order.end(), size_t{0});
+      const auto share = [&](size_t i) {
+        const CartNode& n = t.nodes[leaves[i]];
+        return n.n > 0 ? static_cast<double>(n.class_count[0]) / n.n : 0.0;
+      };
+      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return share(a) > share(b); });
+      nlohmann::json lines = nlohmann::json::array();
+      for (size_t k = 0; k < order.size() && k < 6 && k < rules.size(); ++k) {
+        const size_t i = order[k];
+        const CartNode& n = t.nodes[leaves[i]];
+        std::string cond = rules[i].substr(0, rules[i].find(" -> "));
+        for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"<=", "\xE2\x89\xA4"}, {">", ">"}}) {
+          for (size_t at = cond.find(from); at != std::string::npos; at = cond.find(from, at + to.size())) cond.replace(at, from.size(), to);
+        }
+        const double sh = share(i);
+        std::string line = cond + ": " + std::to_string(n.class_count[0]) + " of " + std::to_string(n.n) +
+                           " runs non-behavioural (" + fixed(100 * sh, 1) + " %";
+        if (base > 0) line += ", " + fixed(sh / base, 1) + "\xC3\x97 the " + fixed(100 * base, 1) + " % base rate";
+        lines.push_back(line + ")");
+      }
+      tj["rules"] = lines;
+    }
     std::vector<int> order(t.importance.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return t.importance[x] > t.importance[y]; });
@@ -285,8 +332,15 @@ std::string percent_label(double p) {
 
 std::string unit_text(const UqVariable& v) { return v.unit == "deg" ? "\xC2\xB0" : v.unit; }
 
-// "att_pitch known within +-0.21 deg keeps ..." from the solve, honest about its status.
-std::string requirement_sentence(const compute::RequirementAnalysis& r) {
+std::string with_unit(double x, const std::string& unit) {
+  std::string v = format_number(x, 3, false);
+  if (!v.empty() && v[0] == '-') v = "\xE2\x88\x92" + v.substr(1);
+  if (unit.empty()) return v;
+  return unit == "\xC2\xB0" ? v + unit : v + " " + unit;
+}
+
+// "att_pitch must be known to within +-0.148 deg ..." from the solve, honest about its status.
+std::string requirement_sentence(const compute::RequirementAnalysis& r, bool with_name = true) {
   using namespace compute;
   const auto ins = mav_input_variables(), outs = mav_output_variables();
   const UqVariable& in = ins[r.requirement.input];
@@ -294,18 +348,19 @@ std::string requirement_sentence(const compute::RequirementAnalysis& r) {
   const RequirementFit& f = r.solve.chosen();
   const std::string iu = unit_text(in), ou = unit_text(out);
   const std::string band = "[" + fixed(r.requirement.min, 1) + ", " + fixed(r.requirement.max, 1) + "] " + ou;
-  const int dec = decimals_for(r.solve.sampled_max - r.solve.sampled_min) + 1;
+  const std::string tails = percent_label(r.requirement.p_lo) + " and " + percent_label(r.requirement.p_hi) + " tails of " + out.name;
+  const std::string head = with_name ? "**" + r.requirement.name + "**: " : "";
   switch (f.status) {
     case RequirementStatus::NotMetAtNominal:
-      return "**" + r.requirement.name + "**: not met even with " + in.name + " at its nominal; the other inputs alone push the " +
-             percent_label(r.requirement.p_lo) + "/" + percent_label(r.requirement.p_hi) + " tails of " + out.name + " out of " + band + ".";
+      return head + "Not met even with " + in.name + " at its median: the other inputs alone push the " +
+             tails + " out of " + band + ".";
     case RequirementStatus::Bounded:
-      return "**" + r.requirement.name + "**: " + in.name + " must stay within \xC2\xB1" + fixed(f.d_max, dec) + " " + iu +
-             " of " + fixed(r.solve.centre, dec) + " " + iu + " (" + (r.solve.used_abs ? "fit on |" + in.name + "|" : "signed fit") +
-             ") for the tails of " + out.name + " to stay in " + band + ".";
+      return head + in.name + " must be known to within \xC2\xB1" + with_unit(f.d_max, iu) +
+             (r.solve.used_abs ? "" : " (signed fit: " + with_unit(f.x_lo, iu) + " to " + with_unit(f.x_hi, iu) + ")") +
+             " for the " + tails + " to stay in " + band + ".";
     default:
-      return "**" + r.requirement.name + "**: met over the whole sampled range of " + in.name + " (\xC2\xB1" + fixed(f.d_max, dec) + " " + iu +
-             "): the study does not bound this input.";
+      return head + "Met over the whole sampled range of " + in.name + " (\xC2\xB1" +
+             with_unit(f.d_max, iu) + "): the study does not bound this input.";
   }
 }
 
@@ -318,7 +373,6 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     const RequirementAnalysis& r = in.analysis.requirements[i];
     const UqVariable& iv = ins[r.requirement.input];
     const UqVariable& ov = outs[r.requirement.output];
-    const RequirementFit& fit = r.solve.chosen();
     nlohmann::json j;
     j["name"] = r.requirement.name;
     j["output"] = ov.name;
@@ -328,59 +382,74 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     j["p_hi"] = percent_label(r.requirement.p_hi);
     j["min"] = fixed(r.requirement.min, 1);
     j["max"] = fixed(r.requirement.max, 1);
-    j["verdict"] = requirement_sentence(r);
+    j["verdict"] = requirement_sentence(r, false);
     // The figure: the tails over bins of |x - c| (or x for a signed fit), the fitted lines, the band.
     TrendPlotData d;
-    d.title = "<b>" + (ov.description.empty() ? ov.name : ov.description) + "</b> against " +
-              (r.solve.used_abs ? "|" + iv.name + " \xE2\x88\x92 median|" : iv.name);
-    d.xlabel = (r.solve.used_abs ? "|" + iv.name + " \xE2\x88\x92 median|" : iv.name) + " " + unit_suffix(unit_text(iv));
+    d.title = "<b>" + ov.name + "</b> against |" + iv.name + " \xE2\x88\x92 median|";
+    d.xlabel = "|" + iv.name + " \xE2\x88\x92 median| " + unit_suffix(unit_text(iv));
     d.ylabel = label(ov);
     const char* names[3] = {"", "50 %", ""};
     const std::string lo_name = percent_label(r.requirement.p_lo), hi_name = percent_label(r.requirement.p_hi);
     names[0] = lo_name.c_str();
     names[2] = hi_name.c_str();
-    if (r.solve.used_abs) {
+    {
       for (int l = 0; l < 3; ++l) {
         TrendPlotLine line;
         line.label = names[l];
         line.x = r.abs_bins.x;
         line.q = r.abs_bins.q[l];
-        const LineFit lf = l == 0 ? fit.low : l == 2 ? fit.high : fit_line(r.abs_bins.x, r.abs_bins.q[1]);
+        const LineFit lf = l == 0 ? r.solve.abs_fit.low : l == 2 ? r.solve.abs_fit.high : fit_line(r.abs_bins.x, r.abs_bins.q[1]);
         line.slope = lf.slope;
         line.intercept = lf.intercept;
-        d.lines.push_back(line);
-      }
-    } else {
-      for (int l = 0; l < 3; ++l) {
-        TrendPlotLine line;
-        line.label = names[l];
-        line.x = r.trend.lines[l].x;
-        line.q = r.trend.lines[l].q;
-        line.slope = r.trend.lines[l].fit.slope;
-        line.intercept = r.trend.lines[l].fit.intercept;
         d.lines.push_back(line);
       }
     }
     if (std::isfinite(r.requirement.min)) d.requirement_lo = r.requirement.min;
     if (std::isfinite(r.requirement.max)) d.requirement_hi = r.requirement.max;
-    if (fit.status != RequirementStatus::NotMetAtNominal) {
-      d.solved = r.solve.used_abs ? std::make_pair(0.0, fit.d_max) : std::make_pair(fit.x_lo, fit.x_hi);
-      d.solved_label = "allowed: " + (r.solve.used_abs ? "|" + iv.name + "| \xE2\x89\xA4 " + fixed(fit.d_max, 3)
-                                                         : fixed(fit.x_lo, 3) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " + fixed(fit.x_hi, 3)) +
-                       " " + unit_text(iv);
+    TrendPlotData sd = d;  // the signed trend: the study's percentile lines against the input
+    sd.title = "<b>" + ov.name + "</b> against " + iv.name;
+    sd.xlabel = iv.name + " " + unit_suffix(unit_text(iv));
+    sd.lines.clear();
+    for (int l = 0; l < 3; ++l) {
+      TrendPlotLine line;
+      line.label = names[l];
+      line.x = r.trend.lines[l].x;
+      line.q = r.trend.lines[l].q;
+      line.slope = r.trend.lines[l].fit.slope;
+      line.intercept = r.trend.lines[l].fit.intercept;
+      sd.lines.push_back(line);
     }
-    // A faint cloud of the runs behind the bins (every 4th, to keep the picture light).
+    const RequirementFit& abs_fit = r.solve.abs_fit;
+    if (abs_fit.status != RequirementStatus::NotMetAtNominal) {
+      d.solved = std::make_pair(0.0, abs_fit.d_max);
+      d.solved_label = "allowed by this fit: |" + iv.name + " \xE2\x88\x92 median| \xE2\x89\xA4 " + with_unit(abs_fit.d_max, unit_text(iv));
+    }
+    const RequirementFit& signed_fit = r.solve.signed_fit;
+    if (signed_fit.status != RequirementStatus::NotMetAtNominal) {
+      sd.solved = std::make_pair(signed_fit.x_lo, signed_fit.x_hi);
+      sd.solved_label = "allowed by this fit: " + with_unit(signed_fit.x_lo, unit_text(iv)) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " +
+                        with_unit(signed_fit.x_hi, unit_text(iv));
+    }
+    // A faint cloud of the nominal runs behind the bins (every 4th, to keep the picture light).
     for (Eigen::Index row = 0; row < in.sample.x.rows(); row += 4) {
+      if (in.sample.status[static_cast<size_t>(row)] != 0) continue;
       const double x = in.sample.x(row, r.requirement.input);
-      d.scatter_x.push_back(r.solve.used_abs ? std::abs(x - r.solve.centre) : x);
+      d.scatter_x.push_back(std::abs(x - r.solve.centre));
       d.scatter_y.push_back(in.sample.y(row, r.requirement.output));
+      sd.scatter_x.push_back(x);
+      sd.scatter_y.push_back(in.sample.y(row, r.requirement.output));
     }
-    auto fig = trend_plot(d, 330, 4.0);
+    auto fig = trend_plot(d, 250, 4.0);
     const std::string fname = "requirement_" + std::to_string(i);
     rep.figures[fname] = image_of(*fig);
     j["figure"] = fname;
-    j["caption"] = "The " + lo_name + ", 50 % and " + hi_name + " percentiles of " + ov.name + " in " +
-                   std::to_string(r.abs_bins.x.size()) + " equiprobable bins (dots) with their least-squares lines; red: the requirement; shaded: the allowed range";
+    auto sfig = trend_plot(sd, 250, 4.0);
+    rep.figures[fname + "_signed"] = image_of(*sfig);
+    j["figure_signed"] = fname + "_signed";
+    j["caption_signed"] = "The same in " + std::to_string(r.trend.lines[0].x.size()) + " bins of " + iv.name +
+                          std::string(r.solve.used_abs ? "" : " (the fit the solve kept)");
+    j["caption"] = "Tails and median in " + std::to_string(r.abs_bins.x.size()) + " bins of |" + iv.name + " \xE2\x88\x92 median|" +
+                   std::string(r.solve.used_abs ? " (the fit the solve kept)" : "");
     nlohmann::json ranking = nlohmann::json::array();
     const double range = std::max(1e-300, 0.0);
     (void)range;
@@ -428,14 +497,14 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     for (int o : st.outputs) {
       const SobolIndices& si = in.sobol_indices[o];
       const std::vector<int> order = order_by(si.ST);
-      const std::string oname = outs[o].description.empty() ? outs[o].name : outs[o].description;
+      const std::string oname = short_name(outs[o]);
       for (int r = 0; r < 4 && r < static_cast<int>(order.size()); ++r) {
         const int j = order[r];
         rows.push_back({{"output", r == 0 ? oname : ""}, {"input", ins[j].name}, {"s", idx(si.S[j])},
                         {"s_ci", interval(si.S_lo[j], si.S_hi[j])}, {"st", idx(si.ST[j])},
                         {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])}});
       }
-      sums.push_back(oname + ": \xCE\xA3S = " + idx(si.sum_S) + ", \xCE\xA3S_T = " + idx(si.sum_ST) +
+      sums.push_back("**" + oname + "**: \xCE\xA3S = " + idx(si.sum_S) + ", \xCE\xA3S_T = " + idx(si.sum_ST) +
                      (si.sum_ST - si.sum_S > 0.2 ? " (interactions)" : si.sum_S > 0.85 ? " (close to additive)" : ""));
       SobolBarsData bd;
       bd.title = "<b>" + oname + "</b>";
@@ -456,6 +525,23 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
         row_figs = nlohmann::json::array();
       }
     }
+    {  // Additivity at a glance: the sums per output, in the same chart style.
+      SobolBarsData sd;
+      sd.title = "<b>Sums</b> per output";
+      for (int o : st.outputs) {
+        sd.names.push_back(outs[o].name);
+        sd.s.push_back(in.sobol_indices[o].sum_S);
+        sd.st.push_back(in.sobol_indices[o].sum_ST);
+      }
+      sd.top = static_cast<int>(sd.names.size());
+      auto fig = sobol_bars_plot(sd, 250, 4.0);
+      rep.figures["sobol_sums"] = image_of(*fig);
+      row_figs.push_back({{"name", "sobol_sums"}, {"caption", "\xCE\xA3S and \xCE\xA3S_T: near 1 both when additive"}});
+      if (row_figs.size() == 2) {
+        figs.push_back({{"figures", row_figs}});
+        row_figs = nlohmann::json::array();
+      }
+    }
     if (!row_figs.empty()) figs.push_back({{"figures", row_figs}});
     s["rows"] = rows;
     s["sums"] = sums;
@@ -470,6 +556,7 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     j["degree"] = std::to_string(st.pce_degree);
     j["interaction"] = std::to_string(st.pce_interaction);
     j["terms"] = std::to_string(p.indices.size());
+    j["runs"] = std::to_string(a.pce_runs);
     j["oversampling"] = fixed(static_cast<double>(p.n) / static_cast<double>(p.indices.size()), 1);
     nlohmann::json rows = nlohmann::json::array();
     for (size_t c = 0; c < st.outputs.size(); ++c) {
@@ -482,7 +569,7 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
         top += (r ? ", " : "") + ins[k].name + " " + idx(pst[k]);
         if (have_sobol) top += " (" + idx(in.sobol_indices[o].ST[k]) + ")";
       }
-      rows.push_back({{"output", outs[o].description.empty() ? outs[o].name : outs[o].description},
+      rows.push_back({{"output", short_name(outs[o])},
                       {"loo", format_number(p.loo_error[static_cast<Eigen::Index>(c)], 2, true)},
                       {"top", top}});
     }
@@ -514,7 +601,7 @@ nlohmann::json findings(const MavReportInput& in, const std::vector<compute::Acc
       continue;
     }
     const std::vector<int> order = order_by(total);
-    const std::string oname = outs[o].description.empty() ? outs[o].name : outs[o].description;
+    const std::string oname = short_name(outs[o]);
     std::string s = "**" + oname + "**: " + ins[order[0]].name + " (S_T " + idx(total[order[0]]) + ")";
     if (total[order[1]] > 0.05) s += ", then " + ins[order[1]].name + " (" + idx(total[order[1]]) + ")";
     if (total[order[2]] > 0.05) s += " and " + ins[order[2]].name + " (" + idx(total[order[2]]) + ")";
@@ -599,7 +686,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     const UqVariable& v = outs[o.output];
     const int dec = decimals_for(o.summary.sd);
     nlohmann::json r;
-    r["name"] = v.description.empty() ? v.name : v.description;
+    r["name"] = short_name(v);
     r["unit"] = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "\xE2\x88\x92" : v.unit;
     for (size_t i = 0; i < o.summary.q.size() && i < 7; ++i) {
       r["p" + std::to_string(i)] = fixed(o.summary.q[i], dec);
@@ -620,7 +707,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
       }
     }
     CdfBandPlotData cd;
-    cd.title = "<b>" + (v.description.empty() ? v.name : v.description) + "</b>";
+    cd.title = "<b>" + short_name(v) + "</b>";
     cd.xlabel = label(v);
     cd.values.assign(in.sample.y.col(o.output).data(), in.sample.y.col(o.output).data() + in.sample.y.rows());
     cd.grid = o.bootstrap.cdf.at;
@@ -628,15 +715,29 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     cd.hi = o.bootstrap.cdf.upper;
     cd.markers = {{o.summary.q.front(), "0.135 %"}, {o.summary.q.back(), "99.865 %"}};
     cd.requirement = req;
+    // Draw the nominal runs' range: a failed run's orbit (hundreds of km low) would squash the
+    // rest into one line; those runs are counted in a note on the plot instead.
+    {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (Eigen::Index r = 0; r < in.sample.y.rows(); ++r) {
+        if (in.sample.status[static_cast<size_t>(r)] != 0) continue;
+        lo = std::min(lo, in.sample.y(r, o.output));
+        hi = std::max(hi, in.sample.y(r, o.output));
+      }
+      if (lo < hi) cd.x_range = std::make_pair(lo, hi);
+    }
+    cd.unit = unit_text(v);
     auto cdf = cdf_band_plot(cd, 250, 4.0);
     const std::string cname = "cdf_" + v.name;
     rep.figures[cname] = image_of(*cdf);
     HistogramPlotData hd;
-    hd.title = "<b>" + (v.description.empty() ? v.name : v.description) + "</b>";
+    hd.title = "<b>" + short_name(v) + "</b>";
     hd.xlabel = label(v);
     hd.values = cd.values;
     hd.bins = 40;
     hd.requirement = req;
+    hd.x_range = cd.x_range;
+    hd.unit = cd.unit;
     auto hist = histogram_plot(hd, 250, 4.0);
     const std::string hname = "hist_" + v.name;
     rep.figures[hname] = image_of(*hist);
@@ -661,7 +762,9 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   // The 3-D fan.
   {
     int drawn = 0, failed = 0;
-    rep.figures["fan"] = fan_figure(in, opt, drawn, failed, rep.warnings);
+    auto [whole, close] = fan_figures(in, opt, drawn, failed, rep.warnings);
+    rep.figures["fan"] = whole;
+    rep.figures["fan_burn1"] = close;
     f["fan_count"] = std::to_string(drawn);
     f["fan_failed"] = failed ? ", failed runs red (" + std::to_string(failed) + ")" : "";
   }

@@ -54,7 +54,7 @@ void Axes::set_equal_aspect() {
 void Axes::draw_frame(const std::string& xlabel, const std::string& ylabel) {
   cairo_t* cr = fig_.cr();
   const auto xt = log_x_ ? log_ticks(x0_, x1_) : nice_ticks(x0_, x1_, 6);
-  const auto yt = log_y_ ? log_ticks(y0_, y1_) : nice_ticks(y0_, y1_, 6);
+  const auto yt = !y_ticks_ ? std::vector<double>{} : log_y_ ? log_ticks(y0_, y1_) : nice_ticks(y0_, y1_, 6);
   const auto xl = log_x_ ? log_tick_labels(xt) : tick_labels(xt);
   const auto yl = log_y_ ? log_tick_labels(yt) : tick_labels(yt);
   // Grid.

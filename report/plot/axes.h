@@ -35,6 +35,8 @@ class Axes {
     log_x_ = log_x;
     log_y_ = log_y;
   }
+  // Categorical y axes (bar charts) label their rows themselves: no y ticks, labels or grid.
+  void hide_y_ticks() { y_ticks_ = false; }
   // Widens one range so that a metre is as long on both axes (for geometry).
   void set_equal_aspect();
   double px(double x) const {
@@ -74,6 +76,7 @@ class Axes {
   Rect area_;
   double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
   bool log_x_ = false, log_y_ = false;
+  bool y_ticks_ = true;
 };
 
 // A legend without a box, in `columns` columns from (x, y) [pt] across `width`; returns its

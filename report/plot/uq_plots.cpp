@@ -1,6 +1,7 @@
 #include "report/plot/uq_plots.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <numeric>
 
@@ -48,6 +49,37 @@ std::vector<Eigen::Vector2d> ecdf_steps(std::vector<double> v, double x0, double
   return pts;
 }
 
+// The axis range: the given one padded by 4 % a side, or the whole sample's.
+std::pair<double, double> axis_range(const std::vector<double>& v, const std::optional<std::pair<double, double>>& given) {
+  if (!given) return padded_range(v);
+  return padded_range({given->first, given->second});
+}
+
+// "19 runs off scale (to -812 km)" in the upper left of the axes, when values fall outside.
+void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v, const std::string& unit) {
+  int below = 0, above = 0;
+  double lowest = ax.x0(), highest = ax.x1();
+  for (double x : v) {
+    if (x < ax.x0()) {
+      ++below;
+      lowest = std::min(lowest, x);
+    } else if (x > ax.x1()) {
+      ++above;
+      highest = std::max(highest, x);
+    }
+  }
+  if (below + above == 0) return;
+  std::string t;
+  const std::string u = unit.empty() ? "" : " " + unit;
+  if (below) t += "\xE2\x86\x90 " + std::to_string(below) + (below == 1 ? " run" : " runs") + " below, down to " + format_number(lowest, 3) + u;
+  if (above) t += std::string(below ? "; " : "") + std::to_string(above) + (above == 1 ? " run" : " runs") + " above, up to " + format_number(highest, 3) + u + " \xE2\x86\x92";
+  TextStyle ts = tick_style();
+  ts.size_pt = 6.3;
+  ts.color = kRequirement;
+  ts.valign = VAlign::top;
+  fig.text(ax.area().x + 4, ax.area().y + 3, t, ts);
+}
+
 void requirement_band(Axes& ax, const std::optional<std::pair<double, double>>& req) {
   if (!req) return;
   const double a = std::isfinite(req->first) ? req->first : ax.x0();
@@ -79,14 +111,14 @@ void markers(Figure& fig, Axes& ax, const std::vector<std::pair<double, std::str
 
 std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width, double scale) {
   const double left = 40, top = 16, right = 10, below = 30;
-  std::vector<LegendEntry> legend = {{LegendEntry::Kind::line, "empirical CDF (n = " + std::to_string(d.values.size()) + ")", kLine}};
+  std::vector<LegendEntry> legend = {{LegendEntry::Kind::line, "CDF of " + std::to_string(d.values.size()) + " runs", kLine}};
   if (!d.grid.empty()) legend.push_back({LegendEntry::Kind::patch, d.band_label, kBand, kBand});
   if (d.requirement) legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  const auto [x0, x1] = padded_range(d.values);
+  const auto [x0, x1] = axis_range(d.values, d.x_range);
   ax.set_limits(x0, x1, 0, 1);
   ax.draw_frame(d.xlabel, "cumulative probability [\xE2\x88\x92]");
   ax.title(d.title);
@@ -101,6 +133,7 @@ std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width, do
   ax.polyline(ecdf_steps(d.values, x0, x1), kLine, 1.0);
   markers(*fig, ax, d.markers);
   ax.unclip();
+  off_scale_note(*fig, ax, d.values, d.unit);
   draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
   return fig;
 }
@@ -110,11 +143,13 @@ std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width,
   const double aw = width - left - right, ah = 0.55 * aw;
   auto fig = std::make_unique<Figure>(width, top + ah + below + 2, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  auto [x0, x1] = padded_range(d.values);
+  auto [x0, x1] = axis_range(d.values, d.x_range);
   const int bins = std::max(1, d.bins);
   const double w = (x1 - x0) / bins;
   std::vector<int> count(bins, 0);
-  for (double v : d.values) count[std::clamp(static_cast<int>((v - x0) / w), 0, bins - 1)]++;
+  for (double v : d.values) {
+    if (v >= x0 && v <= x1) count[std::clamp(static_cast<int>((v - x0) / w), 0, bins - 1)]++;
+  }
   const int peak = count.empty() ? 1 : std::max(1, *std::max_element(count.begin(), count.end()));
   ax.set_limits(x0, x1, 0, peak * 1.1);
   ax.draw_frame(d.xlabel, "runs a bin [\xE2\x88\x92]");
@@ -129,6 +164,7 @@ std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width,
   }
   markers(*fig, ax, d.markers);
   ax.unclip();
+  off_scale_note(*fig, ax, d.values, d.unit);
   return fig;
 }
 
@@ -167,9 +203,10 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return d.st[a] > d.st[b]; });
   const size_t shown = std::min(k, static_cast<size_t>(std::max(1, d.top)));
   const Color s_color = hex("#3b528b"), st_color = hex("#5ec962");
-  std::vector<LegendEntry> legend = {{LegendEntry::Kind::patch, "main effect S", s_color, s_color},
-                                     {LegendEntry::Kind::patch, "total effect S<sub>T</sub>", st_color, st_color},
-                                     {LegendEntry::Kind::line, "95 % bootstrap interval", kInk}};
+  const bool intervals = !d.s_lo.empty() || !d.st_lo.empty();
+  std::vector<LegendEntry> legend = {{LegendEntry::Kind::patch, "S (main)", s_color, s_color},
+                                     {LegendEntry::Kind::patch, "S_T (total)", st_color, st_color}};
+  if (intervals) legend.push_back({LegendEntry::Kind::line, "95 % interval", kInk});
   double name_w = 0, h = 0;
   const double left_pad = 6;
   auto fig_probe = std::make_unique<Figure>(10, 10, 1);
@@ -180,7 +217,8 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   }
   const double left = left_pad + name_w + 6, top = 16, right = 12, below = 30;
   const double row = 13.0, aw = width - left - right, ah = row * shown;
-  const double height = top + ah + below + legend_height(legend.size(), 3) + 14;
+  const double note_h = shown < k ? 11.0 : 0.0;
+  const double height = top + ah + below + note_h + legend_height(legend.size(), 3) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   double hi = 1.0;
   for (size_t i = 0; i < k; ++i) hi = std::max(hi, std::max(d.st_hi.empty() ? d.st[i] : d.st_hi[i], d.st[i]));
@@ -190,6 +228,7 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   hi = std::min(hi, 1.5);
   Axes ax(*fig, Rect{left, top, aw, ah});
   ax.set_limits(lo < 0 ? std::floor(lo * 10) / 10 : 0.0, hi > 1 ? std::ceil(hi * 10) / 10 : 1.0, 0, static_cast<double>(shown));
+  ax.hide_y_ticks();
   ax.draw_frame("Sobol index [\xE2\x88\x92]", "");
   ax.title(d.title);
   TextStyle ts = tick_style();
@@ -224,10 +263,11 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
     }
     TextStyle ns = tick_style();
     ns.color = kMarker;
-    fig->text(8, y + 2, std::to_string(k - shown) + " other inputs: \xCE\xA3S = " + format_number(rest_s, 2, false) +
-                            ", \xCE\xA3S<sub>T</sub> = " + format_number(rest_st, 2, false), ns);
+    ns.valign = VAlign::top;
+    fig->text(8, y, std::to_string(k - shown) + " other inputs: \xCE\xA3S = " + format_number(rest_s, 2, false) +
+                        ", \xCE\xA3S_T = " + format_number(rest_st, 2, false), ns);
   }
-  draw_legend(*fig, legend, 8, y + 12, width - 12, 3);
+  draw_legend(*fig, legend, 8, y + note_h, width - 12, 3);
   return fig;
 }
 
@@ -257,7 +297,7 @@ std::unique_ptr<Figure> tree_diagram(const TreeDiagramData& d, double width, dou
   place(0, 0, 0, width);
   int depth_max = 0;
   for (const Placed& p : placed) depth_max = std::max(depth_max, p.depth);
-  const double top = 22, level_h = 62, box_h = 36, legend_h = 26;
+  const double top = 22, level_h = 66, box_h = 42, legend_h = 26;
   const double height = top + level_h * depth_max + box_h + legend_h + 8;
   auto fig = std::make_unique<Figure>(width, height, scale);
   cairo_t* cr = fig->cr();
@@ -307,10 +347,17 @@ std::unique_ptr<Figure> tree_diagram(const TreeDiagramData& d, double width, dou
     ts.valign = VAlign::middle;
     ts.color = dark ? Color{1, 1, 1, 1} : kInk;
     const bool inner = n.left >= 0 && p.depth < d.max_depth;
-    const std::string line1 = inner ? "<b>" + n.split + "</b>" : "<b>leaf</b>";
-    fig->text(x, y + 10, line1, ts);
-    fig->text(x, y + 20, "n = " + std::to_string(n.n), ts);
-    fig->text(x, y + 29, format_number(100 * n.behavioural_fraction, 3, false) + " % " + d.class_name, ts);
+    // Four short lines, so that eight leaves fit across a page: the split's input and its
+    // threshold (or "leaf"), the runs, the share of the class of interest.
+    if (inner) {
+      const size_t cut = n.split.find(' ');
+      fig->text(x, y + 8, "<b>" + n.split.substr(0, cut) + "</b>", ts);
+      fig->text(x, y + 17, cut == std::string::npos ? "" : n.split.substr(cut + 1), ts);
+    } else {
+      fig->text(x, y + 12, "<b>leaf</b>", ts);
+    }
+    fig->text(x, y + 27, "n = " + std::to_string(n.n), ts);
+    fig->text(x, y + 36, format_number(100 * n.behavioural_fraction, 3, false) + " %", ts);
   }
   // Colour key.
   const double ky = height - legend_h + 4;

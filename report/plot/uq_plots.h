@@ -21,6 +21,10 @@ struct CdfBandPlotData {
   std::string band_label = "bootstrap \xC2\xB1" "3\xCF\x83";
   std::vector<std::pair<double, std::string>> markers;  // vertical lines, e.g. (P0.135, "0.135 %")
   std::optional<std::pair<double, double>> requirement;  // shaded band [lo, hi]
+  // The x range drawn (e.g. that of the nominal runs); values beyond it are counted in a note
+  // ("19 runs off scale, down to -812 km") rather than stretching the axis. Empty: all values.
+  std::optional<std::pair<double, double>> x_range;
+  std::string unit;  // for that note
 };
 std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width_pt = 250,
                                       double scale = 4.0);
@@ -31,6 +35,8 @@ struct HistogramPlotData {
   int bins = 40;
   std::optional<std::pair<double, double>> requirement;
   std::vector<std::pair<double, std::string>> markers;
+  std::optional<std::pair<double, double>> x_range;  // as CdfBandPlotData::x_range
+  std::string unit;
 };
 std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width_pt = 250,
                                        double scale = 4.0);

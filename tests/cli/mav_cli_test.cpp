@@ -180,7 +180,8 @@ TEST(MavCli, OpenTurnsAgreesOnTheSameDesign) {
   }
   const SmallStudy& s = small();
   const auto r = run("/usr/bin/python3 " + quote((source_dir() / "bench/openturns_sobol.py").string()) + " --mav " +
-                     quote(s.sobol_dir.string()));
+                     quote(s.sobol_dir.string()) +
+                     " --outputs periapsis_alt,apoapsis_alt,inclination,litvc_propellant,propellant_remaining");
   EXPECT_EQ(r.code, 0) << r.out;
   std::printf("%s\n", r.out.c_str());
 }

@@ -766,7 +766,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     rep.figures["fan"] = whole;
     rep.figures["fan_burn1"] = close;
     f["fan_count"] = std::to_string(drawn);
-    f["fan_failed"] = failed ? ", failed runs red (" + std::to_string(failed) + ")" : "";
+    f["fan_failed"] = failed ? "; red: " + std::to_string(failed) + " failed" : "";
   }
 
   fill_filtering_fields(in, f, rep);

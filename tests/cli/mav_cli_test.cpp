@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "render/image/rgb_image.h"
 #include "report/image/golden.h"
@@ -37,7 +38,7 @@ std::string slurp(const fs::path& p) {
 
 // A small study (quick in a test, PCE of degree 2 without interactions so 600 runs suffice).
 fs::path small_study() {
-  const fs::path p = scratch("small_study.toml");
+  const fs::path p = scratch(std::to_string(getpid()) + "/small_study.toml");
   std::ofstream(p) << "samples = 600\nseed = 11\nsobol_n = 40\nbootstrap = 200\n"
                       "[pce]\ndegree = 2\ninteraction = 1\n"
                       "[[predicate]]\nname = \"orbit\"\ndescription = \"both apsides within 25 km of nominal\"\n"
@@ -46,9 +47,11 @@ fs::path small_study() {
   return p;
 }
 
-// The run and Sobol folders of the small study, made once for the tests below.
+// The run and Sobol folders of the small study, made once a test process (ctest runs each
+// test in its own process, two at a time: each gets its own folder, named by its pid, with
+// the same "run" and "sobol" leaves so the report's footer is the same).
 struct SmallStudy {
-  fs::path run_dir = scratch("run"), sobol_dir = scratch("sobol");
+  fs::path run_dir = scratch(std::to_string(getpid()) + "/run"), sobol_dir = scratch(std::to_string(getpid()) + "/sobol");
   SmallStudy() {
     fs::remove_all(run_dir);
     fs::remove_all(sobol_dir);

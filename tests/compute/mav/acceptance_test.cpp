@@ -30,7 +30,9 @@ TEST(MavAcceptance, PaperDesignMeetsCriteria1To5) {
   for (const auto& c : checks) {
     std::printf("criterion %d: %s | %s | %s\n", c.id, c.text.c_str(), c.measured.c_str(),
                 compute::acceptance_result_name(c.result));
-    if (c.id <= 5) EXPECT_EQ(c.result, compute::AcceptanceCheck::Result::pass) << c.id << ": " << c.measured;
+    if (c.id <= 5) {
+      EXPECT_EQ(c.result, compute::AcceptanceCheck::Result::pass) << c.id << ": " << c.measured;
+    }
   }
   // Failed runs are reported, never dropped: every row has a status and finite outputs.
   EXPECT_EQ(static_cast<int>(lhs.status.size()), 10000);

@@ -574,6 +574,37 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
                       {"top", top}});
     }
     j["rows"] = rows;
+    // Without a pick-freeze design the PCE's indices are the page's only ones: draw them as
+    // the Sobol bars would be (no intervals: the metamodel gives none).
+    nlohmann::json figs = nlohmann::json::array(), row_figs = nlohmann::json::array();
+    if (!have_sobol) {
+      for (size_t c = 0; c < st.outputs.size(); ++c) {
+        const int o = st.outputs[c];
+        SobolBarsData bd;
+        bd.title = "<b>" + short_name(outs[o]) + "</b> (PCE)";
+        for (const UqVariable& v : ins) bd.names.push_back(v.name);
+        const Eigen::VectorXd ps = p.S.col(static_cast<Eigen::Index>(c)), pt = p.ST.col(static_cast<Eigen::Index>(c));
+        bd.s.assign(ps.data(), ps.data() + ps.size());
+        bd.st.assign(pt.data(), pt.data() + pt.size());
+        bd.top = 8;
+        auto fig = sobol_bars_plot(bd, 250, 4.0);
+        const std::string name = "pce_" + outs[o].name;
+        rep.figures[name] = image_of(*fig);
+        row_figs.push_back({{"name", name}, {"caption", "PCE Sobol indices of " + outs[o].name}});
+        if (row_figs.size() == 2) {
+          figs.push_back({{"figures", row_figs}});
+          row_figs = nlohmann::json::array();
+        }
+      }
+      if (!row_figs.empty()) {
+        // A lone figure would be laid out at the full width: keep it at half with a blank twin.
+        Figure blank(250, 10, 1.0);
+        rep.figures["blank"] = {blank.png(), rep.figures[row_figs[0]["name"].get<std::string>()].aspect};
+        row_figs.push_back({{"name", "blank"}, {"caption", ""}});
+        figs.push_back({{"figures", row_figs}});
+      }
+    }
+    j["figure_rows"] = figs;
     f["pce"] = j;
   }
 }

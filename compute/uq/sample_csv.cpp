@@ -81,13 +81,23 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
       char* end = nullptr;
       errno = 0;
       const double d = std::strtod(s, &end);
-      if (end == s || *end != '\0' || errno == ERANGE) {
-        throw InputError(path, line_no, expected[c], "\"" + cells[c] + "\" is not a number");
+      // Underflow is not an error: %.17g writes a subnormal as such and strtod reads it back
+      // exactly (with ERANGE set). Overflow, "nan" and "inf" are: the model's outputs are
+      // always finite (uq-mav.md 4.8), so a non-finite value is a damaged file.
+      if (end == s || *end != '\0' || !std::isfinite(d) || (errno == ERANGE && std::abs(d) >= 1.0)) {
+        throw InputError(path, line_no, expected[c], "\"" + cells[c] + "\" is not a finite number");
       }
-      if (c == 1) {
-        if (d != std::floor(d)) throw InputError(path, line_no, "status", "must be an integer");
+      if (c == 0) {
+        // Row order is the design: a pick-freeze file's blocks [A; B; AB_1..AB_k] are told
+        // apart by position alone, so a sorted, filtered or concatenated file must not be read.
+        if (d != static_cast<double>(rows.size())) {
+          throw InputError(path, line_no, "run", "is " + cells[c] + " where the row order gives " + std::to_string(rows.size()) +
+                                                     " (rows must stay in the order written)");
+        }
+      } else if (c == 1) {
+        if (d != std::floor(d) || std::abs(d) > 1e9) throw InputError(path, line_no, "status", "must be an integer");
         status.push_back(static_cast<int>(d));
-      } else if (c >= 2) {
+      } else {
         v[c - 2] = d;
       }
     }

@@ -24,7 +24,8 @@ std::string sample_csv(const UqModel& model, const SampleTable& sample);
 
 // Reads a sample written by sample_csv for the same model: the header must name the model's
 // inputs and outputs in order. Throws InputError "FILE:LINE: COLUMN: message" on anything else
-// (a missing or extra column, a value that is not a number, a short row).
+// (a missing or extra column, a value that is not a finite number, a short row, a run index
+// out of order: a pick-freeze design's blocks are known by row position alone).
 SampleTable read_sample_csv(const std::string& path, const UqModel& model);
 
 }  // namespace apsis::compute

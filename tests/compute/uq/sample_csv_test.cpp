@@ -43,7 +43,7 @@ TEST(SampleCsv, RoundTripIsExact) {
   t.y.resize(200, 1);
   compute::Xoshiro256pp g(5);
   for (int i = 0; i < 200; ++i) {
-    // Values across the whole double range, including subnormal-adjacent and negative ones.
+    // Values from 1e-31 to 1e29 in magnitude, negative ones included (subnormals: below).
     t.x(i, 0) = (g.uniform_open() - 0.5) * std::pow(10.0, (i % 60) - 30);
     t.x(i, 1) = g.uniform_open();
     t.y(i, 0) = t.x(i, 0) * t.x(i, 1);
@@ -83,6 +83,26 @@ TEST(SampleCsv, ErrorsNameFileLineAndColumn) {
   expect_error("run,status,a,b,y\n0,0,1,2\n", 2, "");            // short row
   expect_error("run,status,a,b,y\n0,0.5,1,2,3\n", 2, "status");  // non-integer status
   expect_error("run,status,a,b,y\n", 1, "");                     // no runs
+  expect_error("run,status,a,b,y\n0,0,1,2,3\n1,0,nan,2,3\n", 3, "a");  // not finite
+  expect_error("run,status,a,b,y\n0,0,1,2,inf\n", 2, "y");
+  expect_error("run,status,a,b,y\n0,0,1,2,1e999\n", 2, "y");   // overflow
+  expect_error("run,status,a,b,y\n0,0,1,2,3\n2,0,1,2,3\n", 3, "run");  // row order broken
+  expect_error("run,status,a,b,y\n1,0,1,2,3\n0,0,1,2,3\n", 2, "run");
+}
+
+TEST(SampleCsv, SubnormalsRoundTrip) {
+  // %.17g writes them and strtod reads them back exactly, though it sets ERANGE.
+  compute::SampleTable t;
+  t.x.resize(1, 2);
+  t.y.resize(1, 1);
+  t.x << 4.9406564584124654e-324, -2.2250738585072009e-309;
+  t.y << 0;
+  t.status = {0};
+  const fs::path p = scratch("subnormal.csv");
+  write(p, compute::sample_csv(two_by_one(), t));
+  const compute::SampleTable r = compute::read_sample_csv(p.string(), two_by_one());
+  EXPECT_EQ(r.x(0, 0), t.x(0, 0));
+  EXPECT_EQ(r.x(0, 1), t.x(0, 1));
 }
 
 }  // namespace

@@ -144,6 +144,12 @@ int64_t integer(const toml::node& n, const std::string& src, const std::string& 
   return *v;
 }
 
+// A bool: `require_nominal = 0` or "false" in quotes is a mistake to report, not a true.
+bool boolean(const toml::node& n, const std::string& src, const std::string& key) {
+  if (auto v = n.value_exact<bool>()) return *v;
+  throw InputError(src, line_of(n), key, "must be true or false");
+}
+
 std::string text(const toml::node& n, const std::string& src, const std::string& key) {
   if (auto v = n.value<std::string>()) return *v;
   throw InputError(src, line_of(n), key, "must be a string in quotes");
@@ -302,7 +308,7 @@ MavStudy read_mav_study(const std::string& path) {
           const std::string f(pk.str());
           if (f == "name") p.name = text(pv, path, "predicate.name");
           else if (f == "description") p.description = text(pv, path, "predicate.description");
-          else if (f == "require_nominal") p.require_nominal = pv.value<bool>().value_or(true);
+          else if (f == "require_nominal") p.require_nominal = boolean(pv, path, "predicate.require_nominal");
           else {
             const int idx = mav_output_index(f);
             if (idx < 0) throw InputError(path, line_of(pv), "predicate." + f, "unknown output");
@@ -380,7 +386,7 @@ MavStudy read_mav_study(const std::string& path) {
       const toml::table* t = v.as_table();
       if (!t) throw InputError(path, line, key, "must be a table ([pce])");
       only_fields(*t, {"enabled", "degree", "interaction"}, path, "pce.");
-      if (const toml::node* n = t->get("enabled")) a.pce = n->value<bool>().value_or(true);
+      if (const toml::node* n = t->get("enabled")) a.pce = boolean(*n, path, "pce.enabled");
       if (const toml::node* n = t->get("degree")) a.pce_degree = static_cast<int>(integer(*n, path, "pce.degree", 1, 6));
       if (const toml::node* n = t->get("interaction")) a.pce_interaction = static_cast<int>(integer(*n, path, "pce.interaction", 1, 6));
     } else {

@@ -134,6 +134,9 @@ TEST(MavStudy, ErrorsNameFileLineAndKey) {
   expect_error("[[requirement]]\ninput = \"att_pitch\"\n", 1, "requirement");
   expect_error("[target]\ninclination_deg = 5\n", 2, "target.inclination_deg");
   expect_error("samples = = 3\n", 1, "");  // TOML syntax
+  // Not a bool: an error, never read as true.
+  expect_error("[[predicate]]\nname = \"x\"\nrequire_nominal = 0\n", 3, "predicate.require_nominal");
+  expect_error("[pce]\nenabled = \"no\"\n", 2, "pce.enabled");
 }
 
 }  // namespace

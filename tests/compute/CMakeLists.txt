@@ -24,6 +24,7 @@ apsis_test_suite(apsis_compute_tests
     scaling/kp_ks_map_test.cpp
     scaling/dilution_test.cpp
     uq/sample_csv_test.cpp
+    uq/analysis_test.cpp
     mav/study_test.cpp
     mav/acceptance_test.cpp
     stats/normal_quantile_test.cpp

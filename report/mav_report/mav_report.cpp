@@ -492,6 +492,12 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     s["n"] = std::to_string(in.sobol->n);
     s["runs"] = std::to_string(in.sobol->table.x.rows());
     s["bootstrap"] = std::to_string(st.bootstrap);
+    // The indices are over the base rows whose k + 2 runs all flew (sobol_study_indices): say
+    // how many were left out, or the table reads as N rows' worth of estimates.
+    const std::vector<int> excluded = sobol_failed_base_rows(*in.sobol);
+    s["excluded"] = excluded.empty() ? "" : " " + std::to_string(excluded.size()) + " of the " + std::to_string(in.sobol->n) +
+                                               " base rows had a failed run and are left out of every block (N used = " +
+                                               std::to_string(in.sobol->n - static_cast<int>(excluded.size())) + ").";
     nlohmann::json rows = nlohmann::json::array(), sums = nlohmann::json::array(), figs = nlohmann::json::array();
     nlohmann::json row_figs = nlohmann::json::array();
     for (int o : st.outputs) {
@@ -668,7 +674,8 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
         t += (first ? "" : ", ") + std::to_string(c) + " " + mav_status_name(s);
         first = false;
       }
-      t += "), kept in every statistic and counted non-behavioural";
+      // Where they are used and where not, as the analysis does it (compute/uq/analysis.h).
+      t += "), kept in the percentiles, filtering and tree (counted non-behavioural), left out of the PCE fit";
     }
     f["failures_text"] = t;
   }

@@ -122,6 +122,15 @@ int run_sobol(const MavArgs& a) {
   const compute::UqModel model = compute::mav_uq_model(s.model);
   const compute::SobolSample ss = compute::run_sobol_sample(model, s.inputs, static_cast<int>(s.sobol_n), s.seed,
                                                             run_options(a, "MAV Sobol"));
+  // A design in which (nearly) every base row has a failed run has no indices: the study's
+  // vehicle does not fly (its target or inputs), which is the study file's to fix. Said before
+  // anything is written, so the folder is not left with a design and no sobol.json.
+  const std::vector<int> failed_rows = compute::sobol_failed_base_rows(ss);
+  if (ss.n - static_cast<int>(failed_rows.size()) < 2) {
+    throw InputError(s.source, 0, "", std::to_string(failed_rows.size()) + " of the " + std::to_string(ss.n) +
+                                          " Sobol base rows have a failed run: fewer than 2 left for the indices "
+                                          "(`apsis mav run` shows why the runs fail)");
+  }
   const std::vector<compute::SobolIndices> idx = compute::sobol_study_indices(ss, s.analysis.bootstrap, s.seed);
   nlohmann::json j = compute::sobol_json(model, ss, idx);
   j["study"] = {{"file", s.source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.source)},
@@ -144,8 +153,12 @@ int run_report(const MavArgs& a) {
   const std::string summary_path = (fs::path(a.run_dir) / "summary.json").string();
   if (fs::exists(summary_path)) {
     const nlohmann::json j = read_json(summary_path);
-    if (j.contains("study") && j["study"].contains("seed")) s.seed = s.analysis.seed = j["study"]["seed"].get<uint64_t>();
-    if (j.contains("study") && j["study"].contains("lhs")) s.centred_lhs = j["study"]["lhs"] == "centred";
+    try {
+      if (j.contains("study") && j["study"].contains("seed")) s.seed = s.analysis.seed = j["study"]["seed"].get<uint64_t>();
+      if (j.contains("study") && j["study"].contains("lhs")) s.centred_lhs = j["study"]["lhs"] == "centred";
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(summary_path, 0, "study.seed", std::string("must be an integer: ") + e.what());
+    }
   }
   const compute::UqModel model = compute::mav_uq_model(s.model);
   report::MavReportInput in;
@@ -164,13 +177,33 @@ int run_report(const MavArgs& a) {
                        std::to_string(rows) + " runs is not N (k + 2) for k = " + std::to_string(k) + " inputs");
     }
     ss.n = static_cast<int>(rows / (k + 2));
+    if (ss.n < 2) {
+      throw InputError((fs::path(a.sobol_dir) / "design.csv").string(), 0, "",
+                       "N = " + std::to_string(ss.n) + ": the estimators need at least 2 base rows");
+    }
+    // The Sobol folder's own seed and bootstrap (its study may not be the run folder's), so
+    // that the report's intervals are those of its sobol.json.
     uint64_t sobol_seed = s.seed;
+    int sobol_bootstrap = s.analysis.bootstrap;
     const std::string sj = (fs::path(a.sobol_dir) / "sobol.json").string();
     if (fs::exists(sj)) {
       const nlohmann::json j = read_json(sj);
-      if (j.contains("study") && j["study"].contains("seed")) sobol_seed = j["study"]["seed"].get<uint64_t>();
+      try {
+        if (j.contains("study") && j["study"].contains("seed")) sobol_seed = j["study"]["seed"].get<uint64_t>();
+        if (j.contains("study") && j["study"].contains("bootstrap")) sobol_bootstrap = j["study"]["bootstrap"].get<int>();
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(sj, 0, "study", std::string("seed and bootstrap must be integers: ") + e.what());
+      }
     }
-    in.sobol_indices = compute::sobol_study_indices(ss, s.analysis.bootstrap, sobol_seed);
+    if (sobol_bootstrap < 0) throw InputError(sj, 0, "study.bootstrap", "must not be negative");
+    const std::vector<int> failed = compute::sobol_failed_base_rows(ss);
+    if (ss.n - static_cast<int>(failed.size()) < 2) {
+      throw InputError((fs::path(a.sobol_dir) / "design.csv").string(), 0, "status",
+                       std::to_string(failed.size()) + " of the " + std::to_string(ss.n) +
+                           " base rows have a failed run: fewer than 2 left for the indices");
+    }
+    in.sobol_indices = compute::sobol_study_indices(ss, sobol_bootstrap, sobol_seed);
+    in.sobol_bootstrap = sobol_bootstrap;
     in.sobol = std::move(ss);
   }
   report::MavReportOptions o;

@@ -491,7 +491,7 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     nlohmann::json s;
     s["n"] = std::to_string(in.sobol->n);
     s["runs"] = std::to_string(in.sobol->table.x.rows());
-    s["bootstrap"] = std::to_string(st.bootstrap);
+    s["bootstrap"] = std::to_string(in.sobol_bootstrap > 0 ? in.sobol_bootstrap : st.bootstrap);
     // The indices are over the base rows whose k + 2 runs all flew (sobol_study_indices): say
     // how many were left out, or the table reads as N rows' worth of estimates.
     const std::vector<int> excluded = sobol_failed_base_rows(*in.sobol);

@@ -23,6 +23,7 @@ struct MavReportInput {
   compute::UqAnalysis analysis;   // of `sample` under study.analysis
   std::optional<compute::SobolSample> sobol;                // the pick-freeze runs, if given
   std::vector<compute::SobolIndices> sobol_indices;         // one per model output
+  int sobol_bootstrap = 0;        // resamples behind their intervals (0: the study's bootstrap)
   std::string run_name;           // shown in the footer ("runs of out/mav")
 };
 

@@ -172,7 +172,9 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
     RequirementAnalysis ra;
     ra.requirement = q;
     TrendOptions to;
-    to.bins = st.trend_bins;
+    // Bins need runs: at most half the sample's size (a 10-run study still gets its fits).
+    const int max_bins = std::max(2, static_cast<int>(n / 2));
+    to.bins = std::min(st.trend_bins, max_bins);
     to.levels = {q.p_lo, 0.5, q.p_hi};
     to.seed = st.seed;
     to.stream = kStreamTrendBootstrap + i;
@@ -186,6 +188,7 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
     const Eigen::MatrixXd xj = sample.x.col(q.input);
     ra.trend = percentile_trends(xj, {names[q.input]}, y, to).front();
     RequirementOptions ro;
+    ro.bins = std::min(ro.bins, std::max(2, static_cast<int>(n / 10)));  // 20 by default, >= 10 runs a bin
     ro.p_low = q.p_lo;
     ro.p_high = q.p_hi;
     ra.solve = solve_requirement(sample.x.col(q.input), y, q.min, q.max, ro);

@@ -697,7 +697,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   }
   f["lhs_kind"] = in.study.centred_lhs ? "centred" : "random";
   {
-    std::string t = a.failures == 0 ? "no failed runs" : std::to_string(a.failures) + " failed runs (";
+    std::string t = a.failures == 0 ? "no failed runs" : std::to_string(a.failures) + (a.failures == 1 ? " failed run (" : " failed runs (");
     if (a.failures > 0) {
       bool first = true;
       for (const auto& [s, c] : a.status_counts) {

@@ -89,7 +89,8 @@ TEST(UqAnalysis, DegenerateSampleRunsToTheEnd) {
   UqRequirement req;
   req.name = "never met";
   req.input = 0;
-  req.output = 0;
+  req.output = 1;  // the constant output: its tails (5) are never in [100, 101]. On y0 a 10-run
+                   // sample's 2-bin lines through the failed run's -1000 extrapolate into the band.
   req.min = 100;
   req.max = 101;
   st.requirements = {req};

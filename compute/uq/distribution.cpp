@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "compute/stats/normal.h"
@@ -249,6 +250,16 @@ double Distribution::from_germ(double xi) const {
     case Kind::Triangular: return quantile(std::fmin(std::fmax(0.5 * (xi + 1.0), 0.0), 1.0));
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+nlohmann::json to_json(const Distribution& d) {
+  const auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  const int np[] = {2, 2, 4, 2, 3};
+  nlohmann::json p = nlohmann::json::array();
+  for (int i = 0; i < np[static_cast<int>(d.kind())]; ++i) p.push_back(num(d.parameter(i)));
+  return {{"kind", d.kind_name()}, {"describe", d.describe()}, {"parameters", p},
+          {"mean", num(d.mean())}, {"sd", num(d.sd())},
+          {"germ", d.germ() == Germ::Hermite ? "hermite" : "legendre"}};
 }
 
 }  // namespace apsis::compute

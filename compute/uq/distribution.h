@@ -4,6 +4,7 @@
 // (the Sobol decomposition assumes it), so a vector of these describes an input space.
 #pragma once
 #include <string>
+#include <nlohmann/json_fwd.hpp>
 
 #include "compute/uq/germ.h"
 
@@ -71,5 +72,8 @@ class Distribution {
   double alpha_ = 0, beta_ = 0, tail_lo_ = 0, tail_hi_ = 0;
   bool upper_ = false;
 };
+
+// {"kind", "describe", "parameters", "mean", "sd", "germ"}; infinite bounds as null.
+nlohmann::json to_json(const Distribution& d);
 
 }  // namespace apsis::compute

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -33,7 +34,10 @@ double order_stat(const std::vector<double>& sorted, const std::vector<int>& cum
 
 std::vector<double> sorted_copy(const SampleRef& y) {
   std::vector<double> s(static_cast<size_t>(y.size()));
-  for (Eigen::Index i = 0; i < y.size(); ++i) s[static_cast<size_t>(i)] = y(i);
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    if (std::isnan(y(i))) throw std::invalid_argument("sample value " + std::to_string(i) + " is NaN");
+    s[static_cast<size_t>(i)] = y(i);
+  }
   std::sort(s.begin(), s.end());
   return s;
 }
@@ -71,7 +75,7 @@ std::vector<double> paper_percentile_levels() {
 EmpiricalSummary summarize(const SampleRef& y, const std::vector<double>& p) {
   if (y.size() < 1) throw std::invalid_argument("summarize: empty sample");
   EmpiricalSummary s;
-  const std::vector<double> v = sorted_copy(y);
+  const std::vector<double> v = sorted_copy(y);  // throws on NaN
   s.n = static_cast<int>(v.size());
   s.mean = y.mean();
   double ss = 0;
@@ -170,6 +174,21 @@ double dkw_epsilon(int n, double alpha) {
     throw std::invalid_argument("dkw_epsilon: needs n >= 1 and 0 < alpha < 1");
   }
   return std::sqrt(std::log(2.0 / alpha) / (2.0 * n));
+}
+
+nlohmann::json to_json(const EmpiricalSummary& s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"sd", s.sd}, {"min", s.min}, {"max", s.max},
+          {"p", s.p}, {"q", s.q}};
+}
+
+nlohmann::json to_json(const BootstrapBand& b) {
+  return {{"at", b.at}, {"estimate", b.estimate}, {"sd", b.sd}, {"lower", b.lower},
+          {"upper", b.upper}, {"pct_lower", b.pct_lower}, {"pct_upper", b.pct_upper}};
+}
+
+nlohmann::json to_json(const BootstrapResult& r) {
+  return {{"n", r.n}, {"replicates", r.replicates}, {"seed", r.seed}, {"stream", r.stream},
+          {"cdf", to_json(r.cdf)}, {"percentiles", to_json(r.percentiles)}};
 }
 
 }  // namespace apsis::compute

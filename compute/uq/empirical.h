@@ -5,13 +5,15 @@
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 namespace apsis::compute {
 
 using SampleRef = Eigen::Ref<const Eigen::VectorXd>;
 
-// The sample sorted ascending (a copy).
+// The sample sorted ascending (a copy); std::invalid_argument if it holds a NaN (the model
+// contract keeps outputs finite, so a NaN is a bug upstream, not a value to sort).
 std::vector<double> sorted_copy(const SampleRef& y);
 
 // F_n(t) = #{y_i <= t} / n for a sorted sample [-]; 0 for an empty sample.
@@ -82,5 +84,10 @@ BootstrapResult bootstrap_bands(const SampleRef& y, const std::vector<double>& g
 // Dvoretzky-Kiefer-Wolfowitz with Massart's (1990) constant: P(sup |F_n - F| > eps) <= alpha
 // for eps = sqrt(ln(2/alpha) / (2 n)) [-].
 double dkw_epsilon(int n, double alpha);
+
+// JSON forms: the structs' fields by name (band vectors as arrays).
+nlohmann::json to_json(const EmpiricalSummary& s);
+nlohmann::json to_json(const BootstrapBand& b);
+nlohmann::json to_json(const BootstrapResult& r);
 
 }  // namespace apsis::compute

@@ -1,6 +1,7 @@
 #include "compute/uq/filtering.h"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
@@ -33,7 +34,7 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
   }
   r.computable = true;
   const int n = r.n_behavioural, m = r.n_other;
-  r.method = ks2_pvalue(n, m, 0.5, method).method;
+  r.method = ks2_resolve_method(n, m, method);
   r.d_critical = ks2_critical_value(n, m, alpha);
 
   std::vector<double> a, b, p;
@@ -69,6 +70,17 @@ std::vector<bool> behavioural_mask(const Eigen::MatrixXd& y,
   std::vector<bool> mask(static_cast<size_t>(y.rows()));
   for (Eigen::Index i = 0; i < y.rows(); ++i) mask[static_cast<size_t>(i)] = predicate(y.row(i));
   return mask;
+}
+
+nlohmann::json to_json(const FilteringResult& r) {
+  nlohmann::json in = nlohmann::json::array();
+  for (const FilteringInput& i : r.inputs) {
+    in.push_back({{"name", i.name}, {"d", i.d}, {"p", i.p}, {"p_holm", i.p_holm},
+                  {"significant", i.significant}, {"rank", i.rank}});
+  }
+  return {{"computable", r.computable}, {"reason", r.reason}, {"n_behavioural", r.n_behavioural},
+          {"n_other", r.n_other}, {"alpha", r.alpha}, {"method", ks2_method_name(r.method)},
+          {"d_critical", r.d_critical}, {"inputs", in}};
 }
 
 }  // namespace apsis::compute

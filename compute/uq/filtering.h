@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <vector>
+#include <nlohmann/json_fwd.hpp>
 
 #include "compute/uq/ks2.h"
 
@@ -43,5 +44,8 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
 // The mask of the rows of y (N x outputs) for which `predicate` holds.
 std::vector<bool> behavioural_mask(const Eigen::MatrixXd& y,
                                    const std::function<bool(const Eigen::RowVectorXd&)>& predicate);
+
+// The struct's fields by name; "inputs" as an array of objects in the input order.
+nlohmann::json to_json(const FilteringResult& r);
 
 }  // namespace apsis::compute

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
@@ -10,6 +11,10 @@ namespace apsis::compute {
 
 double ks2_statistic(std::vector<double> a, std::vector<double> b) {
   if (a.empty() || b.empty()) throw std::invalid_argument("ks2_statistic: an empty sample");
+  auto has_nan = [](const std::vector<double>& v) {
+    return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+  };
+  if (has_nan(a) || has_nan(b)) throw std::invalid_argument("ks2_statistic: a sample holds NaN");
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
   const int64_t n = static_cast<int64_t>(a.size()), m = static_cast<int64_t>(b.size());
@@ -124,10 +129,13 @@ std::string ks2_method_name(Ks2Method m) {
   return "?";
 }
 
+Ks2Method ks2_resolve_method(int n, int m, Ks2Method method) {
+  if (method != Ks2Method::Auto) return method;
+  return static_cast<double>(n) * m <= 1e6 ? Ks2Method::Exact : Ks2Method::Stephens;
+}
+
 Ks2Result ks2_pvalue(int n, int m, double d, Ks2Method method) {
-  if (method == Ks2Method::Auto) {
-    method = static_cast<double>(n) * m <= 1e6 ? Ks2Method::Exact : Ks2Method::Stephens;
-  }
+  method = ks2_resolve_method(n, m, method);
   Ks2Result r;
   r.d = d;
   r.n = n;
@@ -169,6 +177,10 @@ std::vector<double> holm_adjust(const std::vector<double>& p) {
     adj[order[r]] = running;
   }
   return adj;
+}
+
+nlohmann::json to_json(const Ks2Result& r) {
+  return {{"d", r.d}, {"p", r.p}, {"method", ks2_method_name(r.method)}, {"n", r.n}, {"m", r.m}};
 }
 
 }  // namespace apsis::compute

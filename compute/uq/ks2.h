@@ -5,12 +5,14 @@
 #pragma once
 #include <string>
 #include <vector>
+#include <nlohmann/json_fwd.hpp>
 
 namespace apsis::compute {
 
 // D = sup_t |F_a(t) - F_b(t)| by a merge of the sorted samples; at each distinct value both
 // pointers move past all equal values before the difference is taken, so ties between and
-// within samples are handled. Both samples must be non-empty (std::invalid_argument) [-].
+// within samples are handled. Both samples must be non-empty and free of NaN
+// (std::invalid_argument) [-].
 double ks2_statistic(std::vector<double> a, std::vector<double> b);
 
 // Exact P(D_{n,m} >= d) under H0 (continuous common distribution) [-]: a dynamic programme over
@@ -47,6 +49,9 @@ struct Ks2Result {
   int n = 0, m = 0;
 };
 
+// Auto resolved for sizes n and m (the other methods are returned unchanged).
+Ks2Method ks2_resolve_method(int n, int m, Ks2Method method);
+
 // The p-value of d for samples of sizes n and m by `method` (Auto resolved as above).
 Ks2Result ks2_pvalue(int n, int m, double d, Ks2Method method = Ks2Method::Auto);
 
@@ -64,5 +69,8 @@ double ks2_critical_value(int n, int m, double alpha);
 // adj_(i) = max_{j <= i} min(1, (k - j + 1) p_(j)); reject H_i at family-wise level alpha when
 // adj_i <= alpha (Holm 1979). Ties keep their input order.
 std::vector<double> holm_adjust(const std::vector<double>& p);
+
+// {"d", "p", "method", "n", "m"}.
+nlohmann::json to_json(const Ks2Result& r);
 
 }  // namespace apsis::compute

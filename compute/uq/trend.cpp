@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
@@ -280,6 +281,37 @@ RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, doubl
   }
   s.used_abs = s.abs_fit.score >= s.signed_fit.score;
   return s;
+}
+
+namespace {
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json line_json(const LineFit& f) {
+  return {{"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2}};
+}
+nlohmann::json fit_json(const RequirementFit& f) {
+  return {{"low", line_json(f.low)}, {"high", line_json(f.high)}, {"score", f.score},
+          {"status", requirement_status_name(f.status)}, {"d_max", num(f.d_max)},
+          {"x_lo", num(f.x_lo)}, {"x_hi", num(f.x_hi)}, {"extrapolated", f.extrapolated}};
+}
+}  // namespace
+
+nlohmann::json to_json(const InputTrend& t) {
+  nlohmann::json lines = nlohmann::json::array();
+  for (const TrendLine& l : t.lines) {
+    lines.push_back({{"level", l.level}, {"x", l.x}, {"q", l.q}, {"fit", line_json(l.fit)},
+                     {"swing", l.swing}, {"normalised_swing", l.normalised_swing},
+                     {"slope_sd", l.slope_sd}, {"slope_ci", {l.slope_ci_lo, l.slope_ci_hi}},
+                     {"range", l.range}, {"noise", l.noise}, {"nonlinear", l.nonlinear}});
+  }
+  return {{"name", t.name}, {"rank", t.rank}, {"max_normalised_swing", t.max_normalised_swing},
+          {"lines", lines}};
+}
+
+nlohmann::json to_json(const RequirementSolve& s) {
+  return {{"lo", num(s.lo)}, {"hi", num(s.hi)}, {"centre", s.centre},
+          {"sampled_min", s.sampled_min}, {"sampled_max", s.sampled_max},
+          {"model", s.used_abs ? "abs" : "signed"}, {"abs", fit_json(s.abs_fit)},
+          {"signed", fit_json(s.signed_fit)}};
 }
 
 }  // namespace apsis::compute

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,5 +118,9 @@ struct RequirementSolve {
 // output y (N) stay inside [lo, hi] (either side may be infinite; lo < hi).
 RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, double lo, double hi,
                                    const RequirementOptions& options = {});
+
+// JSON forms: the structs' fields by name; infinite band ends and bounds as null.
+nlohmann::json to_json(const InputTrend& t);
+nlohmann::json to_json(const RequirementSolve& s);
 
 }  // namespace apsis::compute

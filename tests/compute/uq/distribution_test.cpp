@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "tests/support/shared.h"
@@ -126,6 +127,11 @@ TEST(Distribution, DescribeAndErrors) {
   EXPECT_EQ(Distribution::triangular(0, 1, 3).describe(), "Tri(0, 1, 3)");
   EXPECT_EQ(Distribution::truncated_normal(0, 1, -2, 3).describe(), "TN(0, 1, [-2, 3])");
   EXPECT_EQ(Distribution::lognormal(0, 0.1).describe(), "LN(0, 0.1)");
+  const nlohmann::json j = to_json(Distribution::truncated_normal(0, 1, -INFINITY, 2));
+  EXPECT_EQ(j["kind"], "truncated_normal");
+  EXPECT_EQ(j["parameters"].size(), 4u);
+  EXPECT_TRUE(j["parameters"][2].is_null());
+  EXPECT_EQ(j["germ"], "hermite");
   EXPECT_THROW(Distribution::normal(0, 0), std::invalid_argument);
   EXPECT_THROW(Distribution::normal(0, -1), std::invalid_argument);
   EXPECT_THROW(Distribution::normal(NAN, 1), std::invalid_argument);

@@ -52,6 +52,9 @@ TEST(Empirical, Type7SpecOracle) {
   EXPECT_EQ(ecdf_sorted(s, 10.0), 1.0);
   EXPECT_THROW(quantile_type7_sorted({}, 0.5), std::invalid_argument);
   EXPECT_THROW(quantile_type7_sorted(s, 1.5), std::invalid_argument);
+  Eigen::VectorXd bad = y;
+  bad(3) = NAN;
+  EXPECT_THROW(summarize(bad), std::invalid_argument);
 }
 
 TEST(Empirical, MatchesNumpyPercentiles) {

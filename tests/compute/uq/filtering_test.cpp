@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "compute/uq/design.h"
 #include "compute/uq/empirical.h"
@@ -58,7 +59,12 @@ void check(int n_runs, Ks2Method expected_method) {
     EXPECT_LT(r.inputs[j].d, tol);
     EXPECT_GE(r.inputs[j].p_holm, r.inputs[j].p);
   }
-  EXPECT_NEAR(r.d_critical, ks2_critical_value(r.n_behavioural, r.n_other, 0.01), 0);
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["inputs"].size(), 5u);
+  EXPECT_EQ(j["inputs"][0]["rank"], 1);
+  EXPECT_EQ(j["method"], ks2_method_name(expected_method));
+  const double nn = r.n_behavioural, mm = r.n_other;
+  EXPECT_NEAR(r.d_critical, std::sqrt(-std::log(0.005) / 2) * std::sqrt((nn + mm) / (nn * mm)), 1e-15);
 }
 
 TEST(Filtering, TwoDrivingInputsExact) { check(1800, Ks2Method::Exact); }        // n m ~ 8e5

@@ -126,6 +126,7 @@ TEST(Ks2, TiesAndStatistic) {
   EXPECT_DOUBLE_EQ(ks2_statistic({1, 2, 3}, {4, 5}), 1.0);
   EXPECT_DOUBLE_EQ(ks2_statistic({1, 2, 3}, {3, 2, 1}), 0.0);
   EXPECT_THROW(ks2_statistic({}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(ks2_statistic({1.0, NAN}, {1.0}), std::invalid_argument);
   // p(D = 1) for 3/4 is 2 / C(7, 3) = 2/35.
   EXPECT_LE(rel(ks2_pvalue_exact(3, 4, 1.0), 2.0 / 35), 1e-13);
   EXPECT_EQ(ks2_pvalue_exact(3, 4, 0.0), 1.0);

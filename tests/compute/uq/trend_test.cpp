@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "compute/stats/normal.h"
 #include "compute/uq/design.h"
@@ -150,6 +151,13 @@ TEST(Trend, RequirementSolveClosedForm) {
   EXPECT_FALSE(s.chosen().extrapolated);
   // The V shape defeats the signed model (its high-tail R^2 is near 0).
   EXPECT_LT(s.signed_fit.score, 0.2);
+  // JSON: the open side is null (JSON has no infinity), the chosen model named.
+  const nlohmann::json j = to_json(s);
+  EXPECT_TRUE(j["lo"].is_null());
+  EXPECT_EQ(j["hi"].get<double>(), R);
+  EXPECT_EQ(j["model"], "abs");
+  EXPECT_EQ(j["abs"]["d_max"].get<double>(), s.abs_fit.d_max);
+  EXPECT_EQ(j["abs"]["status"], "bounded");
 
   // A symmetric band [-25, 25] km: the low tail (~ a t - a w/2 - s sigma) never leaves it.
   EXPECT_NEAR(solve_requirement(c.x, c.y, -R, R, o).chosen().d_max, s.chosen().d_max, 1e-12);

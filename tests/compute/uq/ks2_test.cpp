@@ -54,7 +54,8 @@ TEST(Ks2, SpecTable34) {
 
 TEST(Ks2, ExactMatchesRationalCounts) {
   // Python-integer path counts, p = 1 - inside / C(n+m, n) as a Fraction: 1e-10 relative
-  // (spec 3.4) down to p = 3e-11 (the first-exit sum keeps small p accurate).
+  // (spec 3.4) down to p = 4e-40 (n = m = 1000, D = 0.3: the first-exit sum keeps small p
+  // accurate where 1 - P(inside) would give 0).
   double worst = 0;
   for (const auto& c : oracle()["ks_exact"]) {
     const int n = c["n"], m = c["m"];

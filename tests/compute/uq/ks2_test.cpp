@@ -54,7 +54,8 @@ TEST(Ks2, SpecTable34) {
 
 TEST(Ks2, ExactMatchesRationalCounts) {
   // Python-integer path counts, p = 1 - inside / C(n+m, n) as a Fraction: 1e-10 relative
-  // (spec 3.4) down to p = 3e-11 (the first-exit sum keeps small p accurate).
+  // (spec 3.4) down to p = 4e-40 (n = m = 1000, D = 0.3: the first-exit sum keeps small p
+  // accurate where 1 - P(inside) would give 0).
   double worst = 0;
   for (const auto& c : oracle()["ks_exact"]) {
     const int n = c["n"], m = c["m"];
@@ -126,6 +127,7 @@ TEST(Ks2, TiesAndStatistic) {
   EXPECT_DOUBLE_EQ(ks2_statistic({1, 2, 3}, {4, 5}), 1.0);
   EXPECT_DOUBLE_EQ(ks2_statistic({1, 2, 3}, {3, 2, 1}), 0.0);
   EXPECT_THROW(ks2_statistic({}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(ks2_statistic({1.0, NAN}, {1.0}), std::invalid_argument);
   // p(D = 1) for 3/4 is 2 / C(7, 3) = 2/35.
   EXPECT_LE(rel(ks2_pvalue_exact(3, 4, 1.0), 2.0 / 35), 1e-13);
   EXPECT_EQ(ks2_pvalue_exact(3, 4, 0.0), 1.0);

@@ -85,7 +85,7 @@ int run_lhs(const MavArgs& a) {
   if (a.samples) s.samples = *a.samples;
   if (a.seed) s.seed = s.analysis.seed = *a.seed;
   if (a.centred) s.centred_lhs = true;
-  if (s.samples < 10) throw InputError("", 0, "--samples", "must be at least 10");
+  if (s.samples < 10 || s.samples > 10000000) throw InputError("", 0, "--samples", "must be in 10..1e7");
   const compute::UqModel model = compute::mav_uq_model(s.model);
   const compute::SampleTable t = compute::run_lhs_sample(model, s.inputs, static_cast<int>(s.samples), s.seed,
                                                          s.centred_lhs, run_options(a, "MAV LHS"));
@@ -118,7 +118,7 @@ int run_sobol(const MavArgs& a) {
   compute::MavStudy s = load_study(a.study, "");
   if (a.n) s.sobol_n = *a.n;
   if (a.seed) s.seed = s.analysis.seed = *a.seed;
-  if (s.sobol_n < 8) throw InputError("", 0, "--n", "must be at least 8");
+  if (s.sobol_n < 8 || s.sobol_n > 1000000) throw InputError("", 0, "--n", "must be in 8..1e6");
   const compute::UqModel model = compute::mav_uq_model(s.model);
   const compute::SobolSample ss = compute::run_sobol_sample(model, s.inputs, static_cast<int>(s.sobol_n), s.seed,
                                                             run_options(a, "MAV Sobol"));

@@ -50,7 +50,6 @@ AcceptanceCheck::Result result(bool ok) { return ok ? AcceptanceCheck::Result::p
 std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleTable& sample,
                                             const UqAnalysis& analysis,
                                             const std::vector<SobolIndices>& sobol) {
-  (void)study;
   const auto names = mav_input_variables();
   const int hp = mav_output_index("periapsis_alt"), ha = mav_output_index("apoapsis_alt");
   const int inc = mav_output_index("inclination"), litvc = mav_output_index("litvc_propellant");
@@ -114,10 +113,12 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
     AcceptanceCheck c{4, "non-influential inputs (b_gx, b_gz, b_ay, dx_cg, w_E): S_T < 0.02 for hp, ha and i", "", {}};
     if (have_sobol) {
       double worst = -1;
+      bool finite = true;  // a NaN index must fail the criterion, not slip past the comparison
       std::string where;
       for (const char* in : {"b_gx", "b_gz", "b_ay", "dx_cg", "w_E"}) {
         for (int o : {hp, ha, inc}) {
           const double st = sobol[o].ST[mav_input_index(in)];
+          finite = finite && std::isfinite(st);
           if (st > worst) {
             worst = st;
             where = std::string(in) + " on " + mav_output_variables()[o].name;
@@ -125,7 +126,7 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
         }
       }
       c.measured = "largest " + f3(worst) + " (" + where + ")";
-      c.result = result(worst < 0.02);
+      c.result = result(finite && worst < 0.02);
     }
     out.push_back(c);
   }
@@ -146,8 +147,11 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
             at = static_cast<int>(j);
           }
         }
-        c.measured = "largest |\xCE\x94S_T| " + f3(worst) + " (" + names[at].name + "); LOO i " +
-                     f3(analysis.pce->loo_error[col]);
+        c.measured = "largest |\xCE\x94S_T| " + f3(worst) + " (" + names[at].name + "); LOO";
+        for (size_t i = 0; i < study.analysis.outputs.size(); ++i) {
+          c.measured += std::string(i ? ", " : " ") + mav_output_variables()[study.analysis.outputs[i]].name + " " +
+                        f3(analysis.pce->loo_error[static_cast<Eigen::Index>(i)]);
+        }
         c.result = result(worst <= 0.05);
       } else {
         c.measured = "inclination not among the reported outputs or no Sobol design";

@@ -2,6 +2,7 @@
 add_library(apsis_compute STATIC
   core/input_error.cpp
   core/atomic_file.cpp
+  core/toml_fields.cpp
   time/epoch.cpp
   frames/rtn.cpp
   frames/earth_rotation.cpp

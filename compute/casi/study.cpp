@@ -7,6 +7,7 @@
 
 #include "compute/core/constants.h"
 #include "compute/core/input_error.h"
+#include "compute/core/toml_fields.h"
 
 namespace apsis::compute {
 
@@ -107,12 +108,8 @@ void validate_parameter(const std::string& name, const ParameterDistribution& d,
 
 namespace {
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
-
-double number(const toml::node& n, const std::string& src, const std::string& key) {
-  if (auto v = n.value<double>()) return *v;
-  throw InputError(src, line_of(n), key, "must be a number");
-}
+using toml_fields::line_of;
+using toml_fields::number;
 
 ParameterDistribution read_distribution(const toml::node& n, const std::string& src,
                                         const std::string& key) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -90,6 +91,15 @@ std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstra
     }
   }
   return sobol_indices(y, k, o);
+}
+
+std::string percent_level(double p) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", 100 * p);
+  std::string s = b;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
 }
 
 int top_ks_input(const FilteringResult& f) {
@@ -233,14 +243,6 @@ namespace apsis::compute {
 
 namespace {
 
-std::string level_key(double p) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", 100 * p);
-  std::string s = b;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;  // "0.135", "1", "50", "99.865"
-}
 
 nlohmann::json line_json(const LineFit& f) { return {{"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2}}; }
 
@@ -306,8 +308,8 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     e["max"] = o.summary.max;
     nlohmann::json p = nlohmann::json::object(), b = nlohmann::json::object();
     for (size_t i = 0; i < o.summary.p.size(); ++i) {
-      p[level_key(o.summary.p[i])] = o.summary.q[i];
-      if (i < o.bootstrap.percentiles.sd.size()) b[level_key(o.summary.p[i])] = 3 * o.bootstrap.percentiles.sd[i];
+      p[percent_level(o.summary.p[i])] = o.summary.q[i];
+      if (i < o.bootstrap.percentiles.sd.size()) b[percent_level(o.summary.p[i])] = 3 * o.bootstrap.percentiles.sd[i];
     }
     e["percentiles"] = p;
     e["percentiles_3sigma"] = b;

@@ -95,6 +95,10 @@ std::vector<int> sobol_failed_base_rows(const SobolSample& s);
 // sobol_failed_base_rows and reported, never silently dropped.
 std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstrap, uint64_t seed);
 
+// A percentile level as its percentage, shortest form: 0.00135 -> "0.135", 0.5 -> "50" (the
+// JSON's keys; the report adds " %").
+std::string percent_level(double p);
+
 // The input ranked first by the filtering's KS statistic; -1 when not computable.
 int top_ks_input(const FilteringResult& f);
 

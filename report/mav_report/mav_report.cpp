@@ -321,14 +321,7 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
   }
 }
 
-std::string percent_label(double p) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", 100 * p);
-  std::string s = b;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s + " %";
-}
+std::string percent_label(double p) { return compute::percent_level(p) + " %"; }
 
 std::string unit_text(const UqVariable& v) { return v.unit == "deg" ? "\xC2\xB0" : v.unit; }
 

@@ -9,6 +9,7 @@
 #include "compute/assessment/assessment.h"
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/conjunction.h"
+#include "compute/decision/decision.h"
 #include "compute/pc/pc_method.h"
 
 namespace apsis::cli {
@@ -20,7 +21,8 @@ struct EventOptions {
   bool lenient_units = false;
   double yellow = 1e-7, red = 1e-4;
 
-  void add_to(CLI::App& app, bool thresholds);
+  // event_required false: EVENT may be left out (brief --decision FILE needs none).
+  void add_to(CLI::App& app, bool thresholds, bool event_required = true);
   compute::Conjunction load() const;  // reads the CDM and builds the event
   compute::Thresholds thresholds() const;
 };
@@ -42,10 +44,16 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
                                             std::optional<double> hbr_m, bool lenient_units,
                                             bool need_hbr);
 
+// The whole decision of one event (compute/decision), the CDM history read from `history`
+// (files, or folders standing for their CDMs).
+compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
+                               const std::vector<std::string>& history);
+
 // Each returns the callback that runs the subcommand after parsing.
 std::function<int()> add_pc_command(CLI::App& app);
 std::function<int()> add_render_command(CLI::App& app);
 std::function<int()> add_brief_command(CLI::App& app);
+std::function<int()> add_decide_command(CLI::App& app);
 std::function<int()> add_casi_command(CLI::App& app);
 std::function<int()> add_dilution_command(CLI::App& app);
 std::function<int()> add_realism_command(CLI::App& app);

@@ -6,8 +6,9 @@
 
 namespace apsis::cli {
 
-void EventOptions::add_to(CLI::App& app, bool with_thresholds) {
-  app.add_option("EVENT", path, "CDM file (KVN or XML, told apart by content)")->required();
+void EventOptions::add_to(CLI::App& app, bool with_thresholds, bool event_required) {
+  app.add_option("EVENT", path, "CDM file (KVN or XML, told apart by content)")
+      ->required(event_required);
   app.add_option("--hbr", hbr_m, "combined hard-body radius [m]; overrides the CDM's HBR comment")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--lenient-units", lenient_units,
@@ -60,6 +61,15 @@ compute::AssessOptions MethodOptions::assess_options() const {
   o.pc.seed = seed;
   o.pc.threads = threads;
   return o;
+}
+
+compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
+                               const std::vector<std::string>& history) {
+  compute::DecisionOptions o;
+  o.thresholds = event.thresholds();
+  o.assess = methods.assess_options();
+  if (!history.empty()) o.history = load_cdms(history, event.hbr_m, event.lenient_units, false);
+  return compute::decide(event.load(), o);
 }
 
 }  // namespace apsis::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
              "1 internal error.");
   const auto run_pc = apsis::cli::add_pc_command(app);
   const auto run_render = apsis::cli::add_render_command(app);
+  const auto run_decide = apsis::cli::add_decide_command(app);
   const auto run_brief = apsis::cli::add_brief_command(app);
   const auto run_casi = apsis::cli::add_casi_command(app);
   const auto run_dilution = apsis::cli::add_dilution_command(app);
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     const std::string name = app.get_subcommands().front()->get_name();
     if (name == "pc") return run_pc();
     if (name == "render") return run_render();
+    if (name == "decide") return run_decide();
     if (name == "brief") return run_brief();
     if (name == "casi") return run_casi();
     if (name == "dilution") return run_dilution();

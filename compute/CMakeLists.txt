@@ -3,6 +3,8 @@ add_library(apsis_compute STATIC
   core/input_error.cpp
   core/atomic_file.cpp
   core/toml_fields.cpp
+  core/number_format.cpp
+  decision/decision.cpp
   time/epoch.cpp
   frames/rtn.cpp
   frames/earth_rotation.cpp

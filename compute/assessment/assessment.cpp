@@ -24,6 +24,14 @@ Verdict verdict_for(double pc, const Thresholds& t) {
   return Verdict::green;
 }
 
+const std::vector<std::string>& fast_pc_methods() {
+  static const std::vector<std::string> names = {"foster",        "elrod",          "alfano2005",
+                                                 "chan1997",      "patera2005",     "laas2015",
+                                                 "alfriend1999",  "alfriend1999max", "square",
+                                                 "plausibility"};
+  return names;
+}
+
 Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions& opt) {
   Assessment a;
   a.conjunction = c;
@@ -43,11 +51,15 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
       for (const PcMethod* m : pc_methods()) want(m);
       continue;
     }
+    if (name == "fast") {
+      for (const std::string& f : fast_pc_methods()) want(find_pc_method(f));
+      continue;
+    }
     const PcMethod* m = find_pc_method(name);
     if (!m) {
       std::string known;
       for (const PcMethod* k : pc_methods()) known += (known.empty() ? "" : ", ") + k->name();
-      throw InputError("--method: unknown method '" + name + "' (known: " + known + ", all)");
+      throw InputError("--method: unknown method '" + name + "' (known: " + known + ", fast, all)");
     }
     want(m);
   }

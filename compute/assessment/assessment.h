@@ -24,8 +24,13 @@ struct Thresholds {
 enum class Verdict { green, yellow, red };
 const char* verdict_name(Verdict v);  // "green", "yellow", "red"
 
+// The methods a briefing runs by default ("fast"): every analytic 2-D method (microseconds to a
+// fraction of a millisecond each). hall3d and the Monte Carlo methods run when the usage checks
+// call for them (escalation) or when asked by name or with "all".
+const std::vector<std::string>& fast_pc_methods();
+
 struct AssessOptions {
-  // Method names to compute, or {"all"}; foster is always computed.
+  // Method names to compute, "fast" (fast_pc_methods()) or "all"; foster is always computed.
   std::vector<std::string> methods = {"foster"};
   PcOptions pc;
   // When the usage checks recommend another method than foster, compute it too and decide on

@@ -2,6 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
+#include <cctype>
+#include <cstdio>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -30,6 +33,72 @@ HistoryEntry entry_of(const Conjunction& c, const HistoryOptions& o) {
   return e;
 }
 }  // namespace
+
+PcTrend pc_trend(const std::vector<HistoryEntry>& entries, double window_days) {
+  PcTrend t;
+  const size_t n_all = entries.size();
+  if (n_all < 2) {
+    t.text = "a single CDM: no trend";
+    return t;
+  }
+  const Epoch& last = entries.back().creation_date;
+  size_t first = n_all - 1;
+  while (first > 0 && last.seconds_since(entries[first - 1].creation_date) <= window_days * 86400.0)
+    --first;
+  if (n_all - first < 3) first = n_all >= 3 ? n_all - 3 : 0;
+  const size_t n = n_all - first;
+  auto lg = [](double pc) { return pc > 1e-300 ? std::log10(pc) : -300.0; };
+  t.n = static_cast<int>(n);
+  t.span_days = last.seconds_since(entries[first].creation_date) / 86400.0;
+  t.change_decades = lg(entries.back().pc) - lg(entries[first].pc);
+  char buf[256];
+  if (n < 3) {
+    t.direction = "too few CDMs";
+    std::snprintf(buf, sizeof buf,
+                  "2 CDMs: too few for a trend (log10 Pc changed by %+.2f between them)",
+                  t.change_decades);
+    t.text = buf;
+    return t;
+  }
+  // Ordinary least squares of y = log10 Pc on x = days since the fit's first CDM.
+  double mx = 0, my = 0;
+  std::vector<double> x(n), y(n);
+  for (size_t i = 0; i < n; ++i) {
+    x[i] = entries[first + i].creation_date.seconds_since(entries[first].creation_date) / 86400.0;
+    y[i] = lg(entries[first + i].pc);
+    mx += x[i] / n;
+    my += y[i] / n;
+  }
+  double sxx = 0, sxy = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+  }
+  if (!(sxx > 0)) {
+    t.direction = "no clear trend";
+    t.text = "the recent CDMs share one creation date: no trend";
+    return t;
+  }
+  t.slope = sxy / sxx;
+  double sse = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double r = y[i] - my - t.slope * (x[i] - mx);
+    sse += r * r;
+  }
+  const double se = n > 2 ? std::sqrt(sse / (n - 2) / sxx) : 0.0;
+  const double tq =
+      boost::math::quantile(boost::math::students_t(static_cast<double>(n - 2)), 0.975);
+  t.slope_lo = t.slope - tq * se;
+  t.slope_hi = t.slope + tq * se;
+  t.direction = t.slope_lo > 0 ? "rising" : t.slope_hi < 0 ? "falling" : "no clear trend";
+  std::snprintf(buf, sizeof buf,
+                "%s over the last %d CDMs (%.2f d): log10 Pc slope %+.2f per day, 95 %% interval "
+                "[%+.2f, %+.2f]",
+                t.direction.c_str(), t.n, t.span_days, t.slope, t.slope_lo, t.slope_hi);
+  t.text = buf;
+  t.text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(t.text[0])));
+  return t;
+}
 
 std::vector<EventHistory> group_into_events(const std::vector<Conjunction>& events,
                                             const HistoryOptions& o) {
@@ -64,23 +133,19 @@ std::vector<EventHistory> group_into_events(const std::vector<Conjunction>& even
     members[g].push_back(c);
   }
   for (size_t g = 0; g < groups.size(); ++g) {
-    HistoryOptions mine = o;
-    if (o.box_from_series && members[g].size() >= 3) {
-      std::vector<Conjunction> series;
-      for (const Conjunction* c : members[g]) series.push_back(*c);
-      mine.box = realistic_box_from_series(series).box;
+    std::vector<Conjunction> so_far;  // the event's CDMs created up to the current one
+    for (const Conjunction* c : members[g]) {
+      HistoryOptions mine = o;
+      if (o.box_from_series) {
+        so_far.push_back(*c);
+        mine.box.reset();
+        if (so_far.size() >= 3) mine.box = realistic_box_from_series(so_far).box;
+      }
+      groups[g].entries.push_back(entry_of(*c, mine));
     }
-    for (const Conjunction* c : members[g]) groups[g].entries.push_back(entry_of(*c, mine));
     EventHistory& h = groups[g];
-    const size_t n = h.entries.size();
-    if (n < 2) {
-      h.pc_trend = "single CDM";
-      continue;
-    }
-    const double a = h.entries[n - 2].pc, b = h.entries[n - 1].pc;
-    if (b > 1.5 * a) h.pc_trend = "rising";
-    else if (a > 1.5 * b) h.pc_trend = "falling";
-    else h.pc_trend = "steady";
+    h.trend = pc_trend(h.entries, o.trend_window_days);
+    h.pc_trend = h.trend.direction;
   }
   std::stable_sort(groups.begin(), groups.end(),
                    [](const EventHistory& a, const EventHistory& b) { return a.tca < b.tca; });
@@ -110,6 +175,14 @@ nlohmann::json to_json(const EventHistory& h) {
           {"tca", h.tca.iso(3)},
           {"count", h.entries.size()},
           {"pc_trend", h.pc_trend},
+          {"trend",
+           {{"direction", h.trend.direction},
+            {"n", h.trend.n},
+            {"span_days", h.trend.span_days},
+            {"slope_log10_per_day", h.trend.slope},
+            {"slope_95", {h.trend.slope_lo, h.trend.slope_hi}},
+            {"change_decades", h.trend.change_decades},
+            {"text", h.trend.text}}},
           {"cdms", cdms}};
 }
 

@@ -26,22 +26,39 @@ struct HistoryEntry {
   double sigma_primary_m = 0, sigma_secondary_m = 0;  // sqrt(trace) of each position cov [m]
 };
 
+// The trend of log10 Pc over the recent CDMs (those created within `window_days` of the latest,
+// at least 3 when the history has them): the least-squares slope against creation time with its
+// two-sided 95 % Student-t interval. "rising" or "falling" only when the interval excludes 0;
+// fewer than 3 CDMs give no trend (two points cannot tell a trend from noise).
+struct PcTrend {
+  std::string direction = "single CDM";  // rising | falling | no clear trend | too few CDMs | single CDM
+  int n = 0;                             // CDMs in the fit [-]
+  double span_days = 0;                  // creation-date span of those CDMs [d]
+  double slope = 0, slope_lo = 0, slope_hi = 0;  // d log10 Pc / d t and its 95 % interval [1/d]
+  double change_decades = 0;  // log10 Pc of the latest minus the first CDM of the fit [-]
+  std::string text;           // one sentence with the measure
+};
+
+// log10 Pc of an entry, floored at -300 (Pc 0 from underflow or no area counts as 1e-300) [-].
+PcTrend pc_trend(const std::vector<HistoryEntry>& entries, double window_days = 1.0);
+
 struct EventHistory {
   std::string primary, secondary;  // object designators
   std::string primary_name, secondary_name;
   Epoch tca;                       // the latest CDM's TCA
   std::vector<HistoryEntry> entries;  // by creation date, oldest first
-  // The trend of the latest CDM against the one before: "rising", "falling", "steady" (within a
-  // factor 1.5) or "single CDM".
-  std::string pc_trend;
+  PcTrend trend;                      // of the recent CDMs' Pc
+  std::string pc_trend;               // trend.direction, kept for the old JSON key
 };
 
 struct HistoryOptions {
   double tca_window_s = 600;  // TCAs of one event differ by less than this [s]
   std::optional<RealisticBox> box;  // when given, each CDM's Pc maximum over it is computed
-  // Instead of one box for all: each event's own box from its CDMs (both objects' KS intervals,
-  // compute/realism/realistic_box.h), for events of 3 or more CDMs.
+  // Instead of one box for all: each CDM's own box from the CDMs of its event created up to it
+  // (both objects' KS intervals, compute/realism/realistic_box.h), from the third CDM on: a
+  // CDM's box never uses CDMs that came later.
   bool box_from_series = false;
+  double trend_window_days = 1.0;  // the recent CDMs the trend is fitted on [d]
 };
 
 // Groups events by (primary, secondary designators) and TCA (a CDM joins the group whose latest

@@ -11,16 +11,16 @@
 #include <sstream>
 
 #include "compute/core/input_error.h"
+#include "compute/core/number_format.h"
 #include "compute/pc/pc_method.h"
+#include "compute/time/epoch.h"
+#include "report/brief/json_read.h"
 #include "report/pdf/pdf_document.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
 #include "report/plot/ticks.h"
 #include "report/template/mustache_fill.h"
 #include "report/brief/scaled_pc_figures.h"
-#include "compute/history/event_history.h"
-#include "compute/realism/realistic_box.h"
-#include "compute/scaling/kp_ks_map.h"
 #include "render/views/orbits_view.h"
 
 #ifndef APSIS_TEMPLATE_DIR
@@ -34,40 +34,67 @@ namespace apsis::report {
 
 namespace {
 
-std::string num(double x, int sig = 3) { return format_number(x, sig, true); }
+using nlohmann::json;
 
-std::string fixed(double x, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  std::string s = buf;
-  if (!s.empty() && s[0] == '-') s = "\xE2\x88\x92" + s.substr(1);
-  return s;
-}
+std::string num(double x, int sig = 3) { return format_number(x, sig, true); }
 
 // Speeds and angles: one decimal, but three significant digits when small (GEO encounters
 // at cm/s).
 std::string value(double x) { return std::fabs(x) >= 100 ? fixed(x, 1) : num(x, 3); }
 
-nlohmann::json object_fields(const compute::ConjunctionObject& o) {
-  const compute::Vector3d s = o.cov_rtn.diagonal().head<3>().cwiseMax(0).cwiseSqrt();
-  return {{"name", o.name},
-          {"designator", o.designator},
-          {"international_designator", o.international_designator},
-          {"object_type", o.object_type.empty() ? "not given" : o.object_type},
-          {"maneuverable", o.maneuverable.empty() ? "not given" : o.maneuverable},
-          {"covariance_method", o.covariance_method},
-          {"sigma_r", fixed(s.x(), 1)},
-          {"sigma_t", fixed(s.y(), 1)},
-          {"sigma_n", fixed(s.z(), 1)}};
+std::string probability(const json& p, const json& log10_p, int sig = 3) {
+  const double v = number_or_nan(p);
+  double l = number_or_nan(log10_p);
+  if (std::isnan(l) && v == 0) l = -INFINITY;  // an exact zero: JSON wrote its -inf as null
+  if (std::isnan(l) && v > 0) l = std::log10(v);
+  return format_probability(v, l, sig);
+}
+std::string probability(double p, int sig = 3) { return format_probability(p, sig); }
+
+// The decision JSON's key, or an InputError naming the file and the key.
+const json& at(const json& j, const char* key, const std::string& source) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw InputError(source, 0, key, "missing in the decision JSON");
+  return *it;
+}
+
+compute::Epoch epoch_at(const json& j, const char* key, const std::string& source) {
+  std::string why;
+  const auto e = compute::parse_epoch(at(j, key, source).get<std::string>(), &why);
+  if (!e) throw InputError(source, 0, key, "not a date: " + why);
+  return *e;
+}
+
+json object_fields(const json& o) {
+  const json& s = o.at("sigma_rtn_m");
+  auto given = [&](const char* k) {
+    const std::string v = text_at(o, k);
+    return v.empty() ? std::string("not given") : v;
+  };
+  return {{"name", text_at(o, "name")},
+          {"designator", text_at(o, "designator")},
+          {"international_designator", text_at(o, "international_designator")},
+          {"object_type", given("object_type")},
+          {"maneuverable", given("maneuverable")},
+          {"covariance_method", text_at(o, "covariance_method")},
+          {"sigma_r", fixed(number_at(s, "r"), 1)},
+          {"sigma_t", fixed(number_at(s, "t"), 1)},
+          {"sigma_n", fixed(number_at(s, "n"), 1)}};
+}
+
+compute::CartesianState state_of(const json& o) {
+  const std::vector<double> r = numbers(o.at("r_eci_m")), v = numbers(o.at("v_eci_mps"));
+  return {compute::Vector3d(r.at(0), r.at(1), r.at(2)), compute::Vector3d(v.at(0), v.at(1), v.at(2))};
 }
 
 // The orbits view with its labels: the objects' names in a legend and "TCA" by the marker.
-FigureImage orbits_figure(const compute::Assessment& a, const BriefOptions& opt,
+FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefOptions& opt,
                           std::vector<std::string>& warnings) {
   render::ViewOptions vo;
   vo.width = opt.render_width;
   vo.height = opt.render_height;
-  const render::ViewResult view = render::render_orbits_view(render::orbits_input(a.conjunction), vo);
+  const render::OrbitsViewInput in{tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
+  const render::ViewResult view = render::render_orbits_view(in, vo);
   for (const auto& w : view.warnings) warnings.push_back(w);
   const double scale = vo.width / 250.0;  // the figure is 250 pt wide, as laid out
   Figure fig(250, 250.0 * vo.height / vo.width, scale);
@@ -79,18 +106,17 @@ FigureImage orbits_figure(const compute::Assessment& a, const BriefOptions& opt,
   ts.color = {0.93, 0.94, 0.96, 1};
   ts.valign = VAlign::middle;
   const double tx = view.tca_x / scale, ty = view.tca_y / scale;
-  TextStyle tca = ts;
-  tca.bold = true;
+  TextStyle tca_style = ts;
+  tca_style.bold = true;
   const bool right_half = tx > fig.width() * 0.6;
-  tca.align = right_half ? Align::right : Align::left;
-  fig.text(tx + (right_half ? -8 : 8), ty - 8, "TCA " + a.conjunction.tca.iso(0).substr(11) + " UTC",
-           tca);
+  tca_style.align = right_half ? Align::right : Align::left;
+  fig.text(tx + (right_half ? -8 : 8), ty - 8, "TCA " + tca.iso(0).substr(11) + " UTC", tca_style);
   // Legend, top left.
   const struct {
     const float* c;
     std::string name;
-  } items[2] = {{render::kPrimaryColor, a.conjunction.primary.name + " (primary)"},
-                {render::kSecondaryColor, a.conjunction.secondary.name + " (secondary)"}};
+  } items[2] = {{render::kPrimaryColor, text_at(a.at("primary"), "name") + " (primary)"},
+                {render::kSecondaryColor, text_at(a.at("secondary"), "name") + " (secondary)"}};
   double legend_w = 0;
   for (const auto& it : items) {
     double w = 0, h = 0;
@@ -126,66 +152,74 @@ std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
-
-nlohmann::json scaled_fields(const compute::KpKsMap& m, const std::string& box_source,
-                             const compute::RealisticBoxResult* realism,
-                             const compute::EventHistory* trend) {
-  auto p = [](double v) { return format_probability(v, v > 0 ? std::log10(v) : -INFINITY, 3); };
-  auto k = [](double v) { return format_number(v, 3, false); };
+json scaled_fields(const json& d) {
+  const json& sc = d.at("scaled");
+  const json& m = sc.at("map");
+  auto p = [](const json& v) { return probability(number_or_nan(v)); };
+  auto k = [](const json& v) { return format_number(number_or_nan(v), 3, false); };
   const char* d3_text[] = {"not diluted", "secondary diluted", "primary diluted", "both diluted"};
-  const int d3_index = m.d3.code == 1 ? 1 : m.d3.code == 10 ? 2 : m.d3.code == 11 ? 3 : 0;
-  nlohmann::json j = {
-      {"pc_nominal", p(m.nominal.pc)},
-      {"combined_k", k(m.combined.k_star)},
-      {"combined_pc", p(m.combined.pc_max)},
-      {"primary_k", k(m.primary.k_star)},
-      {"primary_pc", p(m.primary.pc_max)},
-      {"secondary_k", k(m.secondary.k_star)},
-      {"secondary_pc", p(m.secondary.pc_max)},
-      {"d1p", m.nominal.d1p ? "yes" : "no"},
-      {"d1s", m.nominal.d1s ? "yes" : "no"},
-      {"d2", m.nominal.d2 ? "yes" : "no"},
-      {"d3_code", m.d3.code},
+  const int code = m.at("d3").at("code").get<int>();
+  const int d3_index = code == 1 ? 1 : code == 10 ? 2 : code == 11 ? 3 : 0;
+  const std::string box_source = text_at(sc, "box_source");
+  const json& box = m.at("box");
+  json j = {
+      {"pc_nominal", p(m.at("pc_nominal"))},
+      {"combined_k", k(m.at("combined").at("k_star"))},
+      {"combined_pc", p(m.at("combined").at("pc_max"))},
+      {"primary_k", k(m.at("primary").at("k_star"))},
+      {"primary_pc", p(m.at("primary").at("pc_max"))},
+      {"secondary_k", k(m.at("secondary").at("k_star"))},
+      {"secondary_pc", p(m.at("secondary").at("pc_max"))},
+      {"d1p", m.at("d1p").get<bool>() ? "yes" : "no"},
+      {"d1s", m.at("d1s").get<bool>() ? "yes" : "no"},
+      {"d2", m.at("d2").get<bool>() ? "yes" : "no"},
+      {"d3_code", code},
       {"d3_text", d3_text[d3_index]},
-      {"d3_pc", p(m.d3.pc_max)},
-      {"d3_sf", k(m.d3.sf_max)},
-      {"d4", m.d4.diluted ? "yes" : "no"},
-      {"d4_basis", m.d4.basis},
-      {"d4_sup", p(m.d4.sup)},
-      {"has_box", m.box.has_value()},
+      {"d3_pc", p(m.at("d3").at("pc_max"))},
+      {"d3_sf", k(m.at("d3").at("sf_max"))},
+      {"d4", m.at("d4").at("diluted").get<bool>() ? "yes" : "no"},
+      {"d4_basis", m.at("d4").at("basis")},
+      {"d4_sup", p(m.at("d4").at("sup"))},
+      {"has_box", !box.is_null()},
       {"box_source", box_source.empty() ? "none known" : box_source},
+      {"decides", sc.at("decides").get<bool>()},
+      {"note", text_at(sc, "note")},
   };
-  if (m.box) {
-    j["box_kp"] = k(m.box->box.kp_lo) + " \xE2\x80\x93 " + k(m.box->box.kp_hi);
-    j["box_ks"] = k(m.box->box.ks_lo) + " \xE2\x80\x93 " + k(m.box->box.ks_hi);
-    j["box_max"] = p(m.box->max.pc);
-    j["box_max_at"] = "(" + k(m.box->max.kp) + ", " + k(m.box->max.ks) + ")";
-    j["box_min"] = p(m.box->min.pc);
-    j["box_d2"] = format_number(100 * m.box->fraction_d2, 2, false) + " %";
+  if (!box.is_null()) {
+    j["box_kp"] = k(box.at("kp").at(0)) + " " + compute::kEnDash + " " + k(box.at("kp").at(1));
+    j["box_ks"] = k(box.at("ks").at(0)) + " " + compute::kEnDash + " " + k(box.at("ks").at(1));
+    j["box_max"] = p(box.at("pc_max"));
+    j["box_max_at"] = "(" + k(box.at("at").at(0)) + ", " + k(box.at("at").at(1)) + ")";
+    j["box_min"] = p(box.at("pc_min"));
+    j["box_d2"] = format_number(100 * number_at(box, "fraction_d2"), 2, false) + " %";
   }
-  nlohmann::json rows = nlohmann::json::array();
-  if (realism) {
-    const std::pair<const char*, const std::optional<compute::ScaleInterval>*> objects[] = {
-        {"primary", &realism->primary}, {"secondary", &realism->secondary}};
-    for (const auto& [name, iv] : objects) {
-      if (!*iv) continue;
-      const compute::ScaleInterval& r = **iv;
+  json rows = json::array();
+  const json& realism = d.at("realism");
+  bool ks_plot = false;
+  if (!realism.is_null()) {
+    for (const char* name : {"primary", "secondary"}) {
+      const json& r = realism.at(name);
+      if (r.is_null()) continue;
+      if (std::string(name) == "secondary") ks_plot = true;
       rows.push_back({{"object", name},
-                      {"n", r.n},
-                      {"interval", r.consistent ? "[" + k(r.k_min) + ", " + k(r.k_max) + "]"
-                                                : std::string("none consistent")},
-                      {"k_hat", k(r.k_hat_ks)},
-                      {"k_mom", k(r.k_hat_mom)},
-                      {"p1", format_number(r.p_at_1, 2, true)}});
+                      {"n", r.at("n")},
+                      {"interval", r.at("consistent").get<bool>()
+                                       ? "[" + k(r.at("k_min")) + ", " + k(r.at("k_max")) + "]"
+                                       : std::string("none consistent")},
+                      {"k_hat", k(r.at("k_hat_ks"))},
+                      {"k_mom", k(r.at("k_hat_mom"))},
+                      {"p1", format_number(number_at(r, "p_at_1"), 2, true)}});
     }
   }
   j["realism"] = rows;
   j["has_realism"] = !rows.empty();
-  j["has_ks_plot"] = realism && realism->secondary;
-  j["has_history"] = trend != nullptr;
-  if (trend) {
-    j["history_count"] = trend->entries.size();
-    j["pc_trend"] = trend->pc_trend;
+  j["has_ks_plot"] = ks_plot;
+  const json& h = d.at("history");
+  j["has_history"] = !h.is_null();
+  if (!h.is_null()) {
+    j["history_count"] = h.at("count");
+    j["pc_trend"] = h.at("trend").at("direction");
+    j["trend_text"] = h.at("trend").at("text");
   }
   return j;
 }
@@ -197,42 +231,36 @@ std::string default_brief_template_dir() {
   return std::string(APSIS_TEMPLATE_DIR) + "/brief";
 }
 
-nlohmann::json brief_fields(const compute::Assessment& a) {
-  const auto& c = a.conjunction;
-  const auto& e = a.encounter;
-  const compute::PcResult& pc = a.pc.at(a.decision_method);
-  const std::string verdict = compute::verdict_name(a.verdict);
+json brief_fields(const json& d) {
+  const json& a = d.at("assessment");
+  const json& verdict_j = d.at("verdict");
+  const std::string decision_method = a.at("decision_method").get<std::string>();
+  const std::string verdict = verdict_j.at("level").get<std::string>();
   std::string level = verdict;
   for (char& ch : level) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  const std::string pc_text = format_probability(pc.pc, pc.log10_pc, 3);
-  std::string title, reason;
-  switch (a.verdict) {
-    case compute::Verdict::green:
-      title = "GREEN \xE2\x80\x94 no action";
-      reason = "Pc " + pc_text + " is below the watch threshold " + num(a.thresholds.yellow, 2) + ".";
-      break;
-    case compute::Verdict::yellow:
-      title = "YELLOW \xE2\x80\x94 watch";
-      reason = "Pc " + pc_text + " lies between the watch threshold " + num(a.thresholds.yellow, 2) +
-               " and the action threshold " + num(a.thresholds.red, 2) +
-               ": ask for more tracking and follow the next CDMs.";
-      break;
-    case compute::Verdict::red:
-      title = "RED \xE2\x80\x94 plan a manoeuvre";
-      reason = std::isnan(pc.pc) ? "Pc could not be computed, so the event cannot be cleared."
-                                 : "Pc " + pc_text + " is at or above the action threshold " +
-                                       num(a.thresholds.red, 2) + ".";
-      break;
+  const std::string pc_text =
+      probability(a.at("pc").at(decision_method), a.at("log10_pc").at(decision_method), 3);
+  std::string title;
+  if (verdict == "green") title = std::string("GREEN ") + compute::kEmDash + " no action";
+  else if (verdict == "yellow") title = std::string("YELLOW ") + compute::kEmDash + " watch";
+  else title = std::string("RED ") + compute::kEmDash + " plan a manoeuvre";
+  // The reasons, each a sentence computed with the decision.
+  std::string reason;
+  json reasons = json::array();
+  for (const json& r : verdict_j.at("reasons")) {
+    const std::string t = r.at("text").get<std::string>();
+    reason += (reason.empty() ? "" : " ") + t;
+    reasons.push_back({{"text", t}, {"effect", r.at("effect")}, {"metric", r.at("metric")}});
   }
-  if (pc.covariance_repaired) reason += " The covariance was repaired (see warnings).";
-  const std::string source_name = std::filesystem::path(c.source).filename().string();
+  const std::string source = a.at("source").get<std::string>();
+  const std::string source_name = std::filesystem::path(source).filename().string();
   // On the page: the event's warnings (CDM, geometry) and the decision method's; the other
   // methods' notes are marked in the table and kept whole in the JSON (pc_details). Warnings
   // name the file by its full path; on the page its name is enough.
   std::vector<std::string> warnings;
   std::set<std::string> noted;  // methods with a note that is not on the page
-  for (std::string w : a.warnings) {
-    if (!c.source.empty() && w.rfind(c.source, 0) == 0) w = source_name + w.substr(c.source.size());
+  for (std::string w : d.at("warnings")) {
+    if (!source.empty() && w.rfind(source, 0) == 0) w = source_name + w.substr(source.size());
     const size_t colon = w.find(": ");
     bool other_method = false;
     if (colon != std::string::npos) {
@@ -241,9 +269,10 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
       size_t start = 0;
       while (start <= names.size()) {
         const size_t comma = names.find(", ", start);
-        const std::string name = names.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::string name =
+            names.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         if (!compute::find_pc_method(name)) all_methods = false;
-        if (name == a.decision_method) has_decision = true;
+        if (name == decision_method) has_decision = true;
         if (all_methods) noted.insert(name);
         if (comma == std::string::npos) break;
         start = comma + 2;
@@ -253,93 +282,138 @@ nlohmann::json brief_fields(const compute::Assessment& a) {
     if (!other_method) warnings.push_back(w);
   }
   // Every method's value, with its interval or bounds and its distance from the reference.
-  const double foster = a.pc.at("foster").pc;
-  nlohmann::json pcs = nlohmann::json::array();
-  for (const std::string& name : a.methods) {
-    const compute::PcResult& r = a.pc.at(name);
-    std::string range = "\xE2\x80\x94";
-    if (r.interval) {
-      range = "[" + format_probability(r.interval->lo, std::log10(r.interval->lo), 3) + ", " +
-              format_probability(r.interval->hi, std::log10(r.interval->hi), 3) + "]";
-      if (r.samples) range += ", " + num(static_cast<double>(r.samples), 2) + " samples";
-    } else if (r.lower_bound && r.upper_bound) {
-      range = "bounds [" + num(*r.lower_bound, 4) + ", " + num(*r.upper_bound, 4) + "]";
-    } else if (r.upper_bound) {
-      range = "upper bound " + num(*r.upper_bound, 3);
+  const double foster = number_at(a.at("pc"), "foster");
+  json pcs = json::array();
+  for (const json& name_j : a.at("methods")) {
+    const std::string name = name_j.get<std::string>();
+    const double pc = number_at(a.at("pc"), name.c_str());
+    const json& details = a.at("pc_details").at(name);
+    std::string range = compute::kEmDash;
+    const auto iv = a.at("pc_interval").find(name);
+    const auto bd = a.at("pc_bounds").find(name);
+    if (iv != a.at("pc_interval").end()) {
+      const double lo = number_or_nan(iv->at(0)), hi = number_or_nan(iv->at(1));
+      if (hi == 0) {
+        // An interval [0, 0] (importance sampling whose samples all missed the disk) claims a
+        // precision the run never had: Pc is below what these samples resolve.
+        range = "below resolution (no sample in the disk)";
+      } else {
+        range = "[" + probability(lo) + ", " + probability(hi) + "]";
+      }
+      const auto samples = details.find("samples");
+      if (samples != details.end()) range += ", " + num(samples->get<double>(), 2) + " samples";
+    } else if (bd != a.at("pc_bounds").end()) {
+      const double lo = number_or_nan(bd->at(0)), hi = number_or_nan(bd->at(1));
+      if (!std::isnan(lo) && !std::isnan(hi)) {
+        range = "bounds [" + num(lo, 4) + ", " + num(hi, 4) + "]";
+      } else if (!std::isnan(hi)) {
+        range = "upper bound " + num(hi, 3);
+      }
     }
-    std::string vs = "\xE2\x80\x94";
-    if (name != "foster" && foster > 0 && std::isfinite(r.pc) && name != "plausibility") {
-      const double ratio = r.pc / foster, d = ratio - 1;
-      if (std::fabs(d) < 1e-6) {
+    std::string vs = compute::kEmDash;
+    if (name != "foster" && foster > 0 && std::isfinite(pc) && name != "plausibility") {
+      const double ratio = pc / foster, dd = ratio - 1;
+      if (std::fabs(dd) < 1e-6) {
         vs = "< 10\xE2\x81\xBB\xE2\x81\xB4 %";
       } else if (ratio > 0.5 && ratio < 2) {
-        vs = (d >= 0 ? "+" : "") + num(100 * d, 2) + " %";
+        vs = (dd >= 0 ? "+" : "") + num(100 * dd, 2) + " %";
       } else {
         // Orders of magnitude apart (slow encounters, where the 2-D Pc fails): a factor.
-        vs = "\xC3\x97 " + format_probability(ratio, std::log10(ratio), 2);
+        vs = std::string(compute::kTimes) + " " + format_probability(ratio, std::log10(ratio), 2);
       }
     }
     std::string label = name;
-    if (name == a.decision_method) label = "**" + name + "** (decision)";
+    if (name == decision_method) label = "**" + name + "** (decision)";
     else if (noted.count(name)) label += " \xE2\x80\xA0";  // a dagger: see its note in the JSON
     pcs.push_back({{"method", name},
                    {"label", label},
-                   {"pc", format_probability(r.pc, r.log10_pc, 4)},
+                   {"pc", probability(a.at("pc").at(name), a.at("log10_pc").at(name), 4)},
                    {"range", range},
                    {"vs_foster", vs},
-                   {"log10", fixed(r.log10_pc, 2)}});
+                   {"log10", fixed(number_at(a.at("log10_pc"), name.c_str()), 2)}});
   }
-  nlohmann::json flags = nlohmann::json::array();
+  json flags = json::array();
   std::string flags_text;
-  for (const auto& f : a.usage.flags) {
-    if (!f.raised) continue;
-    flags.push_back({{"name", f.name}, {"note", f.note}});
-    flags_text += (flags_text.empty() ? "" : "; ") + f.name + " (" + f.note + ")";
+  for (const auto& [fname, f] : a.at("flags").items()) {
+    if (!f.at("raised").get<bool>()) continue;
+    flags.push_back({{"name", fname}, {"note", f.at("note")}});
+    flags_text += (flags_text.empty() ? "" : "; ") + fname + " (" + f.at("note").get<std::string>() + ")";
   }
+  const json& miss_rtn = a.at("miss_rtn_m");
+  const double miss = number_at(a, "miss_distance_m"), miss_plane = number_at(a, "miss_projected_m");
+  const double tca_offset = number_at(a, "tca_offset_s");
+  // The Pc is computed at the linearly refined TCA: when that moves the miss visibly, both are
+  // on the page, and which one the Pc uses.
+  const bool refined = std::fabs(tca_offset) >= 0.0005 || std::fabs(miss - miss_plane) >= 0.05;
+  const auto cdm_pc = a.find("cdm_pc");
+  const double cdm_pc_v = cdm_pc == a.end() ? NAN : number_or_nan(*cdm_pc);
+  const std::string cdm_pc_method = text_at(a, "cdm_pc_method");
   return {
       {"version", APSIS_VERSION},
-      {"source", c.source},
+      {"schema_version", d.at("schema_version")},
+      {"source", source},
       {"source_name", source_name},
-      {"message_id", c.message_id.empty() ? "not given" : c.message_id},
-      {"originator", c.originator},
-      {"creation_date", c.creation_date.iso(3)},
-      {"tca", c.tca.iso(3)},
-      {"primary", object_fields(c.primary)},
-      {"secondary", object_fields(c.secondary)},
-      {"miss", fixed(e.miss_distance_m, 1)},
-      {"miss_r", fixed(e.miss_rtn.x(), 1)},
-      {"miss_t", fixed(e.miss_rtn.y(), 1)},
-      {"miss_n", fixed(e.miss_rtn.z(), 1)},
-      {"relative_speed", value(e.relative_speed_mps)},
-      {"crossing_angle", value(e.crossing_angle_rad * 180.0 / M_PI)},
-      {"hbr", num(c.hbr_m, 3)},
-      {"hbr_source", c.hbr_source},
-      {"mahalanobis", fixed(e.mahalanobis, 2)},
+      {"message_id", text_at(a, "message_id").empty() ? "not given" : text_at(a, "message_id")},
+      {"originator", text_at(a, "originator")},
+      {"creation_date", a.at("creation_date")},
+      {"tca", a.at("tca")},
+      {"primary", object_fields(a.at("primary"))},
+      {"secondary", object_fields(a.at("secondary"))},
+      {"miss", fixed(miss, 1)},
+      {"miss_r", fixed(number_at(miss_rtn, "r"), 1)},
+      {"miss_t", fixed(number_at(miss_rtn, "t"), 1)},
+      {"miss_n", fixed(number_at(miss_rtn, "n"), 1)},
+      {"tca_refined", refined},
+      {"miss_refined", fixed(miss_plane, 1)},
+      {"tca_offset", (tca_offset >= 0 ? "+" : "") + fixed(tca_offset, 3)},
+      {"relative_speed", value(number_at(a, "relative_speed_mps"))},
+      {"crossing_angle", value(number_at(a, "crossing_angle_deg"))},
+      {"hbr", num(number_at(a, "hbr_m"), 3)},
+      {"hbr_source", text_at(a, "hbr_source")},
+      {"mahalanobis", fixed(number_at(a, "mahalanobis"), 2)},
       {"pc", pc_text},
-      {"pc_method", a.decision_method},
+      {"pc_method", decision_method},
       {"pcs", pcs},
       {"flags", flags},
       {"flags_text", flags_text},
       {"has_flags", !flags.empty()},
       {"has_method_notes", !noted.empty()},
-      {"recommended_method", a.usage.recommended_method},
-      {"recommendation_reason", a.usage.reason},
-      {"cdm_pc", c.cdm_pc ? format_probability(*c.cdm_pc, std::log10(*c.cdm_pc), 4) : "not given"},
-      {"cdm_pc_method", c.cdm_pc_method.empty() ? "method not given" : c.cdm_pc_method},
+      {"recommended_method", a.at("recommended_method")},
+      {"recommendation_reason", a.at("recommendation_reason")},
+      {"cdm_pc", std::isnan(cdm_pc_v) ? std::string("not given") : probability(cdm_pc_v, 4)},
+      {"cdm_pc_method", cdm_pc_method.empty() ? "method not given" : cdm_pc_method},
       {"verdict", verdict},
+      {"verdict_nominal", verdict_j.at("nominal")},
       {"verdict_level", level},
       {"verdict_title", title},
       {"verdict_reason", reason},
-      {"yellow", num(a.thresholds.yellow, 2)},
-      {"red", num(a.thresholds.red, 2)},
-      {"covariance_repaired", e.covariance_repaired},
+      {"reasons", reasons},
+      {"yellow", num(number_at(verdict_j.at("thresholds"), "yellow"), 2)},
+      {"red", num(number_at(verdict_j.at("thresholds"), "red"), 2)},
+      {"covariance_repaired", a.at("covariance_repaired")},
       {"warnings", warnings},
       {"has_warnings", !warnings.empty()},
   };
 }
 
-Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
+json decision_json(const compute::Decision& decision) {
+  return json::parse(compute::to_json(decision).dump());
+}
+
+Brief make_brief(const compute::Decision& decision, const BriefOptions& opt) {
+  return make_brief(decision_json(decision), opt, decision.assessment.conjunction.source);
+}
+
+Brief make_brief(const json& d, const BriefOptions& opt, const std::string& source) {
   namespace fs = std::filesystem;
+  const auto version = d.find("schema_version");
+  if (version == d.end() || !version->is_number_integer() ||
+      version->get<int>() != compute::kDecisionSchemaVersion) {
+    throw InputError(source, 0, "schema_version",
+                     "not a decision of schema version " +
+                         std::to_string(compute::kDecisionSchemaVersion) +
+                         " (write it again with this apsis: apsis decide EVENT --json)");
+  }
   Brief b;
   const fs::path dir = opt.template_dir.empty() ? fs::path(default_brief_template_dir())
                                                 : fs::path(opt.template_dir);
@@ -347,124 +421,84 @@ Brief make_brief(const compute::Assessment& a, const BriefOptions& opt) {
   if (!fs::exists(md)) {
     throw InputError(md.string(), 0, "", "no briefing template here (--template DIR needs brief.md)");
   }
-  b.warnings = a.warnings;
-  b.figures["orbits"] = orbits_figure(a, opt, b.warnings);
-  compute::Assessment with_render_warnings = a;
-  with_render_warnings.warnings = b.warnings;
-
-  // The second page: scaled Pc, dilution, realism and history.
-  const compute::Thresholds& t = a.thresholds;
-  compute::KpKsMapOptions mo;
-  mo.threshold = t.red;
-  std::string box_source, box_note;
-  std::optional<compute::RealisticBoxResult> realism;
-  std::vector<compute::Conjunction> history = opt.history;
-  if (history.size() >= 3) {
-    try {
-      realism = compute::realistic_box_from_series(history);
-      mo.box = realism->box;
-      box_source = "each object's 95 % KS interval from the event's " + std::to_string(history.size()) + " CDMs";
-      for (const auto& n : realism->notes) b.warnings.push_back(n);
-    } catch (const InputError& e) {
-      b.warnings.push_back(std::string("no realism test on the history: ") + e.what());
-      realism.reset();
+  try {
+    const json& a = at(d, "assessment", source);
+    const compute::Epoch tca = epoch_at(a, "tca", source);
+    const compute::Epoch created = epoch_at(a, "creation_date", source);
+    const json& verdict = at(d, "verdict", source);
+    const double yellow = number_at(verdict.at("thresholds"), "yellow");
+    const double red = number_at(verdict.at("thresholds"), "red");
+    for (const auto& w : d.at("warnings")) b.warnings.push_back(w.get<std::string>());
+    std::vector<std::string> render_warnings;
+    b.figures["orbits"] = orbits_figure(a, tca, opt, render_warnings);
+    json with_render = d;
+    for (const auto& w : render_warnings) {
+      b.warnings.push_back(w);
+      with_render["warnings"].push_back(w);
     }
-  }
-  if (!mo.box) {
-    if (const auto cb = compute::realistic_box_from_cdm(a.conjunction)) {
-      mo.box = cb;
-      box_source = "the CDM's CSCALE_FACTOR_MIN/MAX";
+    const json& sc = at(d, "scaled", source);
+    auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, 4.0);
+    b.figures["kp_ks_map"] = {fig_map->png(), fig_map->height() / fig_map->width()};
+    auto fig_curves = pc_curves_figure(sc.at("curves"), sc.at("map"), yellow, red, 250, 4.0);
+    b.figures["pc_curves"] = {fig_curves->png(), fig_curves->height() / fig_curves->width()};
+    const json& realism = at(d, "realism", source);
+    if (!realism.is_null() && !realism.at("secondary").is_null()) {
+      auto f = ks_figure(realism.at("secondary"), 250, 4.0);
+      b.figures["ks_secondary"] = {f->png(), f->height() / f->width()};
     }
-  }
-  const compute::KpKsMap map = compute::kp_ks_map(compute::make_scaled_encounter(a.conjunction), mo);
-  auto fig_map = kp_ks_map_figure(map, t.yellow, t.red, 250, 4.0);
-  b.figures["kp_ks_map"] = {fig_map->png(), fig_map->height() / fig_map->width()};
-  auto fig_curves = pc_curves_figure(map, t.yellow, t.red, 250, 4.0);
-  b.figures["pc_curves"] = {fig_curves->png(), fig_curves->height() / fig_curves->width()};
-  if (realism && realism->secondary) {
-    auto f = ks_figure(*realism->secondary, 250, 4.0);
-    b.figures["ks_secondary"] = {f->png(), f->height() / f->width()};
-  }
-  std::optional<compute::EventHistory> trend;
-  if (history.size() >= 2) {
-    compute::HistoryOptions ho;
-    ho.box = mo.box;
-    const auto groups = compute::group_into_events(history, ho);
-    for (const auto& g : groups) {
-      if (g.primary == a.conjunction.primary.designator && g.secondary == a.conjunction.secondary.designator) {
-        trend = g;
-        break;
-      }
-    }
-    if (trend) {
-      auto f = history_figure(*trend, t.yellow, t.red, 250, 4.0);
+    const json& history = at(d, "history", source);
+    if (!history.is_null()) {
+      auto f = history_figure(history, yellow, red, 250, 4.0);
       b.figures["history"] = {f->png(), f->height() / f->width()};
     }
-  }
-  // The verdict on the box maximum: raised, never lowered.
-  compute::Assessment decided = with_render_warnings;
-  decided.warnings = b.warnings;
-  std::string box_line;
-  if (map.box) {
-    const double nominal = a.pc.at(a.decision_method).pc;
-    const compute::Verdict vbox = compute::verdict_for(map.box->max.pc, t);
-    if (static_cast<int>(vbox) > static_cast<int>(a.verdict)) {
-      decided.verdict = vbox;
-      box_line = "Raised to " + std::string(compute::verdict_name(vbox)) + " on the realistic box: Pc reaches " +
-                 format_probability(map.box->max.pc, std::log10(map.box->max.pc), 3) + " at Kp " +
-                 format_number(map.box->max.kp, 3, false) + ", Ks " + format_number(map.box->max.ks, 3, false) +
-                 " (" + box_source + "), nominal " + format_probability(nominal, std::log10(nominal), 3) + ".";
-    } else {
-      box_line = "The realistic box (" + box_source + ") keeps Pc between " +
-                 format_probability(map.box->min.pc, std::log10(map.box->min.pc), 3) + " and " +
-                 format_probability(map.box->max.pc, std::log10(map.box->max.pc), 3) + ": same verdict.";
+    b.fields = brief_fields(with_render);
+    b.fields["scaled"] = scaled_fields(d);
+
+    EncounterPlaneData ep;
+    const json& plane = a.at("encounter_plane");
+    ep.miss = compute::Vector2d(plane.at("miss_m").at(0).get<double>(),
+                                plane.at("miss_m").at(1).get<double>());
+    const json& cov = plane.at("cov_m2");
+    ep.cov << cov.at(0).at(0).get<double>(), cov.at(0).at(1).get<double>(),
+        cov.at(1).at(0).get<double>(), cov.at(1).at(1).get<double>();
+    ep.hbr_m = number_at(a, "hbr_m");
+    auto plot = encounter_plane_plot(ep, 250, 4.0);
+    b.figures["encounter_plane"] = {plot->png(), plot->height() / plot->width()};
+
+    const std::string markdown = fill_template(read_text(md), b.fields, md.string());
+    PdfInfo info;
+    info.title = "Conjunction briefing: " + text_at(a.at("primary"), "name") + " vs " +
+                 text_at(a.at("secondary"), "name");
+    info.subject = "TCA " + tca.iso(3) + " UTC";
+    info.author = "apsis " APSIS_VERSION;
+    // Same input, same bytes: the date is the CDM's, or SOURCE_DATE_EPOCH when set.
+    info.creation_unix_seconds = created.unix_seconds();
+    if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
+      char* end = nullptr;
+      const long long v = std::strtoll(sde, &end, 10);
+      if (end != sde && *end == '\0') info.creation_unix_seconds = v;
     }
-  } else if (map.d4.diluted) {
-    box_line = "Diluted: with smaller covariances Pc could reach " +
-               format_probability(map.d4.sup, std::log10(map.d4.sup), 3) +
-               " (above the action threshold); no realistic box is known, so the verdict stays on the nominal Pc.";
-  }
-  b.fields = brief_fields(decided);
-  if (!box_line.empty()) b.fields["verdict_reason"] = b.fields["verdict_reason"].get<std::string>() + " " + box_line;
-  b.fields["scaled"] = scaled_fields(map, box_source, realism ? &*realism : nullptr, trend ? &*trend : nullptr);
-
-  EncounterPlaneData d;
-  d.miss = a.encounter.plane.miss;
-  d.cov = a.encounter.cov_plane_used;
-  d.hbr_m = a.conjunction.hbr_m;
-  auto plot = encounter_plane_plot(d, 250, 4.0);
-  b.figures["encounter_plane"] = {plot->png(), plot->height() / plot->width()};
-
-  const std::string markdown = fill_template(read_text(md), b.fields, md.string());
-  PdfInfo info;
-  info.title = "Conjunction briefing: " + a.conjunction.primary.name + " vs " +
-               a.conjunction.secondary.name;
-  info.subject = "TCA " + a.conjunction.tca.iso(3) + " UTC";
-  info.author = "apsis " APSIS_VERSION;
-  // Same input, same bytes: the date is the CDM's, or SOURCE_DATE_EPOCH when set.
-  info.creation_unix_seconds = a.conjunction.creation_date.unix_seconds();
-  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
-    char* end = nullptr;
-    const long long v = std::strtoll(sde, &end, 10);
-    if (end != sde && *end == '\0') info.creation_unix_seconds = v;
-  }
-  LayoutStyle style;
-  style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 " + fs::path(a.conjunction.source).filename().string() +
-                 " \xE2\x80\x94 CDM created " + a.conjunction.creation_date.iso(0) + " UTC";
-  // A briefing has as many pages as the template asks (<!-- page --> breaks): when warnings push
-  // it over, lay it out again slightly smaller (down to 77 %) before accepting one more.
-  int pages = 1;
-  for (size_t at = markdown.find("<!-- page -->"); at != std::string::npos;
-       at = markdown.find("<!-- page -->", at + 1)) {
-    ++pages;
-  }
-  for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
-    PdfDocument doc;
-    doc.set_info(info);
-    style.scale = scale;
-    layout_markdown(doc, markdown, b.figures, style, md.string());
-    b.pdf = doc.bytes();
-    if (doc.page_count() <= pages) break;
+    LayoutStyle style;
+    style.footer = "apsis " APSIS_VERSION " " + std::string(compute::kEmDash) + " " +
+                   fs::path(text_at(a, "source")).filename().string() + " " + compute::kEmDash +
+                   " CDM created " + created.iso(0) + " UTC";
+    // A briefing has as many pages as the template asks (<!-- page --> breaks): when warnings
+    // push it over, lay it out again slightly smaller (down to 77 %) before accepting one more.
+    int pages = 1;
+    for (size_t pos = markdown.find("<!-- page -->"); pos != std::string::npos;
+         pos = markdown.find("<!-- page -->", pos + 1)) {
+      ++pages;
+    }
+    for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
+      PdfDocument doc;
+      doc.set_info(info);
+      style.scale = scale;
+      layout_markdown(doc, markdown, b.figures, style, md.string());
+      b.pdf = doc.bytes();
+      if (doc.page_count() <= pages) break;
+    }
+  } catch (const json::exception& e) {
+    throw InputError(source, 0, "", std::string("not a decision JSON apsis can lay out: ") + e.what());
   }
   return b;
 }

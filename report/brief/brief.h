@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "compute/assessment/assessment.h"
-#include "compute/conjunction/conjunction.h"
+#include "compute/decision/decision.h"
 #include "report/template/markdown_layout.h"
 
 namespace apsis::report {
@@ -14,9 +13,6 @@ namespace apsis::report {
 struct BriefOptions {
   std::string template_dir;  // holds brief.md; empty = the bundled templates/brief
   int render_width = 1000, render_height = 1000;  // the orbits view [px]
-  // The event's CDM history (the briefed CDM may be among them): with 3 or more, the second
-  // page gains the KS realism test of both objects, the realistic box it gives, and the trend.
-  std::vector<compute::Conjunction> history;
 };
 
 struct Brief {
@@ -29,14 +25,24 @@ struct Brief {
 // The bundled template folder (templates/brief in the source tree, or $APSIS_TEMPLATE_DIR/brief).
 std::string default_brief_template_dir();
 
-// The template's fields: preformatted numbers (units included), names, the verdict.
-nlohmann::json brief_fields(const compute::Assessment& a);
+// The template's fields from a decision's JSON form (compute::to_json(Decision), as `apsis
+// decide --json` prints it): preformatted numbers (units included), names, the verdict and its
+// reasons.
+nlohmann::json brief_fields(const nlohmann::json& decision);
 
+// Lays a decision out: page 1 the verdict with its reasons and the key numbers, page 2 the
+// scaled Pc (the Kp-Ks map, the one-factor curves, dilution flags D1-D4, the realistic box and,
+// with a history, the KS realism test and the trend). Nothing is computed here: the same JSON
+// gives the same bytes. Throws InputError for a missing or malformed template, or a decision
+// JSON of another schema version or with a missing key (naming `source`).
+Brief make_brief(const nlohmann::json& decision, const BriefOptions& options = {},
+                 const std::string& source = "decision");
 
-// Builds the briefing: page 1 the decision, page 2 scaled Pc (the Kp-Ks map, the one-factor
-// curves, dilution flags D1-D4, the realistic box and, with a history, the KS realism test and
-// the trend). The verdict is raised to what the realistic box's maximum Pc reaches (never
-// lowered), with the reason in one line. Throws InputError for a missing or malformed template.
-Brief make_brief(const compute::Assessment& a, const BriefOptions& options = {});
+// The same from the struct, through its JSON text (so that `apsis brief EVENT` and `apsis brief
+// --decision FILE` lay out exactly the same numbers).
+Brief make_brief(const compute::Decision& decision, const BriefOptions& options = {});
+
+// A decision's JSON as stored, normalised as a file would give it back (non-finite numbers null).
+nlohmann::json decision_json(const compute::Decision& decision);
 
 }  // namespace apsis::report

@@ -2,47 +2,55 @@
 
 #include <cmath>
 
-#include "compute/scaling/scaled_encounter.h"
+#include "compute/decision/decision.h"
 #include "compute/stats/kolmogorov.h"
+#include "report/brief/json_read.h"
 #include "report/plot/scaled_pc_plots.h"
 #include "report/plot/ticks.h"
 
 namespace apsis::report {
 
-std::unique_ptr<Figure> kp_ks_map_figure(const compute::KpKsMap& m, double yellow, double red,
+std::unique_ptr<Figure> kp_ks_map_figure(const nlohmann::json& m, double yellow, double red,
                                          double width, double scale) {
   ScaledPcMapData d;
-  d.kp = m.kp;
-  d.ks = m.ks;
-  d.log_kp = m.spacing_kp == compute::AxisSpacing::log;
-  d.log_ks = m.spacing_ks == compute::AxisSpacing::log;
-  const long nx = static_cast<long>(m.kp.size()), ny = static_cast<long>(m.ks.size());
+  d.kp = numbers(m.at("kp"));
+  d.ks = numbers(m.at("ks"));
+  d.log_kp = m.at("spacing").at("kp") == "log";
+  d.log_ks = m.at("spacing").at("ks") == "log";
+  const long nx = static_cast<long>(d.kp.size()), ny = static_cast<long>(d.ks.size());
   d.pc.resize(ny, nx);
   d.dilution_sum.resize(ny, nx);
+  const nlohmann::json& pc = m.at("pc");
+  const nlohmann::json& g = m.at("g_sum");
   for (long i = 0; i < ny; ++i) {
     for (long j = 0; j < nx; ++j) {
       // Pc underflowing to 0 keeps its log10 (the colour of the map's floor either way).
-      d.pc(i, j) = m.pc_at(i, j);
-      d.dilution_sum(i, j) = m.g_sum_at(i, j);
+      d.pc(i, j) = number_or_nan(pc.at(i).at(j));
+      d.dilution_sum(i, j) = number_or_nan(g.at(i).at(j));
     }
   }
-  for (const auto& p : m.ridge_ks_of_kp) d.ridge_ks_of_kp.push_back({p[0], p[1]});
-  for (const auto& p : m.ridge_kp_of_ks) d.ridge_kp_of_ks.push_back({p[0], p[1]});
+  for (const auto& p : m.at("ridges").at("ks_of_kp"))
+    d.ridge_ks_of_kp.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+  for (const auto& p : m.at("ridges").at("kp_of_ks"))
+    d.ridge_kp_of_ks.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
   d.yellow = yellow;
   d.red = red;
-  if (m.box) {
-    d.box = std::array<double, 4>{m.box->box.kp_lo, m.box->box.kp_hi, m.box->box.ks_lo, m.box->box.ks_hi};
-    d.box_max = Eigen::Vector2d(m.box->max.kp, m.box->max.ks);
+  const nlohmann::json& box = m.at("box");
+  if (!box.is_null()) {
+    d.box = std::array<double, 4>{box.at("kp").at(0).get<double>(), box.at("kp").at(1).get<double>(),
+                                  box.at("ks").at(0).get<double>(), box.at("ks").at(1).get<double>()};
+    d.box_max = Eigen::Vector2d(box.at("at").at(0).get<double>(), box.at("at").at(1).get<double>());
   }
-  if (m.combined.k_star >= m.kp.front() && m.combined.k_star <= m.kp.back() &&
-      m.combined.k_star >= m.ks.front() && m.combined.k_star <= m.ks.back()) {
-    d.k_star = m.combined.k_star;
+  const double k_star = number_at(m.at("combined"), "k_star");
+  if (nx > 0 && ny > 0 && k_star >= d.kp.front() && k_star <= d.kp.back() &&
+      k_star >= d.ks.front() && k_star <= d.ks.back()) {
+    d.k_star = k_star;
   }
   return scaled_pc_map_plot(d, width, scale);
 }
 
-std::unique_ptr<Figure> pc_curves_figure(const compute::KpKsMap& m, double yellow, double red,
-                                         double width, double scale) {
+std::unique_ptr<Figure> pc_curves_figure(const nlohmann::json& c, const nlohmann::json& m,
+                                         double yellow, double red, double width, double scale) {
   PcCurvesData d;
   d.yellow = yellow;
   d.red = red;
@@ -53,60 +61,89 @@ std::unique_ptr<Figure> pc_curves_figure(const compute::KpKsMap& m, double yello
   pri.color = "#440154";
   pri.dashed = true;
   sec.color = "#5ec962";
-  for (int i = 0; i <= 160; ++i) {
-    const double k = std::pow(10.0, -1.0 + 2.0 * i / 160);
-    both.k.push_back(k);
-    both.pc.push_back(compute::scaled_pc(m.encounter, k, k).pc);
-    pri.k.push_back(k);
-    pri.pc.push_back(compute::scaled_pc(m.encounter, k, 1).pc);
-    sec.k.push_back(k);
-    sec.pc.push_back(compute::scaled_pc(m.encounter, 1, k).pc);
-  }
-  auto mark = [](PcCurve& c, const compute::ScaleMaximum& x) {
-    if (x.k_star >= 0.1 && x.k_star <= 10 && x.pc_max > 0) {
-      c.k_star = x.k_star;
-      c.pc_max = x.pc_max;
+  both.k = pri.k = sec.k = numbers(c.at("k"));
+  both.pc = numbers(c.at("pc_combined"));
+  pri.pc = numbers(c.at("pc_primary"));
+  sec.pc = numbers(c.at("pc_secondary"));
+  const double k_lo = both.k.empty() ? 0.1 : both.k.front();
+  const double k_hi = both.k.empty() ? 10 : both.k.back();
+  auto mark = [&](PcCurve& curve, const nlohmann::json& x) {
+    const double k = number_at(x, "k_star"), p = number_at(x, "pc_max");
+    if (k >= k_lo && k <= k_hi && p > 0) {
+      curve.k_star = k;
+      curve.pc_max = p;
     }
   };
-  mark(both, m.combined);
-  mark(pri, m.primary);
-  mark(sec, m.secondary);
+  mark(both, m.at("combined"));
+  mark(pri, m.at("primary"));
+  mark(sec, m.at("secondary"));
   d.curves = {both, pri, sec};
   return pc_scale_curves_plot(d, width, scale);
 }
 
-std::unique_ptr<Figure> ks_figure(const compute::ScaleInterval& r, double width, double scale) {
+std::unique_ptr<Figure> ks_figure(const nlohmann::json& r, double width, double scale) {
   KsPlotData d;
-  d.m2 = r.samples;
-  d.nu = static_cast<int>(std::lround(r.nu));
-  d.alpha = r.alpha;
+  d.m2 = numbers(r.at("samples"));
+  d.nu = static_cast<int>(std::lround(r.at("nu").get<double>()));
+  d.alpha = r.at("alpha").get<double>();
   // The band is the KS statistic's, whatever test chose the interval: the plot shows distances
   // between CDFs, which is what KS measures.
-  d.d_crit = compute::kolmogorov_critical_value(r.n, r.alpha);
+  d.d_crit = compute::kolmogorov_critical_value(r.at("n").get<int>(), d.alpha);
+  const double k_hat = number_at(r, "k_hat_ks");
+  const double k_min = number_at(r, "k_min"), k_max = number_at(r, "k_max");
   d.ks.push_back({"k = 1 (as stated)", 1.0});
-  d.ks.push_back({"k\xCC\x82 (least D) = " + format_number(r.k_hat_ks, 3, false), r.k_hat_ks});
-  if (r.consistent && std::isfinite(r.k_min) && std::isfinite(r.k_max)) {
-    d.ks.push_back({"k min = " + format_number(r.k_min, 3, false), r.k_min});
-    d.ks.push_back({"k max = " + format_number(r.k_max, 3, false), r.k_max});
+  d.ks.push_back({"k\xCC\x82 (least D) = " + format_number(k_hat, 3, false), k_hat});
+  if (r.at("consistent").get<bool>() && std::isfinite(k_min) && std::isfinite(k_max)) {
+    d.ks.push_back({"k min = " + format_number(k_min, 3, false), k_min});
+    d.ks.push_back({"k max = " + format_number(k_max, 3, false), k_max});
   }
   return ks_plot(d, width, scale);
 }
 
-std::unique_ptr<Figure> history_figure(const compute::EventHistory& h, double yellow, double red,
+std::unique_ptr<Figure> history_figure(const nlohmann::json& h, double yellow, double red,
                                        double width, double scale) {
   HistoryPlotData d;
   d.yellow = yellow;
   d.red = red;
   bool any_box = false;
-  for (const auto& e : h.entries) any_box |= e.pc_box_max.has_value();
-  for (const auto& e : h.entries) {
-    d.days_to_tca.push_back(e.days_to_tca);
-    d.pc.push_back(e.pc);
-    if (any_box) d.pc_box_max.push_back(e.pc_box_max.value_or(e.pc));
-    d.miss_m.push_back(e.miss_m);
-    d.sigma_m.push_back(e.sigma_major_m);
+  for (const auto& e : h.at("cdms")) any_box |= e.at("pc_box_max").is_number();
+  for (const auto& e : h.at("cdms")) {
+    d.days_to_tca.push_back(number_at(e, "days_to_tca"));
+    d.pc.push_back(number_at(e, "pc"));
+    if (any_box) {
+      d.pc_box_max.push_back(e.at("pc_box_max").is_number() ? number_at(e, "pc_box_max")
+                                                            : number_at(e, "pc"));
+    }
+    d.miss_m.push_back(number_at(e, "miss_m"));
+    d.sigma_m.push_back(number_at(e, "sigma_major_m"));
   }
   return history_plot(d, width, scale);
+}
+
+// ---- the same figures from compute's structs --------------------------------------------
+
+std::unique_ptr<Figure> kp_ks_map_figure(const compute::KpKsMap& map, double yellow, double red,
+                                         double width, double scale) {
+  return kp_ks_map_figure(compute::to_json(map), yellow, red, width, scale);
+}
+
+std::unique_ptr<Figure> pc_curves_figure(const compute::KpKsMap& map, double yellow, double red,
+                                         double width, double scale) {
+  const compute::ScaleCurves c = compute::scale_curves(map.encounter);
+  const nlohmann::json curves = {{"k", c.k},
+                                 {"pc_combined", c.pc_combined},
+                                 {"pc_primary", c.pc_primary},
+                                 {"pc_secondary", c.pc_secondary}};
+  return pc_curves_figure(curves, compute::to_json(map), yellow, red, width, scale);
+}
+
+std::unique_ptr<Figure> ks_figure(const compute::ScaleInterval& r, double width, double scale) {
+  return ks_figure(compute::to_json(r), width, scale);
+}
+
+std::unique_ptr<Figure> history_figure(const compute::EventHistory& h, double yellow, double red,
+                                       double width, double scale) {
+  return history_figure(compute::to_json(h), yellow, red, width, scale);
 }
 
 }  // namespace apsis::report

@@ -37,14 +37,6 @@ namespace {
 
 // Table numbers: significant digits chosen so a column of percentiles of one output reads
 // at one resolution (decimals from the output's spread).
-std::string fixed(double x, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  std::string s = buf;
-  if (s == "-0" || s.find_first_not_of("-0.") == std::string::npos) s = s[0] == '-' ? s.substr(1) : s;
-  if (!s.empty() && s[0] == '-') s = "\xE2\x88\x92" + s.substr(1);
-  return s;
-}
 
 // Decimals that show a spread `sd` with about 3 significant digits (0 to 6).
 int decimals_for(double sd) {

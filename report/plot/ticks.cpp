@@ -14,32 +14,6 @@ double nice(double x) {
   return nf * std::pow(10.0, e);
 }
 
-std::string minus(std::string s) {
-  // U+2212 MINUS SIGN reads better than a hyphen in figures.
-  std::string out;
-  for (char c : s) {
-    if (c == '-') out += "\xE2\x88\x92";
-    else out += c;
-  }
-  return out;
-}
-
-const char* superscript(char c) {
-  switch (c) {
-    case '0': return "\xE2\x81\xB0";
-    case '1': return "\xC2\xB9";
-    case '2': return "\xC2\xB2";
-    case '3': return "\xC2\xB3";
-    case '4': return "\xE2\x81\xB4";
-    case '5': return "\xE2\x81\xB5";
-    case '6': return "\xE2\x81\xB6";
-    case '7': return "\xE2\x81\xB7";
-    case '8': return "\xE2\x81\xB8";
-    case '9': return "\xE2\x81\xB9";
-    case '-': return "\xE2\x81\xBB";
-  }
-  return "";
-}
 }  // namespace
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
@@ -87,7 +61,7 @@ std::vector<std::string> log_tick_labels(const std::vector<double>& ticks) {
       out.push_back(buf);
     } else {
       std::string sup;
-      for (char c : std::to_string(k)) sup += superscript(c);
+      for (char c : std::to_string(k)) sup += compute::superscript(c);
       char buf[16] = "";
       if (std::fabs(m - 1) > 1e-6) std::snprintf(buf, sizeof buf, "%.0f\xC3\x97", m);
       out.push_back(std::string(buf) + "10" + sup);
@@ -105,47 +79,9 @@ std::vector<std::string> tick_labels(const std::vector<double>& ticks) {
   for (double t : ticks) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, t);
-    out.push_back(minus(buf));
+    out.push_back(compute::with_minus_signs(buf));
   }
   return out;
-}
-
-std::string format_probability(double p, double log10_p, int sig) {
-  if (std::isnan(p)) return "n/a";
-  if (p == 0 && !std::isfinite(log10_p)) return "0";
-  if (p >= 1e-300 || !std::isfinite(log10_p)) return format_number(p, sig, true);
-  // Beyond a thousand orders of magnitude a number says nothing more than "less than".
-  if (log10_p < -999) return "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9";
-  const double e = std::floor(log10_p);
-  const double mant = std::pow(10.0, log10_p - e);
-  std::string s = format_number(mant, sig, true);
-  std::string sup;
-  for (char c : std::to_string(static_cast<long long>(e))) sup += superscript(c);
-  return s + " \xC3\x97 10" + sup;
-}
-
-std::string format_number(double x, int sig, bool pretty) {
-  if (std::isnan(x)) return "n/a";
-  if (x == 0) return "0";
-  if (std::isinf(x)) return x > 0 ? "\xE2\x88\x9E" : "\xE2\x88\x92\xE2\x88\x9E";
-  char buf[64];
-  const double a = std::fabs(x);
-  if (x == 0 || (a >= 1e-3 && a < 1e6)) {
-    // Fixed notation with `sig` significant digits.
-    const int mag = x == 0 ? 0 : static_cast<int>(std::floor(std::log10(a)));
-    const int decimals = std::max(0, sig - 1 - mag);
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return minus(buf);
-  }
-  std::snprintf(buf, sizeof buf, "%.*e", sig - 1, x);
-  if (!pretty) return buf;
-  std::string s = buf;
-  const size_t e = s.find('e');
-  std::string mant = s.substr(0, e), ex = s.substr(e + 1);
-  int exponent = std::stoi(ex);
-  std::string sup;
-  for (char c : std::to_string(exponent)) sup += superscript(c);
-  return minus(mant) + " \xC3\x97 10" + sup;
 }
 
 }  // namespace apsis::report

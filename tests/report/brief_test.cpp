@@ -20,13 +20,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// As `apsis brief` assesses: every method, the default seed.
-compute::Assessment default_assessment() {
-  compute::AssessOptions opt;
-  opt.methods = {"all"};
-  return compute::assess(compute::conjunction_from_cdm(compute::read_cdm_file(
+// As `apsis brief --method all` decides: every method, the default seed.
+compute::Decision default_decision(const compute::Thresholds& t = {}) {
+  compute::DecisionOptions opt;
+  opt.assess.methods = {"all"};
+  opt.thresholds = t;
+  return compute::decide(compute::conjunction_from_cdm(compute::read_cdm_file(
                              (test::source_dir() / "data/events/default.cdm").string())),
-                         {}, opt);
+                         opt);
 }
 
 fs::path artefacts() {
@@ -45,10 +46,13 @@ TEST(Mustache, EscapesMarkdownAndFillsSections) {
 }
 
 TEST(Brief, DefaultEventPdf) {
-  const compute::Assessment a = default_assessment();
+  const compute::Decision a = default_decision();
   const Brief b = make_brief(a);
   const Brief again = make_brief(a);
   EXPECT_EQ(b.pdf, again.pdf) << "same input, same bytes";
+  // A stored decision (its JSON text, as `apsis decide --json` writes it) lays out the same bytes.
+  const Brief stored = make_brief(nlohmann::json::parse(compute::to_json(a).dump(1)), {}, "d.json");
+  EXPECT_EQ(b.pdf, stored.pdf) << "brief --decision must give the same bytes as brief EVENT";
   ASSERT_GT(b.pdf.size(), 10000u);
   const fs::path pdf = artefacts() / "brief_default.pdf";
   write_file_atomically(pdf.string(), b.pdf);
@@ -90,14 +94,11 @@ TEST(Brief, DefaultEventPdf) {
 }
 
 TEST(Brief, FieldsAndVerdicts) {
-  compute::Assessment a = default_assessment();
-  nlohmann::json f = brief_fields(a);
+  nlohmann::json f = brief_fields(decision_json(default_decision()));
   EXPECT_EQ(f["verdict"], "red");
   EXPECT_EQ(f["miss"], "153.1");
   EXPECT_EQ(f["primary"]["sigma_t"], "48.0");
-  a.thresholds = {1e-7, 1e-3};
-  a.verdict = compute::verdict_for(a.pc.at("foster").pc, a.thresholds);
-  f = brief_fields(a);
+  f = brief_fields(decision_json(default_decision({1e-7, 1e-3})));
   EXPECT_EQ(f["verdict"], "yellow");
   EXPECT_NE(f["verdict_reason"].get<std::string>().find("between"), std::string::npos);
   EXPECT_EQ(compute::verdict_for(1e-9, {}), compute::Verdict::green);
@@ -105,7 +106,7 @@ TEST(Brief, FieldsAndVerdicts) {
 }
 
 TEST(Brief, UserTemplates) {
-  const compute::Assessment a = default_assessment();
+  const compute::Decision a = default_decision();
   const fs::path dir = artefacts() / "template";
   fs::create_directories(dir);
   std::ofstream(dir / "brief.md") << "# {{primary.name}}\n\nPc = {{pc}}\n\n![x](figure:orbits)\n";

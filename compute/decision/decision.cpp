@@ -1,0 +1,209 @@
+#include "compute/decision/decision.h"
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "compute/core/input_error.h"
+#include "compute/core/number_format.h"
+#include "compute/scaling/scaled_encounter.h"
+
+namespace apsis::compute {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string pc_text(double pc, double log10_pc) { return format_probability(pc, log10_pc, 3); }
+std::string pc_text(double pc) { return format_probability(pc, 3); }
+std::string threshold_text(double t) { return format_number(t, 2, true); }
+std::string k_text(double k) { return format_number(k, 3, false); }
+
+// JSON has no NaN or infinity: such numbers become null.
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+void add_reasons(Decision& d) {
+  const Assessment& a = d.assessment;
+  const Thresholds& t = a.thresholds;
+  const PcResult& pc = a.pc.at(a.decision_method);
+  const std::string metric = "Pc (" + a.decision_method + ")";
+  DecisionReason nominal{"pc", pc.pc, kNaN, "sets", ""};
+  if (std::isnan(pc.pc)) {
+    nominal.text = metric + " could not be computed, so the event cannot be cleared: red.";
+  } else if (d.nominal_verdict == Verdict::red) {
+    nominal.threshold = t.red;
+    nominal.text = metric + " " + pc_text(pc.pc, pc.log10_pc) +
+                   " is at or above the action threshold " + threshold_text(t.red) + ": red.";
+  } else if (d.nominal_verdict == Verdict::yellow) {
+    nominal.threshold = t.yellow;
+    nominal.text = metric + " " + pc_text(pc.pc, pc.log10_pc) + " lies between the watch threshold " +
+                   threshold_text(t.yellow) + " and the action threshold " + threshold_text(t.red) +
+                   ": yellow, ask for more tracking and follow the next CDMs.";
+  } else {
+    nominal.threshold = t.yellow;
+    nominal.text = metric + " " + pc_text(pc.pc, pc.log10_pc) + " is below the watch threshold " +
+                   threshold_text(t.yellow) + ": green.";
+  }
+  if (pc.covariance_repaired) nominal.text += " The covariance was repaired (see the warnings).";
+  d.reasons.push_back(nominal);
+
+  const KpKsMap& m = d.map;
+  if (!d.scaled_decides) {
+    d.reasons.push_back({"scaled_pc_not_deciding", m.box ? m.box->max.pc : m.d4.sup, kNaN, "informs",
+                         d.scaled_note});
+  } else if (m.box) {
+    const double mx = m.box->max.pc;
+    const Verdict vbox = verdict_for(mx, t);
+    const std::string at = " at Kp " + k_text(m.box->max.kp) + ", Ks " + k_text(m.box->max.ks) +
+                           " (" + d.box_source + ")";
+    if (static_cast<int>(vbox) > static_cast<int>(d.verdict)) {
+      const double thr = vbox == Verdict::red ? t.red : t.yellow;
+      d.reasons.push_back({"pc_box_max", mx, thr, "raises",
+                           "Raised to " + std::string(verdict_name(vbox)) +
+                               " on the realistic box: Pc reaches " + pc_text(mx) + at +
+                               ", at or above the " +
+                               (vbox == Verdict::red ? "action" : "watch") + " threshold " +
+                               threshold_text(thr) + "."});
+      d.verdict = vbox;
+    } else {
+      d.reasons.push_back({"pc_box_max", mx, kNaN, "keeps",
+                           "Over the realistic box (" + d.box_source + ") Pc stays between " +
+                               pc_text(m.box->min.pc) + " and " + pc_text(mx) +
+                               ": the verdict stands."});
+    }
+  } else if (m.d4.diluted) {
+    d.reasons.push_back(
+        {"d4", m.d4.sup, m.d4.threshold, "informs",
+         "Diluted: with smaller covariances Pc could reach " + pc_text(m.d4.sup) +
+             " (the action threshold is " + threshold_text(m.d4.threshold) +
+             "); no realistic box is known, so the verdict stays on the nominal Pc."});
+  }
+  if (d.history && d.history->trend.n >= 2) {
+    d.reasons.push_back(
+        {"trend", d.history->trend.slope, kNaN, "informs", d.history->trend.text + "."});
+  }
+}
+
+nlohmann::json realism_json(const RealisticBoxResult& r) {
+  nlohmann::json j = {{"source", r.source}, {"notes", r.notes}};
+  j["primary"] = r.primary ? to_json(*r.primary) : nlohmann::json();
+  j["secondary"] = r.secondary ? to_json(*r.secondary) : nlohmann::json();
+  if (r.box) {
+    j["box"] = {{"kp", {r.box->kp_lo, r.box->kp_hi}}, {"ks", {r.box->ks_lo, r.box->ks_hi}}};
+  } else {
+    j["box"] = nullptr;
+  }
+  return j;
+}
+
+}  // namespace
+
+ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo, double k_hi, int n) {
+  if (!(k_lo > 0 && k_hi > k_lo && n >= 2)) throw InputError("scale_curves: bad K range");
+  ScaleCurves c;
+  for (int i = 0; i < n; ++i) {
+    const double k = k_lo * std::pow(k_hi / k_lo, static_cast<double>(i) / (n - 1));
+    c.k.push_back(k);
+    c.pc_combined.push_back(scaled_pc(enc, k, k).pc);
+    c.pc_primary.push_back(scaled_pc(enc, k, 1).pc);
+    c.pc_secondary.push_back(scaled_pc(enc, 1, k).pc);
+  }
+  return c;
+}
+
+Decision decide(const Conjunction& event, const DecisionOptions& opt) {
+  Decision d;
+  d.assessment = assess(event, opt.thresholds, opt.assess);
+  const Assessment& a = d.assessment;
+  d.warnings = a.warnings;
+  d.nominal_verdict = a.verdict;
+  d.verdict = a.verdict;
+
+  KpKsMapOptions mo;
+  mo.threshold = opt.thresholds.red;
+  const std::vector<Conjunction>& history = opt.history;
+  if (history.size() >= 3) {
+    try {
+      d.realism = realistic_box_from_series(history);
+      mo.box = d.realism->box;
+      d.box_source = "each object's 95 % KS interval from the event's " +
+                     std::to_string(history.size()) + " CDMs";
+      for (const auto& n : d.realism->notes) d.warnings.push_back(n);
+    } catch (const InputError& e) {
+      d.warnings.push_back(std::string("no realism test on the history: ") + e.what());
+      d.realism.reset();
+    }
+  }
+  if (!mo.box) {
+    if (const auto cb = realistic_box_from_cdm(event)) {
+      mo.box = cb;
+      d.box_source = "the CDM's CSCALE_FACTOR_MIN/MAX";
+    }
+  }
+  const ScaledEncounter enc = make_scaled_encounter(event);
+  d.map = kp_ks_map(enc, mo);
+  d.curves = scale_curves(enc);
+
+  if (history.size() >= 2) {
+    HistoryOptions ho;
+    ho.box = mo.box;
+    for (auto& g : group_into_events(history, ho)) {
+      if (g.primary == event.primary.designator && g.secondary == event.secondary.designator &&
+          std::fabs(g.tca.seconds_since(event.tca)) < ho.tca_window_s) {
+        d.history = std::move(g);
+        break;
+      }
+    }
+    if (!d.history) {
+      d.warnings.push_back("none of the " + std::to_string(history.size()) +
+                           " history CDMs is of this event (object pair and TCA): no history");
+    }
+  }
+
+  d.scaled_decides = a.decision_method == "foster";
+  if (!d.scaled_decides) {
+    d.scaled_note = "The scaled Pc is of the 2-D Pc (foster), which does not decide this event: "
+                    "the usage checks chose " + a.decision_method +
+                    ", so the map and the realistic box are shown but not used for the verdict.";
+  }
+  add_reasons(d);
+  return d;
+}
+
+nlohmann::json to_json(const Decision& d) {
+  nlohmann::json a = to_json(d.assessment);
+  a["methods"] = d.assessment.methods;
+  nlohmann::json curves = {{"k", d.curves.k},
+                           {"pc_combined", d.curves.pc_combined},
+                           {"pc_primary", d.curves.pc_primary},
+                           {"pc_secondary", d.curves.pc_secondary}};
+  nlohmann::json reasons = nlohmann::json::array();
+  for (const DecisionReason& r : d.reasons) {
+    reasons.push_back({{"metric", r.metric},
+                       {"value", number(r.value)},
+                       {"threshold", number(r.threshold)},
+                       {"effect", r.effect},
+                       {"text", r.text}});
+  }
+  return {{"schema_version", d.schema_version},
+          {"assessment", a},
+          {"scaled",
+           {{"method", "foster"},
+            {"decides", d.scaled_decides},
+            {"note", d.scaled_note},
+            {"box_source", d.box_source},
+            {"map", to_json(d.map)},
+            {"curves", curves}}},
+          {"realism", d.realism ? realism_json(*d.realism) : nlohmann::json()},
+          {"history", d.history ? to_json(*d.history) : nlohmann::json()},
+          {"verdict",
+           {{"level", verdict_name(d.verdict)},
+            {"nominal", verdict_name(d.nominal_verdict)},
+            {"method", d.assessment.decision_method},
+            {"thresholds",
+             {{"yellow", d.assessment.thresholds.yellow}, {"red", d.assessment.thresholds.red}}},
+            {"reasons", reasons}}},
+          {"warnings", d.warnings}};
+}
+
+}  // namespace apsis::compute

@@ -18,3 +18,7 @@ add_executable(apsis_bench_uq uq_bench.cpp)
 target_link_libraries(apsis_bench_uq PRIVATE apsis_compute benchmark::benchmark)
 add_executable(apsis_bench_mav mav_bench.cpp)
 target_link_libraries(apsis_bench_mav PRIVATE apsis_compute benchmark::benchmark)
+add_executable(apsis_bench_brief brief_bench.cpp)
+target_link_libraries(apsis_bench_brief PRIVATE apsis_report apsis_render apsis_compute
+  benchmark::benchmark)
+target_compile_definitions(apsis_bench_brief PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

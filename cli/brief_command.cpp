@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "report/brief/brief.h"
 
 namespace apsis::cli {
@@ -24,15 +25,12 @@ struct BriefArgs {
 };
 
 nlohmann::json read_decision(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot read the decision JSON");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // A decision is about 1 MB (the 81 x 81 map); 256 MiB bounds a 512 x 512 one with room.
+  const std::string text = compute::read_input_file(path, std::size_t{256} << 20, "decision JSON");
   try {
-    return nlohmann::json::parse(ss.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann counts bytes; the line is what a person looks for.
-    const std::string text = ss.str();
     const size_t at = std::min(e.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
     throw InputError(path, line, "", std::string("not JSON: ") + e.what());

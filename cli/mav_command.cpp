@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "compute/core/read_file.h"
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
 #include "compute/mav/acceptance.h"
@@ -42,11 +43,7 @@ struct MavArgs {
 };
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot be read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return compute::read_input_file(path, std::size_t{1} << 30, "study output");
 }
 
 nlohmann::json read_json(const std::string& path) {

@@ -4,6 +4,7 @@ add_library(apsis_compute STATIC
   core/atomic_file.cpp
   core/toml_fields.cpp
   core/number_format.cpp
+  core/read_file.cpp
   decision/decision.cpp
   time/epoch.cpp
   frames/rtn.cpp

@@ -29,3 +29,8 @@ add_test(NAME MavReproducibility.SameBytesWithGccAndClang
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/repro/two_compilers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/repro)
 set_tests_properties(MavReproducibility.SameBytesWithGccAndClang PROPERTIES
   SKIP_RETURN_CODE 77 LABELS compute TIMEOUT 900)
+
+# Each layer's umbrella header lists every public header of the layer.
+add_test(NAME Layout.UmbrellaHeadersListEveryHeader
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/umbrella_headers_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layout.UmbrellaHeadersListEveryHeader PROPERTIES LABELS layout)

@@ -1,6 +1,8 @@
 // CDM builder: turns the lexers' fields into a checked Cdm in SI units.
 #include "compute/ccsds/cdm_reader.h"
 
+#include "compute/core/read_file.h"
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -540,8 +542,8 @@ bool looks_like_xml(std::string_view text) {
 
 Cdm parse_cdm(std::string_view text, const std::string& name, const CdmReadOptions& options) {
   if (text.size() > kMaxCdmBytes) {
-    throw InputError(name, 0, "", "file is " + std::to_string(text.size() >> 20) +
-                                      " MiB; a CDM is a few kilobytes (limit 16 MiB)");
+    throw InputError(name, 0, "", "text is " + std::to_string(text.size()) +
+                                      " bytes; a CDM is a few kilobytes (limit 16 MiB)");
   }
   const bool xml = looks_like_xml(text);
   const cdm_detail::Fields fields =
@@ -553,20 +555,7 @@ Cdm parse_cdm(std::string_view text, const std::string& name, const CdmReadOptio
 }
 
 Cdm read_cdm_file(const std::string& path, const CdmReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(path, 0, "", "cannot read the file (not a regular file?)");
-  if (static_cast<size_t>(size) > kMaxCdmBytes) {
-    throw InputError(path, 0, "", "file is " + std::to_string(size >> 20) +
-                                      " MiB; a CDM is a few kilobytes (limit 16 MiB)");
-  }
-  in.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  in.read(text.data(), size);
-  if (!in) throw InputError(path, 0, "", "cannot read the file");
-  return parse_cdm(text, path, options);
+  return parse_cdm(read_input_file(path, kMaxCdmBytes, "CDM"), path, options);
 }
 
 }  // namespace apsis::compute

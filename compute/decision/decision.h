@@ -16,7 +16,7 @@
 
 namespace apsis::compute {
 
-// Version of the JSON form (to_json); schemas/decision.schema.json describes it. Raise it when
+// Version of the JSON form (to_json); compute/decision/decision.schema.json describes it. Raise it when
 // a key changes meaning or goes away.
 inline constexpr int kDecisionSchemaVersion = 1;
 
@@ -72,7 +72,7 @@ ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo = 0.1, double k
 
 // The JSON form: schema_version, assessment (as `apsis pc --json`, plus `methods` in order),
 // scaled (decides, note, map, curves, box_source), realism, history, verdict (level, nominal,
-// reasons), warnings. Non-finite numbers are null. Described by schemas/decision.schema.json.
+// reasons), warnings. Non-finite numbers are null. Described by compute/decision/decision.schema.json.
 nlohmann::json to_json(const Decision& d);
 
 }  // namespace apsis::compute

@@ -1,5 +1,7 @@
 #include "compute/realism/mahalanobis_samples.h"
 
+#include "compute/core/read_file.h"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
@@ -300,11 +302,8 @@ std::vector<ResidualRow> parse_residual_csv(std::string_view text, const std::st
 }
 
 std::vector<ResidualRow> read_residual_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_residual_csv(ss.str(), path);
+  // 256 MiB: a residual CSV of millions of rows, far below what would exhaust memory.
+  return parse_residual_csv(read_input_file(path, std::size_t{256} << 20, "residual CSV"), path);
 }
 
 std::string format_residual_csv(const std::vector<ResidualRow>& rows) {

@@ -3,18 +3,43 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 namespace apsis::render {
 
 namespace {
 constexpr int kBufferSide = 16;
+
+// llvmpipe compiles every shader variant with LLVM at first use, about 0.3 s of CPU a process
+// (measured: `apsis render` 1.0 s CPU without the cache, 0.7 s with it). Mesa's disk cache keeps
+// the machine code between processes; the pixels are the same either way. It goes to apsis's
+// own folder under $XDG_CACHE_HOME (or ~/.cache), never Mesa's default, and is disabled when no
+// such folder can be made. The user's MESA_SHADER_CACHE_* settings win (the tests disable it).
+void use_shader_cache() {
+  namespace fs = std::filesystem;
+  if (std::getenv("MESA_SHADER_CACHE_DISABLE") || std::getenv("MESA_SHADER_CACHE_DIR")) return;
+  fs::path base;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
+    base = xdg;
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    base = fs::path(home) / ".cache";
+  }
+  std::error_code ec;
+  const fs::path dir = base / "apsis" / "mesa-shader-cache";
+  if (base.empty() || (fs::create_directories(dir, ec), ec) || access(dir.c_str(), W_OK) != 0) {
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+    return;
+  }
+  setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), 0);
 }
+}  // namespace
 
 OsMesaContext::OsMesaContext() : buffer_(kBufferSide * kBufferSide * 4) {
-  // The shader cache would write to $HOME; rendering is identical without it.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+  use_shader_cache();
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,

@@ -1,5 +1,7 @@
 #include "render/views/orbits_view.h"
 
+#include <limits>
+
 #include <cmath>
 #include <memory>
 
@@ -180,6 +182,21 @@ ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt)
   marks.ring(tca, ring_px, std::max(1.5, line_px * 0.8), {1.0f, 1.0f, 1.0f, 0.95f});
   marks.draw(*flat, false);
 
+  // Coincident orbits: every point of the primary's within 2 line widths of the secondary's
+  // polyline on the picture (both sampled at 720 points a revolution: nearest vertex is enough).
+  {
+    std::vector<Eigen::Vector2d> p2;
+    p2.reserve(o2.size());
+    for (const Vector3d& p : o2) p2.push_back(cam.to_pixels(p, opt.width, opt.height));
+    double worst = 0;
+    for (size_t i = 0; i < o1.size() && worst <= 2 * line_px; i += 4) {
+      const Eigen::Vector2d q = cam.to_pixels(o1[i], opt.width, opt.height);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& r : p2) best = std::min(best, (r - q).squaredNorm());
+      worst = std::max(worst, std::sqrt(best));
+    }
+    out.orbits_coincide = worst <= 2 * line_px;
+  }
   const Eigen::Vector2d px = cam.to_pixels(tca, opt.width, opt.height);
   out.tca_x = px.x();
   out.tca_y = px.y();

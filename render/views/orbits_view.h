@@ -26,6 +26,10 @@ struct ViewResult {
   RgbImage image;
   std::vector<std::string> warnings;  // e.g. no Earth texture
   double tca_x = 0, tca_y = 0;        // pixel position of the TCA marker (origin top left)
+  // The two orbits run within a few line widths of each other over the whole picture (a
+  // leader-follower pair, co-located GEO slots): the one drawn last hides the other, and the
+  // picture must say so.
+  bool orbits_coincide = false;
   std::string fingerprint;            // GL renderer and version
 };
 

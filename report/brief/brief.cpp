@@ -12,6 +12,7 @@
 
 #include "compute/core/input_error.h"
 #include "compute/core/number_format.h"
+#include "compute/core/read_file.h"
 #include "compute/pc/pc_method.h"
 #include "compute/time/epoch.h"
 #include "report/brief/json_read.h"
@@ -105,12 +106,6 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   ts.size_pt = 7.2;
   ts.color = {0.93, 0.94, 0.96, 1};
   ts.valign = VAlign::middle;
-  const double tx = view.tca_x / scale, ty = view.tca_y / scale;
-  TextStyle tca_style = ts;
-  tca_style.bold = true;
-  const bool right_half = tx > fig.width() * 0.6;
-  tca_style.align = right_half ? Align::right : Align::left;
-  fig.text(tx + (right_half ? -8 : 8), ty - 8, "TCA " + tca.iso(0).substr(11) + " UTC", tca_style);
   // Legend, top left.
   const struct {
     const float* c;
@@ -123,6 +118,7 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
     fig.measure(it.name, ts, w, h);
     legend_w = std::max(legend_w, w);
   }
+  const double legend_right = 4 + legend_w + 28, legend_bottom = 4 + 2 * 10.5 + 6;
   cairo_rectangle(cr, 4, 4, legend_w + 28, 2 * 10.5 + 6);
   cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
   cairo_fill(cr);
@@ -136,20 +132,41 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
     fig.text(26, y, it.name, ts);
     y += 10.5;
   }
+  // The TCA label on a dark plate (readable over land and cloud), beside the marker, on the
+  // side with room, and never under the legend.
+  const double tx = view.tca_x / scale, ty = view.tca_y / scale;
+  TextStyle tca_style = ts;
+  tca_style.bold = true;
+  tca_style.align = Align::left;
+  const std::string label = "TCA " + tca.iso(0).substr(11) + " UTC";
+  double lw = 0, lh = 0;
+  fig.measure(label, tca_style, lw, lh);
+  const bool right_half = tx > fig.width() * 0.6;
+  double lx = right_half ? tx - 8 - lw : tx + 8, ly = ty - 8;
+  lx = std::clamp(lx, 3.0, fig.width() - lw - 3);
+  const auto overlaps_legend = [&](double x, double yy) {
+    return x < legend_right && yy - lh / 2 - 2 < legend_bottom;
+  };
+  if (overlaps_legend(lx, ly)) ly = ty + 10;            // below the marker instead
+  if (overlaps_legend(lx, ly)) ly = legend_bottom + lh;  // still under it: below the legend
+  ly = std::clamp(ly, lh / 2 + 3, fig.height() - lh / 2 - 14);
+  cairo_rectangle(cr, lx - 2.5, ly - lh / 2 - 1.5, lw + 5, lh + 3);
+  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.72);
+  cairo_fill(cr);
+  fig.text(lx, ly, label, tca_style);
   TextStyle note = ts;
   note.size_pt = 6;
   note.color = {0.70, 0.73, 0.80, 1};
   note.valign = VAlign::bottom;
   fig.text(8, fig.height() - 5, "faint: behind the Earth", note);
-  return {fig.png(), fig.height() / fig.width()};
+  if (view.orbits_coincide) {
+    fig.text(8, fig.height() - 14, "the orbits coincide at this scale: the secondary's hides the primary's", note);
+  }
+  return figure_image(fig);
 }
 
 std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string(), 0, "", "cannot read the template");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return compute::read_input_file(p.string(), std::size_t{16} << 20, "template");
 }
 
 json scaled_fields(const json& d) {
@@ -438,18 +455,18 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     }
     const json& sc = at(d, "scaled", source);
     auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, 4.0);
-    b.figures["kp_ks_map"] = {fig_map->png(), fig_map->height() / fig_map->width()};
+    b.figures["kp_ks_map"] = figure_image(*fig_map);
     auto fig_curves = pc_curves_figure(sc.at("curves"), sc.at("map"), yellow, red, 250, 4.0);
-    b.figures["pc_curves"] = {fig_curves->png(), fig_curves->height() / fig_curves->width()};
+    b.figures["pc_curves"] = figure_image(*fig_curves);
     const json& realism = at(d, "realism", source);
     if (!realism.is_null() && !realism.at("secondary").is_null()) {
       auto f = ks_figure(realism.at("secondary"), 250, 4.0);
-      b.figures["ks_secondary"] = {f->png(), f->height() / f->width()};
+      b.figures["ks_secondary"] = figure_image(*f);
     }
     const json& history = at(d, "history", source);
     if (!history.is_null()) {
       auto f = history_figure(history, yellow, red, 250, 4.0);
-      b.figures["history"] = {f->png(), f->height() / f->width()};
+      b.figures["history"] = figure_image(*f);
     }
     b.fields = brief_fields(with_render);
     b.fields["scaled"] = scaled_fields(d);
@@ -463,7 +480,7 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
         cov.at(1).at(0).get<double>(), cov.at(1).at(1).get<double>();
     ep.hbr_m = number_at(a, "hbr_m");
     auto plot = encounter_plane_plot(ep, 250, 4.0);
-    b.figures["encounter_plane"] = {plot->png(), plot->height() / plot->width()};
+    b.figures["encounter_plane"] = figure_image(*plot);
 
     const std::string markdown = fill_template(read_text(md), b.fields, md.string());
     PdfInfo info;

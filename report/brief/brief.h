@@ -12,7 +12,7 @@ namespace apsis::report {
 
 struct BriefOptions {
   std::string template_dir;  // holds brief.md; empty = the bundled templates/brief
-  int render_width = 1000, render_height = 1000;  // the orbits view [px]
+  int render_width = 800, render_height = 800;  // the orbits view [px], 230 dpi at 250 pt
 };
 
 struct Brief {

@@ -125,6 +125,17 @@ void PdfDocument::image(HPDF_Page p, const std::string& png, double x, double y,
   HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
 }
 
+void PdfDocument::image(HPDF_Page p, const render::RgbImage& rgb, double x, double y, double w,
+                        double hh) {
+  HPDF_Image img = HPDF_LoadRawImageFromMem(doc_, rgb.pixels.data(),
+                                            static_cast<HPDF_UINT>(rgb.width),
+                                            static_cast<HPDF_UINT>(rgb.height),
+                                            HPDF_CS_DEVICE_RGB, 8);
+  check("raw image");
+  const double h = HPDF_Page_GetHeight(p);
+  HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
+}
+
 std::string PdfDocument::bytes() {
   HPDF_SaveToStream(doc_);
   check("save");

@@ -1,6 +1,7 @@
 // report/pdf/pdf_document.h: a PDF document on libharu: A4 pages, embedded DejaVu fonts (UTF-8),
 // PNG images, text measured for layout, deterministic bytes (no date but the one given).
 #pragma once
+#include "render/image/rgb_image.h"
 #include <hpdf.h>
 
 #include <cstdint>
@@ -45,6 +46,8 @@ class PdfDocument {
   void line(HPDF_Page p, double x0, double y0, double x1, double y1, const Color& c, double width);
   // A PNG (bytes) scaled into the box.
   void image(HPDF_Page p, const std::string& png, double x, double y, double w, double h);
+  // The same from raw RGB pixels (compressed by the document's deflate, no PNG round trip).
+  void image(HPDF_Page p, const render::RgbImage& rgb, double x, double y, double w, double h);
 
   // The document as bytes; throws std::runtime_error on a libharu error.
   std::string bytes();

@@ -13,6 +13,13 @@
 
 namespace apsis::report {
 
+FigureImage figure_image(Figure& figure) {
+  FigureImage f;
+  f.aspect = figure.height() / figure.width();
+  f.pixels = figure.image();
+  return f;
+}
+
 namespace {
 
 // ---- inline text -------------------------------------------------------------------------
@@ -273,7 +280,11 @@ bool Layout::image_row(cmark_node* para) {
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
     const double ih = w * f.aspect;
-    doc_.image(doc_.page(), f.png, x, y_, w, ih);  // tops aligned
+    if (!f.pixels.pixels.empty()) {
+      doc_.image(doc_.page(), f.pixels, x, y_, w, ih);  // tops aligned
+    } else {
+      doc_.image(doc_.page(), f.png, x, y_, w, ih);
+    }
     if (!caption.empty()) {
       const auto lines = wrap(doc_, [&] {
         std::vector<Piece> p;

@@ -5,6 +5,8 @@
 // small print (a paragraph that is all *emphasis*), page breaks (a line <!-- page -->),
 // and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
 #pragma once
+#include "render/image/rgb_image.h"
+#include "report/plot/figure.h"
 #include <map>
 #include <string>
 #include <vector>
@@ -16,7 +18,14 @@ namespace apsis::report {
 struct FigureImage {
   std::string png;     // PNG bytes (rasterised at 2x or more for print)
   double aspect = 0.75;  // height / width
+  // Raw pixels instead of PNG: embedded as they are (the PDF's own deflate is the only
+  // compression), which saves a PNG encode and decode per figure (about half a briefing's
+  // zlib time). Used when not empty.
+  render::RgbImage pixels;
 };
+
+// The figure's pixels, for the layout (no PNG round trip).
+FigureImage figure_image(Figure& figure);
 
 struct LayoutStyle {
   double margin_left = 42, margin_right = 42, margin_top = 40, margin_bottom = 46;  // [pt]

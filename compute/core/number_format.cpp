@@ -44,7 +44,18 @@ std::string fixed(double x, int decimals) {
 std::string format_probability(double p, double log10_p, int sig) {
   if (std::isnan(p)) return "n/a";
   if (p == 0 && !std::isfinite(log10_p)) return "0";
-  if (p >= 1e-300 || !std::isfinite(log10_p)) return format_number(p, sig, true);
+  if (p >= 0.1 || !std::isfinite(log10_p)) return format_number(p, sig, true);
+  // Below 0.1 always as a power of ten, so that a column of probabilities reads in one form
+  // ("1.49 × 10⁻³" beside "2.38 × 10⁻⁴", never "0.00149").
+  if (p >= 1e-300) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*e", sig - 1, p);
+    const std::string t = buf;
+    const size_t at = t.find('e');
+    std::string sup;
+    for (char c : std::to_string(std::stoi(t.substr(at + 1)))) sup += superscript(c);
+    return t.substr(0, at) + " \xC3\x97 10" + sup;
+  }
   // Beyond a thousand orders of magnitude a number says nothing more than "less than".
   if (log10_p < -999) return "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9";
   const double e = std::floor(log10_p);

@@ -27,7 +27,7 @@ std::string fixed(double x, int decimals);
 // (as "2.38 × 10⁻⁴" when pretty, else "2.38e-04").
 std::string format_number(double x, int sig = 3, bool pretty = true);
 
-// A probability for people: "2.38 × 10⁻⁴", "0.147", "0" for an exact zero, from log10 when the
+// A probability for people: "2.38 × 10⁻⁴" (every value below 0.1), "0.147", "0" for an exact zero, from log10 when the
 // value is below the double range ("3.16 × 10⁻⁴⁵⁷"), and "< 10⁻⁹⁹⁹" beyond that.
 std::string format_probability(double p, double log10_p, int sig = 3);
 // The same from the value alone (log10 taken of it).

@@ -28,6 +28,7 @@ apsis_test_suite(apsis_compute_tests
     mav/study_test.cpp
     mav/acceptance_test.cpp
     stats/normal_quantile_test.cpp
+    decision/decision_test.cpp
     uq/distribution_test.cpp
     uq/design_test.cpp
     uq/runner_test.cpp

@@ -1,8 +1,10 @@
 #include "render/image/rgb_image.h"
 
+#include <jpeglib.h>
 #include <png.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -85,6 +87,37 @@ RgbImage read_png(const std::string& path) {
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return img;
+}
+
+std::string encode_jpeg(const RgbImage& img, int quality) {
+  if (img.width <= 0 || img.height <= 0) throw std::runtime_error("encode_jpeg: empty image");
+  jpeg_compress_struct cinfo{};
+  jpeg_error_mgr err{};
+  cinfo.err = jpeg_std_error(&err);
+  // libjpeg's default error handler exits the process: only a programming error (a bad
+  // parameter) can reach it here, the output is memory.
+  jpeg_create_compress(&cinfo);
+  unsigned char* buf = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&cinfo, &buf, &size);
+  cinfo.image_width = static_cast<JDIMENSION>(img.width);
+  cinfo.image_height = static_cast<JDIMENSION>(img.height);
+  cinfo.input_components = 3;
+  cinfo.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, quality, TRUE);
+  for (int c = 0; c < 3; ++c) cinfo.comp_info[c].h_samp_factor = cinfo.comp_info[c].v_samp_factor = 1;
+  cinfo.dct_method = JDCT_ISLOW;  // the exact integer DCT: the same bytes on every run
+  jpeg_start_compress(&cinfo, TRUE);
+  while (cinfo.next_scanline < cinfo.image_height) {
+    JSAMPROW row = const_cast<JSAMPROW>(img.row(static_cast<int>(cinfo.next_scanline)));
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  std::string out(reinterpret_cast<const char*>(buf), size);
+  jpeg_destroy_compress(&cinfo);
+  std::free(buf);
+  return out;
 }
 
 }  // namespace apsis::render

@@ -22,6 +22,11 @@ struct RgbImage {
 
 // PNG bytes of the image (no time or text chunks, so the same image gives the same bytes).
 std::string encode_png(const RgbImage& img);
+// Baseline JPEG bytes of the image at `quality` (1-100), 4:4:4 (no chroma subsampling, so thin
+// coloured lines keep their colour). For photographic pictures (the 3-D views) embedded in a
+// PDF, where JPEG is about ten times faster than deflate and smaller; deterministic for the same
+// image on the same machine.
+std::string encode_jpeg(const RgbImage& img, int quality = 92);
 // Writes a PNG through a temporary file and a rename. Throws apsis::InputError on failure.
 void write_png(const std::string& path, const RgbImage& img);
 // Reads any 8-bit PNG as RGB (alpha is composited onto black, grey expanded). Throws

@@ -37,6 +37,11 @@ namespace {
 
 using nlohmann::json;
 
+// The plots are drawn 250 pt wide and laid out at about 200 pt: 3 px a point rasterises them at
+// 270-360 dpi on the page, sharp in print, at 56 % of the pixels of 4 px a point (whose
+// compression was a quarter of a briefing's time).
+constexpr double kPlotScale = 3.0;
+
 std::string num(double x, int sig = 3) { return format_number(x, sig, true); }
 
 // Speeds and angles: one decimal, but three significant digits when small (GEO encounters
@@ -162,7 +167,12 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   if (view.orbits_coincide) {
     fig.text(8, fig.height() - 14, "the orbits coincide at this scale: the secondary's hides the primary's", note);
   }
-  return figure_image(fig);
+  // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
+  // took 160 ms for these 800 x 800 pixels (level 6; the plots, mostly flat colour, take 20-60).
+  FigureImage out;
+  out.aspect = fig.height() / fig.width();
+  out.jpeg = render::encode_jpeg(fig.image());
+  return out;
 }
 
 std::string read_text(const std::filesystem::path& p) {
@@ -454,18 +464,18 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
       with_render["warnings"].push_back(w);
     }
     const json& sc = at(d, "scaled", source);
-    auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, 4.0);
+    auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, kPlotScale);
     b.figures["kp_ks_map"] = figure_image(*fig_map);
-    auto fig_curves = pc_curves_figure(sc.at("curves"), sc.at("map"), yellow, red, 250, 4.0);
+    auto fig_curves = pc_curves_figure(sc.at("curves"), sc.at("map"), yellow, red, 250, kPlotScale);
     b.figures["pc_curves"] = figure_image(*fig_curves);
     const json& realism = at(d, "realism", source);
     if (!realism.is_null() && !realism.at("secondary").is_null()) {
-      auto f = ks_figure(realism.at("secondary"), 250, 4.0);
+      auto f = ks_figure(realism.at("secondary"), 250, kPlotScale);
       b.figures["ks_secondary"] = figure_image(*f);
     }
     const json& history = at(d, "history", source);
     if (!history.is_null()) {
-      auto f = history_figure(history, yellow, red, 250, 4.0);
+      auto f = history_figure(history, yellow, red, 250, kPlotScale);
       b.figures["history"] = figure_image(*f);
     }
     b.fields = brief_fields(with_render);
@@ -479,7 +489,7 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     ep.cov << cov.at(0).at(0).get<double>(), cov.at(0).at(1).get<double>(),
         cov.at(1).at(0).get<double>(), cov.at(1).at(1).get<double>();
     ep.hbr_m = number_at(a, "hbr_m");
-    auto plot = encounter_plane_plot(ep, 250, 4.0);
+    auto plot = encounter_plane_plot(ep, 250, kPlotScale);
     b.figures["encounter_plane"] = figure_image(*plot);
 
     const std::string markdown = fill_template(read_text(md), b.fields, md.string());

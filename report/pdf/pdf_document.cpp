@@ -136,6 +136,15 @@ void PdfDocument::image(HPDF_Page p, const render::RgbImage& rgb, double x, doub
   HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
 }
 
+void PdfDocument::image_jpeg(HPDF_Page p, const std::string& jpeg, double x, double y, double w,
+                             double hh) {
+  HPDF_Image img = HPDF_LoadJpegImageFromMem(
+      doc_, reinterpret_cast<const HPDF_BYTE*>(jpeg.data()), static_cast<HPDF_UINT>(jpeg.size()));
+  check("JPEG image");
+  const double h = HPDF_Page_GetHeight(p);
+  HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
+}
+
 std::string PdfDocument::bytes() {
   HPDF_SaveToStream(doc_);
   check("save");

@@ -48,6 +48,8 @@ class PdfDocument {
   void image(HPDF_Page p, const std::string& png, double x, double y, double w, double h);
   // The same from raw RGB pixels (compressed by the document's deflate, no PNG round trip).
   void image(HPDF_Page p, const render::RgbImage& rgb, double x, double y, double w, double h);
+  // The same from JPEG bytes (embedded as DCT data, not recompressed).
+  void image_jpeg(HPDF_Page p, const std::string& jpeg, double x, double y, double w, double h);
 
   // The document as bytes; throws std::runtime_error on a libharu error.
   std::string bytes();

@@ -280,7 +280,9 @@ bool Layout::image_row(cmark_node* para) {
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
     const double ih = w * f.aspect;
-    if (!f.pixels.pixels.empty()) {
+    if (!f.jpeg.empty()) {
+      doc_.image_jpeg(doc_.page(), f.jpeg, x, y_, w, ih);
+    } else if (!f.pixels.pixels.empty()) {
       doc_.image(doc_.page(), f.pixels, x, y_, w, ih);  // tops aligned
     } else {
       doc_.image(doc_.page(), f.png, x, y_, w, ih);

@@ -22,6 +22,9 @@ struct FigureImage {
   // compression), which saves a PNG encode and decode per figure (about half a briefing's
   // zlib time). Used when not empty.
   render::RgbImage pixels;
+  // JPEG bytes (photographic views): embedded as they are, no recompression. Used first when
+  // not empty.
+  std::string jpeg;
 };
 
 // The figure's pixels, for the layout (no PNG round trip).

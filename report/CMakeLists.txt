@@ -19,6 +19,7 @@ add_library(apsis_report STATIC
   template/mustache_fill.cpp
   template/markdown_layout.cpp
   brief/brief.cpp
+  template/report_pipeline.cpp
   brief/scaled_pc_figures.cpp
   mav_report/mav_report.cpp
   image/golden.cpp

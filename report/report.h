@@ -16,5 +16,6 @@
 #include "report/plot/ticks.h"                // nice ticks, number formatting
 #include "report/plot/uq_plots.h"             // the figures of a Monte Carlo uncertainty study
 #include "report/template/markdown_layout.h"  // Markdown to PDF pages
-#include "report/template/mustache_fill.h"    // Mustache fields from JSON
+#include "report/template/mustache_fill.h"       // Mustache fields from JSON
+#include "report/template/report_pipeline.h"     // template lookup, document date, PDF fitting
 #include "report/text/fonts.h"                // DejaVu fonts via fontconfig

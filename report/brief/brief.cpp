@@ -21,12 +21,10 @@
 #include "report/plot/figure.h"
 #include "report/plot/ticks.h"
 #include "report/template/mustache_fill.h"
+#include "report/template/report_pipeline.h"
 #include "report/brief/scaled_pc_figures.h"
 #include "render/views/orbits_view.h"
 
-#ifndef APSIS_TEMPLATE_DIR
-#define APSIS_TEMPLATE_DIR "templates"
-#endif
 #ifndef APSIS_VERSION
 #define APSIS_VERSION "0.0.0"
 #endif
@@ -175,10 +173,6 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   return out;
 }
 
-std::string read_text(const std::filesystem::path& p) {
-  return compute::read_input_file(p.string(), std::size_t{16} << 20, "template");
-}
-
 json scaled_fields(const json& d) {
   const json& sc = d.at("scaled");
   const json& m = sc.at("map");
@@ -253,10 +247,7 @@ json scaled_fields(const json& d) {
 
 }  // namespace
 
-std::string default_brief_template_dir() {
-  if (const char* env = std::getenv("APSIS_TEMPLATE_DIR")) return std::string(env) + "/brief";
-  return std::string(APSIS_TEMPLATE_DIR) + "/brief";
-}
+std::string default_brief_template_dir() { return bundled_template_dir("brief"); }
 
 json brief_fields(const json& d) {
   const json& a = d.at("assessment");
@@ -442,12 +433,7 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
                          " (write it again with this apsis: apsis decide EVENT --json)");
   }
   Brief b;
-  const fs::path dir = opt.template_dir.empty() ? fs::path(default_brief_template_dir())
-                                                : fs::path(opt.template_dir);
-  const fs::path md = dir / "brief.md";
-  if (!fs::exists(md)) {
-    throw InputError(md.string(), 0, "", "no briefing template here (--template DIR needs brief.md)");
-  }
+  const TemplateFile tpl = read_template(opt.template_dir, "brief", "brief.md");
   try {
     const json& a = at(d, "assessment", source);
     const compute::Epoch tca = epoch_at(a, "tca", source);
@@ -492,38 +478,19 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     auto plot = encounter_plane_plot(ep, 250, kPlotScale);
     b.figures["encounter_plane"] = figure_image(*plot);
 
-    const std::string markdown = fill_template(read_text(md), b.fields, md.string());
+    const std::string markdown = fill_template(tpl.text, b.fields, tpl.path);
     PdfInfo info;
     info.title = "Conjunction briefing: " + text_at(a.at("primary"), "name") + " vs " +
                  text_at(a.at("secondary"), "name");
     info.subject = "TCA " + tca.iso(3) + " UTC";
     info.author = "apsis " APSIS_VERSION;
     // Same input, same bytes: the date is the CDM's, or SOURCE_DATE_EPOCH when set.
-    info.creation_unix_seconds = created.unix_seconds();
-    if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
-      char* end = nullptr;
-      const long long v = std::strtoll(sde, &end, 10);
-      if (end != sde && *end == '\0') info.creation_unix_seconds = v;
-    }
+    info.creation_unix_seconds = document_date(created.unix_seconds());
     LayoutStyle style;
     style.footer = "apsis " APSIS_VERSION " " + std::string(compute::kEmDash) + " " +
                    fs::path(text_at(a, "source")).filename().string() + " " + compute::kEmDash +
                    " CDM created " + created.iso(0) + " UTC";
-    // A briefing has as many pages as the template asks (<!-- page --> breaks): when warnings
-    // push it over, lay it out again slightly smaller (down to 77 %) before accepting one more.
-    int pages = 1;
-    for (size_t pos = markdown.find("<!-- page -->"); pos != std::string::npos;
-         pos = markdown.find("<!-- page -->", pos + 1)) {
-      ++pages;
-    }
-    for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
-      PdfDocument doc;
-      doc.set_info(info);
-      style.scale = scale;
-      layout_markdown(doc, markdown, b.figures, style, md.string());
-      b.pdf = doc.bytes();
-      if (doc.page_count() <= pages) break;
-    }
+    b.pdf = markdown_to_pdf(markdown, b.figures, info, style, tpl.path);
   } catch (const json::exception& e) {
     throw InputError(source, 0, "", std::string("not a decision JSON apsis can lay out: ") + e.what());
   }

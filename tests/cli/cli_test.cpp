@@ -139,7 +139,23 @@ TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   // No such file.
   r = run(kApsis + " pc /nonexistent/event.cdm");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("/nonexistent/event.cdm: cannot open the file"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/event.cdm: cannot open the CDM: No such file or directory"),
+            std::string::npos)
+      << r.out;
+  // A folder, a FIFO with no writer, a device: refused before anything is opened (a FIFO would
+  // block forever, /dev/zero read without end), with what the path is.
+  r = run(kApsis + " pc " + quote(source_dir().string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("is a folder; give a CDM file"), std::string::npos) << r.out;
+  const fs::path fifo = scratch("fifo.cdm");
+  fs::remove(fifo);
+  ASSERT_EQ(run("mkfifo " + quote(fifo.string())).code, 0);
+  r = run("timeout 20 " + kApsis + " pc " + quote(fifo.string()));
+  EXPECT_EQ(r.code, 2) << "a FIFO must be refused, not waited on: " << r.out;
+  EXPECT_NE(r.out.find("is not a regular file"), std::string::npos) << r.out;
+  r = run(kApsis + " pc /dev/zero");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/dev/zero: is not a regular file"), std::string::npos) << r.out;
   // No hard-body radius.
   std::string nohbr = slurp(source_dir() / "data/events/default.cdm");
   nohbr.erase(nohbr.find("COMMENT HBR"), nohbr.find('\n', nohbr.find("COMMENT HBR")) - nohbr.find("COMMENT HBR") + 1);

@@ -11,21 +11,24 @@ const Color kInk{0.13, 0.13, 0.16, 1};
 const Color kGrid{0.88, 0.89, 0.91, 1};
 }  // namespace
 
+// Sizes as printed: the briefing draws figures 250 pt wide and lays two side by side at about
+// that width, so these are the sizes on paper; 7.6 pt keeps tick and legend text at 7 pt or
+// more even when a page's figure rows are shrunk to fit (markdown_layout's floor).
 TextStyle tick_style() {
   TextStyle s;
-  s.size_pt = 7.2;
+  s.size_pt = 7.6;
   s.color = {0.25, 0.25, 0.3, 1};
   return s;
 }
 TextStyle label_style() {
   TextStyle s;
-  s.size_pt = 7.8;
+  s.size_pt = 8.0;
   s.color = kInk;
   return s;
 }
 TextStyle title_style() {
   TextStyle s;
-  s.size_pt = 8.8;
+  s.size_pt = 9.0;
   s.bold = true;
   s.color = kInk;
   return s;
@@ -51,12 +54,101 @@ void Axes::set_equal_aspect() {
   }
 }
 
+namespace {
+// Candidate tick sets for one axis, most ticks first: nice numbers for about 6 down to 2 ticks
+// (linear), or all log ticks, the decades, then every 2nd, 3rd, ... decade (log).
+std::vector<std::vector<double>> tick_candidates(double lo, double hi, bool log) {
+  std::vector<std::vector<double>> out;
+  if (!log) {
+    for (int target = 6; target >= 2; --target) {
+      auto t = nice_ticks(lo, hi, target);
+      if (t.empty()) continue;
+      if (out.empty() || t != out.back()) out.push_back(std::move(t));
+    }
+    return out;
+  }
+  const auto all = log_ticks(lo, hi);
+  if (all.empty()) return out;
+  out.push_back(all);
+  for (int stride = 1; stride <= 12; ++stride) {
+    std::vector<double> t;
+    for (double v : all) {
+      const double k = std::log10(v);
+      const long kr = std::lround(k);
+      if (std::fabs(k - kr) < 1e-9 && kr % stride == 0) t.push_back(v);
+    }
+    if (t.size() >= 2 && t != out.back()) out.push_back(std::move(t));
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<double> Axes::x_ticks(std::vector<std::string>* labels_out) const {
+  const auto candidates = tick_candidates(x0_, x1_, log_x_);
+  const TextStyle ts = tick_style();
+  std::vector<double> chosen;
+  std::vector<std::string> chosen_labels;
+  for (const auto& t : candidates) {
+    const auto l = log_x_ ? log_tick_labels(t) : tick_labels(t);
+    std::vector<double> w(t.size());
+    for (size_t i = 0; i < t.size(); ++i) {
+      double h = 0;
+      fig_.measure(l[i], ts, w[i], h);
+    }
+    // Neighbours' labels (centred on their ticks) keep a gap of a few points.
+    bool fits = true;
+    for (size_t i = 1; i < t.size() && fits; ++i) {
+      fits = std::fabs(px(t[i]) - px(t[i - 1])) >= 0.5 * (w[i] + w[i - 1]) + 5.0;
+    }
+    chosen = t;
+    chosen_labels = l;
+    if (fits) break;
+  }
+  if (labels_out) *labels_out = chosen_labels;
+  return chosen;
+}
+
+std::vector<double> Axes::y_ticks(std::vector<std::string>* labels_out) const {
+  if (!y_ticks_) {
+    if (labels_out) labels_out->clear();
+    return {};
+  }
+  const auto candidates = tick_candidates(y0_, y1_, log_y_);
+  const TextStyle ts = tick_style();
+  std::vector<double> chosen;
+  std::vector<std::string> chosen_labels;
+  for (const auto& t : candidates) {
+    const auto l = log_y_ ? log_tick_labels(t) : tick_labels(t);
+    double w = 0, h = 0;
+    if (!l.empty()) fig_.measure(l[0], ts, w, h);
+    bool fits = true;
+    for (size_t i = 1; i < t.size() && fits; ++i)
+      fits = std::fabs(py(t[i]) - py(t[i - 1])) >= h + 2.0;
+    chosen = t;
+    chosen_labels = l;
+    if (fits) break;
+  }
+  if (labels_out) *labels_out = chosen_labels;
+  return chosen;
+}
+
+double Axes::y_tick_label_width() const {
+  std::vector<std::string> labels;
+  y_ticks(&labels);
+  double wmax = 0;
+  for (const auto& l : labels) {
+    double w = 0, h = 0;
+    fig_.measure(l, tick_style(), w, h);
+    wmax = std::max(wmax, w);
+  }
+  return wmax;
+}
+
 void Axes::draw_frame(const std::string& xlabel, const std::string& ylabel) {
   cairo_t* cr = fig_.cr();
-  const auto xt = log_x_ ? log_ticks(x0_, x1_) : nice_ticks(x0_, x1_, 6);
-  const auto yt = !y_ticks_ ? std::vector<double>{} : log_y_ ? log_ticks(y0_, y1_) : nice_ticks(y0_, y1_, 6);
-  const auto xl = log_x_ ? log_tick_labels(xt) : tick_labels(xt);
-  const auto yl = log_y_ ? log_tick_labels(yt) : tick_labels(yt);
+  std::vector<std::string> xl, yl;
+  const auto xt = x_ticks(&xl);
+  const auto yt = y_ticks(&yl);
   // Grid.
   cairo_set_line_width(cr, 0.5);
   fig_.set_color(kGrid);
@@ -104,7 +196,8 @@ void Axes::draw_frame(const std::string& xlabel, const std::string& ylabel) {
 void Axes::title(const std::string& markup) {
   TextStyle s = title_style();
   s.valign = VAlign::bottom;
-  fig_.text(area_.x, area_.y - 6, markup, s);
+  // 4.5 pt above the frame: the title's box then clears the top of a 16 pt margin.
+  fig_.text(area_.x, area_.y - 4.5, markup, s);
 }
 
 void Axes::clip() {
@@ -128,6 +221,20 @@ void Axes::polyline(const std::vector<Eigen::Vector2d>& pts, const Color& stroke
   }
   const double dash[2] = {4.0, 2.5};
   cairo_set_dash(cr, dash, dashed ? 2 : 0, 0);
+  cairo_set_line_width(cr, width);
+  fig_.set_color(stroke);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+void Axes::dashed_line(const std::vector<Eigen::Vector2d>& pts, const Color& stroke, double width,
+                       const std::vector<double>& dash) {
+  if (pts.size() < 2) return;
+  cairo_t* cr = fig_.cr();
+  cairo_new_path(cr);
+  cairo_move_to(cr, px(pts[0].x()), py(pts[0].y()));
+  for (size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, px(pts[i].x()), py(pts[i].y()));
+  cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0);
   cairo_set_line_width(cr, width);
   fig_.set_color(stroke);
   cairo_stroke(cr);
@@ -190,7 +297,18 @@ void legend_key(Figure& fig, const LegendEntry& e, double kx, double y) {
   switch (e.kind) {
     case LegendEntry::Kind::line: {
       const double dash[2] = {4.0, 2.5};
-      cairo_set_dash(cr, dash, e.dashed ? 2 : 0, 0);
+      if (!e.dash.empty()) {
+        cairo_set_dash(cr, e.dash.data(), static_cast<int>(e.dash.size()), 0);
+      } else {
+        cairo_set_dash(cr, dash, e.dashed ? 2 : 0, 0);
+      }
+      if (e.halo) {
+        cairo_set_line_width(cr, 2.6);
+        fig.set_color(*e.halo);
+        cairo_move_to(cr, kx, y);
+        cairo_line_to(cr, kx + key, y);
+        cairo_stroke(cr);
+      }
       cairo_set_line_width(cr, 1.4);
       fig.set_color(e.color);
       cairo_move_to(cr, kx, y);
@@ -243,14 +361,79 @@ double legend_height(size_t entries, int columns) {
   return rows * kLegendRow;
 }
 
+namespace {
+// Where a legend's columns start (offsets from its left edge [pt]) and whether its labels fit
+// across `width`: equal columns when every label fits its share, else columns as wide as their
+// labels with the spare room between them. A label with no entry to its right in its row may
+// run on towards the legend's right edge.
+struct LegendColumns {
+  std::vector<double> x;
+  bool fits = true;
+};
+LegendColumns legend_geometry(Figure& fig, const std::vector<LegendEntry>& entries, double width,
+                              int columns) {
+  LegendColumns out;
+  const size_t n = entries.size(), cols = static_cast<size_t>(std::max(1, columns));
+  const size_t rows = (n + cols - 1) / cols;
+  const TextStyle ts = legend_style();
+  std::vector<double> room(n);
+  for (size_t i = 0; i < n; ++i) {
+    double w = 0, h = 0;
+    fig.measure(entries[i].label, ts, w, h);
+    room[i] = kLegendKey + kLegendPad + w;
+  }
+  auto has_right = [&](size_t i) {
+    const size_t col = i / rows, row = i % rows;
+    return col + 1 < cols && (col + 1) * rows + row < n;
+  };
+  constexpr double gap = 8;
+  std::vector<double> need(cols, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (has_right(i)) need[i / rows] = std::max(need[i / rows], room[i] + gap);
+  }
+  auto check = [&] {
+    for (size_t i = 0; i < n; ++i) {
+      const size_t col = i / rows;
+      const double end = out.x[col] + room[i];
+      if (has_right(i) ? end + gap > out.x[col + 1] + 1e-9 : end > width + 1e-9) return false;
+    }
+    return true;
+  };
+  out.x.resize(cols);
+  for (size_t c = 0; c < cols; ++c) out.x[c] = c * width / cols;
+  if (check()) return out;
+  for (size_t c = 1; c < cols; ++c) out.x[c] = out.x[c - 1] + need[c - 1];
+  double last = 0;
+  for (size_t i = 0; i < n; ++i) last = std::max(last, out.x[i / rows] + room[i]);
+  const double spare = width - last;
+  if (spare > 0 && cols > 1) {
+    // Towards the equal columns' starts, never left of where the labels need them.
+    for (size_t c = 1; c < cols; ++c) {
+      out.x[c] = std::max(out.x[c], std::min(out.x[c] + spare * c / (cols - 1), c * width / cols));
+    }
+  }
+  out.fits = check();
+  return out;
+}
+}  // namespace
+
+int legend_columns(const std::vector<LegendEntry>& entries, double width, int max_columns) {
+  // Measured on a scratch canvas: text metrics are unhinted, the same at every scale.
+  Figure scratch(1, 1, 1);
+  for (int c = max_columns; c > 1; --c) {
+    if (legend_geometry(scratch, entries, width, c).fits) return c;
+  }
+  return 1;
+}
+
 double draw_legend(Figure& fig, const std::vector<LegendEntry>& entries, double x, double y,
                    double width, int columns) {
   const TextStyle ts = legend_style();
   const size_t rows = (entries.size() + columns - 1) / columns;
-  const double col_w = width / columns;
+  const LegendColumns geo = legend_geometry(fig, entries, width, columns);
   for (size_t i = 0; i < entries.size(); ++i) {
     const size_t col = i / rows, row = i % rows;
-    const double kx = x + col * col_w, ky = y + row * kLegendRow + kLegendRow / 2;
+    const double kx = x + geo.x[col], ky = y + row * kLegendRow + kLegendRow / 2;
     legend_key(fig, entries[i], kx, ky);
     fig.text(kx + kLegendKey + kLegendPad, ky, entries[i].label, ts);
   }

@@ -21,6 +21,9 @@ struct LegendEntry {
   Color color;
   Color fill{0, 0, 0, 0};
   bool dashed = false;
+  std::vector<double> dash{};  // a dash pattern [pt] (overrides `dashed`); lines only
+  // Lines only: drawn over a wider line of this colour, as plots draw lines on colour maps.
+  std::optional<Color> halo{};
 };
 
 class Axes {
@@ -37,10 +40,13 @@ class Axes {
   }
   // Categorical y axes (bar charts) label their rows themselves: no y ticks, labels or grid.
   void hide_y_ticks() { y_ticks_ = false; }
+  // x grows to the left (e.g. days before an event, the event on the right).
+  void set_reversed_x(bool reversed) { reversed_x_ = reversed; }
   // Widens one range so that a metre is as long on both axes (for geometry).
   void set_equal_aspect();
   double px(double x) const {
-    return area_.x + (tx(x) - tx(x0_)) / (tx(x1_) - tx(x0_)) * area_.w;
+    const double f = (tx(x) - tx(x0_)) / (tx(x1_) - tx(x0_));
+    return area_.x + (reversed_x_ ? 1 - f : f) * area_.w;
   }
   double py(double y) const {
     return area_.y + area_.h - (ty(y) - ty(y0_)) / (ty(y1_) - ty(y0_)) * area_.h;
@@ -52,6 +58,13 @@ class Axes {
   double scale_x() const { return area_.w / (x1_ - x0_); }  // [pt per data unit]
   const Rect& area() const { return area_; }
 
+  // The ticks draw_frame uses and their labels: as many as fit without their labels touching
+  // (measured in the tick style), at most about six.
+  std::vector<double> x_ticks(std::vector<std::string>* labels = nullptr) const;
+  std::vector<double> y_ticks(std::vector<std::string>* labels = nullptr) const;
+  // Width [pt] of the widest y tick label: what a left margin must hold besides the axis title.
+  double y_tick_label_width() const;
+
   // Grid, frame, ticks, tick labels and axis labels (labels carry units, e.g. "[m]").
   void draw_frame(const std::string& xlabel, const std::string& ylabel);
   void title(const std::string& markup);
@@ -60,6 +73,9 @@ class Axes {
   void unclip();
   void polyline(const std::vector<Eigen::Vector2d>& pts, const Color& stroke, double width_pt,
                 bool dashed = false, std::optional<Color> fill = std::nullopt, bool closed = false);
+  // An open line with a dash pattern [pt] (empty: solid).
+  void dashed_line(const std::vector<Eigen::Vector2d>& pts, const Color& stroke, double width_pt,
+                   const std::vector<double>& dash);
   void circle(const Eigen::Vector2d& c, double radius, const Color& stroke, double width_pt,
               std::optional<Color> fill = std::nullopt);
   void arrow(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Color& color,
@@ -77,6 +93,7 @@ class Axes {
   double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
   bool log_x_ = false, log_y_ = false;
   bool y_ticks_ = true;
+  bool reversed_x_ = false;
 };
 
 // A legend without a box, in `columns` columns from (x, y) [pt] across `width`; returns its
@@ -85,6 +102,8 @@ double draw_legend(Figure& fig, const std::vector<LegendEntry>& entries, double 
                    double width, int columns);
 // Height [pt] draw_legend would take.
 double legend_height(size_t entries, int columns);
+// The most columns, up to `max_columns`, in which the entries' labels fit across `width` [pt].
+int legend_columns(const std::vector<LegendEntry>& entries, double width, int max_columns = 2);
 
 // Text styles shared by every plot, so that figures look alike.
 TextStyle tick_style();

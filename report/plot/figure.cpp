@@ -2,6 +2,7 @@
 
 #include <pango/pangocairo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -83,6 +84,21 @@ double Figure::text(double x, double y, const std::string& markup, const TextSty
     case VAlign::baseline: dy = -baseline; break;
     case VAlign::bottom: dy = -h; break;
   }
+  {
+    // The box's corners, rotated about the anchor as Cairo will draw them (y down).
+    const double a = -st.angle_deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+    DrawnText t{markup, 1e300, 1e300, -1e300, -1e300};
+    for (const double cx : {dx, dx + w}) {
+      for (const double cy : {dy, dy + h}) {
+        const double X = x + c * cx - s * cy, Y = y + s * cx + c * cy;
+        t.x0 = std::min(t.x0, X);
+        t.x1 = std::max(t.x1, X);
+        t.y0 = std::min(t.y0, Y);
+        t.y1 = std::max(t.y1, Y);
+      }
+    }
+    texts_.push_back(std::move(t));
+  }
   cairo_save(cr_);
   cairo_translate(cr_, x, y);
   if (st.angle_deg != 0) cairo_rotate(cr_, -st.angle_deg * M_PI / 180.0);
@@ -136,6 +152,11 @@ render::RgbImage Figure::image() {
     }
   }
   return img;
+}
+
+bool overlaps(const DrawnText& a, const DrawnText& b, double slack) {
+  return std::min(a.x1, b.x1) - std::max(a.x0, b.x0) > slack &&
+         std::min(a.y1, b.y1) - std::max(a.y0, b.y0) > slack;
 }
 
 std::string Figure::png() { return render::encode_png(image()); }

@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <string>
+#include <vector>
 
 #include "render/image/rgb_image.h"
 
@@ -26,6 +27,12 @@ struct TextStyle {
   double angle_deg = 0;  // counter-clockwise rotation about the anchor
 };
 
+// Where a text landed: its markup and its bounding box on the figure (rotation included) [pt].
+struct DrawnText {
+  std::string markup;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // y down
+};
+
 class Figure {
  public:
   // A canvas of width x height points, rasterised at `scale` pixels a point (2 for print).
@@ -43,6 +50,10 @@ class Figure {
   // Size [pt] of a text without drawing it.
   void measure(const std::string& markup, const TextStyle& style, double& w, double& h);
 
+  // Every text drawn so far, in order: lets tests check that labels neither overlap nor leave
+  // the canvas, which a golden image can only show to someone looking.
+  const std::vector<DrawnText>& texts() const { return texts_; }
+
   void set_color(const Color& c) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a); }
   // Paints an RGB raster (a 3-D render) over the whole figure, scaled to its size.
   void paint_raster(const render::RgbImage& img);
@@ -53,6 +64,10 @@ class Figure {
   double width_, height_, scale_;
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
+  std::vector<DrawnText> texts_;
 };
+
+// Whether two drawn texts' boxes overlap by more than `slack` [pt] in both directions.
+bool overlaps(const DrawnText& a, const DrawnText& b, double slack = 0.0);
 
 }  // namespace apsis::report

@@ -16,13 +16,13 @@ namespace apsis::report {
 namespace {
 const Color kInk{0.13, 0.13, 0.16, 1};
 const Color kWhite{1, 1, 1, 1};
-const Color kSwatch{0.72, 0.73, 0.76, 1};
+const Color kHalo{0.05, 0.05, 0.08, 0.55};
 const Color kBox = {0.84, 0.15, 0.16, 1};  // #d62728: the realistic box, readable on viridis
 
 // A line drawn twice, dark and wide under light and narrow, so that it reads on the whole
 // colour map (dark purple to yellow).
 void haloed(Axes& ax, const std::vector<Eigen::Vector2d>& pts, const Color& c, double w,
-            bool dashed, Color halo = Color{0.05, 0.05, 0.08, 0.55}) {
+            bool dashed, Color halo = kHalo) {
   ax.polyline(pts, halo, w + 1.2, dashed);
   ax.polyline(pts, c, w, dashed);
 }
@@ -87,9 +87,21 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
   if (c_lo >= c_hi) c_lo = c_hi - 1;
 
   std::vector<LegendEntry> legend = {
-      // The contours are white on the map; grey swatches say so on white paper.
-      {LegendEntry::Kind::line, "Pc = " + format_number(d.red, 2) + " (red)", kSwatch},
-      {LegendEntry::Kind::line, "Pc = " + format_number(d.yellow, 2) + " (yellow)", kSwatch, {}, true},
+      // The contours are white lines on a dark halo; their swatches are drawn the same way.
+      {LegendEntry::Kind::line,
+       "Pc = " + format_number(d.red, 2) + " (red)",
+       kWhite,
+       {},
+       false,
+       {},
+       kHalo},
+      {LegendEntry::Kind::line,
+       "Pc = " + format_number(d.yellow, 2) + " (yellow)",
+       kWhite,
+       {},
+       true,
+       {},
+       kHalo},
       {LegendEntry::Kind::marker, "nominal (1, 1)", kInk, kWhite}};
   if (d.dilution_sum.size() > 0) {
     legend.push_back({LegendEntry::Kind::line, "D2 boundary (both diluted)", kInk});
@@ -177,6 +189,17 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
   return fig;
 }
 
+CurveStyle pc_curve_style(size_t i) {
+  // Okabe and Ito's colour-blind-safe hues (blue, reddish purple, bluish green, sky blue), none
+  // near the thresholds' red and orange; solid, dashed, dotted and dash-dot tell them apart in
+  // grey, where the hues' lightness is close.
+  static const CurveStyle kStyles[] = {{"#0072b2", {}},
+                                       {"#cc79a7", {5.0, 2.6}},
+                                       {"#009e73", {0.8, 2.6}},
+                                       {"#56b4e9", {6.0, 2.2, 0.8, 2.2}}};
+  return kStyles[i % 4];
+}
+
 std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width, double scale) {
   double k0 = std::numeric_limits<double>::infinity(), k1 = 0, p_hi = 0;
   for (const auto& c : d.curves) {
@@ -186,19 +209,50 @@ std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width
       if (c.pc[i] > 0) p_hi = std::max(p_hi, c.pc[i]);
     }
   }
+  if (!(k1 > k0)) {
+    k0 = 0.1;
+    k1 = 10;
+  }
   if (!(p_hi > 0)) p_hi = 1e-10;
-  // Four decades under the highest curve, the action threshold always inside.
-  const double y1 = std::pow(10.0, std::ceil(std::log10(std::max(p_hi, d.red)) + 0.05));
-  const double y0 = std::min(y1 * 1e-4, d.red / 10);
+  // Decades: from the one above the highest curve four down, where the curves' shapes are; a
+  // threshold within a decade of that range joins it (a fixed range left tiny-Pc plots empty).
+  double e1 = std::ceil(std::log10(p_hi) + 0.05), e0 = e1 - 4;
+  for (const double t : {d.red, d.yellow}) {
+    if (!(t > 0)) continue;
+    const double lt = std::log10(t);
+    if (lt > e1 - 1e-9 && lt <= e1 + 1) e1 = std::ceil(lt + 0.05);
+    if (lt < e0 + 1e-9 && lt >= e0 - 1) e0 = std::floor(lt - 0.05);
+  }
+  const double y0 = std::pow(10.0, e0), y1 = std::pow(10.0, e1);
+  auto where = [&](double t) -> std::string {
+    return t > y1 ? " (above the plot)" : t < y0 ? " (below the plot)" : "";
+  };
+  const Color yellow = hex("#e69f00");
+  std::vector<CurveStyle> styles;
+  for (size_t i = 0; i < d.curves.size(); ++i) {
+    const auto& c = d.curves[i];
+    styles.push_back(d.own_styles ? pc_curve_style(i)
+                                  : CurveStyle{c.color, c.dashed ? std::vector<double>{4.0, 2.5}
+                                                                 : std::vector<double>{}});
+  }
   std::vector<LegendEntry> legend;
-  for (const auto& c : d.curves) {
-    legend.push_back({LegendEntry::Kind::line, c.label, hex(c.color), {}, c.dashed});
+  for (size_t i = 0; i < d.curves.size(); ++i) {
+    LegendEntry e{LegendEntry::Kind::line, d.curves[i].label, hex(styles[i].color)};
+    e.dash = styles[i].dash;
+    legend.push_back(e);
   }
   legend.push_back({LegendEntry::Kind::marker, "maximum, K*", kInk, kWhite});
-  legend.push_back({LegendEntry::Kind::line, "red threshold " + format_number(d.red, 2), kBox, {}, false});
+  legend.push_back(
+      {LegendEntry::Kind::line, "red " + format_number(d.red, 2) + where(d.red), kBox});
+  legend.push_back({LegendEntry::Kind::line,
+                    "yellow " + format_number(d.yellow, 2) + where(d.yellow),
+                    yellow,
+                    {},
+                    true});
   const double left = 46, top = 16, right = 10, below = 30;
   const double aw = width - left - right, ah = 0.62 * aw;
-  const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
+  const int columns = legend_columns(legend, width - 12, 2);
+  const double height = top + ah + below + legend_height(legend.size(), columns) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
   ax.set_log(true, true);
@@ -206,22 +260,56 @@ std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width
   ax.draw_frame("K, sigma scale factor [\xE2\x88\x92]", "Pc [\xE2\x88\x92]");
   ax.title("Pc against covariance scaling");
   ax.clip();
-  ax.polyline({{k0, d.red}, {k1, d.red}}, kBox, 0.9, false);
-  if (d.yellow > y0) ax.polyline({{k0, d.yellow}, {k1, d.yellow}}, hex("#e69f00"), 0.9, true);
+  if (d.red >= y0 && d.red <= y1) ax.polyline({{k0, d.red}, {k1, d.red}}, kBox, 0.9, false);
+  if (d.yellow >= y0 && d.yellow <= y1) {
+    ax.polyline({{k0, d.yellow}, {k1, d.yellow}}, yellow, 0.9, true);
+  }
   ax.polyline({{1, y0}, {1, y1}}, Color{0.5, 0.5, 0.55, 1}, 0.6, true);
-  for (const auto& c : d.curves) {
+  for (size_t ci = 0; ci < d.curves.size(); ++ci) {
+    const auto& c = d.curves[ci];
     std::vector<Eigen::Vector2d> pts;
     for (size_t i = 0; i < c.k.size(); ++i) {
       // Below the axis floor the curve is held at it (log axes have no zero).
       pts.push_back({c.k[i], std::max(c.pc[i], y0 * 0.5)});
     }
-    ax.polyline(pts, hex(c.color), 1.3, c.dashed);
+    ax.dashed_line(pts, hex(styles[ci].color), 1.4, styles[ci].dash);
   }
-  for (const auto& c : d.curves) {
-    if (c.k_star && c.pc_max) ax.marker({*c.k_star, *c.pc_max}, 2.4, kWhite, hex(c.color));
+  for (size_t ci = 0; ci < d.curves.size(); ++ci) {
+    const auto& c = d.curves[ci];
+    if (c.k_star && c.pc_max && *c.k_star >= k0 && *c.k_star <= k1) {
+      ax.marker({*c.k_star, *c.pc_max}, 2.4, kWhite, hex(styles[ci].color));
+    }
   }
   ax.unclip();
-  draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
+  // A K* beyond the plotted K range: a note at the edge it lies beyond, in the curve's colour,
+  // at the height of the curve's end there (stacked when several share an edge).
+  {
+    const Rect& r = ax.area();
+    double next_y[2] = {-1e9, -1e9};
+    for (size_t ci = 0; ci < d.curves.size(); ++ci) {
+      const auto& c = d.curves[ci];
+      if (!c.k_star || (*c.k_star >= k0 && *c.k_star <= k1) || c.k.empty()) continue;
+      const bool low = *c.k_star < k0;
+      const double p_edge = low ? c.pc.front() : c.pc.back();
+      const double py = ax.py(std::clamp(p_edge > 0 ? p_edge : y0, y0, y1));
+      TextStyle ts = tick_style();
+      ts.color = hex(styles[ci].color);
+      ts.bold = true;
+      ts.valign = VAlign::middle;
+      ts.align = low ? Align::left : Align::right;
+      char k[32];
+      std::snprintf(k, sizeof k, "%.2g", *c.k_star);
+      const std::string note =
+          low ? "\xE2\x86\x90 K* = " + std::string(k) : "K* = " + std::string(k) + " \xE2\x86\x92";
+      // Beside the curve's end (below it when there is room), inside the frame.
+      double y = std::clamp(py + 8, r.y + 6, r.y + r.h - 6);
+      double& stack = next_y[low ? 0 : 1];
+      if (y < stack) y = stack;
+      stack = y + 10;
+      fig->text(low ? r.x + 3 : r.x + r.w - 3, y, note, ts);
+    }
+  }
+  draw_legend(*fig, legend, 8, top + ah + below, width - 12, columns);
   return fig;
 }
 
@@ -295,7 +383,8 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
   const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line, "nominal Pc", hex("#3b528b")},
-      {LegendEntry::Kind::line, "red " + format_number(d.red, 2) + ", yellow " + format_number(d.yellow, 2), kBox}};
+      {LegendEntry::Kind::line, "red " + format_number(d.red, 2), kBox},
+      {LegendEntry::Kind::line, "yellow " + format_number(d.yellow, 2), hex("#e69f00"), {}, true}};
   if (!d.pc_box_max.empty()) {
     legend.insert(legend.begin() + 1, {LegendEntry::Kind::line, "box maximum Pc", hex("#21918c"), {}, true});
   }
@@ -305,23 +394,25 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
   const double aw = width - left - right, ah = 0.42 * aw, ah2 = 0.30 * aw;
   const double height = top + ah + gap + ah2 + below + legend_height(legend.size(), 2) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
-  // Time runs left to right towards TCA: x = -days to TCA.
+  // Time runs left to right towards TCA: days before TCA, decreasing to the right, so the
+  // labels read as positive days rather than negative times.
   auto xs = [&](const std::vector<double>& y, double floor) {
     std::vector<Eigen::Vector2d> pts;
     for (size_t i = 0; i < y.size() && i < d.days_to_tca.size(); ++i) {
-      pts.push_back({-d.days_to_tca[i], std::max(y[i], floor)});
+      pts.push_back({d.days_to_tca[i], std::max(y[i], floor)});
     }
     return pts;
   };
   {
     Axes ax(*fig, Rect{left, top, aw, ah});
     ax.set_log(false, true);
-    ax.set_limits(-t1, -t0, y0, y1);
+    ax.set_reversed_x(true);
+    ax.set_limits(t0, t1, y0, y1);
     ax.draw_frame("", "Pc [\xE2\x88\x92]");
     ax.title("Event history");
     ax.clip();
-    ax.polyline({{-t1, d.red}, {-t0, d.red}}, kBox, 0.9, false);
-    ax.polyline({{-t1, d.yellow}, {-t0, d.yellow}}, hex("#e69f00"), 0.9, true);
+    ax.polyline({{t0, d.red}, {t1, d.red}}, kBox, 0.9, false);
+    ax.polyline({{t0, d.yellow}, {t1, d.yellow}}, hex("#e69f00"), 0.9, true);
     ax.polyline(xs(d.pc, y0 * 0.5), hex("#3b528b"), 1.3, false);
     for (const auto& p : xs(d.pc, y0 * 0.5)) ax.marker(p, 1.6, hex("#3b528b"), hex("#3b528b"));
     if (!d.pc_box_max.empty()) ax.polyline(xs(d.pc_box_max, y0 * 0.5), hex("#21918c"), 1.1, true);
@@ -340,9 +431,10 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
     }
     Axes ax(*fig, Rect{left, top + ah + gap, aw, ah2});
     ax.set_log(false, true);
-    ax.set_limits(-t1, -t0, std::pow(10.0, std::floor(std::log10(m_lo))),
+    ax.set_reversed_x(true);
+    ax.set_limits(t0, t1, std::pow(10.0, std::floor(std::log10(m_lo))),
                   std::pow(10.0, std::ceil(std::log10(m_hi) + 1e-9)));
-    ax.draw_frame("time to TCA [d] (TCA at 0)", "distance [m]");
+    ax.draw_frame("days before TCA [d]", "distance [m]");
     ax.clip();
     ax.polyline(xs(d.miss_m, 1e-3), hex("#440154"), 1.2, false);
     ax.polyline(xs(d.sigma_m, 1e-3), hex("#5ec962"), 1.2, true);

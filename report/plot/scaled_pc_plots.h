@@ -35,17 +35,31 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
 struct PcCurve {
   std::string label;     // Pango markup
   std::vector<double> k, pc;
-  std::optional<double> k_star, pc_max;  // marked
-  const char* color = "#21918c";
+  // The maximum, marked on the curve; a K* outside the curve's K range is noted at the edge it
+  // lies beyond ("K* = 0.05" and an arrow).
+  std::optional<double> k_star, pc_max;
+  const char* color = "#21918c";  // used when PcCurvesData::own_styles is false
   bool dashed = false;
 };
 
 struct PcCurvesData {
   std::vector<PcCurve> curves;
   double yellow = 1e-7, red = 1e-4;  // drawn as horizontal lines [-]
+  // The plot styles the curves by their order (Okabe-Ito blue solid, reddish purple dashed,
+  // bluish green dotted, ...): hues and dash patterns that stay apart in colour and in grey.
+  // False: each curve's own color and dashed.
+  bool own_styles = true;
 };
 
-// Pc against the scale factor, both axes logarithmic.
+// The style of the i-th curve when the plot chooses: a colour and a dash pattern [pt].
+struct CurveStyle {
+  const char* color;
+  std::vector<double> dash;  // empty: solid
+};
+CurveStyle pc_curve_style(size_t i);
+
+// Pc against the scale factor, both axes logarithmic; the Pc axis in decades, fitted to the
+// curves (from the highest down four decades) and widened to a threshold within a decade of it.
 std::unique_ptr<Figure> pc_scale_curves_plot(const PcCurvesData& d, double width_pt = 260,
                                              double scale = 4.0);
 
@@ -70,8 +84,8 @@ struct HistoryPlotData {
   double yellow = 1e-7, red = 1e-4;
 };
 
-// Two panels over time to TCA (TCA on the right): Pc with the thresholds; miss distance and
-// covariance size.
+// Two panels over days before TCA (positive, TCA on the right): Pc with the thresholds; miss
+// distance and covariance size.
 std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width_pt = 260,
                                      double scale = 4.0);
 

@@ -105,9 +105,24 @@ void collect_inline(cmark_node* node, InlineState st, const Color& color,
   }
 }
 
+// Whether a piece must stay on the line of the one before it: glued to it (no blank between,
+// "(" + "`code`" or "word" + ","), or after an opening bracket, which never ends a line.
+bool stays_with_previous(const std::vector<Piece>& line, const Piece& p) {
+  if (line.empty()) return false;
+  if (!p.space_before) return true;
+  const std::string& prev = line.back().text;
+  return !prev.empty() && (prev.back() == '(' || prev.back() == '[');
+}
+
 std::vector<Line> wrap(PdfDocument& doc, std::vector<Piece> pieces, double size, double width) {
   std::vector<Line> lines(1);
   const double space = doc.text_width(FontFace::sans, size, " ");
+  auto append = [&](Line& l, Piece p) {
+    const double gap = l.pieces.empty() || !p.space_before ? 0 : space;
+    l.xs.push_back(l.width + gap);
+    l.width += gap + p.width;
+    l.pieces.push_back(std::move(p));
+  };
   for (Piece& p : pieces) {
     if (p.hard_break) {
       lines.emplace_back();
@@ -117,16 +132,29 @@ std::vector<Line> wrap(PdfDocument& doc, std::vector<Piece> pieces, double size,
     Line& cur = lines.back();
     const double gap = cur.pieces.empty() || !p.space_before ? 0 : space;
     if (!cur.pieces.empty() && cur.width + gap + p.width > width) {
+      // Break at the last blank: pieces glued to this one move down with it, unless that would
+      // empty the line (one unbreakable run longer than the line).
+      size_t first = cur.pieces.size();
+      Piece probe = p;
+      while (first > 0) {
+        std::vector<Piece> before(cur.pieces.begin(), cur.pieces.begin() + first);
+        if (!stays_with_previous(before, probe)) break;
+        probe = cur.pieces[first - 1];
+        --first;
+      }
+      if (first == 0) first = cur.pieces.size();
+      std::vector<Piece> moved(std::make_move_iterator(cur.pieces.begin() + first),
+                               std::make_move_iterator(cur.pieces.end()));
+      cur.pieces.resize(first);
+      cur.xs.resize(first);
+      cur.width = first == 0 ? 0 : cur.xs.back() + cur.pieces.back().width;
       lines.emplace_back();
       Line& next = lines.back();
-      next.xs.push_back(0);
-      next.width = p.width;
-      next.pieces.push_back(std::move(p));
+      for (Piece& m : moved) append(next, std::move(m));
+      append(next, std::move(p));
       continue;
     }
-    cur.xs.push_back(cur.width + gap);
-    cur.width += gap + p.width;
-    cur.pieces.push_back(std::move(p));
+    append(cur, std::move(p));
   }
   if (lines.back().pieces.empty() && lines.size() > 1) lines.pop_back();
   return lines;
@@ -139,7 +167,8 @@ class Layout {
   Layout(PdfDocument& doc, const std::map<std::string, FigureImage>& figs, const LayoutStyle& st,
          const std::string& name)
       : doc_(doc), figs_(figs), st_(st), name_(name) {
-    st_.body_size *= st_.scale;
+    // Printed, smaller body text stops being readable: the floor wins over fitting a page.
+    st_.body_size = std::max(st_.body_size * st_.scale, std::min(st_.body_size, st_.min_body_size));
     new_page();
   }
 
@@ -251,7 +280,7 @@ bool Layout::image_row(cmark_node* para) {
   }
   if (images.empty()) return false;
   const double gap = 12;
-  const double row_width = content_width() * st_.scale;
+  const double row_width = content_width() * std::max(st_.scale, st_.min_figure_scale);
   const double w = (row_width - gap * (images.size() - 1)) / images.size();
   double h = 0;
   for (const auto& [name, caption] : images) {
@@ -530,21 +559,27 @@ void Layout::finish() {
     const double y = doc_.page_height() - st_.margin_bottom + 20;
     doc_.line(p, left(), y - 10, left() + content_width(), y - 10, st_.rule, 0.5);
     const std::string num = "page " + std::to_string(i + 1) + " of " + std::to_string(pages);
-    // The footer text gives way to the page number: cut (at a character) with an ellipsis.
-    std::string footer = st_.footer;
+    // The footer names the input file, which must stay whole: when it does not fit beside the
+    // page number it is set smaller (down to 6 pt), then wrapped at blanks onto a second line
+    // below the first (the bottom margin has the room).
     const double room = content_width() - doc_.text_width(FontFace::sans, 7.2, num) - 12;
-    if (doc_.text_width(FontFace::sans, 7.2, footer) > room) {
-      const std::string ellipsis = "\xE2\x80\xA6";
-      while (!footer.empty() && doc_.text_width(FontFace::sans, 7.2, footer + ellipsis) > room) {
-        // Drop one UTF-8 character (its continuation bytes first).
-        while (!footer.empty() && (static_cast<unsigned char>(footer.back()) & 0xC0) == 0x80) {
-          footer.pop_back();
-        }
-        if (!footer.empty()) footer.pop_back();
+    double size = 7.2;
+    while (size > 6.0 && doc_.text_width(FontFace::sans, size, st_.footer) > room) size -= 0.2;
+    std::vector<std::string> footer_lines = {st_.footer};
+    if (doc_.text_width(FontFace::sans, size, st_.footer) > room) {
+      std::vector<Piece> words;
+      bool pend = false;
+      add_words(words, st_.footer, FontFace::sans, st_.muted, pend);
+      footer_lines.clear();
+      for (const Line& l : wrap(doc_, words, size, room)) {
+        std::string text;
+        for (const Piece& w : l.pieces) text += (text.empty() ? "" : " ") + w.text;
+        footer_lines.push_back(text);
       }
-      footer += ellipsis;
     }
-    doc_.text(p, left(), y, FontFace::sans, 7.2, footer, st_.muted);
+    for (size_t k = 0; k < footer_lines.size(); ++k) {
+      doc_.text(p, left(), y + k * size * 1.2, FontFace::sans, size, footer_lines[k], st_.muted);
+    }
     doc_.text(p, left() + content_width() - doc_.text_width(FontFace::sans, 7.2, num), y,
               FontFace::sans, 7.2, num, st_.muted);
   }

@@ -27,7 +27,12 @@ struct LayoutStyle {
   Color accent{0.16, 0.25, 0.42, 1};
   Color rule{0.80, 0.82, 0.86, 1};
   std::string footer;  // left footer text; the page number goes right
-  double scale = 1.0;  // multiplies text sizes and the width of figure rows (to fit a page)
+  // Multiplies text sizes and the width of figure rows (to fit a page), within floors: body
+  // text never below min_body_size, figure rows never below min_figure_scale of the full
+  // width (the figures' own text is drawn for about full width: 7.6 pt ticks in 250 pt).
+  double scale = 1.0;
+  double min_body_size = 9.0;      // [pt]
+  double min_figure_scale = 0.93;  // [-]
 };
 
 // Lays `markdown` out into `doc` (adding pages as needed). Unknown figure names are an

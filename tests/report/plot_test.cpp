@@ -37,6 +37,35 @@ TEST(Ticks, NumberFormats) {
   EXPECT_EQ(format_number(NAN), "n/a");
 }
 
+// No two texts of a figure overlap, and every text lies on the canvas (nothing cut).
+void expect_texts_readable(const Figure& fig) {
+  const auto& t = fig.texts();
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_GE(t[i].x0, 0) << t[i].markup;
+    EXPECT_GE(t[i].y0, 0) << t[i].markup;
+    EXPECT_LE(t[i].x1, fig.width()) << t[i].markup;
+    EXPECT_LE(t[i].y1, fig.height()) << t[i].markup;
+    for (size_t j = i + 1; j < t.size(); ++j) {
+      EXPECT_FALSE(overlaps(t[i], t[j], 0.5))
+          << "'" << t[i].markup << "' and '" << t[j].markup << "'";
+    }
+  }
+}
+
+EncounterPlaneData plane_of(const std::string& cdm) {
+  const auto c =
+      compute::conjunction_from_cdm(compute::read_cdm_file((test::source_dir() / cdm).string()));
+  const auto e = compute::make_encounter(c);
+  return EncounterPlaneData{e.plane.miss, e.cov_plane_used, c.hbr_m};
+}
+
+bool has_text(const Figure& fig, const std::string& part) {
+  for (const auto& t : fig.texts()) {
+    if (t.markup.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
 TEST(EncounterPlanePlot, DefaultEventGolden) {
   const auto c = compute::conjunction_from_cdm(
       compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
@@ -48,6 +77,60 @@ TEST(EncounterPlanePlot, DefaultEventGolden) {
   // Drawing twice gives the same pixels.
   EXPECT_EQ(encounter_plane_plot(d, 250, 2.0)->image().pixels, img.pixels);
   test::expect_golden(img, "plot", "encounter_plane_default", plot_tolerance());
+  expect_texts_readable(*fig);
+}
+
+TEST(EncounterPlanePlot, LocatorRingIsSaidNotToScale) {
+  // The default event's 20 m disk is under 2 pt on its 2.6 km wide axes: a 4 pt ring marks it,
+  // and the legend must not present the ring as the disk's size. Its 153 m miss is visible: no
+  // inset.
+  EncounterPlaneLayout l;
+  auto fig = encounter_plane_plot(plane_of("data/events/default.cdm"), 250, 1.0, &l);
+  EXPECT_FALSE(l.disk_to_scale);
+  EXPECT_FALSE(l.inset);
+  EXPECT_TRUE(has_text(*fig, "R = 20.0 m (ring not to scale)"));
+}
+
+TEST(EncounterPlanePlot, ElongatedCovarianceGetsAnInset) {
+  // CASI leo000000 and meo000003: covariances hundreds of km long against a miss of a few km at
+  // most: on the main axes disk, miss and both objects fall within a few points of each other.
+  for (const char* cdm :
+       {"data/events/casi/leo/leo000000.cdm", "data/events/casi/meo/meo000003.cdm"}) {
+    SCOPED_TRACE(cdm);
+    const EncounterPlaneData d = plane_of(cdm);
+    EncounterPlaneLayout l;
+    auto fig = encounter_plane_plot(d, 250, 1.0, &l);
+    EXPECT_TRUE(l.km);
+    ASSERT_TRUE(l.inset);
+    // The inset lies inside the main axes and shows the pair at least 15 pt across.
+    EXPECT_GE(l.inset_x, l.axes_x);
+    EXPECT_GE(l.inset_y, l.axes_y);
+    EXPECT_LE(l.inset_x + l.inset_w, l.axes_x + l.axes_w);
+    EXPECT_LE(l.inset_y + l.inset_w, l.axes_y + l.axes_h);
+    const double inset_scale = l.inset_disk_radius_pt / (d.hbr_m * 1e-3);  // [pt per km]
+    EXPECT_GE(std::max(d.miss.norm() * 1e-3 * inset_scale, 2 * l.inset_disk_radius_pt), 15.0);
+    EXPECT_GT(l.inset_scale_bar_m, 0);
+    expect_texts_readable(*fig);
+  }
+}
+
+TEST(EncounterPlanePlot, ElongatedGolden) {
+  auto fig = encounter_plane_plot(plane_of("data/events/casi/leo/leo000000.cdm"), 250, 2.0);
+  test::expect_golden(fig->image(), "plot", "encounter_plane_leo000000", plot_tolerance());
+}
+
+TEST(EncounterPlanePlot, TickLabelsNeverRunTogether) {
+  // meo000001 printed "-15000-10000" when ticks were chosen by count alone: now kilometres, and
+  // as many ticks as the labels' measured widths allow; the rotated y title stays on the canvas.
+  for (const char* cdm :
+       {"data/events/casi/meo/meo000001.cdm", "data/events/casi/leo/leo000001.cdm",
+        "data/events/casi/meo/meo000000.cdm", "data/events/default.cdm"}) {
+    SCOPED_TRACE(cdm);
+    for (const double width : {250.0, 220.0}) {
+      auto fig = encounter_plane_plot(plane_of(cdm), width, 1.0);
+      expect_texts_readable(*fig);
+    }
+  }
 }
 
 }  // namespace

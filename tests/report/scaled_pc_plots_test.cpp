@@ -1,6 +1,8 @@
 // Tests of the scaled-Pc figures: marching squares against a closed form, log ticks, and the
 // Kp-Ks map, Pc-vs-K curves, KS plot and history (goldens), drawn from compute's own results
 // for the spec's case A and for the bundled CASI series.
+#include "report/plot/scaled_pc_plots.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,6 +115,114 @@ TEST(ScaledPcPlots, KsAndHistoryOfTheBundledSeriesGolden) {
   EXPECT_EQ(events[0].entries.size(), 19u);
   auto h = history_figure(events[0], 1e-7, 1e-4, 260, 2.0);
   test::expect_golden(h->image(), "plot", "history_series_leo", plot_tolerance());
+}
+
+// No two texts of a figure overlap, and every text lies on the canvas.
+void expect_texts_readable(const Figure& fig) {
+  const auto& t = fig.texts();
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_GE(t[i].x0, 0) << t[i].markup;
+    EXPECT_LE(t[i].x1, fig.width()) << t[i].markup;
+    EXPECT_LE(t[i].y1, fig.height()) << t[i].markup;
+    for (size_t j = i + 1; j < t.size(); ++j) {
+      EXPECT_FALSE(overlaps(t[i], t[j], 0.5))
+          << "'" << t[i].markup << "' and '" << t[j].markup << "'";
+    }
+  }
+}
+
+bool has_text(const Figure& fig, const std::string& part) {
+  for (const auto& t : fig.texts()) {
+    if (t.markup.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(ScaledPcPlots, CurveStylesStayApart) {
+  // Three curves: pairwise different dash patterns (they differ in grey) and hues at least
+  // 0.3 apart in RGB (they differ in colour); none is the thresholds' red or orange.
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = i + 1; j < 3; ++j) {
+      const auto a = pc_curve_style(i), b = pc_curve_style(j);
+      EXPECT_NE(a.dash, b.dash);
+      const Color ca = hex(a.color), cb = hex(b.color);
+      EXPECT_GT(std::hypot(ca.r - cb.r, ca.g - cb.g, ca.b - cb.b), 0.3)
+          << a.color << " " << b.color;
+    }
+    EXPECT_STRNE(pc_curve_style(i).color, "#d62728");
+    EXPECT_STRNE(pc_curve_style(i).color, "#e69f00");
+  }
+}
+
+PcCurvesData synthetic_curves(double peak) {
+  // Pc(K) = peak * K^2 exp(1 - K^2) / ... : a bump with its maximum `peak` at K = 1.
+  PcCurvesData d;
+  for (int c = 0; c < 3; ++c) {
+    PcCurve pc;
+    pc.label = "curve " + std::to_string(c);
+    for (int i = 0; i <= 80; ++i) {
+      const double k = std::pow(10.0, -1.0 + 2.0 * i / 80), q = k * (1 + 0.3 * c);
+      pc.k.push_back(k);
+      pc.pc.push_back(peak * q * q * std::exp(1 - q * q));
+    }
+    d.curves.push_back(pc);
+  }
+  return d;
+}
+
+TEST(ScaledPcPlots, CurvesFitTinyPc) {
+  // Pc near 1e-12: the Pc axis follows the curves (decades 10^-15 to 10^-11), and the legend
+  // says the thresholds lie above it.
+  auto fig = pc_scale_curves_plot(synthetic_curves(1e-12), 260, 1.0);
+  EXPECT_TRUE(has_text(*fig, "10\xE2\x81\xBB\xC2\xB9\xC2\xB9"));  // 10^-11
+  for (const auto& t : fig->texts())
+    EXPECT_NE(t.markup, "10\xE2\x81\xBB\xE2\x81\xB4");  // no 10^-4 tick
+  EXPECT_TRUE(has_text(*fig, "(above the plot)"));
+  expect_texts_readable(*fig);
+}
+
+TEST(ScaledPcPlots, KStarBeyondTheRangeIsNoted) {
+  PcCurvesData d = synthetic_curves(1e-5);
+  d.curves[0].k_star = 0.05;
+  d.curves[0].pc_max = 1e-5;
+  d.curves[2].k_star = 20;
+  d.curves[2].pc_max = 1e-5;
+  auto fig = pc_scale_curves_plot(d, 260, 1.0);
+  EXPECT_TRUE(has_text(*fig, "\xE2\x86\x90 K* = 0.05"));
+  EXPECT_TRUE(has_text(*fig, "K* = 20 \xE2\x86\x92"));
+  expect_texts_readable(*fig);
+}
+
+TEST(ScaledPcPlots, TextsOfTheCaseAFiguresAreReadable) {
+  const auto m = case_a_map();
+  expect_texts_readable(*kp_ks_map_figure(m, 1e-7, 1e-4, 260, 1.0));
+  expect_texts_readable(*pc_curves_figure(m, 1e-7, 1e-4, 260, 1.0));
+  expect_texts_readable(*pc_curves_figure(m, 1e-7, 1e-4, 250, 1.0));
+}
+
+TEST(ScaledPcPlots, HistoryReadsInDaysBeforeTca) {
+  // Positive days, TCA (0) on the right; red and yellow have a swatch each.
+  HistoryPlotData d;
+  for (int i = 0; i < 8; ++i) {
+    d.days_to_tca.push_back(7 - i);
+    d.pc.push_back(1e-6 * (1 + i));
+    d.miss_m.push_back(1000 - 100 * i);
+    d.sigma_m.push_back(500 - 40 * i);
+  }
+  auto fig = history_plot(d, 250, 1.0);
+  EXPECT_TRUE(has_text(*fig, "days before TCA"));
+  EXPECT_TRUE(has_text(*fig, "red 1.0"));
+  EXPECT_TRUE(has_text(*fig, "yellow 1.0"));
+  double x_of_0 = -1, x_of_6 = -1;
+  for (const auto& t : fig->texts()) {
+    if (t.y0 > fig->height() * 0.5) {  // lower panel's tick labels and below: no minus
+      EXPECT_EQ(t.markup.find("\xE2\x88\x92"), std::string::npos) << t.markup;
+    }
+    if (t.markup == "0") x_of_0 = t.x0;
+    if (t.markup == "6") x_of_6 = t.x0;
+  }
+  EXPECT_GT(x_of_0, x_of_6);  // TCA on the right
+  expect_texts_readable(*fig);
 }
 
 }  // namespace

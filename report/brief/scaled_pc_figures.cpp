@@ -58,18 +58,14 @@ std::unique_ptr<Figure> pc_curves_figure(const nlohmann::json& c, const nlohmann
   both.label = "both scaled (K = Kp = Ks)";
   pri.label = "primary only (Ks = 1)";
   sec.label = "secondary only (Kp = 1)";
-  pri.color = "#440154";
-  pri.dashed = true;
-  sec.color = "#5ec962";
   both.k = pri.k = sec.k = numbers(c.at("k"));
   both.pc = numbers(c.at("pc_combined"));
   pri.pc = numbers(c.at("pc_primary"));
   sec.pc = numbers(c.at("pc_secondary"));
-  const double k_lo = both.k.empty() ? 0.1 : both.k.front();
-  const double k_hi = both.k.empty() ? 10 : both.k.back();
+  // Every maximum is passed on: one outside the plotted K range is noted at the edge.
   auto mark = [&](PcCurve& curve, const nlohmann::json& x) {
     const double k = number_at(x, "k_star"), p = number_at(x, "pc_max");
-    if (k >= k_lo && k <= k_hi && p > 0) {
+    if (k > 0 && p > 0) {
       curve.k_star = k;
       curve.pc_max = p;
     }

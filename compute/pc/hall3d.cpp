@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,35 @@ const SphereQuadrature& gauss_product_rule() {
   return rule;
 }
 
+// A rule laid out for the collision-rate sum: per node the weight, the unit vector and its six
+// quadratic monomials, so that every quadratic form u'Mu of a time step is six multiply-adds a
+// node on contiguous arrays (no 3x3 product a node).
+struct SphereTable {
+  std::vector<double> w, x, y, z, xx, yy, zz, xy, xz, yz;
+};
+SphereTable make_table(const SphereQuadrature& q) {
+  SphereTable t;
+  for (size_t k = 0; k < q.nodes.size(); ++k) {
+    const Vector3d& u = q.nodes[k];
+    t.w.push_back(q.weights[k]);
+    t.x.push_back(u.x());
+    t.y.push_back(u.y());
+    t.z.push_back(u.z());
+    t.xx.push_back(u.x() * u.x());
+    t.yy.push_back(u.y() * u.y());
+    t.zz.push_back(u.z() * u.z());
+    t.xy.push_back(2 * u.x() * u.y());
+    t.xz.push_back(2 * u.x() * u.z());
+    t.yz.push_back(2 * u.y() * u.z());
+  }
+  return t;
+}
+const SphereTable& sphere_table(Hall3dSphere sphere) {
+  static const SphereTable lebedev = make_table(lebedev_5810());
+  static const SphereTable product = make_table(gauss_product_rule());
+  return sphere == Hall3dSphere::kGaussProduct ? product : lebedev;
+}
+
 // ---- Gaussian pieces ---------------------------------------------------------------------
 
 struct ClippedInverse {
@@ -125,6 +156,11 @@ double inward_speed(double nu0, double sig) {
   constexpr double kInvSqrt2Pi = 0.39894228040143267794;
   constexpr double kInvSqrt2 = 0.70710678118654752440;
   const double x = nu0 * kInvSqrt2 / sig;
+  // Beyond |x| = 27 exp(-x^2) and erfc(|x|) are below 1e-316: the speed is -nu0 (inward) or 0
+  // (outward) to the last bit. Most nodes of a fast encounter are there, and the underflowing
+  // exp and erfc calls (libm's slow path) were a third of hall3d's time.
+  if (x < -27) return -nu0;
+  if (x > 27) return 0;
   const double v = sig * kInvSqrt2Pi * std::exp(-x * x) - 0.5 * nu0 * std::erfc(x);
   return v > 0 ? v : 0;  // rounding in the far tail
 }
@@ -143,19 +179,51 @@ struct Ncdot {
   int iterations = 0;
 };
 
+// Ncdot by time [s from TCA], kept so that a second grid over the same event (the whole segment
+// after CARA's window) pays only for its new times.
+using NcdotMemo = std::map<double, Ncdot>;
+
 class Hall3dModel {
  public:
+  // memo: shared evaluations of this same model (same states, covariances, HBR and options), or
+  // null for a private one.
   Hall3dModel(const ObjectModel& o1, const ObjectModel& o2, double hbr, double fclip, double mu,
-              Hall3dSphere sphere)
-      : o1_(o1), o2_(o2), hbr_(hbr), clip_(std::pow(fclip * hbr, 2)), mu_(mu), sphere_(sphere) {}
+              Hall3dSphere sphere, NcdotMemo* memo = nullptr)
+      : o1_(o1),
+        o2_(o2),
+        hbr_(hbr),
+        clip_(std::pow(fclip * hbr, 2)),
+        mu_(mu),
+        sphere_(sphere),
+        memo_(memo ? memo : &own_) {}
+  Hall3dModel(const Hall3dModel&) = delete;
+  Hall3dModel& operator=(const Hall3dModel&) = delete;
 
   // Ncdot at t [s from TCA]; with_rate = false stops after the peak-overlap point (md2 only).
   Ncdot at(double t, bool with_rate = true) const;
+  // at(t) through the memo; counts the evaluations it had to make.
+  const Ncdot& rate(double t) const {
+    const auto it = memo_->find(t);
+    if (it != memo_->end()) return it->second;
+    ++evaluations_;
+    return memo_->emplace(t, at(t)).first->second;
+  }
+  // The peak-overlap point's md2 only (a full evaluation when one is at hand).
+  Ncdot md2_at(double t) const {
+    const auto it = memo_->find(t);
+    if (it != memo_->end()) return it->second;
+    ++evaluations_;
+    return at(t, false);
+  }
+  int evaluations() const { return evaluations_; }
 
  private:
   ObjectModel o1_, o2_;
   double hbr_, clip_, mu_;
   Hall3dSphere sphere_;
+  NcdotMemo own_;
+  NcdotMemo* memo_;
+  mutable int evaluations_ = 0;
 };
 
 // Linearisation of one object at time t about an expansion centre (es0: epoch elements whose
@@ -263,32 +331,52 @@ Ncdot Hall3dModel::at(double t, bool with_rate) const {
   const Matrix3d r1 = rot * q1 * rot.transpose();
   const Matrix3d r2 = rot * q2 * rot.transpose();
 
-  const SphereQuadrature& rule =
-      sphere_ == Hall3dSphere::kGaussProduct ? gauss_product_rule() : lebedev_5810();
-  const size_t n = rule.nodes.size();
+  // On the sphere point h u (dr = h u - m) the exponent -dr'A dr / 2 is, without its constant
+  // -m'Am / 2 (added back below), -h^2 u'Au / 2 + h u'(Am); the inward-speed mean
+  // u'(mv + R1 dr) is u'(mv - R1 m) + h u'R1 u (only R1's symmetric part enters a quadratic
+  // form) and its variance u'R2 u. So each node needs six monomials and three coordinates.
+  const SphereTable& rule = sphere_table(sphere_);
+  const size_t n = rule.w.size();
+  const Vector3d am = ai * m, lin = mv - r1 * m;
+  const Matrix3d s1 = 0.5 * (r1 + r1.transpose()), s2 = 0.5 * (r2 + r2.transpose());
+  const double qa[6] = {-0.5 * hbr2 * ai(0, 0), -0.5 * hbr2 * ai(1, 1), -0.5 * hbr2 * ai(2, 2),
+                        -0.5 * hbr2 * ai(0, 1), -0.5 * hbr2 * ai(0, 2), -0.5 * hbr2 * ai(1, 2)};
+  const double la[3] = {hbr_ * am(0), hbr_ * am(1), hbr_ * am(2)};
   thread_local std::vector<double> expo;
   expo.resize(n);
   double top = -kInf;
-  for (size_t k = 0; k < n; ++k) {
-    const Vector3d dr = hbr_ * rule.nodes[k] - m;
-    expo[k] = -0.5 * dr.dot(ai * dr);
-    top = std::max(top, expo[k]);
+  {
+    const double *x = rule.x.data(), *y = rule.y.data(), *z = rule.z.data();
+    const double *xx = rule.xx.data(), *yy = rule.yy.data(), *zz = rule.zz.data();
+    const double *xy = rule.xy.data(), *xz = rule.xz.data(), *yz = rule.yz.data();
+    double* ex = expo.data();
+    for (size_t k = 0; k < n; ++k) {
+      ex[k] = qa[0] * xx[k] + qa[1] * yy[k] + qa[2] * zz[k] + qa[3] * xy[k] + qa[4] * xz[k] +
+              qa[5] * yz[k] + la[0] * x[k] + la[1] * y[k] + la[2] * z[k];
+    }
+    for (size_t k = 0; k < n; ++k) top = std::max(top, ex[k]);
   }
   double sum = 0;
   for (size_t k = 0; k < n; ++k) {
     const double e = expo[k] - top;
-    if (e < -745) continue;
-    const Vector3d& u = rule.nodes[k];
-    const Vector3d dr = hbr_ * u - m;
-    const double nu0 = u.dot(mv + r1 * dr);
-    const double sig2 = u.dot(r2 * u);
+    // exp(-50) = 2e-22: below the last bit of the sum even if all 5810 nodes were there.
+    if (e < -50) continue;
+    const double ux = rule.x[k], uy = rule.y[k], uz = rule.z[k];
+    const double nu0 =
+        ux * lin(0) + uy * lin(1) + uz * lin(2) +
+        hbr_ * (s1(0, 0) * rule.xx[k] + s1(1, 1) * rule.yy[k] + s1(2, 2) * rule.zz[k] +
+                s1(0, 1) * rule.xy[k] + s1(0, 2) * rule.xz[k] + s1(1, 2) * rule.yz[k]);
+    const double sig2 = s2(0, 0) * rule.xx[k] + s2(1, 1) * rule.yy[k] + s2(2, 2) * rule.zz[k] +
+                        s2(0, 1) * rule.xy[k] + s2(0, 2) * rule.xz[k] + s2(1, 2) * rule.yz[k];
     // A conditional velocity variance <= 0 (a non-positive-definite covariance, or rounding):
     // the zero-dispersion limit without the position regression, as CARA. The choice matters:
     // on Alfano's case 6 about 0.5 % of the nodes fall here, and other treatments of them move
     // Nc at the 1e-4 level.
-    const double nu = sig2 > 0 ? inward_speed(nu0, std::sqrt(sig2)) : std::max(0.0, -u.dot(mv));
-    sum += rule.weights[k] * nu * std::exp(e);
+    const double nu = sig2 > 0 ? inward_speed(nu0, std::sqrt(sig2))
+                               : std::max(0.0, -(ux * mv(0) + uy * mv(1) + uz * mv(2)));
+    if (nu > 0) sum += rule.w[k] * nu * std::exp(e);
   }
+  top -= 0.5 * m.dot(am);
   const double logv = std::log(hbr2) + log_norm + top;
   out.value = sum > 0 ? sum * std::exp(logv) : 0;
   if (out.value <= kNcdotTiny) out.value = 0;
@@ -322,19 +410,16 @@ class Ephemeris {
       const auto it = std::lower_bound(samples_.begin(), samples_.end(), t,
                                        [](const Sample& a, double b) { return a.t < b; });
       if (it != samples_.end() && it->t == t) continue;
-      samples_.insert(it, Sample{t, model_.at(t)});
-      ++evaluations_;
+      samples_.insert(it, Sample{t, model_.rate(t)});
       any = true;
     }
     return any;
   }
   const std::vector<Sample>& samples() const { return samples_; }
-  int evaluations() const { return evaluations_; }
 
  private:
   const Hall3dModel& model_;
   std::vector<Sample> samples_;
-  int evaluations_ = 0;
 };
 
 // ---- the time grid -------------------------------------------------------------------------
@@ -362,10 +447,21 @@ struct Refined {
 // sum, not an exact integral, is what CARA reports, and its non-uniform steps leave a bias of
 // up to ~9e-4 on a well-resolved Gaussian peak (the trapezoid's h^2 errors cancel only on a
 // uniform grid), which is why the grid is rebuilt here instead of integrating adaptively.
-Refined refine_grid(const Hall3dModel& model, double w0, double w1, const RefineSettings& rs) {
+//
+// seed: times added to the first grid (those inside [w0, w1]), so that a wide window starts with
+// the points of a narrower one inside it.
+Refined refine_grid(const Hall3dModel& model, double w0, double w1, const RefineSettings& rs,
+                    const std::vector<double>& seed = {}) {
+  const int evaluations0 = model.evaluations();
   Ephemeris eph(model);
   int neph = std::max(rs.neph, 3);
   eph.reset(w0, w1, neph);
+  {
+    std::vector<double> inside;
+    for (const double t : seed)
+      if (t >= w0 && t <= w1) inside.push_back(t);
+    eph.add(inside);
+  }
   constexpr int kMaxRounds = 250;
   const double ta = rs.ta, tb = rs.tb;
   int rounds = 0;
@@ -438,7 +534,32 @@ Refined refine_grid(const Hall3dModel& model, double w0, double w1, const Refine
       const size_t ib = lo_down ? im - 1 : im + 1, ia = lo_down ? im + 1 : im - 1;
       const double gap_b = std::fabs(e[im].t - e[ib].t), gap_a = std::fabs(e[im].t - e[ia].t);
       const double dmd2 = std::fabs(e[ib].s.md2 - e[im].s.md2);
-      if (gap_a > 3 * gap_b) {
+      // The vertex of the parabola through the three points: on a grid much coarser than the
+      // encounter (a whole HEO segment, thousands of seconds in 101 points, against a rate peak
+      // a fraction of a second wide) the two points either side of the smallest MD2 can be
+      // nearly equal and both far above the true minimum, which their flatness alone took for
+      // resolved: Nc came out exactly 0 where the Coppola window inside it found 1e-3.
+      const double t0 = e[im - 1].t, t1 = e[im].t, t2 = e[im + 1].t;
+      const double y0 = e[im - 1].s.md2, y1 = e[im].s.md2, y2 = e[im + 1].s.md2;
+      double t_v = kNaN, m_v = kNaN;
+      if (std::isfinite(y0) && std::isfinite(y1) && std::isfinite(y2)) {
+        const double d01 = (y1 - y0) / (t1 - t0), d12 = (y2 - y1) / (t2 - t1);
+        const double c = (d12 - d01) / (t2 - t0);  // half the second derivative [1/s^2]
+        if (c > 0) {
+          const double slope = d01 + c * (t1 - t0);  // at t1 [1/s]
+          t_v = t1 - slope / (2 * c);
+          m_v = y1 - slope * slope / (4 * c);
+        }
+      }
+      const double y_lo = std::min({y0, y1, y2});
+      const bool vertex_below =
+          t_v > t0 && t_v < t2 && t_v != t1 && y_lo - m_v > 1e-2 * std::max(1.0, m_v);
+      if (vertex_below) {
+        // Both the vertex (fast on the near-quadratic MD2 of an encounter) and the bisection
+        // towards the lower side (sure progress where MD2 is far from quadratic).
+        add.push_back(t_v);
+        add.push_back(mid(im, ib));
+      } else if (gap_a > 3 * gap_b) {
         add.push_back(mid(im, ia));
       } else if ((dmd2 < 1e-2 || dmd2 < 1e-2 * md2min) && gap_b < 0.1 * (last - first)) {
         done = true;
@@ -521,7 +642,7 @@ Refined refine_grid(const Hall3dModel& model, double w0, double w1, const Refine
     }
   }
   out.samples = eph.samples();
-  out.evaluations = eph.evaluations();
+  out.evaluations = model.evaluations() - evaluations0;
   return out;
 }
 
@@ -663,11 +784,12 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
   return buf;
 }
 
-}  // namespace
-
-Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matrix6d& c1_in,
-                       const Vector3d& r2_in, const Vector3d& v2_in, const Matrix6d& c2_in,
-                       double hbr, const Hall3dOptions& opt) {
+// nc_hall3d with evaluations shared through memo (null: private), seed times added to the
+// first grid, and the final grid's times returned in grid_out (when not null).
+Hall3dResult run_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matrix6d& c1_in,
+                        const Vector3d& r2_in, const Vector3d& v2_in, const Matrix6d& c2_in,
+                        double hbr, const Hall3dOptions& opt, NcdotMemo* memo,
+                        const std::vector<double>& seed, std::vector<double>* grid_out) {
   Hall3dResult res;
   res.pc.method = "hall3d";
   if (std::isinf(hbr) && hbr > 0) {
@@ -765,10 +887,22 @@ Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matri
   rs.coppola_start = !opt.tmin_initial || !opt.tmax_initial;
   rs.coppola = res.coppola;
 
+  // A first grid too coarse for the linear encounter (a window given as the whole segment, its
+  // points far apart against the Coppola duration) also gets a uniform grid over the Coppola
+  // window, so that a wider window never starts blind to the peak a narrower one inside it
+  // finds. (Where the uniform grid resolves the Coppola window, as on CARA's Alfano cases, it
+  // is left as CARA builds it.)
+  std::vector<double> first = seed;
+  if (!rs.coppola_start && std::isfinite(res.coppola.tau0) && std::isfinite(res.coppola.tau1) &&
+      (w1 - w0) / (rs.neph - 1) > 0.1 * res.coppola.duration) {
+    const double k0 = std::max(res.coppola.tau0, w0), k1 = std::min(res.coppola.tau1, w1);
+    for (int i = 0; k1 > k0 && i < rs.neph; ++i)
+      first.push_back(k0 + (k1 - k0) * i / (rs.neph - 1));
+  }
+
   int evaluations = 0;
-  Hall3dModel model(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere);
-  Refined grid = refine_grid(model, w0, w1, rs);
-  evaluations += grid.evaluations;
+  auto model = std::make_unique<Hall3dModel>(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere, memo);
+  Refined grid = refine_grid(*model, w0, w1, rs, first);
   Summary sum = summarise(grid.samples, rs.cut);
 
   if (!sum.any_converged) {
@@ -780,9 +914,10 @@ Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matri
     if (p1 && p2 && (p1->q != o1->q || p2->q != o2->q)) {
       o1 = p1;
       o2 = p2;
-      model = Hall3dModel(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere);
-      grid = refine_grid(model, w0, w1, rs);
-      evaluations += grid.evaluations;
+      // A different model: its evaluations are not the memo's.
+      evaluations = model->evaluations();
+      model = std::make_unique<Hall3dModel>(*o1, *o2, hbr, opt.fclip, opt.mu, opt.sphere);
+      grid = refine_grid(*model, w0, w1, rs, first);
       sum = summarise(grid.samples, rs.cut);
       res.pc.covariance_repaired = true;
       res.pc.warnings.push_back(
@@ -798,8 +933,7 @@ Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matri
     double best = kInf, t_best = 0;
     for (int i = 0; i < kSegmentScan; ++i) {
       const double t = ta + (tb - ta) * i / (kSegmentScan - 1);
-      const Ncdot s = model.at(t, false);
-      ++evaluations;
+      const Ncdot s = model->md2_at(t);
       if (s.converged && s.md2 < best) {
         best = s.md2;
         t_best = t;
@@ -815,14 +949,21 @@ Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matri
       RefineSettings full = rs;
       full.coppola_start = false;
       full.step = std::max({0.5 * (tb - ta), std::fabs(ta) / 83, std::fabs(tb) / 83});
-      grid = refine_grid(model, ta, tb, full);
-      evaluations += grid.evaluations;
+      // Starting from the window's points, so the segment keeps the peak the window found.
+      std::vector<double> window;
+      for (const Sample& x : grid.samples) window.push_back(x.t);
+      grid = refine_grid(*model, ta, tb, full, window);
       sum = summarise(grid.samples, rs.cut);
       res.whole_segment = true;
     }
   }
 
+  evaluations += model->evaluations();
   const std::vector<Sample>& e = grid.samples;
+  if (grid_out) {
+    grid_out->clear();
+    for (const Sample& x : e) grid_out->push_back(x.t);
+  }
   res.tmin = e.front().t;
   res.tmax = e.back().t;
   res.ephemeris_points = static_cast<int>(e.size());
@@ -845,6 +986,14 @@ Hall3dResult nc_hall3d(const Vector3d& r1_in, const Vector3d& v1_in, const Matri
   res.pc.pc = std::min(1.0, res.nc);  // quadrature error can push Nc above 1 at large HBR
   res.pc = finish(res.pc);
   return res;
+}
+
+}  // namespace
+
+Hall3dResult nc_hall3d(const Vector3d& r1, const Vector3d& v1, const Matrix6d& c1,
+                       const Vector3d& r2, const Vector3d& v2, const Matrix6d& c2, double hbr,
+                       const Hall3dOptions& opt) {
+  return run_hall3d(r1, v1, c1, r2, v2, c2, hbr, opt, nullptr, {}, nullptr);
 }
 
 Hall3dResult nc_hall3d(const PcInput& in, const Hall3dOptions& options) {
@@ -879,13 +1028,20 @@ class Hall3dMethod : public PcMethod {
     // curved encounters (GEO co-location, leader-follower) the collision rate stays high well
     // outside them: Alfano 2009 case 1 gives 0.150 in that window against 0.218 over the whole
     // encounter segment (CARA's own test widens it by hand to +-6 h for 0.2168; its Monte Carlo
-    // finds 0.2169). So the whole segment is summed too, which costs about as much, and when
-    // the two differ by more than 1 % the whole segment's value is the one reported.
-    const Hall3dResult cara = nc_hall3d(in);
+    // finds 0.2169). So the whole segment is summed too, and when the two differ by more than
+    // 1 % the whole segment's value is the one reported. The segment's grid starts from the
+    // window's final grid, so it keeps the peak the window resolved (a uniform grid over a
+    // whole HEO segment has steps of minutes against a peak of a second), and shares its
+    // evaluations, so only the times outside the window cost anything.
+    NcdotMemo memo;
+    std::vector<double> window;
+    const Hall3dResult cara =
+        run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, {}, &memo, {}, &window);
     Hall3dOptions whole;
     whole.tmin_initial = -std::numeric_limits<double>::infinity();
     whole.tmax_initial = std::numeric_limits<double>::infinity();
-    const Hall3dResult all = nc_hall3d(in, whole);
+    const Hall3dResult all =
+        run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, whole, &memo, window, nullptr);
     if (std::isfinite(all.nc) && std::isfinite(cara.nc) &&
         std::fabs(all.nc - cara.nc) > 0.01 * std::max(all.nc, cara.nc)) {
       PcResult r = all.pc;

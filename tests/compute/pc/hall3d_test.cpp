@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "compute/casi/casi.h"
+#include "compute/conjunction/conjunction.h"
+#include "compute/conjunction/encounter.h"
 #include "compute/pc/hall3d_elements.h"
 #include "compute/pc/lebedev.h"
 #include "compute/pc/pc_methods.h"
@@ -251,6 +254,82 @@ TEST(Hall3d, SphereRuleAndTimeSumErrors) {
     // Nearly linear and fast: the accurate 3-D value equals the 2-D Pc to ~1e-5.
     EXPECT_LT(rel(gp.nc_simpson, c["expected"]["Pc2D_Elrod"].get<double>()), 1e-4);
   }
+}
+
+// A CASI event as apsis pc reads it (compute/casi): the spec drawn from (seed, index), its CDM,
+// the conjunction and its encounter.
+PcInput casi_input(Regime regime, uint64_t seed, uint64_t index) {
+  const Conjunction c = conjunction_from_cdm(make_casi_cdm(draw_event_spec(regime, seed, index)));
+  return pc_input(c, make_encounter(c));
+}
+
+// Issue 11, defect 6: Nc over a window is at least Nc over any window inside it (the rate is
+// never negative), to the trapezoid sum's accuracy on different grids (~1e-3). The default
+// (Coppola) window, a window 20 Coppola durations either side of TCA, the whole encounter
+// segment, and the method's reported value, on HEO and GEO CASI events. HEO seed 2027 events
+// 22 and 62 returned exactly 0 over the whole segment (and from the method, which reported it)
+// against 1.8e-3 and 2.2e-4 in the Coppola window: a 101-point grid over the +-6000 s segment
+// never saw the 0.2 s peak, and its closest point's neighbours towards TCA had no peak-overlap
+// point (conditioned velocities beyond escape at perigee), so the search settled 30 s out.
+TEST(Hall3d, WiderWindowNeverLowersNc) {
+  const PcMethod* method = find_pc_method("hall3d");
+  ASSERT_NE(method, nullptr);
+  constexpr double kTol = 2e-3;
+  struct Pick {
+    Regime regime;
+    uint64_t index;
+  };
+  std::vector<Pick> picks;
+  for (uint64_t i = 0; i < 6; ++i) picks.push_back({Regime::heo, i});
+  picks.push_back({Regime::heo, 22});
+  picks.push_back({Regime::heo, 62});
+  for (uint64_t i = 0; i < 6; ++i) picks.push_back({Regime::geo, i});
+  int checked = 0;
+  for (const Pick& p : picks) {
+    PcInput in;
+    try {
+      in = casi_input(p.regime, 2027, p.index);
+    } catch (const std::exception&) {
+      continue;  // a spec CASI cannot build
+    }
+    const std::string name = std::string(regime_name(p.regime)) + " " + std::to_string(p.index);
+    const Hall3dResult narrow = nc_hall3d(in);
+    ASSERT_TRUE(std::isfinite(narrow.nc)) << name;
+    Hall3dOptions mid;
+    mid.tmin_initial = -20 * narrow.coppola.duration;
+    mid.tmax_initial = 20 * narrow.coppola.duration;
+    const Hall3dResult middle = nc_hall3d(in, mid);
+    Hall3dOptions all;
+    all.tmin_initial = -INFINITY;
+    all.tmax_initial = INFINITY;
+    const Hall3dResult whole = nc_hall3d(in, all);
+    const PcResult reported = method->compute(in);
+    std::printf("  %-8s Coppola %.6e  +-20 durations %.6e  segment %.6e  method %.6e\n",
+                name.c_str(), narrow.nc, middle.nc, whole.nc, reported.pc);
+    EXPECT_GE(middle.nc, narrow.nc * (1 - kTol)) << name;
+    EXPECT_GE(whole.nc, middle.nc * (1 - kTol)) << name;
+    EXPECT_GE(whole.nc, narrow.nc * (1 - kTol)) << name;
+    EXPECT_GE(reported.pc, std::min(1.0, narrow.nc) * (1 - kTol)) << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+// The event of defect 6 itself: HEO seed 2027 event 22 (2-D Pc 1.80e-3). The method reported 0
+// after summing the whole segment; now the segment, grown from the window's grid, agrees with
+// the window and the 2-D Pc.
+TEST(Hall3d, HeoWholeSegmentKeepsThePeak) {
+  const PcInput in = casi_input(Regime::heo, 2027, 22);
+  const Hall3dResult narrow = nc_hall3d(in);
+  EXPECT_LT(rel(narrow.nc, 1.7962e-3), 1e-3);
+  Hall3dOptions all;
+  all.tmin_initial = -INFINITY;
+  all.tmax_initial = INFINITY;
+  const Hall3dResult whole = nc_hall3d(in, all);
+  EXPECT_LT(whole.tmin, -5000.0);  // the whole segment was summed
+  EXPECT_LT(rel(whole.nc, narrow.nc), 1e-3);
+  const PcResult reported = find_pc_method("hall3d")->compute(in);
+  EXPECT_LT(rel(reported.pc, narrow.nc), 1e-3);
 }
 
 TEST(Hall3d, EdgeValuesAndMethodInterface) {

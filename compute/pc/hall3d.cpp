@@ -342,38 +342,56 @@ Ncdot Hall3dModel::at(double t, bool with_rate) const {
   const double qa[6] = {-0.5 * hbr2 * ai(0, 0), -0.5 * hbr2 * ai(1, 1), -0.5 * hbr2 * ai(2, 2),
                         -0.5 * hbr2 * ai(0, 1), -0.5 * hbr2 * ai(0, 2), -0.5 * hbr2 * ai(1, 2)};
   const double la[3] = {hbr_ * am(0), hbr_ * am(1), hbr_ * am(2)};
-  thread_local std::vector<double> expo;
+  // Three passes over contiguous arrays, the first two free of branches (so vectorised): the
+  // exponents, then the inward-speed means and variances, then the sum.
+  thread_local std::vector<double> expo, nu0s, sig2s;
   expo.resize(n);
-  double top = -kInf;
-  {
-    const double *x = rule.x.data(), *y = rule.y.data(), *z = rule.z.data();
-    const double *xx = rule.xx.data(), *yy = rule.yy.data(), *zz = rule.zz.data();
-    const double *xy = rule.xy.data(), *xz = rule.xz.data(), *yz = rule.yz.data();
-    double* ex = expo.data();
-    for (size_t k = 0; k < n; ++k) {
-      ex[k] = qa[0] * xx[k] + qa[1] * yy[k] + qa[2] * zz[k] + qa[3] * xy[k] + qa[4] * xz[k] +
-              qa[5] * yz[k] + la[0] * x[k] + la[1] * y[k] + la[2] * z[k];
-    }
-    for (size_t k = 0; k < n; ++k) top = std::max(top, ex[k]);
+  nu0s.resize(n);
+  sig2s.resize(n);
+  const double *x = rule.x.data(), *y = rule.y.data(), *z = rule.z.data();
+  const double *xx = rule.xx.data(), *yy = rule.yy.data(), *zz = rule.zz.data();
+  const double *xy = rule.xy.data(), *xz = rule.xz.data(), *yz = rule.yz.data();
+  double *ex = expo.data(), *nu0 = nu0s.data(), *sig2 = sig2s.data();
+  // Two running maxima: one would be a loop-carried chain (a quarter of the time when spilled).
+  double top0 = -kInf, top1 = -kInf;
+  for (size_t k = 0; k < n; ++k) {
+    ex[k] = qa[0] * xx[k] + qa[1] * yy[k] + qa[2] * zz[k] + qa[3] * xy[k] + qa[4] * xz[k] +
+            qa[5] * yz[k] + la[0] * x[k] + la[1] * y[k] + la[2] * z[k];
+  }
+  size_t k2 = 0;
+  for (; k2 + 1 < n; k2 += 2) {
+    top0 = ex[k2] > top0 ? ex[k2] : top0;
+    top1 = ex[k2 + 1] > top1 ? ex[k2 + 1] : top1;
+  }
+  if (k2 < n) top0 = ex[k2] > top0 ? ex[k2] : top0;
+  double top = std::max(top0, top1);
+  const double sb[6] = {hbr_ * s1(0, 0), hbr_ * s1(1, 1), hbr_ * s1(2, 2),
+                        hbr_ * s1(0, 1), hbr_ * s1(0, 2), hbr_ * s1(1, 2)};
+  const double sc[6] = {s2(0, 0), s2(1, 1), s2(2, 2), s2(0, 1), s2(0, 2), s2(1, 2)};
+  for (size_t k = 0; k < n; ++k) {
+    nu0[k] = lin(0) * x[k] + lin(1) * y[k] + lin(2) * z[k] + sb[0] * xx[k] + sb[1] * yy[k] +
+             sb[2] * zz[k] + sb[3] * xy[k] + sb[4] * xz[k] + sb[5] * yz[k];
+    sig2[k] = sc[0] * xx[k] + sc[1] * yy[k] + sc[2] * zz[k] + sc[3] * xy[k] + sc[4] * xz[k] +
+              sc[5] * yz[k];
   }
   double sum = 0;
   for (size_t k = 0; k < n; ++k) {
-    const double e = expo[k] - top;
+    const double e = ex[k] - top;
     // exp(-50) = 2e-22: below the last bit of the sum even if all 5810 nodes were there.
     if (e < -50) continue;
-    const double ux = rule.x[k], uy = rule.y[k], uz = rule.z[k];
-    const double nu0 =
-        ux * lin(0) + uy * lin(1) + uz * lin(2) +
-        hbr_ * (s1(0, 0) * rule.xx[k] + s1(1, 1) * rule.yy[k] + s1(2, 2) * rule.zz[k] +
-                s1(0, 1) * rule.xy[k] + s1(0, 2) * rule.xz[k] + s1(1, 2) * rule.yz[k]);
-    const double sig2 = s2(0, 0) * rule.xx[k] + s2(1, 1) * rule.yy[k] + s2(2, 2) * rule.zz[k] +
-                        s2(0, 1) * rule.xy[k] + s2(0, 2) * rule.xz[k] + s2(1, 2) * rule.yz[k];
     // A conditional velocity variance <= 0 (a non-positive-definite covariance, or rounding):
     // the zero-dispersion limit without the position regression, as CARA. The choice matters:
     // on Alfano's case 6 about 0.5 % of the nodes fall here, and other treatments of them move
-    // Nc at the 1e-4 level.
-    const double nu = sig2 > 0 ? inward_speed(nu0, std::sqrt(sig2))
-                               : std::max(0.0, -(ux * mv(0) + uy * mv(1) + uz * mv(2)));
+    // Nc at the 1e-4 level. Otherwise |x| > 27 in inward_speed (nu0^2 > 2 27^2 sig2) without
+    // its square root and division: -nu0 or 0.
+    double nu;
+    if (!(sig2[k] > 0)) {
+      nu = std::max(0.0, -(x[k] * mv(0) + y[k] * mv(1) + z[k] * mv(2)));
+    } else if (nu0[k] * nu0[k] > 1458 * sig2[k]) {
+      nu = nu0[k] < 0 ? -nu0[k] : 0;
+    } else {
+      nu = inward_speed(nu0[k], std::sqrt(sig2[k]));
+    }
     if (nu > 0) sum += rule.w[k] * nu * std::exp(e);
   }
   top -= 0.5 * m.dot(am);

@@ -24,7 +24,9 @@ struct Hall3dOptions {
   // The encounter segment the window may grow into, relative to TCA [s]. Unset: the maxima of
   // the two-body distance |r2 - r1| that bracket TCA (half the shorter period if none).
   std::optional<double> tmin_limit, tmax_limit;
-  // The first window [s]. Unset: the Coppola bounds; -inf / +inf: the whole segment.
+  // The first window [s]. Unset: the Coppola bounds; -inf / +inf: the whole segment. A first
+  // grid whose step exceeds a tenth of the Coppola duration also gets the Coppola window's
+  // uniform grid, so that a wide window cannot step over the peak a narrower one finds.
   std::optional<double> tmin_initial, tmax_initial;
   double mu = kMuEarth;  // gravitational parameter [m^3/s^2]
   double fclip = 1e-4;   // position covariances are clipped to eigenvalues >= (fclip HBR)^2 [-]
@@ -57,7 +59,8 @@ struct Hall3dResult {
 // the 5810-point Lebedev rule. Nc is the sum of Ncdot over a time grid that starts on the
 // Coppola bounds and is grown and refined as CARA's is (hall3d.cpp), by the trapezoid rule.
 // When the encounter comes much closer outside that window (low relative velocity), the whole
-// encounter segment is integrated instead, with a warning.
+// encounter segment is integrated instead, with a warning; that grid starts from the window's
+// points, so widening never loses the window's Nc.
 Hall3dResult nc_hall3d(const Vector3d& r1, const Vector3d& v1, const Matrix6d& c1,
                        const Vector3d& r2, const Vector3d& v2, const Matrix6d& c2, double hbr,
                        const Hall3dOptions& options = {});

@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "compute/conjunction/covariance_repair.h"
 #include "compute/pc/principal_plane.h"
 #include "compute/core/constants.h"
+#include "compute/numerics/log_peak.h"
 #include "compute/numerics/quadrature.h"
 #include "compute/stats/normal.h"
 
@@ -132,19 +134,19 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
   const double X = ym, sX = sy, Z = xm, sZ = sx;
   const LogIntegrand g{X, Z, sX, sZ, hbr};
   const double lo = -0.5 * pi, hi = 0.5 * pi;
-  double pts[48];
-  int n = 0;
-  pts[n++] = lo;
-  pts[n++] = hi;
+  std::vector<double> pts;
+  pts.reserve(64);
+  pts.push_back(lo);
+  pts.push_back(hi);
   for (const double k : {-8.0, -3.0, -1.0, 0.0, 1.0, 3.0, 8.0}) {
     const double u = (X + k * sX) / hbr;
-    if (u > -1 && u < 1) pts[n++] = std::asin(u);
+    if (u > -1 && u < 1) pts.push_back(std::asin(u));
   }
   for (const double k : {-6.0, -2.0, 0.0, 2.0, 6.0}) {
     const double c = (std::fabs(Z) + k * sZ) / hbr;
     if (c > 0 && c < 1) {
-      pts[n++] = std::acos(c);
-      pts[n++] = -std::acos(c);
+      pts.push_back(std::acos(c));
+      pts.push_back(-std::acos(c));
     }
   }
   if (std::fabs(X) > hbr - 3 * sX) {
@@ -152,34 +154,35 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     // nearest to it, exp(-(|X| - R) R d^2 / (2 sX^2)) in d = pi/2 - |theta|.
     const double w = std::min(0.3, sX / std::sqrt(hbr * std::max(sX, std::fabs(X) - hbr + sX)));
     const double end = X >= 0 ? hi : lo, dir = X >= 0 ? -1.0 : 1.0;
-    for (const double k : {1.0, 4.0, 16.0}) pts[n++] = end + dir * k * w;
+    for (const double k : {1.0, 4.0, 16.0}) pts.push_back(end + dir * k * w);
   }
   if (std::fabs(Z) > hbr - 3 * sZ) {
     // Mean beyond (or near) the disk's side along Z: the chord is longest at theta = 0.
     const double wz = std::min(0.3, sZ / std::sqrt(hbr * std::max(sZ, std::fabs(Z) - hbr + sZ)));
     for (const double k : {1.0, 4.0}) {
-      pts[n++] = k * wz;
-      pts[n++] = -k * wz;
+      pts.push_back(k * wz);
+      pts.push_back(-k * wz);
     }
   }
-  for (int i = 0; i < n; ++i) pts[i] = std::clamp(pts[i], lo, hi);
-  std::sort(pts, pts + n);
-  n = static_cast<int>(std::unique(pts, pts + n, [](double a, double b) {
-                         return std::fabs(a - b) < 1e-13;
-                       }) - pts);
-  // The scale: the largest log integrand at the breakpoints and between them (features sit on
-  // breakpoints, so this is within a few units of the true maximum; it only has to keep the
-  // scaled integrand far from overflow and underflow).
-  double best_g = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i + 1 < n; ++i) {
-    best_g = std::max({best_g, g(pts[i]), g(0.5 * (pts[i] + pts[i + 1]))});
-  }
-  best_g = std::max(best_g, g(pts[n - 1]));
+  // The scale and the breakpoints of the true peak: with the mean outside the disk and off both
+  // axes the maximum sits on the edge at an angle none of the points above names, in a peak as
+  // narrow as sigma / sqrt(R |b|) [rad], and the log integrand is ~|b|^2 / sigma^2 there: a
+  // scale taken at fixed points could be thousands of nats low and exp() overflow.
+  const LogPeak peak = locate_log_peak(g, lo, hi, pts);
+  const double best_g = peak.log_max;
   if (!std::isfinite(best_g)) {
     res.pc = std::numeric_limits<double>::quiet_NaN();
     res.log10_pc = res.pc;
+    res.warnings.push_back("foster: the integrand is nowhere finite (invalid input): no Pc");
     return res;
   }
+  pts.insert(pts.end(), peak.breakpoints.begin(), peak.breakpoints.end());
+  for (double& t : pts) t = std::clamp(t, lo, hi);
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end(),
+                        [](double a, double b) { return std::fabs(a - b) < 1e-13; }),
+            pts.end());
+  const int n = static_cast<int>(pts.size());
 
   // Plain arithmetic when nothing can underflow (the mean within 25 sigma of the disk on both
   // axes): the same integrand at a quarter of the cost of its log form.
@@ -193,7 +196,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
       return c * std::exp(-0.5 * dx * dx) * erf_difference((Z + c) * inv_dz, (Z - c) * inv_dz);
     };
     const QuadratureResult q =
-        integrate_adaptive(plain, std::span<const double>(pts, n), 1e-13, 0.0, 400);
+        integrate_adaptive(plain, std::span<const double>(pts.data(), n), 1e-13, 0.0, 400);
     const double pc = std::min(1.0, q.value * norm);
     if (pc > 1e-280) {
       res.pc = pc;
@@ -210,7 +213,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
   // (Pc ~ 1e-1000) the achievable accuracy is ~1e-13 |ln Pc|, and refining further is waste.
   const auto f = [&](double t) { return std::exp(g(t) - best_g); };
   const double noise = std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(best_g));
-  const QuadratureResult q = integrate_adaptive(f, std::span<const double>(pts, n),
+  const QuadratureResult q = integrate_adaptive(f, std::span<const double>(pts.data(), n),
                                                 std::max(1e-13, 100 * noise), 0.0, 400, noise);
   const double total = q.value, err_total = q.abs_error;
   const double log_pc = best_g + std::log(total);

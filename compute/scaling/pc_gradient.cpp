@@ -7,9 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <vector>
 
 #include "compute/conjunction/covariance_repair.h"
 #include "compute/core/constants.h"
+#include "compute/numerics/log_peak.h"
 #include "compute/stats/normal.h"
 
 namespace apsis::compute {
@@ -273,42 +275,45 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
   // sigma (where the erf and the phi terms are near steps); the end and side peaks of a mean
   // outside the disk.
   const double lo = -0.5 * kPi, hi = 0.5 * kPi;
-  double pts[48];
-  int n = 0;
-  pts[n++] = lo;
-  pts[n++] = hi;
+  std::vector<double> pts;
+  pts.reserve(64);
+  pts.push_back(lo);
+  pts.push_back(hi);
   for (const double k : {-8.0, -3.0, -1.0, 0.0, 1.0, 3.0, 8.0}) {
     const double u = (xc + k * sx) / r;
-    if (u > -1 && u < 1) pts[n++] = std::asin(u);
+    if (u > -1 && u < 1) pts.push_back(std::asin(u));
   }
   for (const double k : {-6.0, -2.0, 0.0, 2.0, 6.0}) {
     const double c = (std::fabs(zc) + k * sz) / r;
     if (c > 0 && c < 1) {
-      pts[n++] = std::acos(c);
-      pts[n++] = -std::acos(c);
+      pts.push_back(std::acos(c));
+      pts.push_back(-std::acos(c));
     }
   }
   if (std::fabs(xc) > r - 3 * sx) {
     const double w = std::min(0.3, sx / std::sqrt(r * std::max(sx, std::fabs(xc) - r + sx)));
     const double end = xc >= 0 ? hi : lo, dir = xc >= 0 ? -1.0 : 1.0;
-    for (const double k : {1.0, 4.0, 16.0}) pts[n++] = end + dir * k * w;
+    for (const double k : {1.0, 4.0, 16.0}) pts.push_back(end + dir * k * w);
   }
   if (std::fabs(zc) > r - 3 * sz) {
     const double wz = std::min(0.3, sz / std::sqrt(r * std::max(sz, std::fabs(zc) - r + sz)));
     for (const double k : {1.0, 4.0}) {
-      pts[n++] = k * wz;
-      pts[n++] = -k * wz;
+      pts.push_back(k * wz);
+      pts.push_back(-k * wz);
     }
   }
-  for (int i = 0; i < n; ++i) pts[i] = std::clamp(pts[i], lo, hi);
-  std::sort(pts, pts + n);
-  n = static_cast<int>(
-      std::unique(pts, pts + n, [](double a, double b) { return std::fabs(a - b) < 1e-13; }) - pts);
-  double best = -kInf;
-  for (int i = 0; i + 1 < n; ++i) {
-    best = std::max({best, g.log_p(pts[i]), g.log_p(0.5 * (pts[i] + pts[i + 1]))});
-  }
-  best = std::max(best, g.log_p(pts[n - 1]));
+  // The scale and breakpoints of the true peak (as pc_foster): a mean outside the disk and off
+  // both axes puts it on the edge between the points above, as narrow as sigma / sqrt(R |b|)
+  // [rad], where a scale taken at fixed points can be thousands of nats low.
+  const LogPeak peak = locate_log_peak([&](double t) { return g.log_p(t); }, lo, hi, pts);
+  pts.insert(pts.end(), peak.breakpoints.begin(), peak.breakpoints.end());
+  for (double& t : pts) t = std::clamp(t, lo, hi);
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end(),
+                        [](double a, double b) { return std::fabs(a - b) < 1e-13; }),
+            pts.end());
+  const int n = static_cast<int>(pts.size());
+  const double best = peak.log_max;
   shift = best;
   used = 0;
   if (!std::isfinite(best)) return Moments{kNan, kNan, kNan, kNan};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -59,7 +60,6 @@ PcResult pc_alfano2005_principal(double xm, double ym, double sx, double sy, dou
   if (!prepare_principal(xm, ym, sx, sy, hbr, r)) return r;
   const int m = alfano2005_terms(xm, ym, sx, sy, hbr);
   r.terms = m;
-  const double dx = hbr / (2.0 * m);
   const double two_vx = 2 * sx * sx;
 
   // log of a strip at x in [-R, 0]: the chord's probability in y, times 2 for Alfano's erf
@@ -73,14 +73,34 @@ PcResult pc_alfano2005_principal(double xm, double ym, double sx, double sy, dou
   };
 
   // Alfano's weights: 2 for the moved first node, 4 for odd nodes, 2 for interior even nodes and
-  // 1 for x = 0 (the end of the folded interval).
-  LogSum s;
-  s.add(2.0, log_strip(0.015 * dx - hbr));
-  for (int i = 1; i <= m; ++i) s.add(4.0, log_strip((2.0 * i - 1.0) * dx - hbr));
-  for (int i = 1; i < m; ++i) s.add(2.0, log_strip(2.0 * i * dx - hbr));
-  s.add(1.0, log_strip(0.0));
-  const double log_factor = std::log(dx / (3 * sx * std::sqrt(8 * kPi)));
-  set_log_pc(r, log_factor + s.log());
+  // 1 for x = 0 (the end of the folded interval). log Pc of the rule with `strips` strips.
+  auto log_rule = [&](int strips) {
+    const double dx = hbr / (2.0 * strips);
+    LogSum s;
+    s.add(2.0, log_strip(0.015 * dx - hbr));
+    for (int i = 1; i <= strips; ++i) s.add(4.0, log_strip((2.0 * i - 1.0) * dx - hbr));
+    for (int i = 1; i < strips; ++i) s.add(2.0, log_strip(2.0 * i * dx - hbr));
+    s.add(1.0, log_strip(0.0));
+    return std::log(dx / (3 * sx * std::sqrt(8 * kPi))) + s.log();
+  };
+  const double log_pc = log_rule(m);
+  set_log_pc(r, log_pc);
+  // The error, estimated by the rule with half the strips (Simpson's error falls with the strip
+  // width, so the difference overstates the finer rule's): Orekit's term count looks at the
+  // sigmas and the miss, not at the width of a peak on the disk's edge, which far outside the
+  // disk can be narrower than R / M.
+  const double log_half = log_rule(std::max(m / 2, 1));
+  const double diff = std::fabs(std::expm1(std::min(log_half - log_pc, 700.0)));
+  r.abs_error = r.pc * diff;
+  if (diff > 1e-2) {
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "alfano2005: the %d-strip Simpson rule and the rule with half its strips differ "
+                  "by a factor %.3g: the strips do not resolve the integrand (a feature narrower "
+                  "than R / M), not reliable",
+                  m, std::exp(std::min(std::fabs(log_half - log_pc), 700.0)));
+    r.warnings.push_back(buf);
+  }
   return r;
 }
 

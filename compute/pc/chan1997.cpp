@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 #include "compute/pc/pc_methods.h"
@@ -42,7 +44,29 @@ PcResult pc_chan1997_principal(double xm, double ym, double sx, double sy, doubl
   }
   double sum = 0;
   for (int k = 0; k < m; ++k) sum += std::exp(logs[k] - peak);
-  set_log_pc(r, peak + std::log(sum));
+  const double log_pc = peak + std::log(sum);
+  set_log_pc(r, log_pc);
+  // The terms dropped (k >= m) are Poisson(k; v/2) P(k+1, u/2) <= Poisson(k; v/2) P(m+1, u/2):
+  // together at most P(m, v/2) P(m+1, u/2) (P(m, v/2) = Pr(Poisson(v/2) >= m)). Far from the
+  // disk (v/2 >> m) that bound is the whole Pc: the fixed term rule then gives a lower bound
+  // only, off by orders of magnitude.
+  const double log_tail = log_gamma_p(m, 0.5 * v) + log_gamma_p(m + 1, 0.5 * u);
+  r.abs_error = std::exp(log_tail);
+  if (log_tail > log_pc + std::log(1e-3)) {
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "chan1997: Orekit's %d-term rule truncates the series here (u = %.3g, v = %.3g); "
+                  "the terms dropped can add up to 10^%.4g, %.3g times the sum: a lower bound, "
+                  "not reliable",
+                  m, u, v, log_tail / std::log(10.0), std::exp(std::min(log_tail - log_pc, 700.0)));
+    r.warnings.push_back(buf);
+  }
+  if (sy > sx * (1 + 1e-9)) {  // isotropic, the series is exact; otherwise an equal-area circle
+    const std::string w =
+        small_disk_warning("chan1997's equal-area circle (anisotropic covariance)", xm, ym, sx,
+                           sy, hbr);
+    if (!w.empty()) r.warnings.push_back(w);
+  }
   return r;
 }
 

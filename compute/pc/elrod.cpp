@@ -1,6 +1,7 @@
 #include "compute/pc/elrod.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -84,11 +85,35 @@ PcResult pc_elrod(const EncounterPlane& plane, double hbr, int order) {
       const double h = hbr * rule.y[i];
       sum += rule.w[i] * std::exp(-x * x) * erf_difference((zm + h) / dz, (zm - h) / dz);
     }
-    r.pc = hbr / sx * sum;
-    r.log10_pc = std::log10(r.pc);
-    r.terms = order;
-    // The rule's error is not estimated by CARA; the adaptive value is the reference.
-    r.abs_error = 0;
+    const double gc = hbr / sx * sum;
+    // CARA's trust test looks at the major axis only. Across the minor axis the chord's
+    // probability is a near step where the minor sigma is far below R, and with the mean outside
+    // the disk the integrand can be a spike narrower than the node spacing: the rule is then off
+    // by orders of magnitude, either way. CARA does not estimate the rule's error; the accurate
+    // integral gives it, and past 1e-3 relative (the rule's worst on CARA's own cases is 2.8e-4,
+    // pc-cara-notes 5.4) its value is replaced as outside the window.
+    const PcResult exact = pc_foster_principal(p.xm, p.ym, p.sigma_x, p.sigma_y, hbr);
+    const double diff = std::fabs(gc - exact.pc);
+    if (!(exact.pc > 0)) {  // below the double range: the log form is the adaptive one's
+      r = exact;
+      r.method = "elrod";
+      r.terms = 0;
+    } else if (std::isfinite(gc) && diff <= 1e-3 * exact.pc) {
+      r.pc = gc;
+      r.log10_pc = std::log10(r.pc);
+      r.terms = order;
+      r.abs_error = diff + exact.abs_error;
+    } else {
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "Gauss-Chebyshev (%d points) gives %.6g, %.3g times the accurate integral (a "
+                    "feature narrower than its nodes): adaptive integral used",
+                    order, gc, gc / exact.pc);
+      r = exact;
+      r.method = "elrod";
+      r.terms = 0;
+      r.warnings.push_back(buf);
+    }
   }
   if (p.repaired) {
     r.covariance_repaired = true;

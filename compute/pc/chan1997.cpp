@@ -62,9 +62,8 @@ PcResult pc_chan1997_principal(double xm, double ym, double sx, double sy, doubl
     r.warnings.push_back(buf);
   }
   if (sy > sx * (1 + 1e-9)) {  // isotropic, the series is exact; otherwise an equal-area circle
-    const std::string w =
-        small_disk_warning("chan1997's equal-area circle (anisotropic covariance)", xm, ym, sx,
-                           sy, hbr);
+    const std::string w = small_disk_warning(
+        "chan1997's equal-area circle (anisotropic covariance)", xm, ym, sx, sy, hbr);
     if (!w.empty()) r.warnings.push_back(w);
   }
   return r;

@@ -15,6 +15,7 @@ apsis_test_suite(apsis_compute_tests
     pc/hall3d_test.cpp
     pc/monte_carlo_test.cpp
     pc/reference_cases_test.cpp
+    pc/edge_cases_test.cpp
     conjunction/coppola_test.cpp
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/input_error.h"
@@ -20,6 +21,8 @@ namespace apsis::compute {
 namespace {
 
 using test::rel;
+
+constexpr double kLn10Test = 2.30258509299404568402;
 
 ScaledEncounter case_a() { return test::scaling_case_a(); }
 
@@ -271,6 +274,98 @@ TEST(KpKsMap, BoxFractionsCaseA) {
   EXPECT_EQ(nobox.d4.basis, "combined sweep");
   o2.threshold = 4.1e-4;  // above every maximum (4.087550e-04)
   EXPECT_FALSE(kp_ks_map(case_a(), o2).d4.diluted);
+}
+
+TEST(KpKsMap, CombinedMaximumIsHonestOnEveryCdm) {
+  // Issue 11, "impossible maximum": on CASI leo000001, meo000002, heo000001 and CARA's TERRA
+  // CDM the combined sweep reported Pc max = 1 at K* = 1e-3, the bound of its search, with the
+  // miss 107 m to 1.5 km outside HBRs of a few metres (the log-scaled quadrature's scale missed
+  // the edge peak, as foster's did). For every bundled event (data/events/**/*.cdm) and every
+  // shared CDM that reads (HBR 10 m where the file gives none), on a map whose axes span the
+  // sweep's range [1e-3, 1e3] (25 nodes, a quarter decade apart):
+  // - with the miss outside the disk, the disk lies in a half plane away from the mean: Pc < 1/2
+  //   at every scale, so the maximum is < 1/2;
+  // - the maximum exceeds the diagonal nodes (same K on both axes) by no more than the
+  //   refinement can explain: it lies within one node of some node v0, where ln Pc, of
+  //   curvature kappa, rises at most kappa du^2 / 2 = (2 v0 - v- - v+) / 2 above it (the second
+  //   difference of the neighbours v-, v+), plus 1e-9 relative rounding;
+  // - a maximum at a bound says so (at_bound) and is the node there;
+  // - its value is foster's at K* (an independent integrator).
+  std::vector<std::filesystem::path> files;
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(test::source_dir() / "data/events")) {
+    if (e.path().extension() == ".cdm") files.push_back(e.path());
+  }
+  const size_t bundled = files.size();
+  ASSERT_GE(bundled, 30u);
+  if (test::have_shared()) {
+    for (const auto& e :
+         std::filesystem::recursive_directory_iterator(test::shared_dir() / "cdm-samples")) {
+      if (e.is_regular_file() && e.path().extension() != ".md") files.push_back(e.path());
+    }
+  } else {
+    std::printf("shared reference material not found at %s: only the %zu bundled events\n",
+                test::shared_dir().c_str(), bundled);
+  }
+  KpKsMapOptions o;
+  o.kp = o.ks = {1e-3, 1e3, 25, AxisSpacing::log};
+  o.ridges = false;
+  int checked = 0, unreadable = 0, outside = 0, at_bound = 0;
+  for (const auto& f : files) {
+    ScaledEncounter enc;
+    try {
+      CdmReadOptions ro;
+      ro.lenient_units = true;
+      const Cdm cdm = read_cdm_file(f.string(), ro);
+      ConjunctionOptions co;
+      if (!cdm.hbr_comment_m) co.hbr_m = 10.0;
+      enc = make_scaled_encounter(conjunction_from_cdm(cdm, co));
+    } catch (const std::exception&) {
+      ++unreadable;
+      continue;
+    }
+    const KpKsMap m = kp_ks_map(enc, o);
+    const ScaleMaximum& c = m.combined;
+    const std::string name = f.filename().string();
+    ++checked;
+    ASSERT_FALSE(std::isnan(c.log10_pc_max)) << name;
+    EXPECT_LE(c.pc_max, 1.0) << name;
+    const bool miss_outside = enc.miss.norm() > enc.hbr;
+    if (miss_outside) {
+      ++outside;
+      EXPECT_LT(c.pc_max, 0.5) << name << " K* " << c.k_star;
+    }
+    const size_t n = m.kp.size();
+    auto diag = [&](size_t i) { return m.log10_pc[m.index(i, i)] * kLn10Test; };  // ln Pc
+    double largest = -INFINITY, allowed = -INFINITY;
+    for (const double v : m.log10_pc) largest = std::max(largest, v);
+    for (size_t i = 0; i < n; ++i) {
+      const double gain =
+          i > 0 && i + 1 < n ? std::max(0.0, 2 * diag(i) - diag(i - 1) - diag(i + 1)) / 2 : 0.0;
+      allowed = std::max(allowed, diag(i) + gain + 1e-9 * (1 + std::fabs(diag(i))));
+    }
+    EXPECT_LE(c.log10_pc_max * kLn10Test, allowed) << name << " K* " << c.k_star;
+    if (c.at_bound) {
+      ++at_bound;
+      const bool lo = c.k_star == o.kp.lo, hi = c.k_star == o.kp.hi;
+      EXPECT_TRUE(lo || hi) << name << " K* " << c.k_star;
+      const size_t i = lo ? 0 : n - 1;
+      EXPECT_NEAR(c.log10_pc_max, m.log10_pc[m.index(i, i)], 1e-9 * (1 + std::fabs(c.log10_pc_max)))
+          << name;
+    } else if (std::isfinite(c.log10_pc_max)) {
+      // Not above the map's largest node but for the refinement between nodes.
+      EXPECT_LE(c.log10_pc_max, std::max(largest, allowed / kLn10Test)) << name;
+    }
+    if (std::isfinite(c.k_star)) {
+      const PcResult f = scaled_pc(enc, c.k_star, c.k_star);
+      EXPECT_NEAR(f.log10_pc, c.log10_pc_max, 1e-8 * (1 + std::fabs(f.log10_pc))) << name;
+    }
+  }
+  std::printf(
+      "combined maximum: %d CDMs checked (%d with the miss outside the HBR, %d at a "
+      "bound), %d unreadable skipped\n",
+      checked, outside, at_bound, unreadable);
+  EXPECT_GE(checked, static_cast<int>(bundled));
 }
 
 TEST(KpKsMap, JsonContract) {

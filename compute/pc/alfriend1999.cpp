@@ -29,9 +29,6 @@ PcResult pc_alfriend1999_principal(double xm, double ym, double sx, double sy, d
   const double dm2 = (xm / sx) * (xm / sx) + (ym / sy) * (ym / sy);
   const double log_pc = 2 * std::log(hbr) - std::log(2 * sx * sy) - 0.5 * dm2;
   finish(r, log_pc, "the constant-density approximation R^2/(2 sx sy) exp(-dm^2/2)");
-  const std::string w = small_disk_warning(
-      "alfriend1999 (the density at the disk's centre times its area)", xm, ym, sx, sy, hbr);
-  if (!w.empty()) r.warnings.push_back(w);
   return r;
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <limits>
 
 #include "compute/pc/pc_methods.h"
@@ -60,11 +59,6 @@ PcResult pc_chan1997_principal(double xm, double ym, double sx, double sy, doubl
                   "not reliable",
                   m, u, v, log_tail / std::log(10.0), std::exp(std::min(log_tail - log_pc, 700.0)));
     r.warnings.push_back(buf);
-  }
-  if (sy > sx * (1 + 1e-9)) {  // isotropic, the series is exact; otherwise an equal-area circle
-    const std::string w = small_disk_warning(
-        "chan1997's equal-area circle (anisotropic covariance)", xm, ym, sx, sy, hbr);
-    if (!w.empty()) r.warnings.push_back(w);
   }
   return r;
 }

@@ -59,25 +59,6 @@ bool prepare_principal(double& xm, double& ym, double& sigma_x, double& sigma_y,
   return true;
 }
 
-double small_disk_spread(double xm, double ym, double sx, double sy, double hbr) {
-  const double grad = std::hypot(xm / (sx * sx), ym / (sy * sy));  // |A^-1 b| [1/m]
-  const double smin = std::min(sx, sy);
-  return hbr * grad + 0.5 * (hbr / smin) * (hbr / smin);
-}
-
-std::string small_disk_warning(std::string_view what, double xm, double ym, double sx, double sy,
-                               double hbr) {
-  const double spread = small_disk_spread(xm, ym, sx, sy, hbr);
-  if (!(spread > 1)) return "";
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "%.*s assumes a density nearly constant over the disk; here ln p changes by up to "
-                "%.3g across it (R |grad ln p| + R^2 / (2 sigma_min^2) > 1): not reliable, use "
-                "foster",
-                static_cast<int>(what.size()), what.data(), spread);
-  return buf;
-}
-
 double log_gamma_p(double a, double x) {
   if (!(x > 0)) return -std::numeric_limits<double>::infinity();
   // Boost's gamma_p is accurate but underflows for a tiny x (P ~ x^a / a!, e.g. u ~ 1e-8 and

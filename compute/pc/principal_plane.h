@@ -42,18 +42,6 @@ void set_log_pc(PcResult& r, double log_pc);
 // variable of mean x reaches a), a >= 1, x >= 0 [-]; accurate where P underflows (tiny x).
 double log_gamma_p(double a, double x);
 
-// How far the density departs from constant over the disk, for principal-axis inputs (miss [m],
-// sigmas [m], hbr [m]): R |grad ln p| at the centre plus R^2 / (2 sigma_min^2), the largest change
-// of ln p from the centre to the edge to first and second order [-]. The small-disk
-// approximations (the equal-area square, alfriend1999's constant density, chan1997's equal-area
-// circle for an anisotropic covariance) hold to ~10 % when it is below 1 and fail by factors of
-// e^spread beyond: past 1 they warn (small_disk_warning).
-double small_disk_spread(double xm, double ym, double sigma_x, double sigma_y, double hbr);
-
-// The warning of a small-disk approximation `what` when small_disk_spread exceeds 1, else "".
-std::string small_disk_warning(std::string_view what, double xm, double ym, double sigma_x,
-                               double sigma_y, double hbr);
-
 // A method of the plane run in principal axes: `principal(xm, ym, sigma_x, sigma_y, hbr)` returns
 // the PcResult, to which the repair flag and warning are added.
 template <class F>

@@ -41,11 +41,6 @@ PcResult pc_square(const EncounterPlane& plane, double hbr) {
   r.log10_pc = equal_area / kLn10;
   r.pc = std::exp(equal_area);
   r.upper_bound = std::exp(log_square(p, hbr));
-  // The square's corners reach 1.25 R, its sides only 0.89 R: with the density changing across
-  // the disk the equal-area value moves by factors of e^(spread / 4) either way.
-  const std::string w =
-      small_disk_warning("the equal-area square", p.xm, p.ym, p.sigma_x, p.sigma_y, hbr);
-  if (!w.empty()) r.warnings.push_back(w + " (the circumscribing square stays an upper bound)");
   if (p.repaired) {
     r.covariance_repaired = true;
     r.warnings.push_back(kClippedWarning);

@@ -320,7 +320,8 @@ TEST(KpKsMap, CombinedMaximumIsHonestOnEveryCdm) {
       ConjunctionOptions co;
       if (!cdm.hbr_comment_m) co.hbr_m = 10.0;
       enc = make_scaled_encounter(conjunction_from_cdm(cdm, co));
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      std::printf("skipped %s: %s\n", f.filename().c_str(), e.what());
       ++unreadable;
       continue;
     }
@@ -347,7 +348,9 @@ TEST(KpKsMap, CombinedMaximumIsHonestOnEveryCdm) {
     EXPECT_LE(c.log10_pc_max * kLn10Test, allowed) << name << " K* " << c.k_star;
     if (c.at_bound) {
       ++at_bound;
-      const bool lo = c.k_star == o.kp.lo, hi = c.k_star == o.kp.hi;
+      // K* = exp(ln K): the bound to rounding.
+      const bool lo = std::fabs(c.k_star / o.kp.lo - 1) < 1e-12;
+      const bool hi = std::fabs(c.k_star / o.kp.hi - 1) < 1e-12;
       EXPECT_TRUE(lo || hi) << name << " K* " << c.k_star;
       const size_t i = lo ? 0 : n - 1;
       EXPECT_NEAR(c.log10_pc_max, m.log10_pc[m.index(i, i)], 1e-9 * (1 + std::fabs(c.log10_pc_max)))

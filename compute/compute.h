@@ -38,6 +38,7 @@
 #include "compute/mav/model.h"                // the MAV-lite Mars ascent model
 #include "compute/mav/study.h"                // a MAV-lite study file (TOML)
 #include "compute/mav/vehicle.h"              // the MAV-lite vehicle: stages, thrust, LITVC
+#include "compute/numerics/log_peak.h"        // the peak of a log-integrand and its widths
 #include "compute/numerics/quadrature.h"      // adaptive Gauss-Kronrod quadrature
 #include "compute/pc/alfano2005.h"            // 2-D Pc, Alfano's series (Orekit)
 #include "compute/pc/alfriend1999.h"          // 2-D Pc, Alfriend's small-disk approximation

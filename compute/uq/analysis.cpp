@@ -134,7 +134,9 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
     bo.replicates = st.bootstrap;
     bo.seed = st.seed;
     bo.stream = kStreamCdfBootstrap + static_cast<uint64_t>(j);
-    o.bootstrap = bootstrap_bands(y, cdf_grid(y, 200), paper_percentile_levels(), bo);
+    // The band on 200 order statistics (not 200 points over min..max): a failed run hundreds
+    // of km low would otherwise leave the nominal runs' CDF between a handful of grid points.
+    o.bootstrap = bootstrap_bands(y, cdf_grid_ranks(y, 200), paper_percentile_levels(), bo);
     a.outputs.push_back(std::move(o));
   }
 
@@ -306,13 +308,22 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     e["sd"] = o.summary.sd;
     e["min"] = o.summary.min;
     e["max"] = o.summary.max;
-    nlohmann::json p = nlohmann::json::object(), b = nlohmann::json::object();
+    nlohmann::json p = nlohmann::json::object(), b = nlohmann::json::object(), beyond = nlohmann::json::object();
+    nlohmann::json unresolved = nlohmann::json::array();
     for (size_t i = 0; i < o.summary.p.size(); ++i) {
-      p[percent_level(o.summary.p[i])] = o.summary.q[i];
-      if (i < o.bootstrap.percentiles.sd.size()) b[percent_level(o.summary.p[i])] = 3 * o.bootstrap.percentiles.sd[i];
+      const std::string key = percent_level(o.summary.p[i]);
+      p[key] = o.summary.q[i];
+      if (i < o.bootstrap.percentiles.sd.size()) b[key] = 3 * o.bootstrap.percentiles.sd[i];
+      // n min(p, 1 - p): 2.7 runs beyond the 0.135 % level of 2,000; below kTailRunsResolved
+      // the level is read between the few most extreme runs (the report marks it).
+      const double t = tail_runs_expected(o.summary.n, o.summary.p[i]);
+      beyond[key] = t;
+      if (t < kTailRunsResolved) unresolved.push_back(key);
     }
     e["percentiles"] = p;
     e["percentiles_3sigma"] = b;
+    e["runs_expected_beyond"] = beyond;
+    e["unresolved_percentiles"] = unresolved;
     e["bootstrap_replicates"] = o.bootstrap.replicates;
     outs[model.outputs[o.output].name] = e;
   }
@@ -408,14 +419,23 @@ nlohmann::json sobol_json(const UqModel& model, const SobolSample& s, const std:
   nlohmann::json outs = nlohmann::json::object();
   for (size_t o = 0; o < indices.size() && o < model.outputs.size(); ++o) {
     const SobolIndices& si = indices[o];
-    outs[model.outputs[o].name] = {{"mean", si.mean}, {"variance", si.variance}, {"constant", si.constant},
-                                   {"sum_S", si.sum_S}, {"sum_ST", si.sum_ST}};
+    outs[model.outputs[o].name] = {{"mean", si.mean},         {"variance", si.variance},   {"constant", si.constant},
+                                   {"sum_S", si.sum_S},       {"sum_ST", si.sum_ST},       {"sum_S_lo", si.sum_S_lo},
+                                   {"sum_S_hi", si.sum_S_hi}, {"sum_ST_lo", si.sum_ST_lo}, {"sum_ST_hi", si.sum_ST_hi}};
+    // The caveats of each index (sobol_warnings), so that a reader of the JSON is told what the
+    // report's page says: a wide interval, S above S_T beyond noise, an interval past [0, 1].
+    std::vector<nlohmann::json> warn(model.inputs.size(), nlohmann::json::array());
+    for (const SobolWarning& w : sobol_warnings(si)) {
+      if (w.input >= 0 && static_cast<size_t>(w.input) < warn.size()) warn[static_cast<size_t>(w.input)].push_back(w.index + ": " + w.kind);
+    }
     nlohmann::json e = nlohmann::json::object();
     for (size_t i = 0; i < model.inputs.size(); ++i) {
       const Eigen::Index k = static_cast<Eigen::Index>(i);
-      e[model.inputs[i].name] = {{"S", si.S[k]},        {"S_lo", si.S_lo[k]},   {"S_hi", si.S_hi[k]},
-                                 {"S_sd", si.S_sd[k]},  {"ST", si.ST[k]},       {"ST_lo", si.ST_lo[k]},
-                                 {"ST_hi", si.ST_hi[k]}, {"ST_sd", si.ST_sd[k]}, {"check", sobol_check_name(si.check[i])}};
+      e[model.inputs[i].name] = {{"S", si.S[k]},         {"S_lo", si.S_lo[k]},
+                                 {"S_hi", si.S_hi[k]},   {"S_sd", si.S_sd[k]},
+                                 {"ST", si.ST[k]},       {"ST_lo", si.ST_lo[k]},
+                                 {"ST_hi", si.ST_hi[k]}, {"ST_sd", si.ST_sd[k]},
+                                 {"check", sobol_check_name(si.check[i])}, {"warnings", warn[i]}};
     }
     j[model.outputs[o].name] = e;
   }

@@ -68,6 +68,8 @@ std::vector<double> percentiles_type7(const SampleRef& y, const std::vector<doub
   return q;
 }
 
+double tail_runs_expected(int n, double p) { return n * std::min(p, 1.0 - p); }
+
 std::vector<double> paper_percentile_levels() {
   return {0.00135, 0.01, 0.05, 0.50, 0.95, 0.99, 0.99865};
 }
@@ -97,6 +99,34 @@ std::vector<double> cdf_grid(const SampleRef& y, int points) {
   }
   if (points > 1) g.back() = hi;
   return g;
+}
+
+std::vector<double> cdf_grid_ranks(const SampleRef& y, int points) {
+  if (y.size() < 1 || points < 1) throw std::invalid_argument("cdf_grid_ranks: empty sample or grid");
+  const std::vector<double> s = sorted_copy(y);
+  const size_t n = s.size();
+  std::vector<double> g;
+  for (int i = 0; i < points; ++i) {
+    const size_t r = points == 1 ? 0 : static_cast<size_t>(std::llround(static_cast<double>(i) * (n - 1) / (points - 1)));
+    if (g.empty() || s[r] > g.back()) g.push_back(s[r]);
+  }
+  return g;
+}
+
+BandAtMedian band_at_median(const BootstrapResult& b) {
+  BandAtMedian m;
+  double best = 2;
+  for (size_t i = 0; i < b.cdf.estimate.size() && i < b.cdf.sd.size(); ++i) {
+    const double d = std::abs(b.cdf.estimate[i] - 0.5);
+    if (d < best) {
+      best = d;
+      m.found = true;
+      m.f = b.cdf.estimate[i];
+      m.sd = b.cdf.sd[i];
+    }
+  }
+  if (m.found && b.n > 0) m.binomial_sd = std::sqrt(m.f * (1 - m.f) / b.n);
+  return m;
 }
 
 BootstrapResult bootstrap_bands(const SampleRef& y, const std::vector<double>& grid,

@@ -31,6 +31,13 @@ std::vector<double> percentiles_type7(const SampleRef& y, const std::vector<doub
 // one-sided 3-sigma levels Phi(-3) and Phi(3)).
 std::vector<double> paper_percentile_levels();
 
+// Runs of a sample of n expected beyond the level-p percentile, n min(p, 1 - p) [-]: 2.7 for
+// the 0.135 % and 99.865 % levels of 2,000 runs. A percentile with fewer than
+// kTailRunsResolved runs beyond it is read between the sample's few most extreme runs and is
+// not resolved (its bootstrap band, drawn from the same few runs, understates that).
+double tail_runs_expected(int n, double p);
+inline constexpr double kTailRunsResolved = 10;
+
 struct EmpiricalSummary {
   int n = 0;
   double mean = 0, sd = 0;  // sd with the n - 1 denominator [output unit]
@@ -72,6 +79,23 @@ struct BootstrapResult {
 
 // `points` equally spaced values from min to max of the sample (the CDF grid of spec 2.4).
 std::vector<double> cdf_grid(const SampleRef& y, int points = 200);
+
+// `points` order statistics of the sample at equally spaced ranks, y_(round(g (n - 1) / (points
+// - 1))), ties merged (spec 2.4's "all order statistics", thinned): every point sits where the
+// CDF steps, about n / points runs apart, however far a failed run stretches the range. An
+// equally spaced grid over min..max leaves the bulk between a few points when one run lies
+// far out (a 6 km spacing against an 8 km sd: the band was read at F = 0.25 for the median).
+std::vector<double> cdf_grid_ranks(const SampleRef& y, int points = 200);
+
+// The band's sd at the grid point nearest F = 1/2 beside the binomial sd sqrt(F (1 - F) / n)
+// at that same F (the exact bootstrap sd of F*, spec 2.4): the caption's check.
+struct BandAtMedian {
+  bool found = false;
+  double f = 0;            // F_n at the grid point [-]
+  double sd = 0;           // bootstrap sd there [-]
+  double binomial_sd = 0;  // sqrt(f (1 - f) / n) [-]
+};
+BandAtMedian band_at_median(const BootstrapResult& b);
 
 // Efron's nonparametric bootstrap (Efron and Tibshirani 1993): R resamples of size n with
 // replacement; each gives F*(t_g) on the grid and the type-7 Q*(p) at each level. Resamples

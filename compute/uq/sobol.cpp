@@ -163,6 +163,24 @@ std::vector<SobolIndices> sobol_indices(const Eigen::MatrixXd& y, int k,
     }
     r.check.assign(k, SobolCheck::ok);
     if (r.constant) continue;
+    if (R > 0) {
+      r.S_boot = boot_S[o];
+      r.ST_boot = boot_ST[o];
+      std::vector<double> sum_s(R), sum_st(R);
+      for (int b = 0; b < R; ++b) {
+        sum_s[b] = boot_S[o].row(b).sum();
+        sum_st[b] = boot_ST[o].row(b).sum();
+      }
+      std::sort(sum_s.begin(), sum_s.end());
+      std::sort(sum_st.begin(), sum_st.end());
+      r.sum_S_lo = quantile_type7(sum_s, 0.025);
+      r.sum_S_hi = quantile_type7(sum_s, 0.975);
+      r.sum_ST_lo = quantile_type7(sum_st, 0.025);
+      r.sum_ST_hi = quantile_type7(sum_st, 0.975);
+    } else {
+      r.sum_S_lo = r.sum_S_hi = r.sum_S;
+      r.sum_ST_lo = r.sum_ST_hi = r.sum_ST;
+    }
     for (int i = 0; i < k; ++i) {
       std::vector<double> bs(R), bst(R), diff(R);
       for (int b = 0; b < R; ++b) {
@@ -194,6 +212,30 @@ std::vector<SobolIndices> sobol_indices(const Eigen::MatrixXd& y, int k,
     }
   }
   return res;
+}
+
+std::vector<SobolWarning> sobol_warnings(const SobolIndices& s, double wide) {
+  std::vector<SobolWarning> out;
+  if (s.constant) return out;
+  for (Eigen::Index i = 0; i < s.S.size(); ++i) {
+    const int in = static_cast<int>(i);
+    const SobolCheck c = s.check.size() > static_cast<size_t>(i) ? s.check[static_cast<size_t>(i)] : SobolCheck::ok;
+    if (c == SobolCheck::above_total_beyond_noise) out.push_back({in, "S", "above_total_beyond_noise"});
+    if (c == SobolCheck::negative_beyond_noise) out.push_back({in, "S", "negative_beyond_noise"});
+    const bool have_ci = s.S_lo.size() == s.S.size() && s.ST_lo.size() == s.ST.size();
+    if (!have_ci) continue;
+    if (s.S_hi[i] - s.S_lo[i] > wide) out.push_back({in, "S", "wide_interval"});
+    if (s.S_lo[i] < 0 || s.S_hi[i] > 1) out.push_back({in, "S", "interval_outside_unit"});
+    if (s.ST_hi[i] - s.ST_lo[i] > wide) out.push_back({in, "ST", "wide_interval"});
+    if (s.ST_lo[i] < 0 || s.ST_hi[i] > 1) out.push_back({in, "ST", "interval_outside_unit"});
+  }
+  return out;
+}
+
+int sobol_decimals(double lo, double hi) {
+  const double half = 0.5 * (hi - lo);
+  if (!(half > 0) || !std::isfinite(half)) return 3;
+  return std::clamp(-static_cast<int>(std::floor(std::log10(half))), 1, 3);
 }
 
 SobolIndices sobol_indices_single(const Eigen::VectorXd& y, int k, const SobolOptions& options) {

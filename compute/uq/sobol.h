@@ -3,6 +3,7 @@
 // total-order estimators, and a row bootstrap for their confidence intervals.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -49,7 +50,28 @@ struct SobolIndices {
   Eigen::VectorXd S_conf, ST_conf;  // kSobolZ95 * sd
   std::vector<SobolCheck> check;    // step 5, one per input
   double sum_S = 0, sum_ST = 0;  // ~1 both when the model is additive
+  // The bootstrap replicates (R x k), kept so that a statement on several indices at once (a
+  // sum, a ranking, a threshold) is judged on the same resamples as the intervals; 0 x k
+  // without a bootstrap or for a constant output.
+  Eigen::MatrixXd S_boot, ST_boot;
+  double sum_S_lo = 0, sum_S_hi = 0, sum_ST_lo = 0, sum_ST_hi = 0;  // 95 % percentile intervals
 };
+
+// What a reader must be told before an index is quoted. An interval is wide when its 95 %
+// width exceeds `wide` (0.2: the index is known no better than +-0.1, the N = 64 case), and
+// outside the unit interval when it reaches below 0 or past 1 (the estimators are not clipped,
+// so that is sampling noise the number on its own hides).
+struct SobolWarning {
+  int input = 0;
+  std::string index;  // "S" or "ST"
+  std::string kind;   // "wide_interval", "above_total_beyond_noise", "negative_beyond_noise",
+                      // "interval_outside_unit"
+};
+std::vector<SobolWarning> sobol_warnings(const SobolIndices& s, double wide = 0.2);
+
+// Decimals an index with 95 % interval [lo, hi] justifies: those of the first significant
+// digit of the half-width, 1 to 3 (+-0.15 -> 1, +-0.04 -> 2, +-0.004 or no interval -> 3).
+int sobol_decimals(double lo, double hi);
 
 // The indices of every column of y, the outputs of a pick_freeze_design of k inputs in its row
 // order (N(k+2) x outputs). Per output (spec 2.8 steps 2-5):

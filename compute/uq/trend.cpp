@@ -257,6 +257,7 @@ RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, doubl
     } else {
       f.status = RequirementStatus::Bounded;
       f.d_max = u;
+      f.crossed_hi = true;
     }
     f.x_lo = c - f.d_max;
     f.x_hi = c + f.d_max;
@@ -271,12 +272,19 @@ RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, doubl
       f.x_lo = f.x_hi = c;
       f.d_max = 0;
     } else {
-      const bool inside = l > s.sampled_min || u < s.sampled_max;
-      f.status = inside ? RequirementStatus::Bounded : RequirementStatus::MetOverSampledRange;
+      f.crossed_lo = l > s.sampled_min;
+      f.crossed_hi = u < s.sampled_max;
+      f.status = f.crossed_lo || f.crossed_hi ? RequirementStatus::Bounded : RequirementStatus::MetOverSampledRange;
       f.x_lo = o.allow_extrapolation ? l : std::max(l, s.sampled_min);
       f.x_hi = o.allow_extrapolation ? u : std::min(u, s.sampled_max);
       f.extrapolated = o.allow_extrapolation && (l < s.sampled_min || u > s.sampled_max);
-      f.d_max = std::min(c - f.x_lo, f.x_hi - c);
+      // The allowed deviation comes from the crossings only: a side without one is limited by
+      // where the sample ends, which says nothing of the requirement (the sampled minimum was
+      // reported as a bound before).
+      if (f.crossed_lo && f.crossed_hi) f.d_max = std::min(c - f.x_lo, f.x_hi - c);
+      else if (f.crossed_lo) f.d_max = c - f.x_lo;
+      else if (f.crossed_hi) f.d_max = f.x_hi - c;
+      else f.d_max = std::min(c - f.x_lo, f.x_hi - c);
     }
   }
   s.used_abs = s.abs_fit.score >= s.signed_fit.score;
@@ -291,7 +299,8 @@ nlohmann::json line_json(const LineFit& f) {
 nlohmann::json fit_json(const RequirementFit& f) {
   return {{"low", line_json(f.low)}, {"high", line_json(f.high)}, {"score", f.score},
           {"status", requirement_status_name(f.status)}, {"d_max", num(f.d_max)},
-          {"x_lo", num(f.x_lo)}, {"x_hi", num(f.x_hi)}, {"extrapolated", f.extrapolated}};
+          {"x_lo", num(f.x_lo)}, {"x_hi", num(f.x_hi)}, {"extrapolated", f.extrapolated},
+          {"crossed_lo", f.crossed_lo}, {"crossed_hi", f.crossed_hi}};
 }
 }  // namespace
 

@@ -103,6 +103,10 @@ struct RequirementFit {
   double d_max = 0;             // largest allowed |x - c| [input unit] (0 when not met)
   double x_lo = 0, x_hi = 0;    // allowed signed interval [input unit] (c, c when not met)
   bool extrapolated = false;    // a reported bound lies beyond the sampled range
+  // Whether a fitted tail line leaves the band inside the sampled range below c (signed fit
+  // only) and above it: a side without a crossing is bounded by the sample, not the
+  // requirement, and its x_lo / x_hi is the sampled edge.
+  bool crossed_lo = false, crossed_hi = false;
 };
 
 struct RequirementSolve {

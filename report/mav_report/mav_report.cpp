@@ -348,6 +348,14 @@ std::string requirement_sentence(const compute::RequirementAnalysis& r, bool wit
       return head + "Not met even with " + in.name + " at its median: the other inputs alone push the " +
              tails + " out of " + band + ".";
     case RequirementStatus::Bounded:
+      // A side of the signed fit without a crossing ends at the sampled edge: that edge is
+      // where the runs stop, not a bound, so it is named as such.
+      if (!r.solve.used_abs && f.crossed_lo != f.crossed_hi) {
+        const std::string edge = f.crossed_hi ? "minimum " + with_unit(f.x_lo, iu) : "maximum " + with_unit(f.x_hi, iu);
+        return head + in.name + (f.crossed_hi ? " must stay at or below " + with_unit(f.x_hi, iu) : " must stay at or above " + with_unit(f.x_lo, iu)) +
+               " (signed fit, " + with_unit(f.d_max, iu) + " from its median) for the " + tails + " to stay in " + band +
+               "; on the other side the fitted tails never leave the band: no crossing out to the sampled " + edge + ".";
+      }
       return head + in.name + " must be known to within \xC2\xB1" + with_unit(f.d_max, iu) +
              (r.solve.used_abs ? "" : " (signed fit: " + with_unit(f.x_lo, iu) + " to " + with_unit(f.x_hi, iu) + ")") +
              " for the " + tails + " to stay in " + band + ".";
@@ -376,6 +384,17 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     j["min"] = fixed(r.requirement.min, 1);
     j["max"] = fixed(r.requirement.max, 1);
     j["verdict"] = requirement_sentence(r, false);
+    {
+      // Each bin's tail percentile rests on the bin's runs alone: say how many lie beyond it.
+      const int bins = std::max<int>(1, static_cast<int>(r.abs_bins.x.size()));
+      const int per_bin = in.analysis.runs / bins;
+      const double beyond = tail_runs_expected(per_bin, r.requirement.p_lo);
+      j["bin_note"] = beyond < kTailRunsResolved
+                          ? " Each of the solve's " + std::to_string(bins) + " bins holds about " + std::to_string(per_bin) + " runs, so " +
+                                format_number(beyond, 2, false) + " are expected beyond its " + percent_label(r.requirement.p_lo) +
+                                " level: the tail lines are fitted through the bins' most extreme runs, not through resolved percentiles."
+                          : "";
+    }
     // The figure: the tails over bins of |x - c| (or x for a signed fit), the fitted lines, the band.
     TrendPlotData d;
     d.title = "<b>" + ov.name + "</b> against |" + iv.name + " \xE2\x88\x92 median|";
@@ -413,15 +432,26 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       sd.lines.push_back(line);
     }
     const RequirementFit& abs_fit = r.solve.abs_fit;
+    // Where a fitted tail leaves the band the label gives the bound; where none does, it says
+    // "no crossing" (the shaded range then ends at the sampled edge, which bounds nothing).
     if (abs_fit.status != RequirementStatus::NotMetAtNominal) {
       d.solved = std::make_pair(0.0, abs_fit.d_max);
-      d.solved_label = "allowed by this fit: |" + iv.name + " \xE2\x88\x92 median| \xE2\x89\xA4 " + with_unit(abs_fit.d_max, unit_text(iv));
+      d.solved_label = abs_fit.crossed_hi ? "allowed by this fit: |" + iv.name + " \xE2\x88\x92 median| \xE2\x89\xA4 " + with_unit(abs_fit.d_max, unit_text(iv))
+                                          : "no crossing up to the sampled edge, " + with_unit(abs_fit.d_max, unit_text(iv));
     }
     const RequirementFit& signed_fit = r.solve.signed_fit;
     if (signed_fit.status != RequirementStatus::NotMetAtNominal) {
       sd.solved = std::make_pair(signed_fit.x_lo, signed_fit.x_hi);
-      sd.solved_label = "allowed by this fit: " + with_unit(signed_fit.x_lo, unit_text(iv)) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " +
-                        with_unit(signed_fit.x_hi, unit_text(iv));
+      const std::string iu = unit_text(iv);
+      if (signed_fit.crossed_lo && signed_fit.crossed_hi) {
+        sd.solved_label = "allowed by this fit: " + with_unit(signed_fit.x_lo, iu) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " + with_unit(signed_fit.x_hi, iu);
+      } else if (signed_fit.crossed_hi) {
+        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA4 " + with_unit(signed_fit.x_hi, iu) + "; no crossing below";
+      } else if (signed_fit.crossed_lo) {
+        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA5 " + with_unit(signed_fit.x_lo, iu) + "; no crossing above";
+      } else {
+        sd.solved_label = "no crossing inside the sampled range";
+      }
     }
     // A faint cloud of the nominal runs behind the bins (every 4th, to keep the picture light).
     for (Eigen::Index row = 0; row < in.sample.x.rows(); row += 4) {
@@ -466,7 +496,27 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
   f["requirements"] = list;
 }
 
-std::string interval(double lo, double hi) { return "[" + idx(lo) + ", " + idx(hi) + "]"; }
+// An index and its 95 % interval at the decimals the interval justifies (compute::
+// sobol_decimals): N = 64 gives intervals of +-0.2, and three decimals would claim 0.001.
+std::string index_at(double x, double lo, double hi) { return fixed(x, compute::sobol_decimals(lo, hi)); }
+std::string interval(double lo, double hi) {
+  const int d = compute::sobol_decimals(lo, hi);
+  return "[" + fixed(lo, d) + ", " + fixed(hi, d) + "]";
+}
+
+// The short mark of a warning in the Sobol table, and the sentence that explains it.
+std::string warning_mark(const std::string& kind) {
+  if (kind == "wide_interval") return "wide";
+  if (kind == "above_total_beyond_noise") return "S > S_T";
+  if (kind == "negative_beyond_noise") return "S < 0";
+  return "interval outside [0, 1]";
+}
+std::string warning_sentence(const std::string& kind) {
+  if (kind == "wide_interval") return "*wide*: the 95 % interval is wider than 0.2, so the index is known no better than \xC2\xB1 0.1 and only the digits shown are justified";
+  if (kind == "above_total_beyond_noise") return "*S > S_T*: the first-order estimate exceeds the total by more than 2 bootstrap sd, which no model allows: the design is too small for this input";
+  if (kind == "negative_beyond_noise") return "*S < 0*: the first-order estimate is below 0 by more than 2 bootstrap sd";
+  return "*interval outside [0, 1]*: the interval reaches below 0 or past 1, where no index lies (the estimators are not clipped): sampling noise of this size";
+}
 
 std::vector<int> order_by(const Eigen::VectorXd& v) {
   std::vector<int> o(static_cast<size_t>(v.size()));
@@ -493,18 +543,46 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
                                                std::to_string(in.sobol->n - static_cast<int>(excluded.size())) + ").";
     nlohmann::json rows = nlohmann::json::array(), sums = nlohmann::json::array(), figs = nlohmann::json::array();
     nlohmann::json row_figs = nlohmann::json::array();
+    std::vector<std::string> kinds_seen;  // the warnings of the quoted rows, in first-seen order
+    nlohmann::json warnings_json = nlohmann::json::array();
     for (int o : st.outputs) {
       const SobolIndices& si = in.sobol_indices[o];
       const std::vector<int> order = order_by(si.ST);
       const std::string oname = short_name(outs[o]);
+      const std::vector<SobolWarning> warns = sobol_warnings(si);
+      for (const SobolWarning& w : warns) {
+        warnings_json.push_back({{"output", outs[o].name}, {"input", ins[w.input].name}, {"index", w.index}, {"kind", w.kind}});
+      }
       for (int r = 0; r < 4 && r < static_cast<int>(order.size()); ++r) {
         const int j = order[r];
-        rows.push_back({{"output", r == 0 ? oname : ""}, {"input", ins[j].name}, {"s", idx(si.S[j])},
-                        {"s_ci", interval(si.S_lo[j], si.S_hi[j])}, {"st", idx(si.ST[j])},
-                        {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])}});
+        std::string note;
+        for (const SobolWarning& w : warns) {
+          if (w.input != j) continue;
+          const std::string m = (w.kind == "above_total_beyond_noise" || w.kind == "negative_beyond_noise") ? warning_mark(w.kind)
+                                                                                                           : (w.index == "ST" ? "S_T" : w.index) + " " + warning_mark(w.kind);
+          if (note.find(m) == std::string::npos) note += (note.empty() ? "" : "; ") + m;
+          if (std::find(kinds_seen.begin(), kinds_seen.end(), w.kind) == kinds_seen.end()) kinds_seen.push_back(w.kind);
+        }
+        rows.push_back({{"output", r == 0 ? oname : ""}, {"input", ins[j].name}, {"s", index_at(si.S[j], si.S_lo[j], si.S_hi[j])},
+                        {"s_ci", interval(si.S_lo[j], si.S_hi[j])}, {"st", index_at(si.ST[j], si.ST_lo[j], si.ST_hi[j])},
+                        {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])}, {"note", note}});
       }
-      sums.push_back("**" + oname + "**: \xCE\xA3S = " + idx(si.sum_S) + ", \xCE\xA3S_T = " + idx(si.sum_ST) +
-                     (si.sum_ST - si.sum_S > 0.2 ? " (interactions)" : si.sum_S > 0.85 ? " (close to additive)" : ""));
+      // The sums with their intervals; "interactions" only when the 95 % interval of
+      // sum S_T - sum S (the same resamples) lies above 0.2, "close to additive" only when
+      // that of sum S lies above 0.85.
+      double gap_lo = si.sum_ST - si.sum_S, gap_hi = gap_lo;
+      if (si.ST_boot.rows() > 0) {
+        std::vector<double> g(static_cast<size_t>(si.ST_boot.rows()));
+        for (Eigen::Index b = 0; b < si.ST_boot.rows(); ++b) g[static_cast<size_t>(b)] = si.ST_boot.row(b).sum() - si.S_boot.row(b).sum();
+        std::sort(g.begin(), g.end());
+        gap_lo = quantile_type7_sorted(g, 0.025);
+        gap_hi = quantile_type7_sorted(g, 0.975);
+      }
+      (void)gap_hi;
+      sums.push_back("**" + oname + "**: \xCE\xA3S = " + index_at(si.sum_S, si.sum_S_lo, si.sum_S_hi) + " " +
+                     interval(si.sum_S_lo, si.sum_S_hi) + ", \xCE\xA3S_T = " + index_at(si.sum_ST, si.sum_ST_lo, si.sum_ST_hi) +
+                     " " + interval(si.sum_ST_lo, si.sum_ST_hi) +
+                     (gap_lo > 0.2 ? " (interactions)" : si.sum_S_lo > 0.85 ? " (close to additive)" : ""));
       SobolBarsData bd;
       bd.title = "<b>" + oname + "</b>";
       for (const UqVariable& v : ins) bd.names.push_back(v.name);
@@ -529,8 +607,13 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       sd.title = "<b>Sums</b> per output";
       for (int o : st.outputs) {
         sd.names.push_back(outs[o].name);
-        sd.s.push_back(in.sobol_indices[o].sum_S);
-        sd.st.push_back(in.sobol_indices[o].sum_ST);
+        const SobolIndices& si = in.sobol_indices[o];
+        sd.s.push_back(si.sum_S);
+        sd.st.push_back(si.sum_ST);
+        sd.s_lo.push_back(si.sum_S_lo);
+        sd.s_hi.push_back(si.sum_S_hi);
+        sd.st_lo.push_back(si.sum_ST_lo);
+        sd.st_hi.push_back(si.sum_ST_hi);
       }
       sd.top = static_cast<int>(sd.names.size());
       auto fig = sobol_bars_plot(sd, 250, 4.0);
@@ -544,6 +627,11 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     if (!row_figs.empty()) figs.push_back({{"figures", row_figs}});
     s["rows"] = rows;
     s["sums"] = sums;
+    nlohmann::json wl = nlohmann::json::array();
+    for (const std::string& k : kinds_seen) wl.push_back(warning_sentence(k) + ".");
+    s["warnings"] = wl;
+    s["has_warnings"] = !kinds_seen.empty();
+    s["warning_list"] = warnings_json;  // every output's and input's, as sobol.json gives them
     s["figure_rows"] = figs;
     f["sobol"] = s;
   }
@@ -566,7 +654,10 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       for (int r = 0; r < 3; ++r) {
         const int k = order[r];
         top += (r ? ", " : "") + ins[k].name + " " + idx(pst[k]);
-        if (have_sobol) top += " (" + idx(in.sobol_indices[o].ST[k]) + ")";
+        if (have_sobol) {
+          const SobolIndices& si = in.sobol_indices[o];
+          top += " (" + index_at(si.ST[k], si.ST_lo[k], si.ST_hi[k]) + ")";
+        }
       }
       rows.push_back({{"output", short_name(outs[o])},
                       {"loo", format_number(p.loo_error[static_cast<Eigen::Index>(c)], 2, true)},
@@ -632,10 +723,17 @@ nlohmann::json findings(const MavReportInput& in, const std::vector<compute::Acc
     }
     const std::vector<int> order = order_by(total);
     const std::string oname = short_name(outs[o]);
-    std::string s = "**" + oname + "**: " + ins[order[0]].name + " (S_T " + idx(total[order[0]]) + ")";
-    if (total[order[1]] > 0.05) s += ", then " + ins[order[1]].name + " (" + idx(total[order[1]]) + ")";
-    if (total[order[2]] > 0.05) s += " and " + ins[order[2]].name + " (" + idx(total[order[2]]) + ")";
+    // Pick-freeze indices at the digits their intervals justify; the PCE's have no interval.
+    const auto q = [&](int j) {
+      if (!have_sobol) return idx(total[j]);
+      const SobolIndices& si = in.sobol_indices[o];
+      return index_at(si.ST[j], si.ST_lo[j], si.ST_hi[j]);
+    };
+    std::string s = "**" + oname + "**: " + ins[order[0]].name + " (S_T " + q(order[0]) + ")";
+    if (total[order[1]] > 0.05) s += ", then " + ins[order[1]].name + " (" + q(order[1]) + ")";
+    if (total[order[2]] > 0.05) s += " and " + ins[order[2]].name + " (" + q(order[2]) + ")";
     s += ".";
+    (void)source;
     out.push_back(s);
   }
   if (!a.predicates.empty() && a.predicates[0].filtering.computable) {
@@ -699,20 +797,55 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
         first = false;
       }
       // Where they are used and where not, as the analysis does it (compute/uq/analysis.h).
-      t += "), kept in the percentiles, filtering and tree (counted non-behavioural), left out of the PCE fit";
+      t += std::string("), kept in the percentiles, filtering and tree (counted non-behavioural)") +
+           (a.pce ? ", left out of the PCE fit" : "");
     }
     f["failures_text"] = t;
   }
-  f["sensitivity_design"] =
-      have_sobol ? "pick-freeze Sobol, N = " + std::to_string(in.sobol->n) + " (" + std::to_string(in.sobol->table.x.rows()) +
-                       " runs), and a polynomial chaos metamodel on the LHS runs"
-                 : "polynomial chaos metamodel on the LHS runs (no pick-freeze design given)";
+  {
+    // Only what was computed: a PCE is named when one was fitted, and why not otherwise.
+    const std::string no_pce = st.pce ? "no polynomial chaos metamodel (too few nominal runs for its basis)"
+                                      : "no polynomial chaos metamodel (disabled in the study)";
+    const std::string pce = a.pce ? "a polynomial chaos metamodel on the LHS runs" : no_pce;
+    f["sensitivity_design"] = have_sobol ? "pick-freeze Sobol, N = " + std::to_string(in.sobol->n) + " (" +
+                                               std::to_string(in.sobol->table.x.rows()) + " runs); " + pce
+                                         : pce + "; no pick-freeze design given";
+  }
 
   // Table 1 and the distribution figures.
   nlohmann::json rows = nlohmann::json::array();
   nlohmann::json cdf_rows = nlohmann::json::array();
   nlohmann::json pending = nlohmann::json::array();
   std::optional<double> band_median;
+  {
+    // A percentile with fewer than kTailRunsResolved runs expected beyond it is read between
+    // the few most extreme runs: marked in the header and said in the caption.
+    const std::vector<double> levels = paper_percentile_levels();
+    std::vector<std::string> unresolved;
+    for (size_t i = 0; i < levels.size(); ++i) {
+      const bool ok = tail_runs_expected(a.runs, levels[i]) >= kTailRunsResolved;
+      f["h" + std::to_string(i)] = percent_label(levels[i]) + (ok ? "" : "\xE2\x80\xA0");
+      if (!ok) unresolved.push_back(percent_label(levels[i]));
+    }
+    std::string note;
+    if (!unresolved.empty()) {
+      // By symmetric pairs of levels (the table's are 0.135/99.865, 1/99, 5/95 and 50).
+      std::string pairs;
+      int parts = 0;
+      for (size_t i = 0; i < levels.size() / 2; ++i) {
+        const double t = tail_runs_expected(a.runs, levels[i]);
+        if (t >= kTailRunsResolved) continue;
+        pairs += std::string(parts++ ? "; " : "") + format_number(t, 2, false) + " beyond the " + percent_label(levels[i]) +
+                 " and the same above the " + percent_label(levels[levels.size() - 1 - i]);
+      }
+      note = " \xE2\x80\xA0 Not resolved: of the " + std::to_string(a.runs) + " runs, n p are expected beyond a level (" + pairs +
+             "), fewer than " + fixed(kTailRunsResolved, 0) +
+             ", so the percentile is interpolated between the sample's few most extreme runs and its \xC2\xB1 3\xCF\x83, resampled from those "
+             "same runs, understates that. About " + fixed(std::ceil(kTailRunsResolved / levels.front()), 0) +
+             " runs resolve the 0.135 % level.";
+    }
+    f["tail_note"] = note;
+  }
   for (const OutputAnalysis& o : a.outputs) {
     const UqVariable& v = outs[o.output];
     const int dec = decimals_for(o.summary.sd);
@@ -775,10 +908,14 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     cdf_rows.push_back({{"figures", {{{"name", cname}, {"caption", "CDF of " + v.name}},
                                      {{"name", hname}, {"caption", "histogram of " + v.name}}}}});
     if (!band_median) {
-      // Half-width of the band at the median, for the caption's check against 3 sqrt(F(1-F)/n).
-      const auto& b = o.bootstrap.cdf;
-      for (size_t g = 0; g + 1 < b.estimate.size(); ++g) {
-        if (b.estimate[g] <= 0.5 && b.estimate[g + 1] > 0.5) band_median = 3 * b.sd[g];
+      // The band's half-width at the grid point nearest the median beside 3 sqrt(F(1-F)/n) at
+      // that same F (the exact bootstrap sd). Comparing with F = 1/2 while reading the band at
+      // another grid point made it look 13 % narrower than it is.
+      const BandAtMedian m = band_at_median(o.bootstrap);
+      if (m.found) {
+        band_median = m.sd;
+        f["band_median"] = "\xC2\xB1" + fixed(3 * m.sd, 4) + " at F = " + fixed(m.f, 3) + " of " + outs[o.output].name +
+                           " (3 \xE2\x88\x9A(F(1\xE2\x88\x92" "F)/n) = \xC2\xB1" + fixed(3 * m.binomial_sd, 4) + ")";
       }
     }
   }
@@ -786,9 +923,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   f["percentiles"] = rows;
   f["cdf_rows"] = cdf_rows;
   f["hist_bins"] = "40";
-  f["band_median"] = band_median ? "\xC2\xB1" + fixed(*band_median, 4) + " (theory \xC2\xB1" +
-                                       fixed(3 * std::sqrt(0.25 / std::max(1, a.runs)), 4) + ")"
-                                 : "n/a";
+  if (!band_median) f["band_median"] = "not computed";
 
   // The 3-D fan.
   {
@@ -812,6 +947,7 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
                     {"result", acceptance_result_name(c.result)}});
   }
   f["criteria"] = crit;
+  f["tail_resolved"] = fixed(kTailRunsResolved, 0);
 
   // Inputs table.
   nlohmann::json inputs = nlohmann::json::array();

@@ -221,7 +221,9 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   const double height = top + ah + below + note_h + legend_height(legend.size(), 3) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   double hi = 1.0;
-  for (size_t i = 0; i < k; ++i) hi = std::max(hi, std::max(d.st_hi.empty() ? d.st[i] : d.st_hi[i], d.st[i]));
+  for (size_t i = 0; i < k; ++i) {
+    hi = std::max({hi, d.st_hi.empty() ? d.st[i] : d.st_hi[i], d.st[i], d.s[i], d.s_hi.empty() ? d.s[i] : d.s_hi[i]});
+  }
   double lo = 0.0;
   for (size_t i = 0; i < k; ++i) lo = std::min(lo, d.s_lo.empty() ? d.s[i] : d.s_lo[i]);
   lo = std::max(lo, -0.5);
@@ -253,6 +255,35 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   }
   ax.polyline({{0, 0}, {0, static_cast<double>(shown)}}, kInk, 0.6);
   ax.unclip();
+  // The axis stops at -0.5 and 1.5 (an index lies in [0, 1]; a sum of S_T can reach k): a bar or
+  // interval cut there is marked at the edge with its value, so a clipped 2.3 does not read as
+  // 1.5 (the sums chart drew sum S_T = 2.3 as a bar to the edge, unmarked).
+  {
+    TextStyle cs = tick_style();
+    cs.size_pt = 5.6;
+    cs.valign = VAlign::middle;
+    const double xa = ax.x0(), xb = ax.x1();
+    for (size_t r = 0; r < shown; ++r) {
+      const size_t i = order[r];
+      const double yc = shown - r - 0.5;
+      const auto mark = [&](double v, const std::vector<double>& lo, const std::vector<double>& hi, double y) {
+        const double top = hi.empty() ? v : std::max(v, hi[i]), bottom = lo.empty() ? v : std::min(v, lo[i]);
+        if (top > xb) {
+          const std::string t = v > xb ? format_number(v, 3, false) + " \xE2\x96\xB8"
+                                       : "to " + format_number(hi[i], 3, false) + " \xE2\x96\xB8";
+          cs.align = Align::right;
+          fig->text(ax.px(xb) - 1.5, ax.py(y), t, cs);
+        }
+        if (bottom < xa) {
+          const std::string t = v < xa ? "\xE2\x97\x82 " + format_number(v, 3, false) : "\xE2\x97\x82 to " + format_number(lo[i], 3, false);
+          cs.align = Align::left;
+          fig->text(ax.px(xa) + 1.5, ax.py(y), t, cs);
+        }
+      };
+      mark(d.s[i], d.s_lo, d.s_hi, yc + 0.19);
+      mark(d.st[i], d.st_lo, d.st_hi, yc - 0.19);
+    }
+  }
   for (size_t r = 0; r < shown; ++r) fig->text(left - 4, ax.py(shown - r - 0.5), d.names[order[r]], ts);
   double y = top + ah + below;
   if (shown < k) {

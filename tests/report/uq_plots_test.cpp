@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "compute/stats/random.h"
 #include "compute/uq/cart.h"
@@ -69,6 +70,33 @@ TEST(UqPlots, SobolBarsOfIshigamiGolden) {
   }
   auto fig = sobol_bars_plot(d, 250, 3.0);
   test::expect_golden(fig->image(), "plot", "uq_sobol_bars_ishigami", plot_tolerance());
+}
+
+// The axis stops at 1.5: a sum of S_T of 2.4 and one of 1.7 drew the same bar to the edge, so
+// the chart said nothing of the value. Now the cut bar carries its value at the edge: the two
+// pictures differ, and a sum below the edge draws as before (no mark).
+TEST(UqPlots, SobolBarCutAtTheAxisCarriesItsValue) {
+  const auto draw = [](double st) {
+    SobolBarsData d;
+    d.title = "<b>Sums</b> per output";
+    d.names = {"periapsis_alt", "inclination"};
+    d.s = {0.9, 0.8};
+    d.st = {st, 1.0};
+    d.top = 2;
+    return sobol_bars_plot(d, 250, 2.0)->image();
+  };
+  const render::RgbImage a = draw(2.4), b = draw(1.7), c = draw(1.45), e = draw(1.4);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  EXPECT_NE(a.pixels, b.pixels) << "a bar cut at 1.5 must show its value";
+  // 1.45 and 1.4 fit on the axis: they differ by the bar's length only, a few columns.
+  long differ_ab = 0, differ_ce = 0;
+  for (size_t k = 0; k < a.pixels.size(); ++k) {
+    differ_ab += a.pixels[k] != b.pixels[k];
+    differ_ce += c.pixels[k] != e.pixels[k];
+  }
+  EXPECT_GT(differ_ab, 20);
+  std::printf("pixels changed: 2.4 vs 1.7 %ld, 1.45 vs 1.4 %ld\n", differ_ab, differ_ce);
 }
 
 TEST(UqPlots, TreeDiagramGolden) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 namespace apsis::compute {
@@ -62,6 +63,42 @@ TEST(UqAnalysis, SobolLeavesOutTheBaseRowsWithAFailedRun) {
   const nlohmann::json j = sobol_json(m, s, idx);
   EXPECT_EQ(j["design"]["excluded_base_rows"].size(), expected.size());
   EXPECT_EQ(j["design"]["N_used"], n - static_cast<int>(expected.size()));
+}
+
+// The CDF band of an output whose failed runs lie far out (5 % of y0 at -1000 against a bulk
+// in [0, 3]): on 200 points spaced over min..max only one fell in the bulk, and the band's
+// half-width quoted at the median was read at another F (the 1-sigma band looked 13 % narrower
+// than sqrt(F(1-F)/n) on the MAV report). On 200 order statistics the grid steps by ~n/200
+// runs, and at every point the bootstrap sd is the binomial sqrt(F(1-F)/n) of spec 2.4
+// (R = 1000: relative sd of the estimate 2.2 %, so 10 % is a 4.5-sigma bound).
+TEST(UqAnalysis, CdfBandIsTheBinomialSdEverywhere) {
+  const UqModel m = toy();
+  const int n = 2000;
+  const SampleTable t = run_lhs_sample(m, unit_cube(), n, 5, false);
+  UqAnalysisSettings st;
+  st.outputs = {0};
+  st.pce = false;
+  st.bootstrap = 1000;
+  const UqAnalysis a = analyse_sample(m, unit_cube(), t, st);
+  ASSERT_EQ(a.outputs.size(), 1u);
+  const BootstrapResult& b = a.outputs[0].bootstrap;
+  ASSERT_GE(b.cdf.at.size(), 150u);
+  double gap = 0, worst = 0;
+  for (size_t g = 0; g < b.cdf.at.size(); ++g) {
+    if (g > 0) gap = std::max(gap, b.cdf.estimate[g] - b.cdf.estimate[g - 1]);
+    const double f = b.cdf.estimate[g];
+    if (f < 0.05 || f > 0.95) continue;
+    const double binomial = std::sqrt(f * (1 - f) / n);
+    worst = std::max(worst, std::abs(b.cdf.sd[g] / binomial - 1));
+    EXPECT_NEAR(b.cdf.sd[g], binomial, 0.10 * binomial) << "F = " << f;
+  }
+  std::printf("CDF band: largest F step between grid points %.4f, worst |sd / binomial - 1| %.3f\n", gap, worst);
+  EXPECT_LE(gap, 0.006);  // about 10 runs of 2,000 a step (the failed runs are one point at F = 0.05)
+  const BandAtMedian med = band_at_median(b);
+  ASSERT_TRUE(med.found);
+  EXPECT_NEAR(med.f, 0.5, 0.006);
+  EXPECT_NEAR(med.binomial_sd, std::sqrt(med.f * (1 - med.f) / n), 1e-15);
+  EXPECT_NEAR(med.sd, med.binomial_sd, 0.10 * med.binomial_sd);
 }
 
 TEST(UqAnalysis, SobolDesignWhoseBaseRowsAllFailedIsAnError) {

@@ -167,6 +167,55 @@ TEST(Sobol, OutputsShareTheBootstrapDraws) {
   EXPECT_NEAR(r[1].variance, 6.25 * r[0].variance, 1e-9 * r[0].variance);
 }
 
+// Ishigami at N = 64 (the report's small-study case): the bootstrap intervals of the large
+// indices are wider than 0.2 and some reach past [0, 1]; every such index is flagged, and the
+// digits quoted follow the interval (one decimal at +-0.1 or more). At N = 8192 nothing is wide.
+TEST(Sobol, SmallDesignIsFlaggedAndQuotedToItsInterval) {
+  const SobolIndices r = sobol_indices_single(
+      Eigen::VectorXd(test_uq::evaluate(ishigami_model(), uniform_pick_freeze(64, 3, 5, -kPi, kPi))), 3, {500, 9});
+  const std::vector<SobolWarning> w = sobol_warnings(r);
+  int wide = 0, outside = 0;
+  for (const SobolWarning& x : w) {
+    wide += x.kind == "wide_interval";
+    outside += x.kind == "interval_outside_unit";
+    std::printf("N = 64: %s%d %s\n", x.index.c_str(), x.input + 1, x.kind.c_str());
+  }
+  EXPECT_GE(wide, 2);
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& [lo, hi, name] : {std::tuple{r.S_lo[i], r.S_hi[i], "S"}, std::tuple{r.ST_lo[i], r.ST_hi[i], "ST"}}) {
+      const bool flagged_wide = std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
+        return x.input == i && x.index == nm && x.kind == "wide_interval";
+      });
+      EXPECT_EQ(flagged_wide, hi - lo > 0.2) << name << i + 1;
+      const bool flagged_out = std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
+        return x.input == i && x.index == nm && x.kind == "interval_outside_unit";
+      });
+      EXPECT_EQ(flagged_out, lo < 0 || hi > 1) << name << i + 1;
+      if (hi - lo > 0.2) {
+        EXPECT_EQ(sobol_decimals(lo, hi), 1) << name << i + 1;
+      }
+    }
+  }
+  (void)outside;
+  // The digit rule on its own: half-widths 0.15, 0.04, 0.004, 0 (no bootstrap).
+  EXPECT_EQ(sobol_decimals(0.35, 0.65), 1);
+  EXPECT_EQ(sobol_decimals(0.46, 0.54), 2);
+  EXPECT_EQ(sobol_decimals(0.496, 0.504), 3);
+  EXPECT_EQ(sobol_decimals(0.5, 0.5), 3);
+  // S above S_T beyond noise is flagged as such.
+  SobolIndices fake = r;
+  fake.check[0] = SobolCheck::above_total_beyond_noise;
+  const std::vector<SobolWarning> w2 = sobol_warnings(fake);
+  EXPECT_TRUE(std::any_of(w2.begin(), w2.end(), [](const SobolWarning& x) { return x.input == 0 && x.kind == "above_total_beyond_noise"; }));
+  // A large design: narrow intervals, no wide flag; the sums' intervals bracket the sums.
+  const SobolIndices big = sobol_indices_single(
+      Eigen::VectorXd(test_uq::evaluate(ishigami_model(), uniform_pick_freeze(8192, 3, 6, -kPi, kPi))), 3, {200, 9});
+  for (const SobolWarning& x : sobol_warnings(big)) EXPECT_NE(x.kind, "wide_interval") << x.index << x.input + 1;
+  EXPECT_LE(big.sum_ST_lo, big.sum_ST);
+  EXPECT_GE(big.sum_ST_hi, big.sum_ST);
+  EXPECT_EQ(big.ST_boot.rows(), 200);
+}
+
 TEST(Sobol, BootstrapSdMatchesSpreadOverSeeds) {
   // 200 independent Ishigami designs at N = 1024 (R = 300 resamples each): the sd of each
   // estimate over the seeds against the mean bootstrap sd, within a factor 1.2. For a normal

@@ -212,5 +212,35 @@ TEST(Trend, RequirementSignedModel) {
   EXPECT_GT(f.score, 0.99);
 }
 
+TEST(Trend, SignedSideWithoutCrossingIsNoBound) {
+  // Y = 100 X1 + 0.1 Z, X1 ~ U(-0.1, 1), centre 0, band (-inf, 25]: the high tail crosses 25
+  // near x = 0.2 (as above); below the centre nothing crosses, and the sample ends at -0.1.
+  // That edge is where the runs stop, not a bound: d_max comes from the crossing (0.2), not
+  // min(0.1, 0.2) = 0.1, and crossed_lo says the lower side has none.
+  const int n = 10000;
+  const Eigen::MatrixXd u = latin_hypercube(n, 2, 57, 0);
+  Eigen::VectorXd x(n), y(n);
+  for (int i = 0; i < n; ++i) {
+    x(i) = -0.1 + 1.1 * u(i, 0);
+    y(i) = 100 * x(i) + 0.1 * normal_quantile(u(i, 1));
+  }
+  RequirementOptions o;
+  o.centre = 0.0;
+  const RequirementSolve s = solve_requirement(x, y, -INFINITY, 25.0, o);
+  const RequirementFit& f = s.signed_fit;
+  EXPECT_EQ(f.status, RequirementStatus::Bounded);
+  EXPECT_FALSE(f.crossed_lo);
+  EXPECT_TRUE(f.crossed_hi);
+  EXPECT_EQ(f.x_lo, x.minCoeff());  // the sampled edge, reported as such
+  EXPECT_NEAR(f.d_max, f.x_hi, 1e-15);
+  EXPECT_GT(f.d_max, 0.15);
+  // The abs model on the same band crosses too; on a band nothing reaches it does not.
+  EXPECT_TRUE(s.abs_fit.crossed_hi || s.abs_fit.status != RequirementStatus::Bounded);
+  const RequirementSolve none = solve_requirement(x, y, -INFINITY, 1000.0, o);
+  EXPECT_EQ(none.signed_fit.status, RequirementStatus::MetOverSampledRange);
+  EXPECT_FALSE(none.signed_fit.crossed_lo || none.signed_fit.crossed_hi);
+  EXPECT_FALSE(none.abs_fit.crossed_hi);
+}
+
 }  // namespace
 }  // namespace apsis::compute

@@ -616,6 +616,7 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
         sd.st_hi.push_back(si.sum_ST_hi);
       }
       sd.top = static_cast<int>(sd.names.size());
+      sd.axis_max = std::numeric_limits<double>::infinity();  // a sum of S_T may reach k
       auto fig = sobol_bars_plot(sd, 250, 4.0);
       rep.figures["sobol_sums"] = image_of(*fig);
       row_figs.push_back({{"name", "sobol_sums"}, {"caption", "\xCE\xA3S and \xCE\xA3S_T: near 1 both when additive"}});

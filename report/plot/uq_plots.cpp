@@ -227,7 +227,7 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   double lo = 0.0;
   for (size_t i = 0; i < k; ++i) lo = std::min(lo, d.s_lo.empty() ? d.s[i] : d.s_lo[i]);
   lo = std::max(lo, -0.5);
-  hi = std::min(hi, 1.5);
+  hi = std::min(hi, d.axis_max);
   Axes ax(*fig, Rect{left, top, aw, ah});
   ax.set_limits(lo < 0 ? std::floor(lo * 10) / 10 : 0.0, hi > 1 ? std::ceil(hi * 10) / 10 : 1.0, 0, static_cast<double>(shown));
   ax.hide_y_ticks();
@@ -263,6 +263,15 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
     cs.size_pt = 5.6;
     cs.valign = VAlign::middle;
     const double xa = ax.x0(), xb = ax.x1();
+    // A white box behind the value, so that it reads over the bar and the whisker.
+    const auto label_box = [&](const std::string& t, double x, double y, bool right_aligned) {
+      double w = 0, h = 0;
+      fig->measure(t, cs, w, h);
+      cairo_t* cr = fig->cr();
+      cairo_rectangle(cr, right_aligned ? x - w - 1 : x - 1, y - 0.5 * h - 0.5, w + 2, h + 1);
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+      cairo_fill(cr);
+    };
     for (size_t r = 0; r < shown; ++r) {
       const size_t i = order[r];
       const double yc = shown - r - 0.5;
@@ -272,11 +281,13 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
           const std::string t = v > xb ? format_number(v, 3, false) + " \xE2\x96\xB8"
                                        : "to " + format_number(hi[i], 3, false) + " \xE2\x96\xB8";
           cs.align = Align::right;
+          label_box(t, ax.px(xb) - 1.5, ax.py(y), true);
           fig->text(ax.px(xb) - 1.5, ax.py(y), t, cs);
         }
         if (bottom < xa) {
           const std::string t = v < xa ? "\xE2\x97\x82 " + format_number(v, 3, false) : "\xE2\x97\x82 to " + format_number(lo[i], 3, false);
           cs.align = Align::left;
+          label_box(t, ax.px(xa) + 1.5, ax.py(y), false);
           fig->text(ax.px(xa) + 1.5, ax.py(y), t, cs);
         }
       };

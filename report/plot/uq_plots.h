@@ -54,6 +54,10 @@ struct SobolBarsData {
   std::vector<std::string> names;  // inputs
   std::vector<double> s, s_lo, s_hi, st, st_lo, st_hi;  // indices and their intervals [-]
   int top = 10;  // the inputs with the largest ST; the rest are summed in one line of text
+  // Axis limit [-]: an index lies in [0, 1], so 1.5 leaves room for noise; a chart of sums of
+  // S_T (up to k) sets +inf so the axis reaches the largest bar. Bars cut at the limit carry
+  // their value at the edge.
+  double axis_max = 1.5;
 };
 std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width_pt = 250,
                                         double scale = 4.0);

@@ -4,6 +4,7 @@
 // message names file, line and key, nothing half-written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -98,6 +99,12 @@ TEST(MavCli, RunWritesOneRowARunAndTheSummary) {
   EXPECT_TRUE(a["filtering"][0]["inputs"]["att_pitch"].contains("p_holm"));
   EXPECT_TRUE(a.contains("pce"));
   EXPECT_EQ(j["acceptance"].size(), 6u);
+  // No Sobol design in a run: nothing is judged (a never-judged criterion used to read "pass").
+  for (const auto& c : j["acceptance"]) EXPECT_EQ(c["result"], "not evaluated") << c["id"];
+  // 600 runs: 0.81 expected beyond the 0.135 % level, 6 beyond the 1 %: both unresolved.
+  EXPECT_NEAR(a["outputs"]["inclination"]["runs_expected_beyond"]["0.135"].get<double>(), 0.81, 1e-9);
+  EXPECT_EQ(a["outputs"]["inclination"]["unresolved_percentiles"],
+            nlohmann::json::parse(R"(["0.135", "1", "99", "99.865"])"));
   EXPECT_TRUE(j["failed_runs"].is_array());
   EXPECT_TRUE(fs::exists(s.run_dir / "study.toml"));  // the report finds the study there
 }
@@ -116,6 +123,11 @@ TEST(MavCli, SobolJsonByOutputAndInputName) {
     EXPECT_LE(j[o]["att_roll"]["ST_lo"].get<double>(), j[o]["att_roll"]["ST"].get<double>());
     EXPECT_GE(j[o]["att_roll"]["ST_hi"].get<double>(), j[o]["att_roll"]["ST"].get<double>());
   }
+  // N = 40: the bootstrap interval of the largest index is wider than 0.2, and the JSON says so
+  // as the report's page does.
+  const auto& w = j["inclination"]["att_roll"]["warnings"];
+  EXPECT_NE(std::find(w.begin(), w.end(), "ST: wide_interval"), w.end()) << w;
+  EXPECT_TRUE(j["design"]["outputs"]["inclination"].contains("sum_ST_hi"));
   // Even at N = 40 the roll error's hold on inclination shows (criterion 1 asks 0.75 at N = 315).
   EXPECT_GT(j["inclination"]["att_roll"]["ST"].get<double>(), 0.5);
   // The design's rows: N (k + 2) runs with run and status columns.

@@ -95,7 +95,7 @@ PcResult pc_alfano2005_principal(double xm, double ym, double sx, double sy, dou
   if (diff > 1e-2) {
     char buf[300];
     std::snprintf(buf, sizeof buf,
-                  "alfano2005: the %d-strip Simpson rule and the rule with half its strips differ "
+                  "the %d-strip Simpson rule and the rule with half its strips differ "
                   "by a factor %.3g: the strips do not resolve the integrand (a feature narrower "
                   "than R / M), not reliable",
                   m, std::exp(std::min(std::fabs(log_half - log_pc), 700.0)));

@@ -54,7 +54,7 @@ PcResult pc_chan1997_principal(double xm, double ym, double sx, double sy, doubl
   if (log_tail > log_pc + std::log(1e-3)) {
     char buf[300];
     std::snprintf(buf, sizeof buf,
-                  "chan1997: Orekit's %d-term rule truncates the series here (u = %.3g, v = %.3g); "
+                  "Orekit's %d-term rule truncates the series here (u = %.3g, v = %.3g); "
                   "the terms dropped can add up to 10^%.4g, %.3g times the sum: a lower bound, "
                   "not reliable",
                   m, u, v, log_tail / std::log(10.0), std::exp(std::min(log_tail - log_pc, 700.0)));

@@ -119,7 +119,7 @@ PcResult pc_laas2015_principal(double xm, double ym, double sx, double sy, doubl
     if (log_u0 - log_l0 > 0.01) {
       char buf[240];
       std::snprintf(buf, sizeof buf,
-                    "laas2015: Pc is below the %.3g absolute accuracy, so (Orekit's rule) the mean "
+                    "Pc is below the %.3g absolute accuracy, so (Orekit's rule) the mean "
                     "of Serra's bounds is returned without the series; the bounds are a factor "
                     "%.3g apart",
                     acc, std::exp(std::min(log_u0 - log_l0, 700.0)));

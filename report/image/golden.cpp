@@ -1,5 +1,7 @@
 #include "report/image/golden.h"
 
+#include "compute/core/read_file.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,10 +21,7 @@ GoldenTolerance plot_tolerance() { return {1, 0.0005, ""}; }
 
 namespace {
 std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return compute::read_input_file(p.string(), std::size_t{1} << 20, "golden sidecar");
 }
 
 // |difference| x 10 in red over a faded grey copy of the expected image.

@@ -20,10 +20,8 @@
 #include "report/plot/ticks.h"
 #include "report/plot/uq_plots.h"
 #include "report/template/mustache_fill.h"
+#include "report/template/report_pipeline.h"
 
-#ifndef APSIS_TEMPLATE_DIR
-#define APSIS_TEMPLATE_DIR "templates"
-#endif
 #ifndef APSIS_VERSION
 #define APSIS_VERSION "0.0.0"
 #endif
@@ -60,15 +58,7 @@ std::string label(const UqVariable& v) {
   return name + " " + unit_suffix(v.unit == "deg" ? "\xC2\xB0" : v.unit);
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string(), 0, "", "cannot be read (the MAV report template)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-FigureImage image_of(Figure& f) { return {f.png(), f.height() / f.width()}; }
+FigureImage image_of(Figure& f) { return figure_image(f); }
 
 // The 3-D fan: the first `count` runs of the sample (a Latin hypercube's rows are in random
 // order, so the first rows are a fair draw) re-run with their trajectories recorded, drawn
@@ -682,7 +672,9 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       if (!row_figs.empty()) {
         // A lone figure would be laid out at the full width: keep it at half with a blank twin.
         Figure blank(250, 10, 1.0);
-        rep.figures["blank"] = {blank.png(), rep.figures[row_figs[0]["name"].get<std::string>()].aspect};
+        FigureImage twin = figure_image(blank);
+        twin.aspect = rep.figures[row_figs[0]["name"].get<std::string>()].aspect;
+        rep.figures["blank"] = twin;
         row_figs.push_back({{"name", "blank"}, {"caption", ""}});
         figs.push_back({{"figures", row_figs}});
       }
@@ -744,15 +736,12 @@ nlohmann::json findings(const MavReportInput& in, const std::vector<compute::Acc
 
 }  // namespace
 
-std::string default_mav_template_dir() {
-  if (const char* d = std::getenv("APSIS_TEMPLATE_DIR")) return (fs::path(d) / "mav").string();
-  return (fs::path(APSIS_TEMPLATE_DIR) / "mav").string();
-}
+std::string default_mav_template_dir() { return bundled_template_dir("mav"); }
 
 MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt) {
   using namespace compute;
   MavReport rep;
-  const fs::path md = fs::path(opt.template_dir.empty() ? default_mav_template_dir() : opt.template_dir) / "report.md";
+  const TemplateFile tpl = read_template(opt.template_dir, "mav", "report.md");
   const std::vector<UqVariable> ins = mav_input_variables(), outs = mav_output_variables();
   const UqAnalysis& a = in.analysis;
   const UqAnalysisSettings& st = in.study.analysis;
@@ -953,23 +942,16 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   f["findings"] = findings(in, rep.criteria);
 
   rep.fields = f;
-  const std::string markdown = fill_template(read_text(md), f, md.string());
+  const std::string markdown = fill_template(tpl.text, f, tpl.path);
   PdfInfo info;
   info.title = "Mars ascent vehicle: uncertainty and sensitivity study";
   info.subject = "MAV-lite, " + std::to_string(a.runs) + " LHS runs, seed " + std::to_string(in.study.seed);
   info.author = "apsis " APSIS_VERSION;
-  info.creation_unix_seconds = 0;
-  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
-    char* end = nullptr;
-    const long long v = std::strtoll(sde, &end, 10);
-    if (end != sde && *end == '\0') info.creation_unix_seconds = v;
-  }
+  // A study has no date of its own: the epoch, or SOURCE_DATE_EPOCH when set.
+  info.creation_unix_seconds = document_date(0);
   LayoutStyle style;
   style.footer = "apsis " APSIS_VERSION " \xE2\x80\x94 MAV-lite study \xE2\x80\x94 " + in.run_name;
-  PdfDocument doc;
-  doc.set_info(info);
-  layout_markdown(doc, markdown, rep.figures, style, md.string());
-  rep.pdf = doc.bytes();
+  rep.pdf = markdown_to_pdf(markdown, rep.figures, info, style, tpl.path, false);
   return rep;
 }
 

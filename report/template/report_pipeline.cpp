@@ -51,16 +51,17 @@ std::string markdown_to_pdf(const std::string& markdown,
        at = markdown.find("<!-- page -->", at + 1)) {
     ++pages;
   }
-  std::string pdf;
-  for (const double scale : {1.0, 0.94, 0.88, 0.82, 0.77}) {
+  // Only the accepted layout is saved: saving deflates every image and font, most of a
+  // layout's cost, so a rejected attempt stops at counting its pages.
+  const double scales[] = {1.0, 0.94, 0.88, 0.82, 0.77};
+  for (const double scale : scales) {
     PdfDocument doc;
     doc.set_info(info);
     style.scale = scale;
     layout_markdown(doc, markdown, figures, style, template_name);
-    pdf = doc.bytes();
-    if (!fit_pages || doc.page_count() <= pages) break;
+    if (!fit_pages || doc.page_count() <= pages || scale == scales[4]) return doc.bytes();
   }
-  return pdf;
+  return {};
 }
 
 }  // namespace apsis::report

@@ -40,7 +40,8 @@ BENCHMARK(BM_CasiEventToXml)->Unit(benchmark::kMicrosecond);
 // Baseline: reading one event's KVN text.
 void BM_ReadKvnBaseline(benchmark::State& state) {
   std::vector<std::string> texts;
-  for (uint64_t i = 0; i < 256; ++i) texts.push_back(cdm_to_kvn(make_casi_cdm(draw_event_spec(Regime::leo, 7, i))));
+  for (uint64_t i = 0; i < 256; ++i)
+    texts.push_back(cdm_to_kvn(make_casi_cdm(draw_event_spec(Regime::leo, 7, i))));
   size_t i = 0;
   for (auto _ : state) {
     const Cdm c = parse_cdm(texts[i++ % texts.size()], "bench");

@@ -57,7 +57,12 @@ void BM_MavAnalysisOnly(benchmark::State& state) {
   }
   state.SetLabel(st.pce ? "with PCE (1219 terms)" : "without PCE");
 }
-BENCHMARK(BM_MavAnalysisOnly)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_MavAnalysisOnly)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

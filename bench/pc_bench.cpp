@@ -32,8 +32,9 @@ namespace {
 // encounters from them with covariances scaled by K in [0.5, 2] and radii by [0.5, 2].
 std::vector<PcInput> make_encounters() {
   std::vector<PcInput> base;
-  const fs::path shared = std::getenv("APSIS_SHARED_DIR") ? fs::path(std::getenv("APSIS_SHARED_DIR"))
-                                                          : fs::path(APSIS_SHARED_DIR_DEFAULT);
+  const fs::path shared = std::getenv("APSIS_SHARED_DIR")
+                              ? fs::path(std::getenv("APSIS_SHARED_DIR"))
+                              : fs::path(APSIS_SHARED_DIR_DEFAULT);
   std::vector<fs::path> files;
   if (fs::exists(shared / "cdm-samples")) {
     for (const auto& e : fs::recursive_directory_iterator(shared / "cdm-samples")) {
@@ -101,8 +102,8 @@ void mc_throughput(benchmark::State& state, const PcMethod* m) {
   const PcInput& in = encounters().front();
   for (auto _ : state) benchmark::DoNotOptimize(m->compute(in, opt).hits);
   state.SetItemsProcessed(state.iterations() * opt.samples);
-  state.counters["samples_per_s"] =
-      benchmark::Counter(static_cast<double>(opt.samples), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples_per_s"] = benchmark::Counter(
+      static_cast<double>(opt.samples), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // How Foster's cost spreads over the 1000 encounters: the fast path (nested Gauss-Chebyshev)
@@ -117,7 +118,9 @@ void foster_distribution() {
       sink += pc_foster(in.plane, in.hbr).pc;
       ++reps;
     } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2e-4);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps);
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+        reps);
     benchmark::DoNotOptimize(sink);
   }
   std::sort(us.begin(), us.end());
@@ -125,10 +128,11 @@ void foster_distribution() {
   for (double u : us) mean += u;
   mean /= us.size();
   const auto at = [&](double q) { return us[static_cast<size_t>(q * (us.size() - 1))]; };
-  std::printf("\nfoster per evaluation over the 1000 encounters: median %.2f us, p75 %.2f, p90 %.2f, "
-              "p99 %.1f, mean %.2f us; %.0f %% at or under 1 us\n",
-              at(0.5), at(0.75), at(0.9), at(0.99), mean,
-              100.0 * (std::upper_bound(us.begin(), us.end(), 1.0) - us.begin()) / us.size());
+  std::printf(
+      "\nfoster per evaluation over the 1000 encounters: median %.2f us, p75 %.2f, p90 %.2f, "
+      "p99 %.1f, mean %.2f us; %.0f %% at or under 1 us\n",
+      at(0.5), at(0.75), at(0.9), at(0.99), mean,
+      100.0 * (std::upper_bound(us.begin(), us.end(), 1.0) - us.begin()) / us.size());
 }
 
 // Foster against scipy's dblquad on the same 200 encounters, timed in this process.
@@ -140,14 +144,15 @@ void compare_with_scipy() {
   for (size_t i = 0; i < n; ++i) {
     const PrincipalPlane p = principal_plane(cases[i].plane, cases[i].hbr);
     planes.push_back(p);
-    in["cases"].push_back({{"xm", p.xm}, {"ym", p.ym}, {"sx", p.sigma_x}, {"sy", p.sigma_y},
-                           {"r", cases[i].hbr}});
+    in["cases"].push_back(
+        {{"xm", p.xm}, {"ym", p.ym}, {"sx", p.sigma_x}, {"sy", p.sigma_y}, {"r", cases[i].hbr}});
   }
   const fs::path dir = fs::temp_directory_path() / "apsis-bench";
   fs::create_directories(dir);
   std::ofstream(dir / "in.json") << in.dump();
-  const std::string cmd = "/usr/bin/python3 " + std::string(APSIS_SOURCE_DIR) + "/bench/scipy_pc.py " +
-                          (dir / "in.json").string() + " " + (dir / "out.json").string();
+  const std::string cmd = "/usr/bin/python3 " + std::string(APSIS_SOURCE_DIR) +
+                          "/bench/scipy_pc.py " + (dir / "in.json").string() + " " +
+                          (dir / "out.json").string();
   if (std::system(cmd.c_str()) != 0) {
     std::printf("scipy comparison skipped: %s failed (install python3-scipy)\n", cmd.c_str());
     return;
@@ -161,7 +166,8 @@ void compare_with_scipy() {
   do {
     for (size_t i = 0; i < n; ++i) {
       ours[i] = pc_foster_principal(planes[i].xm, planes[i].ym, planes[i].sigma_x,
-                                    planes[i].sigma_y, cases[i].hbr).pc;
+                                    planes[i].sigma_y, cases[i].hbr)
+                    .pc;
     }
     ++reps;
   } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5);
@@ -175,7 +181,8 @@ void compare_with_scipy() {
   std::printf("\nfoster vs scipy dblquad (epsrel 1e-10), %zu encounters, same run:\n", n);
   std::printf("  scipy  %12.1f us per evaluation\n", scipy_s * 1e6);
   std::printf("  apsis  %12.3f us per evaluation\n", ours_s * 1e6);
-  std::printf("  ratio  %12.0f x faster; worst relative difference %.2e\n", scipy_s / ours_s, worst);
+  std::printf("  ratio  %12.0f x faster; worst relative difference %.2e\n", scipy_s / ours_s,
+              worst);
 }
 
 }  // namespace
@@ -184,15 +191,20 @@ int main(int argc, char** argv) {
   bool scipy = true;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
-    if (std::string(argv[i]) == "--no-scipy") scipy = false;
-    else args.push_back(argv[i]);
+    if (std::string(argv[i]) == "--no-scipy")
+      scipy = false;
+    else
+      args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());
   for (const PcMethod* m : pc_methods()) {
     const std::string name = m->name();
     if (name.rfind("mc", 0) == 0) {
       benchmark::RegisterBenchmark(("mc_throughput/" + name).c_str(), mc_throughput, m)
-          ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Arg(1)
+          ->Arg(2)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
       continue;
     }
     benchmark::RegisterBenchmark(("one/" + name).c_str(), one_at_a_time, m);

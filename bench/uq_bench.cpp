@@ -25,8 +25,10 @@ void BM_PceFit(benchmark::State& state) {
   const auto indices = total_degree_indices(k, 3, 2);
   const Eigen::MatrixXd xi = (uniform(n, k, 1).array() * 2 - 1).matrix();
   Eigen::MatrixXd y(n, outputs);
-  for (int o = 0; o < outputs; ++o) y.col(o) = xi.col(o).array().sin() + xi.col(o + 1).array().square();
-  for (auto _ : state) benchmark::DoNotOptimize(fit_pce(xi, std::vector<Germ>(k, Germ::Legendre), y, indices));
+  for (int o = 0; o < outputs; ++o)
+    y.col(o) = xi.col(o).array().sin() + xi.col(o + 1).array().square();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(fit_pce(xi, std::vector<Germ>(k, Germ::Legendre), y, indices));
   state.counters["terms"] = static_cast<double>(indices.size());
 }
 BENCHMARK(BM_PceFit)->Arg(2500)->Arg(10000)->Unit(benchmark::kSecond)->Iterations(1);

@@ -52,13 +52,14 @@ std::function<int()> add_brief_command(CLI::App& app) {
   sub->add_option("--decision", a->decision,
                   "lay out a stored decision (apsis decide EVENT --json > FILE) instead of "
                   "deciding an EVENT: the same bytes as apsis brief EVENT");
-  sub->footer("Example: apsis brief data/events/default.cdm -o out/brief.pdf\n"
-              "         apsis brief data/events/casi/series-leo/leo000000/leo000000_018.cdm "
-              "--history data/events/casi/series-leo/leo000000 -o out/series.pdf\n"
-              "         apsis decide data/events/default.cdm --json > d.json && "
-              "apsis brief --decision d.json -o out/brief.pdf\n"
-              "Methods: 'fast' (default) runs every analytic 2-D method; hall3d and the Monte "
-              "Carlo methods run when the usage checks call for them; 'all' runs every method.");
+  sub->footer(
+      "Example: apsis brief data/events/default.cdm -o out/brief.pdf\n"
+      "         apsis brief data/events/casi/series-leo/leo000000/leo000000_018.cdm "
+      "--history data/events/casi/series-leo/leo000000 -o out/series.pdf\n"
+      "         apsis decide data/events/default.cdm --json > d.json && "
+      "apsis brief --decision d.json -o out/brief.pdf\n"
+      "Methods: 'fast' (default) runs every analytic 2-D method; hall3d and the Monte "
+      "Carlo methods run when the usage checks call for them; 'all' runs every method.");
   return [a]() {
     report::BriefOptions bo;
     bo.template_dir = a->template_dir;

@@ -46,8 +46,7 @@ nlohmann::json event_summary(const compute::CasiEventSpec& e, const compute::Cdm
   j["primary_inclination_deg"] = e.primary.i / kRad;
   j["primary_sigma_rtn_m"] = {e.primary_uncertainty.sigma(0), e.primary_uncertainty.sigma(1),
                               e.primary_uncertainty.sigma(2)};
-  j["secondary_sigma_rtn_m"] = {e.secondary_uncertainty.sigma(0),
-                                e.secondary_uncertainty.sigma(1),
+  j["secondary_sigma_rtn_m"] = {e.secondary_uncertainty.sigma(0), e.secondary_uncertainty.sigma(1),
                                 e.secondary_uncertainty.sigma(2)};
   if (cdm.collision_probability) j["pc_foster"] = *cdm.collision_probability;
   return j;
@@ -64,18 +63,22 @@ std::function<int()> add_casi_command(CLI::App& app) {
   sub->add_option("-n,--count", a->count, "number of events (default 1, or the study's)");
   sub->add_option("--seed", a->seed, "seed of every draw (default 20261214, or the study's)");
   sub->add_option("-o,--output", a->out, "output folder")->required();
-  sub->add_option("--format", a->format, "kvn (default) | xml")->check(CLI::IsMember({"kvn", "xml"}));
+  sub->add_option("--format", a->format, "kvn (default) | xml")
+      ->check(CLI::IsMember({"kvn", "xml"}));
   sub->add_option("--miss", a->miss, "miss distance at TCA [m]");
   sub->add_option("--miss-angle", a->miss_angle,
                   "direction of the miss in the encounter plane, from its horizontal axis [deg]");
   sub->add_option("--crossing-angle", a->crossing_angle, "angle between the velocities [deg]");
-  sub->add_option("--relative-speed", a->relative_speed, "relative speed (instead of the angle) [m/s]");
+  sub->add_option("--relative-speed", a->relative_speed,
+                  "relative speed (instead of the angle) [m/s]");
   sub->add_option("--hbr", a->hbr, "combined hard-body radius [m]");
   sub->add_option("--altitude", a->altitude, "primary's altitude, a - Earth radius [km]");
   sub->add_option("--primary-sigma", a->primary_sigma, "primary's R,T,N sigmas at TCA [m]")
-      ->delimiter(',')->expected(3);
+      ->delimiter(',')
+      ->expected(3);
   sub->add_option("--secondary-sigma", a->secondary_sigma, "secondary's R,T,N sigmas at TCA [m]")
-      ->delimiter(',')->expected(3);
+      ->delimiter(',')
+      ->expected(3);
   sub->add_option("--tca", a->tca, "TCA of every event, ISO UTC (default: drawn in 2027)");
   sub->add_option("--lead-days", a->lead_days, "creation date before TCA [d] (default 2)");
   sub->add_flag("--series", a->series,
@@ -90,7 +93,8 @@ std::function<int()> add_casi_command(CLI::App& app) {
                   "series: true sigma scale of the secondary's errors (default 1)");
   sub->footer(
       "Examples: apsis casi --regime leo --count 100 --seed 7 -o out/leo\n"
-      "          apsis casi --regime geo --miss 500 --hbr 20 --series --k-true-secondary 1.5 -o out/geo\n"
+      "          apsis casi --regime geo --miss 500 --hbr 20 --series --k-true-secondary 1.5 -o "
+      "out/geo\n"
       "          apsis casi --study data/casi/leo-study.toml -o out/study\n"
       "Command-line values override the study's. See compute/casi/study.h for the study format.");
   return [a]() {
@@ -104,7 +108,8 @@ std::function<int()> add_casi_command(CLI::App& app) {
     }
     if (!a->regime.empty()) s.regime = *parse_regime(a->regime);
     if (a->count) {
-      if (*a->count < 1 || *a->count > 10000000) throw InputError("", 0, "--count", "must be in 1..1e7");
+      if (*a->count < 1 || *a->count > 10000000)
+        throw InputError("", 0, "--count", "must be in 1..1e7");
       s.count = *a->count;
     }
     if (a->seed) s.seed = *a->seed;
@@ -136,7 +141,8 @@ std::function<int()> add_casi_command(CLI::App& app) {
     for (int k = 0; k < 2; ++k) {
       const auto& v = k == 0 ? a->primary_sigma : a->secondary_sigma;
       for (size_t i = 0; i < v.size(); ++i) {
-        const std::string name = std::string(k == 0 ? "primary" : "secondary") + "_sigma_" + axes[i] + "_m";
+        const std::string name =
+            std::string(k == 0 ? "primary" : "secondary") + "_sigma_" + axes[i] + "_m";
         fix(k == 0 ? "--primary-sigma" : "--secondary-sigma", name.c_str(), v[i]);
       }
     }
@@ -186,7 +192,8 @@ std::function<int()> add_casi_command(CLI::App& app) {
         names.push_back(e.id + "/" + name);
         ++files;
       }
-      nlohmann::json j = event_summary(e, make_casi_cdm(e, ss.last_lead_days * 86400.0), e.id + "/");
+      nlohmann::json j =
+          event_summary(e, make_casi_cdm(e, ss.last_lead_days * 86400.0), e.id + "/");
       j["series"] = {{"files", names},
                      {"first_lead_days", ss.first_lead_days},
                      {"last_lead_days", ss.last_lead_days},

@@ -28,10 +28,12 @@ std::function<int()> add_decide_command(CLI::App& app) {
   a->methods.add_to(*sub, "fast");
   sub->add_option("--history", a->history,
                   "the event's CDM history (files, or a folder of them): realism, box and trend");
-  sub->add_flag("--json", a->json, "print the decision as JSON (schema: compute/decision/decision.schema.json)");
+  sub->add_flag("--json", a->json,
+                "print the decision as JSON (schema: compute/decision/decision.schema.json)");
   sub->add_option("-o,--output", a->out, "write the JSON to this file instead (atomically)");
-  sub->footer("Example: apsis decide data/events/default.cdm --json > out/default.json\n"
-              "         apsis brief --decision out/default.json -o out/brief.pdf");
+  sub->footer(
+      "Example: apsis decide data/events/default.cdm --json > out/default.json\n"
+      "         apsis brief --decision out/default.json -o out/brief.pdf");
   return [a]() {
     const compute::Decision d = decide_event(a->event, a->methods, a->history);
     const std::string text = compute::to_json(d).dump(1) + "\n";

@@ -1,7 +1,7 @@
-#include "cli/commands.h"
 #include <algorithm>
 #include <filesystem>
 
+#include "cli/commands.h"
 #include "compute/core/input_error.h"
 
 namespace apsis::cli {
@@ -16,9 +16,11 @@ void EventOptions::add_to(CLI::App& app, bool with_thresholds, bool event_requir
                "the states (RELATIVE_*), with a warning, instead of refusing the file");
   if (with_thresholds) {
     app.add_option("--yellow", yellow, "Pc from which the verdict is yellow [-]")
-        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
     app.add_option("--red", red, "Pc from which the verdict is red [-]")
-        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
   }
 }
 
@@ -43,8 +45,7 @@ void MethodOptions::add_to(CLI::App& app, const std::string& default_methods) {
   methods = {default_methods};
   std::string names;
   for (const compute::PcMethod* m : compute::pc_methods()) names += " " + m->name();
-  app.add_option("--method", methods,
-                 "Pc method(s), comma-separated, or 'all'; known:" + names)
+  app.add_option("--method", methods, "Pc method(s), comma-separated, or 'all'; known:" + names)
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--samples", samples, "Monte Carlo trials (0: the method's default)")
@@ -87,12 +88,14 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
       std::vector<std::string> in;
       for (const auto& f : fs::directory_iterator(p)) {
         const std::string ext = f.path().extension().string();
-        if (f.is_regular_file() && (ext == ".cdm" || ext == ".xml" || ext == ".txt" || ext == ".kvn")) {
+        if (f.is_regular_file() &&
+            (ext == ".cdm" || ext == ".xml" || ext == ".txt" || ext == ".kvn")) {
           in.push_back(f.path().string());
         }
       }
       std::sort(in.begin(), in.end());
-      if (in.empty()) throw InputError(p, 0, "", "no CDM files (*.cdm, *.xml, *.kvn, *.txt) in this folder");
+      if (in.empty())
+        throw InputError(p, 0, "", "no CDM files (*.cdm, *.xml, *.kvn, *.txt) in this folder");
       files.insert(files.end(), in.begin(), in.end());
     } else {
       files.push_back(p);

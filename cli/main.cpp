@@ -12,11 +12,14 @@
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF) and the MAV uncertainty study"};
+  CLI::App app{
+      "apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF) and the MAV "
+      "uncertainty study"};
   app.set_version_flag("--version", std::string("apsis ") + APSIS_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 done, 2 bad input (the message names file, line and keyword), "
-             "1 internal error.");
+  app.footer(
+      "Exit codes: 0 done, 2 bad input (the message names file, line and keyword), "
+      "1 internal error.");
   const auto run_pc = apsis::cli::add_pc_command(app);
   const auto run_render = apsis::cli::add_render_command(app);
   const auto run_decide = apsis::cli::add_decide_command(app);

@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "cli/commands.h"
-#include "compute/core/read_file.h"
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "compute/mav/acceptance.h"
 #include "compute/mav/inputs.h"
 #include "compute/mav/mav_uq.h"
@@ -66,7 +66,8 @@ compute::MavStudy load_study(const std::string& file, const std::string& folder)
 
 // The study's text, as written into an output folder ("" for the built-in default).
 void copy_study(const compute::MavStudy& s, const std::string& dir) {
-  if (!s.source.empty()) write_file_atomically((fs::path(dir) / "study.toml").string(), read_file(s.source));
+  if (!s.source.empty())
+    write_file_atomically((fs::path(dir) / "study.toml").string(), read_file(s.source));
 }
 
 compute::RunOptions run_options(const MavArgs& a, const std::string& label) {
@@ -82,10 +83,12 @@ int run_lhs(const MavArgs& a) {
   if (a.samples) s.samples = *a.samples;
   if (a.seed) s.seed = s.analysis.seed = *a.seed;
   if (a.centred) s.centred_lhs = true;
-  if (s.samples < 10 || s.samples > 10000000) throw InputError("", 0, "--samples", "must be in 10..1e7");
+  if (s.samples < 10 || s.samples > 10000000)
+    throw InputError("", 0, "--samples", "must be in 10..1e7");
   const compute::UqModel model = compute::mav_uq_model(s.model);
-  const compute::SampleTable t = compute::run_lhs_sample(model, s.inputs, static_cast<int>(s.samples), s.seed,
-                                                         s.centred_lhs, run_options(a, "MAV LHS"));
+  const compute::SampleTable t =
+      compute::run_lhs_sample(model, s.inputs, static_cast<int>(s.samples), s.seed, s.centred_lhs,
+                              run_options(a, "MAV LHS"));
   const compute::UqAnalysis an = compute::analyse_sample(model, s.inputs, t, s.analysis);
   nlohmann::json j;
   j["study"] = {{"file", s.source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.source)},
@@ -95,12 +98,16 @@ int run_lhs(const MavArgs& a) {
   j["analysis"] = compute::analysis_json(model, s.inputs, an, s.analysis);
   nlohmann::json failed = nlohmann::json::array();
   for (size_t i = 0; i < t.status.size(); ++i) {
-    if (t.status[i] != 0) failed.push_back({{"run", i}, {"status", t.status[i]}, {"reason", compute::mav_status_name(t.status[i])}});
+    if (t.status[i] != 0)
+      failed.push_back(
+          {{"run", i}, {"status", t.status[i]}, {"reason", compute::mav_status_name(t.status[i])}});
   }
   j["failed_runs"] = failed;
   j["acceptance"] = nlohmann::json::array();
   for (const auto& c : compute::mav_acceptance(s, t, an, {})) {
-    j["acceptance"].push_back({{"id", c.id}, {"criterion", c.text}, {"measured", c.measured},
+    j["acceptance"].push_back({{"id", c.id},
+                               {"criterion", c.text},
+                               {"measured", c.measured},
                                {"result", compute::acceptance_result_name(c.result)}});
   }
   write_file_atomically((fs::path(a.out) / "runs.csv").string(), compute::sample_csv(model, t));
@@ -117,31 +124,34 @@ int run_sobol(const MavArgs& a) {
   if (a.seed) s.seed = s.analysis.seed = *a.seed;
   if (s.sobol_n < 8 || s.sobol_n > 1000000) throw InputError("", 0, "--n", "must be in 8..1e6");
   const compute::UqModel model = compute::mav_uq_model(s.model);
-  const compute::SobolSample ss = compute::run_sobol_sample(model, s.inputs, static_cast<int>(s.sobol_n), s.seed,
-                                                            run_options(a, "MAV Sobol"));
+  const compute::SobolSample ss = compute::run_sobol_sample(
+      model, s.inputs, static_cast<int>(s.sobol_n), s.seed, run_options(a, "MAV Sobol"));
   // A design in which (nearly) every base row has a failed run has no indices: the study's
   // vehicle does not fly (its target or inputs), which is the study file's to fix. Said before
   // anything is written, so the folder is not left with a design and no sobol.json.
   const std::vector<int> failed_rows = compute::sobol_failed_base_rows(ss);
   if (ss.n - static_cast<int>(failed_rows.size()) < 2) {
-    throw InputError(s.source, 0, "", std::to_string(failed_rows.size()) + " of the " + std::to_string(ss.n) +
-                                          " Sobol base rows have a failed run: fewer than 2 left for the indices "
-                                          "(`apsis mav run` shows why the runs fail)");
+    throw InputError(s.source, 0, "",
+                     std::to_string(failed_rows.size()) + " of the " + std::to_string(ss.n) +
+                         " Sobol base rows have a failed run: fewer than 2 left for the indices "
+                         "(`apsis mav run` shows why the runs fail)");
   }
-  const std::vector<compute::SobolIndices> idx = compute::sobol_study_indices(ss, s.analysis.bootstrap, s.seed);
+  const std::vector<compute::SobolIndices> idx =
+      compute::sobol_study_indices(ss, s.analysis.bootstrap, s.seed);
   nlohmann::json j = compute::sobol_json(model, ss, idx);
   j["study"] = {{"file", s.source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.source)},
                 {"n", s.sobol_n},
                 {"seed", s.seed},
                 {"bootstrap", s.analysis.bootstrap}};
-  write_file_atomically((fs::path(a.out) / "design.csv").string(), compute::sample_csv(model, ss.table));
+  write_file_atomically((fs::path(a.out) / "design.csv").string(),
+                        compute::sample_csv(model, ss.table));
   copy_study(s, a.out);
   write_file_atomically((fs::path(a.out) / "sobol.json").string(), j.dump(2) + "\n");
   int failures = 0;
   for (int st : ss.table.status) failures += st != 0;
   std::printf("apsis mav sobol: N = %lld, %lld runs (%d failed) -> %s/sobol.json, %s/design.csv\n",
-              static_cast<long long>(s.sobol_n), static_cast<long long>(ss.table.x.rows()), failures, a.out.c_str(),
-              a.out.c_str());
+              static_cast<long long>(s.sobol_n), static_cast<long long>(ss.table.x.rows()),
+              failures, a.out.c_str(), a.out.c_str());
   return 0;
 }
 
@@ -151,10 +161,13 @@ int run_report(const MavArgs& a) {
   if (fs::exists(summary_path)) {
     const nlohmann::json j = read_json(summary_path);
     try {
-      if (j.contains("study") && j["study"].contains("seed")) s.seed = s.analysis.seed = j["study"]["seed"].get<uint64_t>();
-      if (j.contains("study") && j["study"].contains("lhs")) s.centred_lhs = j["study"]["lhs"] == "centred";
+      if (j.contains("study") && j["study"].contains("seed"))
+        s.seed = s.analysis.seed = j["study"]["seed"].get<uint64_t>();
+      if (j.contains("study") && j["study"].contains("lhs"))
+        s.centred_lhs = j["study"]["lhs"] == "centred";
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(summary_path, 0, "study.seed", std::string("must be an integer: ") + e.what());
+      throw InputError(summary_path, 0, "study.seed",
+                       std::string("must be an integer: ") + e.what());
     }
   }
   const compute::UqModel model = compute::mav_uq_model(s.model);
@@ -170,13 +183,15 @@ int run_report(const MavArgs& a) {
     ss.table = compute::read_sample_csv((fs::path(a.sobol_dir) / "design.csv").string(), model);
     const Eigen::Index rows = ss.table.x.rows(), k = ss.table.x.cols();
     if (rows % (k + 2) != 0) {
-      throw InputError((fs::path(a.sobol_dir) / "design.csv").string(), 0, "",
-                       std::to_string(rows) + " runs is not N (k + 2) for k = " + std::to_string(k) + " inputs");
+      throw InputError(
+          (fs::path(a.sobol_dir) / "design.csv").string(), 0, "",
+          std::to_string(rows) + " runs is not N (k + 2) for k = " + std::to_string(k) + " inputs");
     }
     ss.n = static_cast<int>(rows / (k + 2));
     if (ss.n < 2) {
-      throw InputError((fs::path(a.sobol_dir) / "design.csv").string(), 0, "",
-                       "N = " + std::to_string(ss.n) + ": the estimators need at least 2 base rows");
+      throw InputError(
+          (fs::path(a.sobol_dir) / "design.csv").string(), 0, "",
+          "N = " + std::to_string(ss.n) + ": the estimators need at least 2 base rows");
     }
     // The Sobol folder's own seed and bootstrap (its study may not be the run folder's), so
     // that the report's intervals are those of its sobol.json.
@@ -186,10 +201,13 @@ int run_report(const MavArgs& a) {
     if (fs::exists(sj)) {
       const nlohmann::json j = read_json(sj);
       try {
-        if (j.contains("study") && j["study"].contains("seed")) sobol_seed = j["study"]["seed"].get<uint64_t>();
-        if (j.contains("study") && j["study"].contains("bootstrap")) sobol_bootstrap = j["study"]["bootstrap"].get<int>();
+        if (j.contains("study") && j["study"].contains("seed"))
+          sobol_seed = j["study"]["seed"].get<uint64_t>();
+        if (j.contains("study") && j["study"].contains("bootstrap"))
+          sobol_bootstrap = j["study"]["bootstrap"].get<int>();
       } catch (const nlohmann::json::exception& e) {
-        throw InputError(sj, 0, "study", std::string("seed and bootstrap must be integers: ") + e.what());
+        throw InputError(sj, 0, "study",
+                         std::string("seed and bootstrap must be integers: ") + e.what());
       }
     }
     if (sobol_bootstrap < 0) throw InputError(sj, 0, "study.bootstrap", "must not be negative");
@@ -218,7 +236,8 @@ int print_inputs(const MavArgs& a) {
   std::printf("%-3s %-10s %-34s %s\n", "#", "input", "distribution", "meaning");
   for (size_t i = 0; i < vars.size(); ++i) {
     const std::string d = s.inputs[i].describe() + (vars[i].unit.empty() ? "" : " " + vars[i].unit);
-    std::printf("%-3zu %-10s %-34s %s\n", i + 1, vars[i].name.c_str(), d.c_str(), vars[i].description.c_str());
+    std::printf("%-3zu %-10s %-34s %s\n", i + 1, vars[i].name.c_str(), d.c_str(),
+                vars[i].description.c_str());
   }
   return 0;
 }
@@ -226,29 +245,35 @@ int print_inputs(const MavArgs& a) {
 }  // namespace
 
 std::function<int()> add_mav_command(CLI::App& app) {
-  CLI::App* mav = app.add_subcommand("mav", "Mars ascent vehicle uncertainty study: LHS runs, Sobol design, PDF report");
+  CLI::App* mav = app.add_subcommand(
+      "mav", "Mars ascent vehicle uncertainty study: LHS runs, Sobol design, PDF report");
   mav->require_subcommand(1);
   auto a = std::make_shared<MavArgs>();
   CLI::App* run = mav->add_subcommand("run", "Latin hypercube runs of MAV-lite and their analysis");
   run->add_option("--study", a->study, "TOML study file (distributions, predicates, requirements)");
   run->add_option("--samples", a->samples, "number of runs (default 10000, or the study's)");
-  run->add_option("--seed", a->seed, "seed of the design and the bootstraps (default 2027, or the study's)");
+  run->add_option("--seed", a->seed,
+                  "seed of the design and the bootstraps (default 2027, or the study's)");
   run->add_flag("--centred", a->centred, "centred (midpoint) Latin hypercube instead of random");
   run->add_option("--threads", a->threads, "worker threads (default: all cores)");
   run->add_flag("-q,--quiet", a->quiet, "no progress bar");
   run->add_option("-o,--output", a->out, "output folder")->required();
-  CLI::App* sobol = mav->add_subcommand("sobol", "pick-freeze Sobol design, N (k + 2) runs, and its indices");
+  CLI::App* sobol =
+      mav->add_subcommand("sobol", "pick-freeze Sobol design, N (k + 2) runs, and its indices");
   sobol->add_option("--study", a->study, "TOML study file");
   sobol->add_option("-n,--n", a->n, "base sample size N (default 315, or the study's)");
   sobol->add_option("--seed", a->seed, "seed (default 2027, or the study's)");
   sobol->add_option("--threads", a->threads, "worker threads (default: all cores)");
   sobol->add_flag("-q,--quiet", a->quiet, "no progress bar");
   sobol->add_option("-o,--output", a->out, "output folder")->required();
-  CLI::App* report = mav->add_subcommand("report", "the PDF report of a run folder (and a Sobol folder)");
+  CLI::App* report =
+      mav->add_subcommand("report", "the PDF report of a run folder (and a Sobol folder)");
   report->add_option("run_dir", a->run_dir, "folder written by `apsis mav run`")->required();
   report->add_option("--sobol", a->sobol_dir, "folder written by `apsis mav sobol`");
-  report->add_option("--study", a->study, "study file (default: the run folder's study.toml, else built in)");
-  report->add_option("--fan", a->fan, "dispersed ascents drawn in the 3-D view (default 60)")->check(CLI::Range(0, 2000));
+  report->add_option("--study", a->study,
+                     "study file (default: the run folder's study.toml, else built in)");
+  report->add_option("--fan", a->fan, "dispersed ascents drawn in the 3-D view (default 60)")
+      ->check(CLI::Range(0, 2000));
   report->add_option("-o,--output", a->out, "output PDF")->required();
   CLI::App* inputs = mav->add_subcommand("inputs", "list the 28 inputs and their distributions");
   inputs->add_option("--study", a->study, "study file");

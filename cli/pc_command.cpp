@@ -23,8 +23,9 @@ std::function<int()> add_pc_command(CLI::App& app) {
   a->event.add_to(*sub, true);
   a->methods.add_to(*sub, "foster");
   sub->add_flag("--json", a->json, "print the result as JSON (the contract between stages)");
-  sub->footer("Examples: apsis pc data/events/default.cdm --json\n"
-              "          apsis pc data/events/default.cdm --method all --seed 7");
+  sub->footer(
+      "Examples: apsis pc data/events/default.cdm --json\n"
+      "          apsis pc data/events/default.cdm --method all --seed 7");
   return [a]() {
     const compute::Assessment as =
         compute::assess(a->event.load(), a->event.thresholds(), a->methods.assess_options());
@@ -44,7 +45,8 @@ std::function<int()> add_pc_command(CLI::App& app) {
     for (const std::string& name : as.methods) {
       const compute::PcResult& r = as.pc.at(name);
       std::printf("  %-16s %12.4e", name.c_str(), r.pc);
-      if (r.interval) std::printf("  [%.4e, %.4e] %s", r.interval->lo, r.interval->hi, r.interval->kind.c_str());
+      if (r.interval)
+        std::printf("  [%.4e, %.4e] %s", r.interval->lo, r.interval->hi, r.interval->kind.c_str());
       if (r.lower_bound || r.upper_bound) {
         char lo[32] = "-", hi[32] = "-";
         if (r.lower_bound) std::snprintf(lo, sizeof lo, "%.4e", *r.lower_bound);
@@ -59,8 +61,8 @@ std::function<int()> add_pc_command(CLI::App& app) {
     std::printf("  recommended       %12s  (%s)\n", as.usage.recommended_method.c_str(),
                 as.usage.reason.c_str());
     std::printf("  verdict           %12s  on %s (yellow >= %.0e, red >= %.0e)\n",
-                compute::verdict_name(as.verdict), as.decision_method.c_str(),
-                as.thresholds.yellow, as.thresholds.red);
+                compute::verdict_name(as.verdict), as.decision_method.c_str(), as.thresholds.yellow,
+                as.thresholds.red);
     for (const auto& w : as.warnings) std::printf("  warning: %s\n", w.c_str());
     return 0;
   };

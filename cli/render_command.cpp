@@ -33,7 +33,9 @@ std::function<int()> add_render_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("render", "draw an off-screen 3-D view of one event as PNG");
   auto a = std::make_shared<RenderArgs>();
   a->event.add_to(*sub, false);
-  sub->add_option("--view", a->view, "the view to draw")->capture_default_str()->check(CLI::IsMember({"orbits"}));
+  sub->add_option("--view", a->view, "the view to draw")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"orbits"}));
   sub->add_option("-o,--output", a->out, "output PNG file")->required();
   sub->add_option("--size", a->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   sub->footer("Example: apsis render data/events/default.cdm --view orbits -o out/orbits.png");

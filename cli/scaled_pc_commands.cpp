@@ -49,12 +49,14 @@ compute::ScaleAxis parse_axis(const std::string& s, const std::string& option) {
     a.spacing = p[0] == "lin" ? compute::AxisSpacing::linear : compute::AxisSpacing::log;
     p.erase(p.begin());
   }
-  if (p.size() < 2 || p.size() > 3) throw InputError("", 0, option, "expected LO:HI:N, got '" + s + "'");
+  if (p.size() < 2 || p.size() > 3)
+    throw InputError("", 0, option, "expected LO:HI:N, got '" + s + "'");
   a.lo = parse_number(p[0], option);
   a.hi = parse_number(p[1], option);
   if (p.size() == 3) {
     const double n = parse_number(p[2], option);
-    if (n != std::floor(n) || n < 2 || n > 512) throw InputError("", 0, option, "N must be an integer in 2..512");
+    if (n != std::floor(n) || n < 2 || n > 512)
+      throw InputError("", 0, option, "N must be an integer in 2..512");
     a.n = static_cast<int>(n);
   }
   compute::scale_axis_values(a);  // checks the range (InputError)
@@ -63,9 +65,11 @@ compute::ScaleAxis parse_axis(const std::string& s, const std::string& option) {
 
 compute::RealisticBox parse_box(const std::string& s) {
   const std::vector<std::string> halves = split(s, ',');
-  if (halves.size() != 2) throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
+  if (halves.size() != 2)
+    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
   const auto kp = split(halves[0], ':'), ks = split(halves[1], ':');
-  if (kp.size() != 2 || ks.size() != 2) throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
+  if (kp.size() != 2 || ks.size() != 2)
+    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
   compute::RealisticBox b{parse_number(kp[0], "--box"), parse_number(kp[1], "--box"),
                           parse_number(ks[0], "--box"), parse_number(ks[1], "--box")};
   if (!(b.kp_lo > 0 && b.kp_lo <= b.kp_hi && b.ks_lo > 0 && b.ks_lo <= b.ks_hi)) {
@@ -119,7 +123,8 @@ std::function<int()> add_dilution_command(CLI::App& app) {
   sub->add_option("--threshold", a->threshold, "action threshold for D4 (default: --red) [-]");
   sub->add_flag("--json", a->json, "print the map as JSON");
   sub->add_option("--png", a->png, "draw the map to this PNG");
-  sub->footer("Example: apsis dilution data/events/default.cdm --box 0.8:1.5,0.7:2 --png out/map.png");
+  sub->footer(
+      "Example: apsis dilution data/events/default.cdm --box 0.8:1.5,0.7:2 --png out/map.png");
   return [a, sub]() {
     const compute::Conjunction c = a->event.load();
     const compute::Thresholds t = a->event.thresholds();
@@ -161,9 +166,10 @@ std::function<int()> add_dilution_command(CLI::App& app) {
     std::printf("  secondary K* %-8.4g Pc max %.4e\n", m.secondary.k_star, m.secondary.pc_max);
     std::printf("  CARA D3 code %d, Pc max %.4e at Sf %.4g\n", m.d3.code, m.d3.pc_max, m.d3.sf_max);
     if (m.box) {
-      std::printf("  box Kp [%.3g, %.3g] x Ks [%.3g, %.3g] (%s): Pc max %.4e at (%.3g, %.3g), min %.4e\n",
-                  m.box->box.kp_lo, m.box->box.kp_hi, m.box->box.ks_lo, m.box->box.ks_hi,
-                  box_source.c_str(), m.box->max.pc, m.box->max.kp, m.box->max.ks, m.box->min.pc);
+      std::printf(
+          "  box Kp [%.3g, %.3g] x Ks [%.3g, %.3g] (%s): Pc max %.4e at (%.3g, %.3g), min %.4e\n",
+          m.box->box.kp_lo, m.box->box.kp_hi, m.box->box.ks_lo, m.box->box.ks_hi,
+          box_source.c_str(), m.box->max.pc, m.box->max.kp, m.box->max.ks, m.box->min.pc);
     }
     std::printf("  D4 (threshold %.2g, %s): %s, sup %.4e\n", m.d4.threshold, m.d4.basis.c_str(),
                 m.d4.diluted ? "DILUTED" : "no", m.d4.sup);
@@ -179,20 +185,25 @@ std::function<int()> add_realism_command(CLI::App& app) {
   sub->add_option("--csv", a->csv,
                   "predicted vs definitive positions instead (mode B; columns in "
                   "compute/realism/mahalanobis_samples.h)");
-  sub->add_option("--object", a->object, "1 primary, 2 secondary")->check(CLI::IsMember({1, 2}))
+  sub->add_option("--object", a->object, "1 primary, 2 secondary")
+      ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
   sub->add_option("--alpha", a->alpha, "test level: a (1 - alpha) interval")
-      ->check(CLI::Range(1e-6, 0.5))->capture_default_str();
+      ->check(CLI::Range(1e-6, 0.5))
+      ->capture_default_str();
   sub->add_option("--statistic", a->statistic, "ks | cvm | ad")
-      ->check(CLI::IsMember({"ks", "cvm", "ad"}))->capture_default_str();
+      ->check(CLI::IsMember({"ks", "cvm", "ad"}))
+      ->capture_default_str();
   sub->add_option("--covariance", a->covariance,
                   "own (C_i) | with-reference (C_i + C_ref) | decorrelated (C_i + C_ref, the "
                   "shared reference error whitened)")
-      ->check(CLI::IsMember({"own", "with-reference", "decorrelated"}))->capture_default_str();
+      ->check(CLI::IsMember({"own", "with-reference", "decorrelated"}))
+      ->capture_default_str();
   sub->add_flag("--lenient-units", a->lenient_units, "as for apsis pc");
   sub->add_flag("--json", a->json, "print the result as JSON");
   sub->add_option("--png", a->png, "draw the KS plot to this PNG");
-  sub->footer("Example: apsis realism data/events/casi/series-leo/leo000000 --object 2 --png out/ks.png");
+  sub->footer(
+      "Example: apsis realism data/events/casi/series-leo/leo000000 --object 2 --png out/ks.png");
   return [a]() {
     compute::MahalanobisSeries s;
     if (!a->csv.empty()) {
@@ -201,7 +212,8 @@ std::function<int()> add_realism_command(CLI::App& app) {
       if (a->cdms.empty()) throw InputError("realism: give CDMs of one event (or --csv FILE)");
       const auto series = load_cdms(a->cdms, std::nullopt, a->lenient_units, false);
       compute::SeriesSamplesOptions so;
-      so.object = a->object == 1 ? compute::RealismObject::primary : compute::RealismObject::secondary;
+      so.object =
+          a->object == 1 ? compute::RealismObject::primary : compute::RealismObject::secondary;
       so.add_reference_covariance = a->covariance != "own";
       so.decorrelate = a->covariance == "decorrelated";
       s = compute::mahalanobis_samples_from_series(series, so);
@@ -225,11 +237,13 @@ std::function<int()> add_realism_command(CLI::App& app) {
       std::printf("  %.0f %% interval of the sigma scale factor: [%.4g, %.4g]\n",
                   100 * (1 - r.alpha), r.k_min, r.k_max);
     } else {
-      std::printf("  no single scale factor is consistent with these samples (k_min %.4g > k_max %.4g)\n",
-                  r.k_min, r.k_max);
+      std::printf(
+          "  no single scale factor is consistent with these samples (k_min %.4g > k_max %.4g)\n",
+          r.k_min, r.k_max);
     }
     std::printf("  k_hat (least statistic) %.4g, k_hat (moments) %.4g\n", r.k_hat, r.k_hat_mom);
-    std::printf("  at k = 1: statistic %.4g, p %.4g, critical %.4g\n", r.d_at_1, r.p_at_1, r.d_crit);
+    std::printf("  at k = 1: statistic %.4g, p %.4g, critical %.4g\n", r.d_at_1, r.p_at_1,
+                r.d_crit);
     for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
     return 0;
   };
@@ -272,7 +286,8 @@ std::function<int()> add_history_command(CLI::App& app) {
       for (const auto& e : h.entries) {
         std::printf("  %6.2f d  Pc %.3e", e.days_to_tca, e.pc);
         if (e.pc_box_max) std::printf("  box max %.3e", *e.pc_box_max);
-        std::printf("  miss %9.1f m  sigma %9.1f m  %s\n", e.miss_m, e.sigma_major_m, e.source.c_str());
+        std::printf("  miss %9.1f m  sigma %9.1f m  %s\n", e.miss_m, e.sigma_major_m,
+                    e.source.c_str());
       }
     }
     return 0;

@@ -11,9 +11,12 @@ namespace apsis::compute {
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::green: return "green";
-    case Verdict::yellow: return "yellow";
-    case Verdict::red: return "red";
+    case Verdict::green:
+      return "green";
+    case Verdict::yellow:
+      return "yellow";
+    case Verdict::red:
+      return "red";
   }
   return "?";
 }
@@ -25,10 +28,9 @@ Verdict verdict_for(double pc, const Thresholds& t) {
 }
 
 const std::vector<std::string>& fast_pc_methods() {
-  static const std::vector<std::string> names = {"foster",        "elrod",          "alfano2005",
-                                                 "chan1997",      "patera2005",     "laas2015",
-                                                 "alfriend1999",  "alfriend1999max", "square",
-                                                 "plausibility"};
+  static const std::vector<std::string> names = {
+      "foster",   "elrod",        "alfano2005",      "chan1997", "patera2005",
+      "laas2015", "alfriend1999", "alfriend1999max", "square",   "plausibility"};
   return names;
 }
 
@@ -95,7 +97,8 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
   // before the Monte Carlo ones, whose sample sizes use the 3-D Nc when it is there.
   const auto& registry = pc_methods();
   std::sort(todo.begin(), todo.end(), [&](const PcMethod* x, const PcMethod* y) {
-    return std::find(registry.begin(), registry.end(), x) < std::find(registry.begin(), registry.end(), y);
+    return std::find(registry.begin(), registry.end(), x) <
+           std::find(registry.begin(), registry.end(), y);
   });
   for (const PcMethod* m : todo) run(m);
   const double pc2d = a.pc.at("foster").pc;
@@ -107,8 +110,8 @@ Assessment assess(const Conjunction& c, const Thresholds& t, const AssessOptions
     run(m);
     if (m->name() == "hall3d") a.usage = check_usage(a.input, pc2d, a.pc.at("hall3d").pc);
   }
-  a.decision_method = a.pc.count(a.usage.recommended_method) ? a.usage.recommended_method
-                                                             : std::string("foster");
+  a.decision_method =
+      a.pc.count(a.usage.recommended_method) ? a.usage.recommended_method : std::string("foster");
   a.verdict = verdict_for(a.pc.at(a.decision_method).pc, t);
   return a;
 }
@@ -150,12 +153,13 @@ nlohmann::json to_json(const Assessment& a) {
       bounds[name] = {r.lower_bound ? number(*r.lower_bound) : nlohmann::json(),
                       r.upper_bound ? number(*r.upper_bound) : nlohmann::json()};
     }
-    nlohmann::json d = {{"description", find_pc_method(name) ? find_pc_method(name)->description() : ""},
-                        {"log10_pc", number(r.log10_pc)},
-                        {"abs_error", number(r.abs_error)},
-                        {"relative_to_foster", foster > 0 ? number(r.pc / foster - 1) : nlohmann::json()},
-                        {"covariance_repaired", r.covariance_repaired},
-                        {"warnings", r.warnings}};
+    nlohmann::json d = {
+        {"description", find_pc_method(name) ? find_pc_method(name)->description() : ""},
+        {"log10_pc", number(r.log10_pc)},
+        {"abs_error", number(r.abs_error)},
+        {"relative_to_foster", foster > 0 ? number(r.pc / foster - 1) : nlohmann::json()},
+        {"covariance_repaired", r.covariance_repaired},
+        {"warnings", r.warnings}};
     if (r.terms) d["terms"] = r.terms;
     if (r.samples) {
       d["samples"] = r.samples;
@@ -166,8 +170,8 @@ nlohmann::json to_json(const Assessment& a) {
   }
   nlohmann::json flags = nlohmann::json::object();
   for (const UsageFlag& f : a.usage.flags) {
-    flags[f.name] = {{"raised", f.raised}, {"value", number(f.value)}, {"limit", f.limit},
-                     {"note", f.note}};
+    flags[f.name] = {
+        {"raised", f.raised}, {"value", number(f.value)}, {"limit", f.limit}, {"note", f.note}};
   }
   nlohmann::json j = {
       {"source", c.source},

@@ -31,7 +31,8 @@ UsageChecks check_usage(const PcInput& in, double pc2d, double nc3d) {
   Eigen::SelfAdjointEigenSolver<Matrix3d> es(0.5 * (a_raw + a_raw.transpose()));
   const double clip = std::pow(kClipFactor * in.hbr, 2);
   const Vector3d lam = es.eigenvalues().cwiseMax(clip);
-  const Matrix3d a_inv = es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+  const Matrix3d a_inv =
+      es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
   const double rar = r.dot(a_inv * r), rav = r.dot(a_inv * v), vav = v.dot(a_inv * v);
   u.t_min_s = vav > 0 ? -rav / vav : 0;
   u.sigma_t_s = vav > 0 ? 1.0 / std::sqrt(vav) : INFINITY;
@@ -42,16 +43,16 @@ UsageChecks check_usage(const PcInput& in, double pc2d, double nc3d) {
   (void)rar;
 
   const double extended = std::min(1.0, 2 * dtau / u.period_min_s);
-  const double offset = std::min(1.0, std::max(std::fabs(u.t_begin_s), std::fabs(u.t_end_s)) /
-                                          u.period_min_s);
+  const double offset =
+      std::min(1.0, std::max(std::fabs(u.t_begin_s), std::fabs(u.t_end_s)) / u.period_min_s);
   const bool npd1 = npd(in.c1.topLeftCorner<3, 3>()), npd2 = npd(in.c2.topLeftCorner<3, 3>());
   const bool npd_rel = es.eigenvalues()(0) <= 0;
   const double speed = v.norm();
   const double cosang = r.norm() > 0 && speed > 0 ? std::fabs(r.dot(v)) / (r.norm() * speed) : 0;
 
-  u.flags.push_back({"extended", extended, 0.02, extended > 0.02,
-                     fmt("encounter lasts %.3g s, %.2g of the shorter orbital period", 2 * dtau,
-                         extended)});
+  u.flags.push_back(
+      {"extended", extended, 0.02, extended > 0.02,
+       fmt("encounter lasts %.3g s, %.2g of the shorter orbital period", 2 * dtau, extended)});
   u.flags.push_back({"offset", offset, 0.01, offset > 0.01,
                      fmt("conjunction bounds reach %.3g s from TCA (%.2g of the period)",
                          std::max(std::fabs(u.t_begin_s), std::fabs(u.t_end_s)), offset)});
@@ -77,7 +78,8 @@ UsageChecks check_usage(const PcInput& in, double pc2d, double nc3d) {
 
   bool invalid = false;
   for (const auto& f : u.flags) {
-    if (f.raised && f.name != "covariance_remediated" && f.name != "not_perpendicular") invalid = true;
+    if (f.raised && f.name != "covariance_remediated" && f.name != "not_perpendicular")
+      invalid = true;
   }
   u.pc2d_valid = !invalid;
   if (u.pc2d_valid) {

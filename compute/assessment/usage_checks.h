@@ -9,16 +9,16 @@
 namespace apsis::compute {
 
 struct UsageFlag {
-  std::string name;     // "extended", "offset", "low_relative_velocity", ...
-  double value = 0;     // the indicator [-] (or [m/s] for the velocity)
-  double limit = 0;     // above it (below it for the velocity) the flag is raised
+  std::string name;  // "extended", "offset", "low_relative_velocity", ...
+  double value = 0;  // the indicator [-] (or [m/s] for the velocity)
+  double limit = 0;  // above it (below it for the velocity) the flag is raised
   bool raised = false;
-  std::string note;     // one line for people
+  std::string note;  // one line for people
 };
 
 struct UsageChecks {
-  std::vector<UsageFlag> flags;   // always the same flags, in a fixed order
-  bool pc2d_valid = true;         // no flag that invalidates the 2-D Pc is raised
+  std::vector<UsageFlag> flags;    // always the same flags, in a fixed order
+  bool pc2d_valid = true;          // no flag that invalidates the 2-D Pc is raised
   std::string recommended_method;  // "foster", "hall3d" or "mc_twobody"
   std::string reason;              // why, in one line
   // Rectilinear encounter quantities (CARA's small-HBR limit): time of the smallest Mahalanobis

@@ -26,9 +26,7 @@ class Draw {
                  ((static_cast<uint64_t>(regime) + 1) * 0x9E3779B97F4A7C15ull),
              index) {}
   double uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform_open(); }
-  double log_uniform(double lo, double hi) {
-    return std::exp(uniform(std::log(lo), std::log(hi)));
-  }
+  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
   bool coin() { return rng_.uniform_open() < 0.5; }
 
  private:
@@ -38,10 +36,14 @@ class Draw {
 
 const char* regime_name(Regime r) {
   switch (r) {
-    case Regime::leo: return "leo";
-    case Regime::meo: return "meo";
-    case Regime::geo: return "geo";
-    case Regime::heo: return "heo";
+    case Regime::leo:
+      return "leo";
+    case Regime::meo:
+      return "meo";
+    case Regime::geo:
+      return "geo";
+    case Regime::heo:
+      return "heo";
   }
   return "?";
 }
@@ -78,7 +80,8 @@ RtnUncertainty draw_uncertainty(Draw& d, double n, double r_lo, double r_hi, dou
   const double sr = d.log_uniform(r_lo, r_hi), st = d.log_uniform(t_lo, t_hi);
   const double sn = d.log_uniform(r_lo, r_hi);
   u.sigma << sr, st, sn, n * st, 2 * n * sr, n * sn;
-  double rho_rt = d.uniform(-0.5, 0.2), rho_rtd = d.uniform(-0.95, -0.6), rho_trd = d.uniform(-0.3, 0.3);
+  double rho_rt = d.uniform(-0.5, 0.2), rho_rtd = d.uniform(-0.95, -0.6),
+         rho_trd = d.uniform(-0.3, 0.3);
   for (int k = 0; k < 20; ++k) {
     u.correlation = RtnUncertainty::od_correlation(rho_rt, rho_rtd, rho_trd);
     if (Eigen::LLT<Matrix6d>(u.correlation).info() == Eigen::Success) break;
@@ -98,7 +101,8 @@ CasiEventSpec draw_event_spec(Regime regime, uint64_t seed, uint64_t index) {
   CasiEventSpec s;
   s.regime = regime;
   char id[32];
-  std::snprintf(id, sizeof id, "%s%06llu", regime_name(regime), static_cast<unsigned long long>(index));
+  std::snprintf(id, sizeof id, "%s%06llu", regime_name(regime),
+                static_cast<unsigned long long>(index));
   s.id = id;
   KeplerElements& k = s.primary;
   k.raan = d.uniform(0, 2 * kPi);
@@ -158,7 +162,8 @@ CasiEventSpec draw_event_spec(Regime regime, uint64_t seed, uint64_t index) {
       s.miss_m = d.log_uniform(50, 5000);
       n = mean_motion(k.a);
       s.primary_uncertainty = draw_uncertainty(d, n, 10, 100, 100, 3000);
-      s.secondary_uncertainty = draw_uncertainty(d, mean_motion(kEarthRadius + 800e3), 15, 150, 100, 4000);
+      s.secondary_uncertainty =
+          draw_uncertainty(d, mean_motion(kEarthRadius + 800e3), 15, 150, 100, 4000);
       s.hbr_m = d.uniform(5, 25);
       break;
   }
@@ -215,7 +220,8 @@ Cdm make_casi_cdm(const CasiEventSpec& s, double lead_s) {
 
   for (const RtnUncertainty* u : {&s.primary_uncertainty, &s.secondary_uncertainty}) {
     if (Eigen::LLT<Matrix6d>(u->covariance()).info() != Eigen::Success) {
-      throw InputError("casi: an RTN covariance (sigmas and correlations) is not positive definite");
+      throw InputError(
+          "casi: an RTN covariance (sigmas and correlations) is not positive definite");
     }
   }
 
@@ -225,10 +231,10 @@ Cdm make_casi_cdm(const CasiEventSpec& s, double lead_s) {
   cdm.originator = "APSIS CASI";
   cdm.message_for = "CASI " + s.id + " PRIMARY";
   cdm.message_id = "CASI_" + s.id;
-  cdm.header_comments.push_back(
-      {"Simulated by apsis casi (regime " + std::string(regime_name(s.regime)) +
-           "): not a real conjunction",
-       0});
+  cdm.header_comments.push_back({"Simulated by apsis casi (regime " +
+                                     std::string(regime_name(s.regime)) +
+                                     "): not a real conjunction",
+                                 0});
   cdm.tca = s.tca;
   const Vector3d dr = sec.r - p.r, dv = sec.v - p.v;
   cdm.miss_distance = dr.norm();

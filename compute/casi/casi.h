@@ -14,7 +14,7 @@
 namespace apsis::compute {
 
 enum class Regime { leo, meo, geo, heo };
-const char* regime_name(Regime r);          // "leo", ...
+const char* regime_name(Regime r);  // "leo", ...
 std::optional<Regime> parse_regime(const std::string& s);
 
 // One object's uncertainty at TCA in its own RTN frame: standard deviations of R, T, N [m] and
@@ -35,17 +35,17 @@ struct CasiEventSpec {
   // The primary's orbit at TCA; the secondary's velocity either from its own elements or from
   // the crossing geometry below.
   KeplerElements primary;
-  std::optional<KeplerElements> secondary;  // when given, only its velocity at TCA is used
-  double crossing_angle_rad = 1.0;  // angle between the velocities (ignored when
-                                    // relative_speed_mps or secondary is given) [rad]
+  std::optional<KeplerElements> secondary;   // when given, only its velocity at TCA is used
+  double crossing_angle_rad = 1.0;           // angle between the velocities (ignored when
+                                             // relative_speed_mps or secondary is given) [rad]
   std::optional<double> relative_speed_mps;  // sets the crossing angle instead [m/s]
-  double miss_m = 100;          // miss distance at TCA [m]
-  double miss_angle_rad = 0;    // direction of the miss in the encounter plane, from the
-                                // horizontal axis towards the projected radial one [rad]
+  double miss_m = 100;                       // miss distance at TCA [m]
+  double miss_angle_rad = 0;  // direction of the miss in the encounter plane, from the
+                              // horizontal axis towards the projected radial one [rad]
   RtnUncertainty primary_uncertainty, secondary_uncertainty;
-  double hbr_m = 20;            // combined hard-body radius [m]
+  double hbr_m = 20;  // combined hard-body radius [m]
   Epoch tca;
-  std::string id;               // event id, used in names and MESSAGE_ID
+  std::string id;  // event id, used in names and MESSAGE_ID
 };
 
 // A spec with everything the regime leaves open drawn from `seed` (orbit elements within the

@@ -15,7 +15,8 @@ namespace apsis::compute {
 
 Vector6d series_sigma_factor(const SeriesSpec& s, double lead) {
   const double rn = (1 + s.g_rn_per_day * lead) / (1 + s.g_rn_per_day * s.last_lead_days);
-  const double t = (1 + std::pow(lead / s.tau_days, 2)) / (1 + std::pow(s.last_lead_days / s.tau_days, 2));
+  const double t =
+      (1 + std::pow(lead / s.tau_days, 2)) / (1 + std::pow(s.last_lead_days / s.tau_days, 2));
   Vector6d f;
   f << rn, t, rn, t, rn, rn;
   return f;
@@ -30,7 +31,9 @@ std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& s
   }
   const Cdm truth = make_casi_cdm(event, s.last_lead_days * 86400.0);
   std::vector<Cdm> out;
-  const int n = static_cast<int>(std::floor((s.first_lead_days - s.last_lead_days) * 24.0 / s.step_hours + 1e-9)) + 1;
+  const int n = static_cast<int>(std::floor(
+                    (s.first_lead_days - s.last_lead_days) * 24.0 / s.step_hours + 1e-9)) +
+                1;
   if (n > 10000) throw InputError("casi series: more than 10000 CDMs; widen the step");
   const ZigguratTables& zt = ziggurat_tables();
   for (int i = 0; i < n; ++i) {

@@ -1,9 +1,10 @@
 #include "compute/casi/study.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <toml++/toml.h>
 
 #include "compute/core/constants.h"
 #include "compute/core/input_error.h"
@@ -38,20 +39,34 @@ bool inside(const ValidRange& r, double v) {
 }  // namespace
 
 const std::vector<std::string>& casi_parameter_names() {
-  static const std::vector<std::string> names = {
-      "altitude_km", "eccentricity", "inclination_deg", "raan_deg", "argp_deg",
-      "true_anomaly_deg", "miss_m", "miss_angle_deg", "crossing_angle_deg",
-      "relative_speed_mps", "hbr_m",
-      "primary_sigma_r_m", "primary_sigma_t_m", "primary_sigma_n_m", "primary_sigma_scale",
-      "secondary_sigma_r_m", "secondary_sigma_t_m", "secondary_sigma_n_m",
-      "secondary_sigma_scale"};
+  static const std::vector<std::string> names = {"altitude_km",
+                                                 "eccentricity",
+                                                 "inclination_deg",
+                                                 "raan_deg",
+                                                 "argp_deg",
+                                                 "true_anomaly_deg",
+                                                 "miss_m",
+                                                 "miss_angle_deg",
+                                                 "crossing_angle_deg",
+                                                 "relative_speed_mps",
+                                                 "hbr_m",
+                                                 "primary_sigma_r_m",
+                                                 "primary_sigma_t_m",
+                                                 "primary_sigma_n_m",
+                                                 "primary_sigma_scale",
+                                                 "secondary_sigma_r_m",
+                                                 "secondary_sigma_t_m",
+                                                 "secondary_sigma_n_m",
+                                                 "secondary_sigma_scale"};
   return names;
 }
 
 double ParameterDistribution::draw(Xoshiro256pp& rng) const {
   switch (kind) {
-    case Kind::fixed: return a;
-    case Kind::uniform: return a + (b - a) * rng.uniform_open();
+    case Kind::fixed:
+      return a;
+    case Kind::uniform:
+      return a + (b - a) * rng.uniform_open();
     case Kind::log_uniform:
       return std::exp(std::log(a) + (std::log(b) - std::log(a)) * rng.uniform_open());
     case Kind::normal: {
@@ -61,9 +76,9 @@ double ParameterDistribution::draw(Xoshiro256pp& rng) const {
         const double v = a + b * standard_normal(rng, zt);
         if (v >= lo && v <= hi) return v;
       }
-      throw InputError("", line, "", "a normal distribution truncated to [" +
-                                         std::to_string(lo) + ", " + std::to_string(hi) +
-                                         "] almost never lands inside; widen it");
+      throw InputError("", line, "",
+                       "a normal distribution truncated to [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "] almost never lands inside; widen it");
     }
   }
   return a;
@@ -123,7 +138,9 @@ ParameterDistribution read_distribution(const toml::node& n, const std::string& 
   const std::string kind = kind_node ? kind_node->value<std::string>().value_or("") : "";
   auto need = [&](const char* field) -> double {
     const toml::node* f = t->get(field);
-    if (!f) throw InputError(src, d.line, key, std::string("distribution \"") + kind + "\" needs " + field);
+    if (!f)
+      throw InputError(src, d.line, key,
+                       std::string("distribution \"") + kind + "\" needs " + field);
     return number(*f, src, key + "." + field);
   };
   auto opt = [&](const char* field) -> std::optional<double> {
@@ -151,7 +168,8 @@ ParameterDistribution read_distribution(const toml::node& n, const std::string& 
   }
   for (const auto& [k, v] : *t) {
     const std::string f(k.str());
-    static const std::vector<std::string> known = {"distribution", "value", "min", "max", "mean", "sd"};
+    static const std::vector<std::string> known = {"distribution", "value", "min",
+                                                   "max",          "mean",  "sd"};
     if (std::find(known.begin(), known.end(), f) == known.end()) {
       throw InputError(src, line_of(v), key + "." + f, "unknown field of a distribution");
     }
@@ -180,7 +198,8 @@ CasiStudy read_casi_study(const std::string& path) {
       s.regime = *r;
     } else if (key == "count") {
       const auto c = v.value<int64_t>();
-      if (!c || *c < 1 || *c > 10000000) throw InputError(path, line, key, "must be an integer in 1..1e7");
+      if (!c || *c < 1 || *c > 10000000)
+        throw InputError(path, line, key, "must be an integer in 1..1e7");
       s.count = *c;
     } else if (key == "seed") {
       const auto c = v.value<int64_t>();
@@ -188,16 +207,22 @@ CasiStudy read_casi_study(const std::string& path) {
       s.seed = static_cast<uint64_t>(*c);
     } else if (key == "format") {
       const std::string f = v.value<std::string>().value_or("");
-      if (f == "kvn") s.format = Cdm::Format::kvn;
-      else if (f == "xml") s.format = Cdm::Format::xml;
-      else throw InputError(path, line, key, "must be kvn or xml");
+      if (f == "kvn")
+        s.format = Cdm::Format::kvn;
+      else if (f == "xml")
+        s.format = Cdm::Format::xml;
+      else
+        throw InputError(path, line, key, "must be kvn or xml");
     } else if (key == "tca") {
       const auto e = parse_epoch(v.value<std::string>().value_or(""));
-      if (!e) throw InputError(path, line, key, "must be an ISO date in quotes, e.g. \"2027-03-01T12:00:00\"");
+      if (!e)
+        throw InputError(path, line, key,
+                         "must be an ISO date in quotes, e.g. \"2027-03-01T12:00:00\"");
       s.tca = *e;
     } else if (key == "lead_days") {
       s.lead_days = number(v, path, key);
-      if (!(s.lead_days >= 0 && s.lead_days < 366)) throw InputError(path, line, key, "must be in [0, 366) [d]");
+      if (!(s.lead_days >= 0 && s.lead_days < 366))
+        throw InputError(path, line, key, "must be in [0, 366) [d]");
     } else if (key == "parameters") {
       const toml::table* t = v.as_table();
       if (!t) throw InputError(path, line, key, "must be a table ([parameters])");
@@ -214,14 +239,22 @@ CasiStudy read_casi_study(const std::string& path) {
       for (const auto& [sk, sv] : *t) {
         const std::string f(sk.str());
         const double x = number(sv, path, "series." + f);
-        if (f == "first_lead_days") ss.first_lead_days = x;
-        else if (f == "last_lead_days") ss.last_lead_days = x;
-        else if (f == "step_hours") ss.step_hours = x;
-        else if (f == "k_true_primary") ss.k_true_primary = x;
-        else if (f == "k_true_secondary") ss.k_true_secondary = x;
-        else if (f == "g_rn_per_day") ss.g_rn_per_day = x;
-        else if (f == "tau_days") ss.tau_days = x;
-        else throw InputError(path, line_of(sv), "series." + f, "unknown series field");
+        if (f == "first_lead_days")
+          ss.first_lead_days = x;
+        else if (f == "last_lead_days")
+          ss.last_lead_days = x;
+        else if (f == "step_hours")
+          ss.step_hours = x;
+        else if (f == "k_true_primary")
+          ss.k_true_primary = x;
+        else if (f == "k_true_secondary")
+          ss.k_true_secondary = x;
+        else if (f == "g_rn_per_day")
+          ss.g_rn_per_day = x;
+        else if (f == "tau_days")
+          ss.tau_days = x;
+        else
+          throw InputError(path, line_of(sv), "series." + f, "unknown series field");
       }
       if (!(ss.step_hours > 0) || !(ss.first_lead_days >= ss.last_lead_days) ||
           !(ss.last_lead_days >= 0) || !(ss.k_true_primary > 0) || !(ss.k_true_secondary > 0) ||
@@ -258,25 +291,40 @@ CasiEventSpec draw_study_event(const CasiStudy& study, uint64_t index) {
     const auto it = study.parameters.find(name);
     if (it == study.parameters.end()) continue;
     const double v = it->second.draw(rng);
-    if (name == "altitude_km") e.primary.a = kEarthRadius + v * 1e3;
-    else if (name == "eccentricity") e.primary.e = v;
-    else if (name == "inclination_deg") e.primary.i = v * kDeg;
-    else if (name == "raan_deg") e.primary.raan = v * kDeg;
-    else if (name == "argp_deg") e.primary.argp = v * kDeg;
-    else if (name == "true_anomaly_deg") e.primary.nu = v * kDeg;
-    else if (name == "miss_m") e.miss_m = v;
-    else if (name == "miss_angle_deg") e.miss_angle_rad = v * kDeg;
+    if (name == "altitude_km")
+      e.primary.a = kEarthRadius + v * 1e3;
+    else if (name == "eccentricity")
+      e.primary.e = v;
+    else if (name == "inclination_deg")
+      e.primary.i = v * kDeg;
+    else if (name == "raan_deg")
+      e.primary.raan = v * kDeg;
+    else if (name == "argp_deg")
+      e.primary.argp = v * kDeg;
+    else if (name == "true_anomaly_deg")
+      e.primary.nu = v * kDeg;
+    else if (name == "miss_m")
+      e.miss_m = v;
+    else if (name == "miss_angle_deg")
+      e.miss_angle_rad = v * kDeg;
     else if (name == "crossing_angle_deg") {
       e.crossing_angle_rad = v * kDeg;
       e.relative_speed_mps.reset();
-    } else if (name == "relative_speed_mps") e.relative_speed_mps = v;
-    else if (name == "hbr_m") e.hbr_m = v;
+    } else if (name == "relative_speed_mps")
+      e.relative_speed_mps = v;
+    else if (name == "hbr_m")
+      e.hbr_m = v;
     else {
-      RtnUncertainty& u = name.rfind("primary_", 0) == 0 ? e.primary_uncertainty : e.secondary_uncertainty;
-      if (name.find("sigma_scale") != std::string::npos) u.sigma *= v;
-      else if (name.find("sigma_r_m") != std::string::npos) set_sigma(u, 0, v);
-      else if (name.find("sigma_t_m") != std::string::npos) set_sigma(u, 1, v);
-      else if (name.find("sigma_n_m") != std::string::npos) set_sigma(u, 2, v);
+      RtnUncertainty& u =
+          name.rfind("primary_", 0) == 0 ? e.primary_uncertainty : e.secondary_uncertainty;
+      if (name.find("sigma_scale") != std::string::npos)
+        u.sigma *= v;
+      else if (name.find("sigma_r_m") != std::string::npos)
+        set_sigma(u, 0, v);
+      else if (name.find("sigma_t_m") != std::string::npos)
+        set_sigma(u, 1, v);
+      else if (name.find("sigma_n_m") != std::string::npos)
+        set_sigma(u, 2, v);
     }
   }
   return e;

@@ -39,11 +39,11 @@ struct CdmObject {
   std::optional<double> residuals_accepted;  // fraction [-] (the CDM writes percent)
   std::optional<double> weighted_rms;        // [-]
   // Additional parameters.
-  std::optional<double> area_pc, area_drg, area_srp;  // [m^2]
-  std::optional<double> mass;                         // [kg]
+  std::optional<double> area_pc, area_drg, area_srp;           // [m^2]
+  std::optional<double> mass;                                  // [kg]
   std::optional<double> cd_area_over_mass, cr_area_over_mass;  // [m^2/kg]
-  std::optional<double> thrust_acceleration;                    // [m/s^2]
-  std::optional<double> sedr;                                   // [W/kg]
+  std::optional<double> thrust_acceleration;                   // [m/s^2]
+  std::optional<double> sedr;                                  // [W/kg]
   // State vector at TCA in REF_FRAME: position [m], velocity [m/s].
   Vector3d r = Vector3d::Zero();
   Vector3d v = Vector3d::Zero();
@@ -72,14 +72,13 @@ struct Cdm {
   // Relative metadata and data.
   Epoch tca;
   int tca_line = 0;
-  double miss_distance = 0;                // [m]
-  std::optional<double> relative_speed;    // [m/s]
+  double miss_distance = 0;                       // [m]
+  std::optional<double> relative_speed;           // [m/s]
   std::optional<Vector3d> relative_position_rtn;  // object 2 - object 1, object 1's RTN [m]
   std::optional<Vector3d> relative_velocity_rtn;  // [m/s]
-  std::optional<Epoch> start_screen_period, stop_screen_period, screen_entry_time,
-      screen_exit_time;
+  std::optional<Epoch> start_screen_period, stop_screen_period, screen_entry_time, screen_exit_time;
   std::string screen_volume_frame, screen_volume_shape;
-  std::optional<Vector3d> screen_volume;  // X, Y, Z [m]
+  std::optional<Vector3d> screen_volume;        // X, Y, Z [m]
   std::optional<double> collision_probability;  // [-]
   std::string collision_probability_method;
   // Covariance scale-factor interval when the originator gives one (apsis extension keys

@@ -15,7 +15,7 @@ const char* section_name(Section s);
 
 struct Field {
   std::string key;
-  std::string value;               // trimmed
+  std::string value;                // trimmed
   std::optional<std::string> unit;  // the text in brackets / the units attribute, when given
   int line = 0;
 };
@@ -29,7 +29,7 @@ struct Fields {
   std::array<std::vector<Field>, kSections> fields;
   std::array<std::vector<Comment>, kSections> comments;
   std::array<int, kSections> section_line{};  // line where each section starts (0 if absent)
-  std::vector<std::string> warnings;           // "FILE:LINE: KEYWORD: message"
+  std::vector<std::string> warnings;          // "FILE:LINE: KEYWORD: message"
 };
 
 // Keywords of the header and of the relative metadata/data (CDM tables 3-1 and 3-2), which the

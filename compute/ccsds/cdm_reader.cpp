@@ -1,8 +1,6 @@
 // CDM builder: turns the lexers' fields into a checked Cdm in SI units.
 #include "compute/ccsds/cdm_reader.h"
 
-#include "compute/core/read_file.h"
-
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -14,33 +12,53 @@
 #include "compute/ccsds/cdm_fields.h"
 #include "compute/ccsds/units.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 
 namespace apsis::compute {
 namespace cdm_detail {
 
 const char* section_name(Section s) {
   switch (s) {
-    case Section::header: return "header";
-    case Section::relative: return "relative metadata/data";
-    case Section::object1: return "OBJECT1";
-    case Section::object2: return "OBJECT2";
+    case Section::header:
+      return "header";
+    case Section::relative:
+      return "relative metadata/data";
+    case Section::object1:
+      return "OBJECT1";
+    case Section::object2:
+      return "OBJECT2";
   }
   return "?";
 }
 
 bool is_header_keyword(std::string_view k) {
-  return k == "CCSDS_CDM_VERS" || k == "CREATION_DATE" || k == "ORIGINATOR" ||
-         k == "MESSAGE_FOR" || k == "MESSAGE_ID";
+  return k == "CCSDS_CDM_VERS" || k == "CREATION_DATE" || k == "ORIGINATOR" || k == "MESSAGE_FOR" ||
+         k == "MESSAGE_ID";
 }
 
 bool is_relative_keyword(std::string_view k) {
-  static const std::set<std::string_view> keys = {
-      "TCA", "MISS_DISTANCE", "RELATIVE_SPEED", "RELATIVE_POSITION_R", "RELATIVE_POSITION_T",
-      "RELATIVE_POSITION_N", "RELATIVE_VELOCITY_R", "RELATIVE_VELOCITY_T", "RELATIVE_VELOCITY_N",
-      "START_SCREEN_PERIOD", "STOP_SCREEN_PERIOD", "SCREEN_VOLUME_FRAME", "SCREEN_VOLUME_SHAPE",
-      "SCREEN_VOLUME_X", "SCREEN_VOLUME_Y", "SCREEN_VOLUME_Z", "SCREEN_ENTRY_TIME",
-      "SCREEN_EXIT_TIME", "COLLISION_PROBABILITY", "COLLISION_PROBABILITY_METHOD",
-      "CSCALE_FACTOR_MIN", "CSCALE_FACTOR_MAX"};
+  static const std::set<std::string_view> keys = {"TCA",
+                                                  "MISS_DISTANCE",
+                                                  "RELATIVE_SPEED",
+                                                  "RELATIVE_POSITION_R",
+                                                  "RELATIVE_POSITION_T",
+                                                  "RELATIVE_POSITION_N",
+                                                  "RELATIVE_VELOCITY_R",
+                                                  "RELATIVE_VELOCITY_T",
+                                                  "RELATIVE_VELOCITY_N",
+                                                  "START_SCREEN_PERIOD",
+                                                  "STOP_SCREEN_PERIOD",
+                                                  "SCREEN_VOLUME_FRAME",
+                                                  "SCREEN_VOLUME_SHAPE",
+                                                  "SCREEN_VOLUME_X",
+                                                  "SCREEN_VOLUME_Y",
+                                                  "SCREEN_VOLUME_Z",
+                                                  "SCREEN_ENTRY_TIME",
+                                                  "SCREEN_EXIT_TIME",
+                                                  "COLLISION_PROBABILITY",
+                                                  "COLLISION_PROBABILITY_METHOD",
+                                                  "CSCALE_FACTOR_MIN",
+                                                  "CSCALE_FACTOR_MAX"};
   return keys.count(k) > 0;
 }
 
@@ -86,9 +104,9 @@ class Builder {
       for (const Field& f : fields.fields[s]) {
         auto [it, inserted] = index_[s].emplace(f.key, &f);
         if (!inserted) {
-          throw InputError(file_, f.line, f.key,
-                           "duplicate keyword (first given at line " +
-                               std::to_string(it->second->line) + ")");
+          throw InputError(
+              file_, f.line, f.key,
+              "duplicate keyword (first given at line " + std::to_string(it->second->line) + ")");
         }
       }
     }
@@ -182,8 +200,8 @@ class Builder {
     errno = 0;
     const double x = std::strtod(begin, &end);
     if (end == begin || *end != '\0') {
-      throw InputError(file_, f.line, f.key, "unable to parse '" + v.substr(0, 40) +
-                                                 "' as a number");
+      throw InputError(file_, f.line, f.key,
+                       "unable to parse '" + v.substr(0, 40) + "' as a number");
     }
     if (errno == ERANGE && std::isinf(x)) {
       throw InputError(file_, f.line, f.key, "number out of range: '" + v.substr(0, 40) + "'");
@@ -220,14 +238,15 @@ class Builder {
       }
       if (!given->same_dimension(*expected)) {
         std::string msg = "unit [" + *f->unit + "] is " + given->dimension_name() +
-                          ", but this keyword is " + expected->dimension_name() + " [" + unit +
-                          "]";
+                          ", but this keyword is " + expected->dimension_name() + " [" + unit + "]";
         if (lenient_unit && opt_.lenient_units) {
           warn(f->line, key, msg + "; value dropped (lenient units)");
           return std::nullopt;
         }
-        if (lenient_unit) msg += " (apsis recomputes this value from the states: --lenient-units "
-                                 "drops it instead)";
+        if (lenient_unit)
+          msg +=
+              " (apsis recomputes this value from the states: --lenient-units "
+              "drops it instead)";
         throw InputError(file_, f->line, key, msg);
       }
       to_si = given->to_si;
@@ -346,12 +365,18 @@ class Builder {
     for (const char* key : {"GRAVITY_MODEL", "ATMOSPHERIC_MODEL", "N_BODY_PERTURBATIONS",
                             "SOLAR_RAD_PRESSURE", "EARTH_TIDES", "INTRACK_THRUST"}) {
       const std::string v = text(s, key, false);
-      if (std::string_view(key) == "GRAVITY_MODEL") o.gravity_model = v;
-      else if (std::string_view(key) == "ATMOSPHERIC_MODEL") o.atmospheric_model = v;
-      else if (std::string_view(key) == "N_BODY_PERTURBATIONS") o.n_body_perturbations = v;
-      else if (std::string_view(key) == "SOLAR_RAD_PRESSURE") o.solar_rad_pressure = v;
-      else if (std::string_view(key) == "EARTH_TIDES") o.earth_tides = v;
-      else o.intrack_thrust = v;
+      if (std::string_view(key) == "GRAVITY_MODEL")
+        o.gravity_model = v;
+      else if (std::string_view(key) == "ATMOSPHERIC_MODEL")
+        o.atmospheric_model = v;
+      else if (std::string_view(key) == "N_BODY_PERTURBATIONS")
+        o.n_body_perturbations = v;
+      else if (std::string_view(key) == "SOLAR_RAD_PRESSURE")
+        o.solar_rad_pressure = v;
+      else if (std::string_view(key) == "EARTH_TIDES")
+        o.earth_tides = v;
+      else
+        o.intrack_thrust = v;
     }
 
     // OD parameters.
@@ -531,8 +556,8 @@ class Builder {
 bool looks_like_xml(std::string_view text) {
   size_t i = 0;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
-  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' ||
-                             text[i] == '\n')) {
+  while (i < text.size() &&
+         (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) {
     ++i;
   }
   return i < text.size() && text[i] == '<';
@@ -542,8 +567,9 @@ bool looks_like_xml(std::string_view text) {
 
 Cdm parse_cdm(std::string_view text, const std::string& name, const CdmReadOptions& options) {
   if (text.size() > kMaxCdmBytes) {
-    throw InputError(name, 0, "", "text is " + std::to_string(text.size()) +
-                                      " bytes; a CDM is a few kilobytes (limit 16 MiB)");
+    throw InputError(name, 0, "",
+                     "text is " + std::to_string(text.size()) +
+                         " bytes; a CDM is a few kilobytes (limit 16 MiB)");
   }
   const bool xml = looks_like_xml(text);
   const cdm_detail::Fields fields =

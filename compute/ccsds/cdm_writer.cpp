@@ -1,10 +1,9 @@
 #include "compute/ccsds/cdm_writer.h"
 
-#include <pugixml.hpp>
-
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <pugixml.hpp>
 #include <sstream>
 
 #include "compute/core/atomic_file.h"
@@ -139,7 +138,8 @@ void write_object(Sink& k, const CdmObject& o, bool xml) {
   k.text("INTRACK_THRUST", o.intrack_thrust);
   // CARA's comment extensions (in XML a comment opens a block, so they lead the data).
   std::vector<std::string> ext;
-  if (o.covariance_scale_factor) ext.push_back("COVARIANCE_SCALE_FACTOR = " + fmt(*o.covariance_scale_factor, 6));
+  if (o.covariance_scale_factor)
+    ext.push_back("COVARIANCE_SCALE_FACTOR = " + fmt(*o.covariance_scale_factor, 6));
   if (o.exclusion_volume_radius_m) {
     ext.push_back("EXCLUSION_VOLUME_RADIUS = " + fmt(*o.exclusion_volume_radius_m, 6) + " [m]");
   }
@@ -162,7 +162,8 @@ void write_object(Sink& k, const CdmObject& o, bool xml) {
     k.opt("ACTUAL_OD_SPAN", o.actual_od_span_s, "d", 86400.0, 6);
     if (o.obs_available) k.line("OBS_AVAILABLE", std::to_string(*o.obs_available), nullptr);
     if (o.obs_used) k.line("OBS_USED", std::to_string(*o.obs_used), nullptr);
-    if (o.tracks_available) k.line("TRACKS_AVAILABLE", std::to_string(*o.tracks_available), nullptr);
+    if (o.tracks_available)
+      k.line("TRACKS_AVAILABLE", std::to_string(*o.tracks_available), nullptr);
     if (o.tracks_used) k.line("TRACKS_USED", std::to_string(*o.tracks_used), nullptr);
     k.opt("RESIDUALS_ACCEPTED", o.residuals_accepted, "%", 0.01, 4);
     if (o.weighted_rms) k.line("WEIGHTED_RMS", fmt(*o.weighted_rms, 4), nullptr);

@@ -38,31 +38,32 @@ Fields lex_kvn(std::string_view text, const std::string& file) {
     size_t next = end;
     if (next < text.size()) {
       const char c = text[next++];
-      if (next < text.size() && (text[next] == '\n' || text[next] == '\r') && text[next] != c) ++next;
+      if (next < text.size() && (text[next] == '\n' || text[next] == '\r') && text[next] != c)
+        ++next;
     }
     pos = next;
     ++line_no;
 
     if (raw.size() > kMaxKvnLine) {
-      throw InputError(file, line_no, "", "line is " + std::to_string(raw.size()) +
-                                              " characters long (a CDM line has at most 254)");
+      throw InputError(file, line_no, "",
+                       "line is " + std::to_string(raw.size()) +
+                           " characters long (a CDM line has at most 254)");
     }
     for (const char ch : raw) {
       const auto u = static_cast<unsigned char>(ch);
       if (u == 0) throw InputError(file, line_no, "", "binary data (NUL byte): not a KVN CDM");
       if (u < 0x20 && ch != '\t') {
-        throw InputError(file, line_no, "", "control character 0x" +
-                                                std::string(1, "0123456789abcdef"[u >> 4]) +
-                                                std::string(1, "0123456789abcdef"[u & 15]) +
-                                                ": not a KVN CDM");
+        throw InputError(file, line_no, "",
+                         "control character 0x" + std::string(1, "0123456789abcdef"[u >> 4]) +
+                             std::string(1, "0123456789abcdef"[u & 15]) + ": not a KVN CDM");
       }
     }
     std::string_view line = trim(raw);
     if (line.empty()) continue;
 
     // COMMENT lines: "COMMENT text" and the CSpOC form "COMMENT = text".
-    if (line.substr(0, 7) == "COMMENT" && (line.size() == 7 || line[7] == ' ' || line[7] == '\t' ||
-                                           line[7] == '=')) {
+    if (line.substr(0, 7) == "COMMENT" &&
+        (line.size() == 7 || line[7] == ' ' || line[7] == '\t' || line[7] == '=')) {
       if (first_key) {
         throw InputError(file, line_no, "CCSDS_CDM_VERS",
                          "not a CDM: the first keyword must be CCSDS_CDM_VERS");
@@ -70,8 +71,10 @@ Fields lex_kvn(std::string_view text, const std::string& file) {
       std::string_view body = line.substr(7);
       size_t k = 0;
       while (k < body.size() && (body[k] == ' ' || body[k] == '\t')) ++k;
-      if (k < body.size() && body[k] == '=') body = trim(body.substr(k + 1));
-      else body = body.substr(k < body.size() ? (k > 0 ? 1 : 0) : body.size());
+      if (k < body.size() && body[k] == '=')
+        body = trim(body.substr(k + 1));
+      else
+        body = body.substr(k < body.size() ? (k > 0 ? 1 : 0) : body.size());
       out.comments[static_cast<int>(section)].push_back({std::string(body), line_no});
       continue;
     }

@@ -16,18 +16,30 @@ struct Parser {
   }
 
   bool base(std::string_view name, Unit& u) {
-    if (name == "m") u = {1, 0, 0, 1.0};
-    else if (name == "km") u = {1, 0, 0, 1e3};
-    else if (name == "s" || name == "sec") u = {0, 1, 0, 1.0};
-    else if (name == "min") u = {0, 1, 0, 60.0};
-    else if (name == "h") u = {0, 1, 0, 3600.0};
-    else if (name == "d") u = {0, 1, 0, 86400.0};
-    else if (name == "kg") u = {0, 0, 1, 1.0};
-    else if (name == "g") u = {0, 0, 1, 1e-3};
-    else if (name == "W") u = {2, -3, 1, 1.0};  // kg m^2 / s^3
-    else if (name == "%") u = {0, 0, 0, 0.01};
-    else if (name == "1") u = {0, 0, 0, 1.0};
-    else return false;
+    if (name == "m")
+      u = {1, 0, 0, 1.0};
+    else if (name == "km")
+      u = {1, 0, 0, 1e3};
+    else if (name == "s" || name == "sec")
+      u = {0, 1, 0, 1.0};
+    else if (name == "min")
+      u = {0, 1, 0, 60.0};
+    else if (name == "h")
+      u = {0, 1, 0, 3600.0};
+    else if (name == "d")
+      u = {0, 1, 0, 86400.0};
+    else if (name == "kg")
+      u = {0, 0, 1, 1.0};
+    else if (name == "g")
+      u = {0, 0, 1, 1e-3};
+    else if (name == "W")
+      u = {2, -3, 1, 1.0};  // kg m^2 / s^3
+    else if (name == "%")
+      u = {0, 0, 0, 0.01};
+    else if (name == "1")
+      u = {0, 0, 0, 1.0};
+    else
+      return false;
     return true;
   }
 
@@ -90,8 +102,10 @@ struct Parser {
       ++p;
       Unit f;
       if (!factor(f)) return false;
-      if (op == '*') u = {u.length + f.length, u.time + f.time, u.mass + f.mass, u.to_si * f.to_si};
-      else u = {u.length - f.length, u.time - f.time, u.mass - f.mass, u.to_si / f.to_si};
+      if (op == '*')
+        u = {u.length + f.length, u.time + f.time, u.mass + f.mass, u.to_si * f.to_si};
+      else
+        u = {u.length - f.length, u.time - f.time, u.mass - f.mass, u.to_si / f.to_si};
     }
   }
 };

@@ -1,10 +1,9 @@
 // XML lexer for CDMs (CCSDS 508.0-B-1 annex / NDM XML schema): <cdm> <header> <body>
 // <relativeMetadataData> <segment> <metadata> <data> ..., units as attributes. pugixml never
 // expands DTD entities (it skips the DOCTYPE), so entity-expansion bombs cannot grow memory.
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <cstring>
+#include <pugixml.hpp>
 
 #include "compute/ccsds/cdm_fields.h"
 #include "compute/core/input_error.h"
@@ -63,7 +62,8 @@ struct Walker {
         s = segments == 1 ? Section::object1 : Section::object2;
       }
       if (s != section || name == "segment") {
-        if (out.section_line[static_cast<int>(s)] == 0) out.section_line[static_cast<int>(s)] = line;
+        if (out.section_line[static_cast<int>(s)] == 0)
+          out.section_line[static_cast<int>(s)] = line;
       }
       if (has_element_children(child)) {
         walk(child, s, depth + 1);
@@ -101,8 +101,8 @@ Fields lex_xml(std::string_view text, const std::string& file) {
   const pugi::xml_parse_result res =
       doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!res) {
-    throw InputError(file, w.line_of(res.offset), "XML", std::string("malformed XML: ") +
-                                                              res.description());
+    throw InputError(file, w.line_of(res.offset), "XML",
+                     std::string("malformed XML: ") + res.description());
   }
   const pugi::xml_node root = doc.document_element();
   if (local_name(root.name()) != "cdm") {

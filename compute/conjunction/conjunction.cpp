@@ -58,8 +58,8 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
   const std::string& f1 = cdm.objects[0].ref_frame;
   const std::string& f2 = cdm.objects[1].ref_frame;
   if (f1 != f2) {
-    c.warnings.push_back(cdm.file + ": REF_FRAME: objects are in different frames (" + f1 +
-                         ", " + f2 + "); the standard requires one frame");
+    c.warnings.push_back(cdm.file + ": REF_FRAME: objects are in different frames (" + f1 + ", " +
+                         f2 + "); the standard requires one frame");
   }
   c.inertial_frame = f1 == "ITRF" ? "TOD (from ITRF by Earth rotation)" : f1;
 

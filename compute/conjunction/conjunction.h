@@ -14,10 +14,10 @@ namespace apsis::compute {
 struct ConjunctionObject {
   std::string name, designator, international_designator, catalog_name, object_type;
   std::string maneuverable, covariance_method, ref_frame;  // ref_frame as the CDM gave it
-  Vector3d r_eci = Vector3d::Zero();  // inertial position at TCA [m]
-  Vector3d v_eci = Vector3d::Zero();  // inertial velocity at TCA [m/s]
-  Matrix6d cov_rtn = Matrix6d::Zero();  // own RTN frame [m^2, m^2/s, m^2/s^2]
-  Matrix6d cov_eci = Matrix6d::Zero();  // inertial, rotated as CARA's RIC2ECI
+  Vector3d r_eci = Vector3d::Zero();                       // inertial position at TCA [m]
+  Vector3d v_eci = Vector3d::Zero();                       // inertial velocity at TCA [m/s]
+  Matrix6d cov_rtn = Matrix6d::Zero();                     // own RTN frame [m^2, m^2/s, m^2/s^2]
+  Matrix6d cov_eci = Matrix6d::Zero();                     // inertial, rotated as CARA's RIC2ECI
 };
 
 struct Conjunction {
@@ -25,10 +25,10 @@ struct Conjunction {
   std::string message_id, originator, message_for;
   Epoch creation_date, tca;
   ConjunctionObject primary, secondary;  // OBJECT1, OBJECT2
-  double hbr_m = 0;         // combined hard-body radius [m]
-  std::string hbr_source;   // "CDM COMMENT HBR (line 18)", "--hbr", ...
-  double cdm_miss_distance_m = 0;           // MISS_DISTANCE as written [m]
-  std::optional<double> cdm_pc;             // COLLISION_PROBABILITY as written [-]
+  double hbr_m = 0;                      // combined hard-body radius [m]
+  std::string hbr_source;                // "CDM COMMENT HBR (line 18)", "--hbr", ...
+  double cdm_miss_distance_m = 0;        // MISS_DISTANCE as written [m]
+  std::optional<double> cdm_pc;          // COLLISION_PROBABILITY as written [-]
   std::string cdm_pc_method;
   // CSCALE_FACTOR_MIN / MAX when the CDM gives them: a realistic sigma-scale interval [-].
   std::optional<double> cscale_factor_min, cscale_factor_max;

@@ -19,9 +19,9 @@ RepairedCovariance2d repair_covariance_2d(const Matrix2d& cov, double hbr) {
       out.repaired = true;
     }
   }
-  out.cov = out.repaired ? Matrix2d(es.eigenvectors() * ev.asDiagonal() *
-                                    es.eigenvectors().transpose())
-                         : sym;
+  out.cov = out.repaired
+                ? Matrix2d(es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose())
+                : sym;
   out.eigenvalues_used = ev;
   out.eigenvectors = es.eigenvectors();
   return out;

@@ -9,7 +9,7 @@ namespace apsis::compute {
 inline constexpr double kClipFactor = 1e-4;
 
 struct RepairedCovariance2d {
-  Matrix2d cov = Matrix2d::Zero();  // the (possibly clipped) covariance [m^2]
+  Matrix2d cov = Matrix2d::Zero();          // the (possibly clipped) covariance [m^2]
   Vector2d eigenvalues = Vector2d::Zero();  // of the input, ascending [m^2]
   // The eigen-decomposition of `cov` itself: clipped eigenvalues (ascending) and their vectors
   // (columns). Use these rather than decomposing `cov` again: with a clipped eigenvalue 1e18

@@ -19,15 +19,15 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
   e.miss_rtn = rtn.transpose() * e.r_rel_eci;
   e.v_rel_rtn = rtn.transpose() * e.v_rel_eci;
   e.relative_speed_mps = e.v_rel_eci.norm();
-  e.crossing_angle_rad =
-      std::atan2(v1.cross(v2).norm(), v1.dot(v2));
+  e.crossing_angle_rad = std::atan2(v1.cross(v2).norm(), v1.dot(v2));
   e.cov_combined_eci = c1 + c2;
   e.cov_combined_eci = 0.5 * (e.cov_combined_eci + e.cov_combined_eci.transpose()).eval();
 
   // A relative speed below a micrometre per second leaves no encounter plane [m/s].
   if (!(e.relative_speed_mps > 1e-6)) {
-    throw InputError("the relative velocity is zero: no encounter plane exists (identical "
-                     "orbits?)");
+    throw InputError(
+        "the relative velocity is zero: no encounter plane exists (identical "
+        "orbits?)");
   }
   const Vector3d z = e.v_rel_eci / e.relative_speed_mps;
   e.tca_offset_s = -e.r_rel_eci.dot(e.v_rel_eci) / (e.relative_speed_mps * e.relative_speed_mps);
@@ -46,8 +46,9 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
 
   const RepairedCovariance2d rep = repair_covariance_2d(e.plane.cov, hbr);
   if (!rep.usable) {
-    throw InputError("the combined covariance projected on the encounter plane has no positive "
-                     "eigenvalue: it cannot be repaired");
+    throw InputError(
+        "the combined covariance projected on the encounter plane has no positive "
+        "eigenvalue: it cannot be repaired");
   }
   e.cov_plane_used = rep.cov;
   e.covariance_repaired = rep.repaired;

@@ -9,25 +9,38 @@ std::string with_minus_signs(std::string s) {
   // U+2212 MINUS SIGN reads better than a hyphen in figures.
   std::string out;
   for (char c : s) {
-    if (c == '-') out += "\xE2\x88\x92";
-    else out += c;
+    if (c == '-')
+      out += "\xE2\x88\x92";
+    else
+      out += c;
   }
   return out;
 }
 
 const char* superscript(char c) {
   switch (c) {
-    case '0': return "\xE2\x81\xB0";
-    case '1': return "\xC2\xB9";
-    case '2': return "\xC2\xB2";
-    case '3': return "\xC2\xB3";
-    case '4': return "\xE2\x81\xB4";
-    case '5': return "\xE2\x81\xB5";
-    case '6': return "\xE2\x81\xB6";
-    case '7': return "\xE2\x81\xB7";
-    case '8': return "\xE2\x81\xB8";
-    case '9': return "\xE2\x81\xB9";
-    case '-': return "\xE2\x81\xBB";
+    case '0':
+      return "\xE2\x81\xB0";
+    case '1':
+      return "\xC2\xB9";
+    case '2':
+      return "\xC2\xB2";
+    case '3':
+      return "\xC2\xB3";
+    case '4':
+      return "\xE2\x81\xB4";
+    case '5':
+      return "\xE2\x81\xB5";
+    case '6':
+      return "\xE2\x81\xB6";
+    case '7':
+      return "\xE2\x81\xB7";
+    case '8':
+      return "\xE2\x81\xB8";
+    case '9':
+      return "\xE2\x81\xB9";
+    case '-':
+      return "\xE2\x81\xBB";
   }
   return "";
 }

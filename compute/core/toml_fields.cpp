@@ -13,10 +13,12 @@ double number(const toml::node& n, const std::string& src, const std::string& ke
   throw InputError(src, line_of(n), key, "must be a number");
 }
 
-int64_t integer(const toml::node& n, const std::string& src, const std::string& key, int64_t lo, int64_t hi) {
+int64_t integer(const toml::node& n, const std::string& src, const std::string& key, int64_t lo,
+                int64_t hi) {
   const auto v = n.value<int64_t>();
   if (!v || !n.is_integer() || *v < lo || *v > hi) {
-    throw InputError(src, line_of(n), key, "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    throw InputError(src, line_of(n), key,
+                     "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
   }
   return *v;
 }
@@ -31,8 +33,8 @@ std::string text(const toml::node& n, const std::string& src, const std::string&
   throw InputError(src, line_of(n), key, "must be a string in quotes");
 }
 
-void only_fields(const toml::table& t, const std::vector<std::string>& known, const std::string& src,
-                 const std::string& prefix) {
+void only_fields(const toml::table& t, const std::vector<std::string>& known,
+                 const std::string& src, const std::string& prefix) {
   for (const auto& [k, v] : t) {
     const std::string f(k.str());
     if (std::find(known.begin(), known.end(), f) == known.end()) {

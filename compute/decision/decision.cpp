@@ -36,8 +36,9 @@ void add_reasons(Decision& d) {
                    " is at or above the action threshold " + threshold_text(t.red) + ": red.";
   } else if (d.nominal_verdict == Verdict::yellow) {
     nominal.threshold = t.yellow;
-    nominal.text = metric + " " + pc_text(pc.pc, pc.log10_pc) + " lies between the watch threshold " +
-                   threshold_text(t.yellow) + " and the action threshold " + threshold_text(t.red) +
+    nominal.text = metric + " " + pc_text(pc.pc, pc.log10_pc) +
+                   " lies between the watch threshold " + threshold_text(t.yellow) +
+                   " and the action threshold " + threshold_text(t.red) +
                    ": yellow, ask for more tracking and follow the next CDMs.";
   } else {
     nominal.threshold = t.yellow;
@@ -49,8 +50,8 @@ void add_reasons(Decision& d) {
 
   const KpKsMap& m = d.map;
   if (!d.scaled_decides) {
-    d.reasons.push_back({"scaled_pc_not_deciding", m.box ? m.box->max.pc : m.d4.sup, kNaN, "informs",
-                         d.scaled_note});
+    d.reasons.push_back({"scaled_pc_not_deciding", m.box ? m.box->max.pc : m.d4.sup, kNaN,
+                         "informs", d.scaled_note});
   } else if (m.box) {
     const double mx = m.box->max.pc;
     const Verdict vbox = verdict_for(mx, t);
@@ -61,9 +62,8 @@ void add_reasons(Decision& d) {
       d.reasons.push_back({"pc_box_max", mx, thr, "raises",
                            "Raised to " + std::string(verdict_name(vbox)) +
                                " on the realistic box: Pc reaches " + pc_text(mx) + at +
-                               ", at or above the " +
-                               (vbox == Verdict::red ? "action" : "watch") + " threshold " +
-                               threshold_text(thr) + "."});
+                               ", at or above the " + (vbox == Verdict::red ? "action" : "watch") +
+                               " threshold " + threshold_text(thr) + "."});
       d.verdict = vbox;
     } else {
       d.reasons.push_back({"pc_box_max", mx, kNaN, "keeps",
@@ -162,9 +162,11 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
 
   d.scaled_decides = a.decision_method == "foster";
   if (!d.scaled_decides) {
-    d.scaled_note = "The scaled Pc is of the 2-D Pc (foster), which does not decide this event: "
-                    "the usage checks chose " + a.decision_method +
-                    ", so the map and the realistic box are shown but not used for the verdict.";
+    d.scaled_note =
+        "The scaled Pc is of the 2-D Pc (foster), which does not decide this event: "
+        "the usage checks chose " +
+        a.decision_method +
+        ", so the map and the realistic box are shown but not used for the verdict.";
   }
   add_reasons(d);
   return d;

@@ -16,23 +16,23 @@
 
 namespace apsis::compute {
 
-// Version of the JSON form (to_json); compute/decision/decision.schema.json describes it. Raise it when
-// a key changes meaning or goes away.
+// Version of the JSON form (to_json); compute/decision/decision.schema.json describes it. Raise it
+// when a key changes meaning or goes away.
 inline constexpr int kDecisionSchemaVersion = 1;
 
 // One reason behind the verdict: the metric it used, its value, the threshold it was compared
 // with, and what it did to the verdict.
 struct DecisionReason {
-  std::string metric;     // "pc", "pc_box_max", "scaled_pc_not_deciding", "d4", "trend", ...
-  double value = 0;       // the metric's value [-] (NaN when it could not be computed)
-  double threshold = 0;   // the threshold it was compared with [-] (NaN when none)
-  std::string effect;     // "sets" (the nominal verdict), "raises", "keeps", "informs"
-  std::string text;       // one sentence with the number, the threshold and the metric
+  std::string metric;    // "pc", "pc_box_max", "scaled_pc_not_deciding", "d4", "trend", ...
+  double value = 0;      // the metric's value [-] (NaN when it could not be computed)
+  double threshold = 0;  // the threshold it was compared with [-] (NaN when none)
+  std::string effect;    // "sets" (the nominal verdict), "raises", "keeps", "informs"
+  std::string text;      // one sentence with the number, the threshold and the metric
 };
 
 // Pc against one sigma factor K with the others at 1, on a log grid (the briefing's curves).
 struct ScaleCurves {
-  std::vector<double> k;                                  // [-]
+  std::vector<double> k;                                      // [-]
   std::vector<double> pc_combined, pc_primary, pc_secondary;  // [-]
 };
 
@@ -58,7 +58,8 @@ struct Decision {
   std::optional<RealisticBoxResult> realism;
   std::optional<EventHistory> history;
   Verdict nominal_verdict = Verdict::green;
-  Verdict verdict = Verdict::green;  // the final verdict: nominal, raised (never lowered) by the box
+  Verdict verdict =
+      Verdict::green;  // the final verdict: nominal, raised (never lowered) by the box
   std::vector<DecisionReason> reasons;
   std::vector<std::string> warnings;  // the assessment's and the scaled / realism stages'
 };
@@ -72,7 +73,8 @@ ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo = 0.1, double k
 
 // The JSON form: schema_version, assessment (as `apsis pc --json`, plus `methods` in order),
 // scaled (decides, note, map, curves, box_source), realism, history, verdict (level, nominal,
-// reasons), warnings. Non-finite numbers are null. Described by compute/decision/decision.schema.json.
+// reasons), warnings. Non-finite numbers are null. Described by
+// compute/decision/decision.schema.json.
 nlohmann::json to_json(const Decision& d);
 
 }  // namespace apsis::compute

@@ -18,11 +18,11 @@ struct HistoryEntry {
   std::string source;  // CDM file
   std::string message_id;
   Epoch creation_date, tca;
-  double days_to_tca = 0;          // TCA - creation date [d]
-  double pc = 0;                   // nominal 2-D Pc (foster) [-]
+  double days_to_tca = 0;            // TCA - creation date [d]
+  double pc = 0;                     // nominal 2-D Pc (foster) [-]
   std::optional<double> pc_box_max;  // maximum over the realistic box, when one is known [-]
-  double miss_m = 0;               // miss distance [m]
-  double sigma_major_m = 0;        // sqrt of the combined plane covariance's major eigenvalue [m]
+  double miss_m = 0;                 // miss distance [m]
+  double sigma_major_m = 0;          // sqrt of the combined plane covariance's major eigenvalue [m]
   double sigma_primary_m = 0, sigma_secondary_m = 0;  // sqrt(trace) of each position cov [m]
 };
 
@@ -31,9 +31,10 @@ struct HistoryEntry {
 // two-sided 95 % Student-t interval. "rising" or "falling" only when the interval excludes 0;
 // fewer than 3 CDMs give no trend (two points cannot tell a trend from noise).
 struct PcTrend {
-  std::string direction = "single CDM";  // rising | falling | no clear trend | too few CDMs | single CDM
-  int n = 0;                             // CDMs in the fit [-]
-  double span_days = 0;                  // creation-date span of those CDMs [d]
+  std::string direction =
+      "single CDM";      // rising | falling | no clear trend | too few CDMs | single CDM
+  int n = 0;             // CDMs in the fit [-]
+  double span_days = 0;  // creation-date span of those CDMs [d]
   double slope = 0, slope_lo = 0, slope_hi = 0;  // d log10 Pc / d t and its 95 % interval [1/d]
   double change_decades = 0;  // log10 Pc of the latest minus the first CDM of the fit [-]
   std::string text;           // one sentence with the measure
@@ -45,14 +46,14 @@ PcTrend pc_trend(const std::vector<HistoryEntry>& entries, double window_days = 
 struct EventHistory {
   std::string primary, secondary;  // object designators
   std::string primary_name, secondary_name;
-  Epoch tca;                       // the latest CDM's TCA
+  Epoch tca;                          // the latest CDM's TCA
   std::vector<HistoryEntry> entries;  // by creation date, oldest first
   PcTrend trend;                      // of the recent CDMs' Pc
   std::string pc_trend;               // trend.direction, kept for the old JSON key
 };
 
 struct HistoryOptions {
-  double tca_window_s = 600;  // TCAs of one event differ by less than this [s]
+  double tca_window_s = 600;        // TCAs of one event differ by less than this [s]
   std::optional<RealisticBox> box;  // when given, each CDM's Pc maximum over it is computed
   // Instead of one box for all: each CDM's own box from the CDMs of its event created up to it
   // (both objects' KS intervals, compute/realism/realistic_box.h), from the third CDM on: a

@@ -7,9 +7,9 @@
 namespace apsis::compute {
 
 inline constexpr double kMavRefArea = kPi * 0.285 * 0.285;  // pi (0.285 m)^2 [m^2]
-inline constexpr double kMavRefLength = 0.57;        // body diameter [m]
-inline constexpr double kMavCNalpha = 2.5;           // normal-force slope [1/rad]
-inline constexpr double kMavCmalpha = 4.0;           // moment slope, statically unstable [1/rad]
+inline constexpr double kMavRefLength = 0.57;               // body diameter [m]
+inline constexpr double kMavCNalpha = 2.5;                  // normal-force slope [1/rad]
+inline constexpr double kMavCmalpha = 4.0;  // moment slope, statically unstable [1/rad]
 
 // Drag coefficient of Mach number [-]: linear in the 4.3 table, flat outside [0, 10].
 double mav_drag_coefficient(double mach);

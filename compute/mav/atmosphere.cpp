@@ -16,15 +16,15 @@ double glenn_pressure_pa(double h) { return 699.0 * std::exp(-0.00009 * h); }
 constexpr double kGlennTop = 60000.0;   // [m] the fit reaches 0 K near 112 km: stop at 60 km
 constexpr double kSpaceAlt = 200000.0;  // [m] vacuum above
 // 60 km values and the isothermal scale height R T / g_ref (~6.03 km) that continues them.
-const double kT60 = glenn_temperature_k(kGlennTop);  // [K] 116.5
-const double kP60 = glenn_pressure_pa(kGlennTop);    // [Pa]
+const double kT60 = glenn_temperature_k(kGlennTop);       // [K] 116.5
+const double kP60 = glenn_pressure_pa(kGlennTop);         // [Pa]
 const double kH60 = kMarsGasConstant * kT60 / kMarsGRef;  // [m]
 
 // Exponential alternative: fact-sheet surface values; the temperature follows from p = rho R T
 // (165.5 K) so that the model stays an ideal gas.
-constexpr double kRho0Exp = 0.020;    // [kg/m^3]
-constexpr double kP0Exp = 636.0;      // [Pa] 6.36 mb
-constexpr double kHExp = 11100.0;     // [m]
+constexpr double kRho0Exp = 0.020;  // [kg/m^3]
+constexpr double kP0Exp = 636.0;    // [Pa] 6.36 mb
+constexpr double kHExp = 11100.0;   // [m]
 
 }  // namespace
 

@@ -14,9 +14,9 @@ namespace apsis::compute {
 inline Vector3d mars_gravity(const Vector3d& r, double j2 = kMarsJ2) {
   const double r2 = r.squaredNorm();
   const double rn = std::sqrt(r2);
-  const double k = -kMuMars / (r2 * rn);            // [1/s^2]
+  const double k = -kMuMars / (r2 * rn);                       // [1/s^2]
   const double c = 1.5 * j2 * kMarsRadius * kMarsRadius / r2;  // [-]
-  const double zz = 5.0 * r.z() * r.z() / r2;       // [-]
+  const double zz = 5.0 * r.z() * r.z() / r2;                  // [-]
   const double fxy = k * (1.0 + c * (1.0 - zz));
   const double fz = k * (1.0 + c * (3.0 - zz));
   return Vector3d(fxy * r.x(), fxy * r.y(), fz * r.z());

@@ -13,10 +13,10 @@ LocalLevel local_level(const Vector3d& r);
 
 // Target orbit: circular at altitude h_T [m], inclination i_T [rad], seen from the launch site.
 struct GuidanceTarget {
-  double altitude = 0;               // h_T [m]
-  double circular_speed = 0;         // sqrt(mu / (R_eq + h_T)) [m/s]
+  double altitude = 0;                        // h_T [m]
+  double circular_speed = 0;                  // sqrt(mu / (R_eq + h_T)) [m/s]
   Vector3d plane_normal = Vector3d::UnitZ();  // n_T (unit, inertial)
-  double launch_azimuth = 0;         // beta_I, from north toward east [rad]
+  double launch_azimuth = 0;                  // beta_I, from north toward east [rad]
 };
 // beta_I = asin(cos i_T / cos phi), n_T = unit(r0 x (cos beta_I N + sin beta_I E)).
 GuidanceTarget make_guidance_target(double altitude, double inclination, const Vector3d& r0);
@@ -28,13 +28,13 @@ Vector3d guidance_heading(const GuidanceTarget& target, const Vector3d& up, cons
 // The burn-1 steering law of 4.5 and its tuning.
 struct AscentProfile {
   Vector3d launch_axis = Vector3d::UnitX();  // x_b0, held inertially fixed for t < t_hold
-  double launch_elevation = 0;   // e0 = 80 deg + de0 [rad]
-  double azimuth_offset = 0;     // dpsi_L [rad]
-  double elevation_pitchover = 0;  // elevation reached at t_pitchover (40 deg) [rad]
-  double elevation_final = 0;    // linear-tangent end elevation (3 deg) [rad]
-  double t_hold = 4.0;           // [s]
-  double t_pitchover = 20.0;     // [s]
-  double t_final = 190.0;        // end of the linear-tangent law [s]
+  double launch_elevation = 0;               // e0 = 80 deg + de0 [rad]
+  double azimuth_offset = 0;                 // dpsi_L [rad]
+  double elevation_pitchover = 0;            // elevation reached at t_pitchover (40 deg) [rad]
+  double elevation_final = 0;                // linear-tangent end elevation (3 deg) [rad]
+  double t_hold = 4.0;                       // [s]
+  double t_pitchover = 20.0;                 // [s]
+  double t_final = 190.0;                    // end of the linear-tangent law [s]
   // tan(elevation_pitchover), tan(elevation_final), set by set_tangents() (kept out of the
   // inner loop: three commands per derivative call).
   double tan_pitchover = 0, tan_final = 0;

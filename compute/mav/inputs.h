@@ -34,7 +34,7 @@ struct MavInputs {
   double att_yaw = 0.0;    // initial attitude knowledge error about downrange axis [deg]
   double b_gx = 0.0, b_gy = 0.0, b_gz = 0.0;  // gyro biases, inertial components [deg/h]
   double b_ax = 0.0, b_ay = 0.0, b_az = 0.0;  // accelerometer biases, inertial [micro-g]
-  double s_a = 0.0;        // accelerometer scale factor [ppm]
+  double s_a = 0.0;                           // accelerometer scale factor [ppm]
 };
 
 // The inputs' names, units and meanings, in the order of spec 4.9 (= the order of x below).

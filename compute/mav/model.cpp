@@ -58,14 +58,14 @@ struct Flight {
   MavOptions opt;
   double j2 = 0;
   // Propulsion and LITVC.
-  double thrust_vac = 0;  // [N]
-  double isp = 0;         // [s]
-  double mdot = 0;        // main-engine mass flow [kg/s]
-  double arm = 0;         // nozzle-to-CG arm [m]
+  double thrust_vac = 0;        // [N]
+  double isp = 0;               // [s]
+  double mdot = 0;              // main-engine mass flow [kg/s]
+  double arm = 0;               // nozzle-to-CG arm [m]
   double eps_p = 0, eps_y = 0;  // misalignments [rad]
-  double y_cg = 0;        // [m]
-  double k_litvc = 0;     // [-]
-  double m_burnout = 0;   // [kg]
+  double y_cg = 0;              // [m]
+  double k_litvc = 0;           // [-]
+  double m_burnout = 0;         // [kg]
   // Environment.
   AeroMultipliers aero;
   double k_rho = 1, dT = 0, w_e = 0, w_n = 0;
@@ -207,8 +207,8 @@ double Flight::event_value(int ev, const State& y) const {
 }
 
 void record(MavTrajectory* traj, double t, const State& y, int phase) {
-  traj->points.push_back({t, y.segment<3>(kR), y.segment<3>(kV), y[kMass], phase,
-                          y.segment<3>(kRn), y.segment<3>(kVn)});
+  traj->points.push_back({t, y.segment<3>(kR), y.segment<3>(kV), y[kMass], phase, y.segment<3>(kRn),
+                          y.segment<3>(kVn)});
 }
 
 // Integrates one phase from (t, y) with step dt until one of `events` happens or the phase has
@@ -346,7 +346,8 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   const double phi = opt.launch_latitude;
   const Vector3d r0 = kMarsRadius * Vector3d(std::cos(phi), 0.0, std::sin(phi));
   const Vector3d v0 = kMarsRotationRate * Vector3d(-r0.y(), r0.x(), 0.0);
-  fl.target = make_guidance_target(opt.target_altitude, opt.target_inclination + opt.inclination_aim_offset, r0);
+  fl.target = make_guidance_target(opt.target_altitude,
+                                   opt.target_inclination + opt.inclination_aim_offset, r0);
 
   // Launch attitude toward the lander-fixed heading, and the attitude-knowledge errors in the
   // launch local-level frame aligned with the guidance heading (not the body: 4.6).
@@ -392,23 +393,35 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   out.burn1_cutoff_alt = y.segment<3>(kR).norm() - kMarsRadius;
   bool coast = false;
   switch (ev) {
-    case kEvApoapsisTarget: coast = true; break;
-    case kEvExhausted: set_status(kMavExhaustedBurn1); coast = true; break;
-    case kEvGround: set_status(kMavGroundImpact); break;
-    case kEvTimeLimit: set_status(kMavTimeout); break;
-    default: set_status(kMavNumerical); break;
+    case kEvApoapsisTarget:
+      coast = true;
+      break;
+    case kEvExhausted:
+      set_status(kMavExhaustedBurn1);
+      coast = true;
+      break;
+    case kEvGround:
+      set_status(kMavGroundImpact);
+      break;
+    case kEvTimeLimit:
+      set_status(kMavTimeout);
+      break;
+    default:
+      set_status(kMavNumerical);
+      break;
   }
   bool burn2 = out.status == kMavOk;
   // Coast to the navigated apoapsis (also after a burn-1 exhaustion, to report that orbit).
   if (coast) {
     const double t0 = t;
-    ev = integrate_phase(fl, kCoast, opt.dt_coast, opt.max_coast_time,
-                         {kEvNavApoapsis, kEvGround}, t, y, max_q, traj);
+    ev = integrate_phase(fl, kCoast, opt.dt_coast, opt.max_coast_time, {kEvNavApoapsis, kEvGround},
+                         t, y, max_q, traj);
     out.coast_duration = t - t0;
     if (ev != kEvNavApoapsis) {
       burn2 = false;
-      set_status(ev == kEvGround ? kMavGroundImpact
-                                 : ev == kEvTimeLimit ? kMavTimeout : kMavNumerical);
+      set_status(ev == kEvGround      ? kMavGroundImpact
+                 : ev == kEvTimeLimit ? kMavTimeout
+                                      : kMavNumerical);
     }
   }
   if (burn2) {
@@ -417,11 +430,20 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
                          {kEvCircular, kEvExhausted, kEvGround}, t, y, max_q, traj);
     out.burn2_duration = t - t0;
     switch (ev) {
-      case kEvCircular: break;
-      case kEvExhausted: set_status(kMavExhaustedBurn2); break;
-      case kEvGround: set_status(kMavGroundImpact); break;
-      case kEvTimeLimit: set_status(kMavTimeout); break;
-      default: set_status(kMavNumerical); break;
+      case kEvCircular:
+        break;
+      case kEvExhausted:
+        set_status(kMavExhaustedBurn2);
+        break;
+      case kEvGround:
+        set_status(kMavGroundImpact);
+        break;
+      case kEvTimeLimit:
+        set_status(kMavTimeout);
+        break;
+      default:
+        set_status(kMavNumerical);
+        break;
     }
   }
 
@@ -437,7 +459,8 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   out.periapsis_alt = h2 / (kMuMars * (1.0 + e)) - kMarsRadius;
   out.apoapsis_alt = kMaxApoapsisOut;
   if (energy < 0.0 && e < 1.0)
-    out.apoapsis_alt = std::min(kMaxApoapsisOut, -kMuMars / (2.0 * energy) * (1.0 + e) - kMarsRadius);
+    out.apoapsis_alt =
+        std::min(kMaxApoapsisOut, -kMuMars / (2.0 * energy) * (1.0 + e) - kMarsRadius);
   const double hn = std::sqrt(h2);
   out.inclination = hn > 0 ? std::acos(std::clamp(hv.z() / hn, -1.0, 1.0)) : 0.0;
   out.litvc_propellant = y[kLitvc];
@@ -445,10 +468,10 @@ MavOutputs run_mav(const MavInputs& in, const MavOptions& opt, MavTrajectory* tr
   out.max_q = max_q;
 
   // Last line of defence: every output finite, whatever the inputs.
-  double* fields[] = {&out.periapsis_alt,    &out.apoapsis_alt,         &out.inclination,
-                      &out.eccentricity,     &out.litvc_propellant,     &out.propellant_remaining,
-                      &out.max_q,            &out.burn1_duration,       &out.burn1_cutoff_alt,
-                      &out.coast_duration,   &out.burn2_duration};
+  double* fields[] = {&out.periapsis_alt,  &out.apoapsis_alt,     &out.inclination,
+                      &out.eccentricity,   &out.litvc_propellant, &out.propellant_remaining,
+                      &out.max_q,          &out.burn1_duration,   &out.burn1_cutoff_alt,
+                      &out.coast_duration, &out.burn2_duration};
   for (double* f : fields) {
     if (!std::isfinite(*f)) {
       *f = 0.0;

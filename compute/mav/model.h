@@ -13,20 +13,20 @@
 namespace apsis::compute {
 
 struct MavOptions {
-  double target_altitude = 475e3;                // h_T [m]
-  double target_inclination = 93.0 * kDeg;       // i_T [rad]
-  double launch_latitude = 18.44 * kDeg;         // phi [rad]
+  double target_altitude = 475e3;           // h_T [m]
+  double target_inclination = 93.0 * kDeg;  // i_T [rad]
+  double launch_latitude = 18.44 * kDeg;    // phi [rad]
   // Burn-1 steering tuning (4.5): elevation at the end of the pitch-over, final elevation of the
   // linear-tangent law and its end time.
-  double elevation_pitchover = 40.0 * kDeg;      // [rad]
-  double elevation_final = 3.0 * kDeg;           // [rad]
-  double t_final = 190.0;                        // [s]
-  double dt_thrust = 0.2;                        // RK4 step while thrusting [s]
-  double dt_coast = 2.0;                         // RK4 step while coasting [s]
-  double max_powered_time = 600.0;               // burn 1 + burn 2 time-out [s]
-  double max_coast_time = 20000.0;               // coast time-out [s] (about 3 orbits)
+  double elevation_pitchover = 40.0 * kDeg;  // [rad]
+  double elevation_final = 3.0 * kDeg;       // [rad]
+  double t_final = 190.0;                    // [s]
+  double dt_thrust = 0.2;                    // RK4 step while thrusting [s]
+  double dt_coast = 2.0;                     // RK4 step while coasting [s]
+  double max_powered_time = 600.0;           // burn 1 + burn 2 time-out [s]
+  double max_coast_time = 20000.0;           // coast time-out [s] (about 3 orbits)
   MarsAtmosphere atmosphere = MarsAtmosphere::Glenn;
-  bool j2 = true;                                // J2 in the true and the navigated gravity
+  bool j2 = true;  // J2 in the true and the navigated gravity
   // Added to target_inclination when the guidance builds its target plane [rad]. The spec's
   // guidance nulls the cross-plane velocity but not the cross-plane position that the planet's
   // rotation builds up during the near-vertical rise, so it ends 0.24 deg below the target;
@@ -65,11 +65,11 @@ struct MavOutputs {
 // Mars-centred inertial frame of 4.1 (z = spin axis, x through the launch meridian at t = 0).
 struct MavTrajectory {
   struct Point {
-    double t;          // [s] since lift-off
-    Eigen::Vector3d r;  // [m]
-    Eigen::Vector3d v;  // [m/s]
-    double mass;       // [kg]
-    int phase;         // 0 = burn 1, 1 = coast, 2 = burn 2
+    double t;               // [s] since lift-off
+    Eigen::Vector3d r;      // [m]
+    Eigen::Vector3d v;      // [m/s]
+    double mass;            // [kg]
+    int phase;              // 0 = burn 1, 1 = coast, 2 = burn 2
     Eigen::Vector3d r_nav;  // navigated position [m] (what the guidance believes)
     Eigen::Vector3d v_nav;  // navigated velocity [m/s]
   };

@@ -17,46 +17,53 @@ std::vector<Distribution> mav_default_distributions() {
   using D = Distribution;
   // uq-mav.md 4.9, in the table's order and units.
   return {
-      D::normal(1, 0.01),      // k_T
-      D::normal(1, 0.005),     // k_Isp
-      D::normal(0, 1.0),       // dm_p [kg]
-      D::normal(0, 0.05),      // eps_p [deg]
-      D::normal(0, 0.05),      // eps_y [deg]
-      D::uniform(1.8, 2.2),    // K
-      D::normal(0, 1.5),       // dm_inert [kg]
-      D::normal(0, 0.02),      // dx_cg [m]
-      D::normal(0, 1.0),       // y_cg [mm]
-      D::uniform(0.9, 1.1),    // k_CD
-      D::uniform(0.8, 1.2),    // k_CN
-      D::uniform(0.7, 1.3),    // k_Cm
-      D::uniform(0.8, 1.2),    // k_rho
-      D::normal(0, 5),         // dT [K]
-      D::normal(0, 8),         // w_E [m/s]
-      D::normal(0, 8),         // w_N [m/s]
-      D::uniform(-180, 180),   // dpsi_L [deg]
-      D::normal(0, 0.5),       // de0 [deg]
-      D::normal(0, 0.3),       // att_roll [deg]
-      D::normal(0, 0.1),       // att_pitch [deg]
-      D::normal(0, 0.1),       // att_yaw [deg]
-      D::normal(0, 0.05),      // b_gx [deg/h]
-      D::normal(0, 0.05),      // b_gy
-      D::normal(0, 0.05),      // b_gz
-      D::normal(0, 50),        // b_ax [micro-g]
-      D::normal(0, 50),        // b_ay
-      D::normal(0, 50),        // b_az
-      D::normal(0, 100),       // s_a [ppm]
+      D::normal(1, 0.01),     // k_T
+      D::normal(1, 0.005),    // k_Isp
+      D::normal(0, 1.0),      // dm_p [kg]
+      D::normal(0, 0.05),     // eps_p [deg]
+      D::normal(0, 0.05),     // eps_y [deg]
+      D::uniform(1.8, 2.2),   // K
+      D::normal(0, 1.5),      // dm_inert [kg]
+      D::normal(0, 0.02),     // dx_cg [m]
+      D::normal(0, 1.0),      // y_cg [mm]
+      D::uniform(0.9, 1.1),   // k_CD
+      D::uniform(0.8, 1.2),   // k_CN
+      D::uniform(0.7, 1.3),   // k_Cm
+      D::uniform(0.8, 1.2),   // k_rho
+      D::normal(0, 5),        // dT [K]
+      D::normal(0, 8),        // w_E [m/s]
+      D::normal(0, 8),        // w_N [m/s]
+      D::uniform(-180, 180),  // dpsi_L [deg]
+      D::normal(0, 0.5),      // de0 [deg]
+      D::normal(0, 0.3),      // att_roll [deg]
+      D::normal(0, 0.1),      // att_pitch [deg]
+      D::normal(0, 0.1),      // att_yaw [deg]
+      D::normal(0, 0.05),     // b_gx [deg/h]
+      D::normal(0, 0.05),     // b_gy
+      D::normal(0, 0.05),     // b_gz
+      D::normal(0, 50),       // b_ax [micro-g]
+      D::normal(0, 50),       // b_ay
+      D::normal(0, 50),       // b_az
+      D::normal(0, 100),      // s_a [ppm]
   };
 }
 
 const char* mav_status_name(int status) {
   switch (status) {
-    case kMavOk: return "nominal";
-    case kMavExhaustedBurn2: return "propellant exhausted in burn 2";
-    case kMavExhaustedBurn1: return "propellant exhausted in burn 1";
-    case kMavGroundImpact: return "ground impact";
-    case kMavTimeout: return "time-out";
-    case kMavNumerical: return "non-finite state";
-    default: return "unknown status";
+    case kMavOk:
+      return "nominal";
+    case kMavExhaustedBurn2:
+      return "propellant exhausted in burn 2";
+    case kMavExhaustedBurn1:
+      return "propellant exhausted in burn 1";
+    case kMavGroundImpact:
+      return "ground impact";
+    case kMavTimeout:
+      return "time-out";
+    case kMavNumerical:
+      return "non-finite state";
+    default:
+      return "unknown status";
   }
 }
 
@@ -129,18 +136,22 @@ namespace {
 
 using namespace toml_fields;
 
-Distribution read_distribution(const toml::node& n, const std::string& src, const std::string& key) {
+Distribution read_distribution(const toml::node& n, const std::string& src,
+                               const std::string& key) {
   const int line = line_of(n);
   try {
     if (n.is_number()) {
       // Every method here needs each input to vary (a constant column has no germ, no KS
       // distance, no bins); an input to leave out gets a distribution too narrow to matter.
-      throw InputError(src, line, key, "must be a distribution table (inputs cannot be fixed: give a narrow distribution instead)");
+      throw InputError(src, line, key,
+                       "must be a distribution table (inputs cannot be fixed: give a narrow "
+                       "distribution instead)");
     }
     const toml::table* t = n.as_table();
     if (!t) throw InputError(src, line, key, "must be a number or a distribution table");
     const toml::node* kind_node = t->get("distribution");
-    if (!kind_node) throw InputError(src, line, key, "a distribution table needs distribution = \"...\"");
+    if (!kind_node)
+      throw InputError(src, line, key, "a distribution table needs distribution = \"...\"");
     const std::string kind = text(*kind_node, src, key + ".distribution");
     auto need = [&](const char* field) -> double {
       const toml::node* f = t->get(field);
@@ -173,9 +184,10 @@ Distribution read_distribution(const toml::node& n, const std::string& src, cons
       only_fields(*t, {"distribution", "min", "mode", "max"}, src, key + ".");
       return Distribution::triangular(need("min"), need("mode"), need("max"));
     }
-    throw InputError(src, line_of(*kind_node), key + ".distribution",
-                     "must be one of normal, uniform, truncated_normal, lognormal, triangular (got \"" +
-                         kind + "\")");
+    throw InputError(
+        src, line_of(*kind_node), key + ".distribution",
+        "must be one of normal, uniform, truncated_normal, lognormal, triangular (got \"" + kind +
+            "\")");
   } catch (const std::invalid_argument& e) {
     throw InputError(src, line, key, e.what());
   }
@@ -188,7 +200,8 @@ MavStudy read_mav_study(const std::string& path) {
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<int>(e.source().begin.line), "", std::string(e.description()));
+    throw InputError(path, static_cast<int>(e.source().begin.line), "",
+                     std::string(e.description()));
   }
   MavStudy s = default_mav_study();
   s.source = path;
@@ -210,7 +223,8 @@ MavStudy read_mav_study(const std::string& path) {
       a.seed = s.seed;
     } else if (key == "lhs") {
       const std::string m = text(v, path, key);
-      if (m != "random" && m != "centred" && m != "centered") throw InputError(path, line, key, "must be random or centred");
+      if (m != "random" && m != "centred" && m != "centered")
+        throw InputError(path, line, key, "must be random or centred");
       s.centred_lhs = m != "random";
     } else if (key == "sobol_n") {
       s.sobol_n = integer(v, path, key, 8, 1000000);
@@ -223,7 +237,8 @@ MavStudy read_mav_study(const std::string& path) {
       a.trend_bins = static_cast<int>(integer(v, path, key, 3, 100));
     } else if (key == "outputs") {
       const toml::array* arr = v.as_array();
-      if (!arr || arr->empty()) throw InputError(path, line, key, "must be a non-empty list of output names");
+      if (!arr || arr->empty())
+        throw InputError(path, line, key, "must be a non-empty list of output names");
       a.outputs.clear();
       for (const toml::node& e : *arr) {
         const std::string name = text(e, path, key);
@@ -237,14 +252,16 @@ MavStudy read_mav_study(const std::string& path) {
       only_fields(*t, {"altitude_km", "inclination_deg"}, path, "target.");
       if (const toml::node* n = t->get("altitude_km")) {
         const double h = number(*n, path, "target.altitude_km");
-        if (!(h >= 150 && h <= 2000)) throw InputError(path, line_of(*n), "target.altitude_km", "must be in [150, 2000] [km]");
+        if (!(h >= 150 && h <= 2000))
+          throw InputError(path, line_of(*n), "target.altitude_km", "must be in [150, 2000] [km]");
         s.model.target_altitude = h * 1000.0;
       }
       if (const toml::node* n = t->get("inclination_deg")) {
         const double i = number(*n, path, "target.inclination_deg");
         // The launch azimuth asin(cos i / cos phi) needs |cos i| <= cos(latitude).
         if (!(std::abs(std::cos(i * kPi / 180)) <= std::cos(s.model.launch_latitude))) {
-          throw InputError(path, line_of(*n), "target.inclination_deg", "is not reachable from the launch latitude");
+          throw InputError(path, line_of(*n), "target.inclination_deg",
+                           "is not reachable from the launch latitude");
         }
         s.model.target_inclination = i * kPi / 180.0;
       }
@@ -254,7 +271,9 @@ MavStudy read_mav_study(const std::string& path) {
       for (const auto& [ik, iv] : *t) {
         const std::string name(ik.str());
         const int idx = mav_input_index(name);
-        if (idx < 0) throw InputError(path, line_of(iv), "inputs." + name, "unknown input (see `apsis mav inputs`)");
+        if (idx < 0)
+          throw InputError(path, line_of(iv), "inputs." + name,
+                           "unknown input (see `apsis mav inputs`)");
         s.inputs[idx] = read_distribution(iv, path, "inputs." + name);
       }
     } else if (key == "predicate") {
@@ -268,27 +287,36 @@ MavStudy read_mav_study(const std::string& path) {
         UqPredicate p;
         for (const auto& [pk, pv] : *t) {
           const std::string f(pk.str());
-          if (f == "name") p.name = text(pv, path, "predicate.name");
-          else if (f == "description") p.description = text(pv, path, "predicate.description");
-          else if (f == "require_nominal") p.require_nominal = boolean(pv, path, "predicate.require_nominal");
+          if (f == "name")
+            p.name = text(pv, path, "predicate.name");
+          else if (f == "description")
+            p.description = text(pv, path, "predicate.description");
+          else if (f == "require_nominal")
+            p.require_nominal = boolean(pv, path, "predicate.require_nominal");
           else {
             const int idx = mav_output_index(f);
             if (idx < 0) throw InputError(path, line_of(pv), "predicate." + f, "unknown output");
             const toml::table* c = pv.as_table();
-            if (!c) throw InputError(path, line_of(pv), "predicate." + f, "must be { min = ..., max = ... }");
+            if (!c)
+              throw InputError(path, line_of(pv), "predicate." + f,
+                               "must be { min = ..., max = ... }");
             only_fields(*c, {"min", "max", "within"}, path, "predicate." + f + ".");
             UqPredicate::Condition cond;
             cond.output = idx;
             if (const toml::node* n = c->get("within")) {
               const double w = number(*n, path, "predicate." + f + ".within");
               if (!(w > 0) || c->get("min") || c->get("max")) {
-                throw InputError(path, line_of(*n), "predicate." + f + ".within", "must be positive and alone (no min/max)");
+                throw InputError(path, line_of(*n), "predicate." + f + ".within",
+                                 "must be positive and alone (no min/max)");
               }
               within_conditions.emplace_back(a.predicates.size(), p.conditions.size(), w);
             }
-            if (const toml::node* n = c->get("min")) cond.min = number(*n, path, "predicate." + f + ".min");
-            if (const toml::node* n = c->get("max")) cond.max = number(*n, path, "predicate." + f + ".max");
-            if (!(cond.min < cond.max)) throw InputError(path, line_of(pv), "predicate." + f, "min must be below max");
+            if (const toml::node* n = c->get("min"))
+              cond.min = number(*n, path, "predicate." + f + ".min");
+            if (const toml::node* n = c->get("max"))
+              cond.max = number(*n, path, "predicate." + f + ".max");
+            if (!(cond.min < cond.max))
+              throw InputError(path, line_of(pv), "predicate." + f, "min must be below max");
             p.conditions.push_back(cond);
           }
         }
@@ -303,7 +331,8 @@ MavStudy read_mav_study(const std::string& path) {
       for (const toml::node& e : *arr) {
         const toml::table* t = e.as_table();
         if (!t) throw InputError(path, line_of(e), key, "must be a table");
-        only_fields(*t, {"name", "input", "output", "min", "max", "within", "p_lo", "p_hi"}, path, "requirement.");
+        only_fields(*t, {"name", "input", "output", "min", "max", "within", "p_lo", "p_hi"}, path,
+                    "requirement.");
         UqRequirement r;
         const toml::node* in = t->get("input");
         const toml::node* out = t->get("output");
@@ -311,11 +340,13 @@ MavStudy read_mav_study(const std::string& path) {
         r.input = mav_input_index(text(*in, path, "requirement.input"));
         if (r.input < 0) throw InputError(path, line_of(*in), "requirement.input", "unknown input");
         r.output = mav_output_index(text(*out, path, "requirement.output"));
-        if (r.output < 0) throw InputError(path, line_of(*out), "requirement.output", "unknown output");
+        if (r.output < 0)
+          throw InputError(path, line_of(*out), "requirement.output", "unknown output");
         if (const toml::node* n = t->get("within")) {
           const double w = number(*n, path, "requirement.within");
           if (!(w > 0) || t->get("min") || t->get("max")) {
-            throw InputError(path, line_of(*n), "requirement.within", "must be positive and alone (no min/max)");
+            throw InputError(path, line_of(*n), "requirement.within",
+                             "must be positive and alone (no min/max)");
           }
           within_requirements.emplace_back(a.requirements.size(), w);
           r.min = -1;
@@ -323,11 +354,14 @@ MavStudy read_mav_study(const std::string& path) {
         }
         if (const toml::node* n = t->get("min")) r.min = number(*n, path, "requirement.min");
         if (const toml::node* n = t->get("max")) r.max = number(*n, path, "requirement.max");
-        if (const toml::node* n = t->get("p_lo")) r.p_lo = number(*n, path, "requirement.p_lo") / 100.0;
-        if (const toml::node* n = t->get("p_hi")) r.p_hi = number(*n, path, "requirement.p_hi") / 100.0;
+        if (const toml::node* n = t->get("p_lo"))
+          r.p_lo = number(*n, path, "requirement.p_lo") / 100.0;
+        if (const toml::node* n = t->get("p_hi"))
+          r.p_hi = number(*n, path, "requirement.p_hi") / 100.0;
         if (!(r.min < r.max)) throw InputError(path, line_of(e), key, "min must be below max");
         if (!(r.p_lo > 0 && r.p_lo < r.p_hi && r.p_hi < 1)) {
-          throw InputError(path, line_of(e), key, "p_lo and p_hi are percentages with 0 < p_lo < p_hi < 100");
+          throw InputError(path, line_of(e), key,
+                           "p_lo and p_hi are percentages with 0 < p_lo < p_hi < 100");
         }
         r.name = t->get("name") ? text(*t->get("name"), path, "requirement.name")
                                 : outputs[r.output].name + " requirement";
@@ -337,7 +371,8 @@ MavStudy read_mav_study(const std::string& path) {
       const toml::table* t = v.as_table();
       if (!t) throw InputError(path, line, key, "must be a table ([tree])");
       only_fields(*t, {"max_depth", "min_leaf_fraction"}, path, "tree.");
-      if (const toml::node* n = t->get("max_depth")) a.tree_depth = static_cast<int>(integer(*n, path, "tree.max_depth", 1, 8));
+      if (const toml::node* n = t->get("max_depth"))
+        a.tree_depth = static_cast<int>(integer(*n, path, "tree.max_depth", 1, 8));
       if (const toml::node* n = t->get("min_leaf_fraction")) {
         a.tree_min_leaf_fraction = number(*n, path, "tree.min_leaf_fraction");
         if (!(a.tree_min_leaf_fraction > 0 && a.tree_min_leaf_fraction < 0.5)) {
@@ -349,19 +384,23 @@ MavStudy read_mav_study(const std::string& path) {
       if (!t) throw InputError(path, line, key, "must be a table ([pce])");
       only_fields(*t, {"enabled", "degree", "interaction"}, path, "pce.");
       if (const toml::node* n = t->get("enabled")) a.pce = boolean(*n, path, "pce.enabled");
-      if (const toml::node* n = t->get("degree")) a.pce_degree = static_cast<int>(integer(*n, path, "pce.degree", 1, 6));
-      if (const toml::node* n = t->get("interaction")) a.pce_interaction = static_cast<int>(integer(*n, path, "pce.interaction", 1, 6));
+      if (const toml::node* n = t->get("degree"))
+        a.pce_degree = static_cast<int>(integer(*n, path, "pce.degree", 1, 6));
+      if (const toml::node* n = t->get("interaction"))
+        a.pce_interaction = static_cast<int>(integer(*n, path, "pce.interaction", 1, 6));
     } else {
-      throw InputError(path, line, key,
-                       "unknown key (known: samples, seed, lhs, sobol_n, bootstrap, alpha, trend_bins, outputs, "
-                       "[target], [inputs], [[predicate]], [[requirement]], [tree], [pce])");
+      throw InputError(
+          path, line, key,
+          "unknown key (known: samples, seed, lhs, sobol_n, bootstrap, alpha, trend_bins, outputs, "
+          "[target], [inputs], [[predicate]], [[requirement]], [tree], [pce])");
     }
   }
   (void)inputs;
   // The guidance aims so that the nominal ends on the (possibly changed) target; defaults
   // follow a changed target.
   s.model = calibrate_inclination_aim(s.model);
-  if (!predicates_given || !requirements_given) set_default_orbit_checks(s, !predicates_given, !requirements_given);
+  if (!predicates_given || !requirements_given)
+    set_default_orbit_checks(s, !predicates_given, !requirements_given);
   if (!within_conditions.empty() || !within_requirements.empty()) {
     const UqModel model = mav_uq_model(s.model);
     std::vector<double> x(model.inputs.size()), y(model.outputs.size());

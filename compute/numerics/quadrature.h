@@ -21,8 +21,8 @@ struct QuadratureResult {
 // consecutive breakpoints and always bisecting the piece with the largest error, until the total
 // error is at most max(abs_tol, rel_tol |value|), or max_segments pieces exist, or the largest
 // error is at the roundoff floor: 50 rel_noise |piece| (rel_noise: the relative error of one
-// value of f, machine epsilon for a plain formula, more when f carries cancellation). Unlike Boost's
-// recursive integrate(), the tolerance is on the whole integral, so pieces that contribute
+// value of f, machine epsilon for a plain formula, more when f carries cancellation). Unlike
+// Boost's recursive integrate(), the tolerance is on the whole integral, so pieces that contribute
 // nothing are not refined (the recursive form refines every piece to its own relative
 // tolerance, which at Pc ~ 1e-300 tails costs 10^5 evaluations).
 template <class F>

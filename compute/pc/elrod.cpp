@@ -6,10 +6,10 @@
 #include <map>
 #include <mutex>
 
+#include "compute/conjunction/covariance_repair.h"
 #include "compute/core/constants.h"
 #include "compute/pc/foster.h"
 #include "compute/pc/pc_methods.h"
-#include "compute/conjunction/covariance_repair.h"
 #include "compute/pc/principal_plane.h"
 #include "compute/stats/normal.h"
 
@@ -40,7 +40,6 @@ const GcRule& gc_rule(int n) {
   }
   return cache.emplace(n, std::move(r)).first->second;
 }
-
 
 }  // namespace
 

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "compute/conjunction/covariance_repair.h"
-#include "compute/pc/principal_plane.h"
 #include "compute/core/constants.h"
 #include "compute/numerics/log_peak.h"
 #include "compute/numerics/quadrature.h"
+#include "compute/pc/principal_plane.h"
 #include "compute/stats/normal.h"
 
 namespace apsis::compute {
@@ -32,7 +32,6 @@ struct LogIntegrand {
            log_normal_interval((ym - c) / sy, (ym + c) / sy);
   }
 };
-
 
 // The common case by nested Gauss-Chebyshev rules of the second kind in plain arithmetic, along
 // the major axis (x = xm + R t, the sqrt(1 - t^2) of the chord in the weights; the chord across

@@ -40,11 +40,11 @@ std::vector<PcResult> PcMethod::compute_batch(std::span<const PcInput> in,
 const std::vector<const PcMethod*>& pc_methods() {
   static const std::vector<std::unique_ptr<PcMethod>> owned = [] {
     std::vector<std::unique_ptr<PcMethod>> v;
-    for (auto* make : {make_foster_method, make_elrod_method, make_alfano2005_method,
-                       make_chan1997_method, make_patera2005_method, make_laas2015_method,
-                       make_alfriend1999_method, make_alfriend1999max_method, make_square_method,
-                       make_hall3d_method, make_mc_method, make_mc_twobody_method,
-                       make_mc_importance_method, make_plausibility_method}) {
+    for (auto* make :
+         {make_foster_method, make_elrod_method, make_alfano2005_method, make_chan1997_method,
+          make_patera2005_method, make_laas2015_method, make_alfriend1999_method,
+          make_alfriend1999max_method, make_square_method, make_hall3d_method, make_mc_method,
+          make_mc_twobody_method, make_mc_importance_method, make_plausibility_method}) {
       if (auto m = make()) v.push_back(std::move(m));
     }
     return v;

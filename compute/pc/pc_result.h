@@ -14,10 +14,10 @@ struct PcInterval {
 };
 
 struct PcResult {
-  std::string method;                 // "foster", ...
-  double pc = 0;                      // probability (or expected number) of collision [-]
-  double log10_pc = 0;                // log10(pc), finite even where pc underflows [-]
-  double abs_error = 0;               // bound or estimate of |pc - exact| of the method [-]
+  std::string method;    // "foster", ...
+  double pc = 0;         // probability (or expected number) of collision [-]
+  double log10_pc = 0;   // log10(pc), finite even where pc underflows [-]
+  double abs_error = 0;  // bound or estimate of |pc - exact| of the method [-]
   // Guaranteed bounds of methods that give them (laas2015 both, square an upper bound) [-].
   std::optional<double> lower_bound, upper_bound;
   std::optional<PcInterval> interval;  // Monte Carlo confidence interval

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "compute/conjunction/covariance_repair.h"
 #include "compute/core/constants.h"
 #include "compute/pc/pc_methods.h"
-#include "compute/conjunction/covariance_repair.h"
 #include "compute/pc/principal_plane.h"
 #include "compute/stats/normal.h"
 

@@ -11,10 +11,10 @@ CartesianState cartesian_from_elements(const KeplerElements& k, double mu) {
   const Vector3d r_pqw(r * std::cos(k.nu), r * std::sin(k.nu), 0.0);
   const double s = std::sqrt(mu / p);
   const Vector3d v_pqw(-s * std::sin(k.nu), s * (k.e + std::cos(k.nu)), 0.0);
-  const Matrix3d rot = (Eigen::AngleAxisd(k.raan, Vector3d::UnitZ()) *
-                        Eigen::AngleAxisd(k.i, Vector3d::UnitX()) *
-                        Eigen::AngleAxisd(k.argp, Vector3d::UnitZ()))
-                           .toRotationMatrix();
+  const Matrix3d rot =
+      (Eigen::AngleAxisd(k.raan, Vector3d::UnitZ()) * Eigen::AngleAxisd(k.i, Vector3d::UnitX()) *
+       Eigen::AngleAxisd(k.argp, Vector3d::UnitZ()))
+          .toRotationMatrix();
   return {rot * r_pqw, rot * v_pqw};
 }
 

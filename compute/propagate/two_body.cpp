@@ -47,8 +47,7 @@ CartesianState propagate_two_body(const CartesianState& s0, double dt, double mu
     const double a = 1.0 / alpha;
     const double sgn = dt > 0 ? 1.0 : -1.0;
     chi = sgn * std::sqrt(-a) *
-          std::log((-2.0 * mu * alpha * dt) /
-                   (rv + sgn * std::sqrt(-mu * a) * (1.0 - r0 * alpha)));
+          std::log((-2.0 * mu * alpha * dt) / (rv + sgn * std::sqrt(-mu * a) * (1.0 - r0 * alpha)));
   } else {
     const Vector3d h = s0.r.cross(s0.v);
     const double p = h.squaredNorm() / mu;
@@ -62,8 +61,8 @@ CartesianState propagate_two_body(const CartesianState& s0, double dt, double mu
     psi = chi * chi * alpha;
     stumpff(psi, c2, c3);
     r = chi * chi * c2 + rv / sqmu * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
-    const double f = sqmu * dt - chi * chi * chi * c3 - rv / sqmu * chi * chi * c2 -
-                     r0 * chi * (1.0 - psi * c3);
+    const double f =
+        sqmu * dt - chi * chi * chi * c3 - rv / sqmu * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
     const double step = f / r;
     chi += step;
     if (std::fabs(step) < 1e-12 * (1.0 + std::fabs(chi))) break;

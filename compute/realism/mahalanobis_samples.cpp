@@ -1,7 +1,5 @@
 #include "compute/realism/mahalanobis_samples.h"
 
-#include "compute/core/read_file.h"
-
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
@@ -15,6 +13,7 @@
 #include <sstream>
 
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "compute/propagate/two_body.h"
 
 namespace apsis::compute {
@@ -127,8 +126,8 @@ MahalanobisSeries mahalanobis_samples_from_series(const std::vector<Conjunction>
   out.reference_creation_date = cr.creation_date;
   out.tca = cr.tca;
   out.covariance_used = !o.add_reference_covariance ? "C_i"
-                        : o.decorrelate           ? "C_i + C_ref, decorrelated"
-                                                  : "C_i + C_ref";
+                        : o.decorrelate             ? "C_i + C_ref, decorrelated"
+                                                    : "C_i + C_ref";
   for (const Conjunction& c : series) {
     for (const auto& [mine, theirs, which] : {std::tuple{&c.primary, &cr.primary, "OBJECT1"},
                                               {&c.secondary, &cr.secondary, "OBJECT2"}}) {

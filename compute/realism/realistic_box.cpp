@@ -40,7 +40,8 @@ RealisticBoxResult realistic_box_from_series(const std::vector<Conjunction>& ser
 
 std::optional<RealisticBox> realistic_box_from_cdm(const Conjunction& c) {
   if (!c.cscale_factor_min || !c.cscale_factor_max) return std::nullopt;
-  if (!(*c.cscale_factor_min > 0) || !(*c.cscale_factor_min <= *c.cscale_factor_max)) return std::nullopt;
+  if (!(*c.cscale_factor_min > 0) || !(*c.cscale_factor_min <= *c.cscale_factor_max))
+    return std::nullopt;
   return RealisticBox{*c.cscale_factor_min, *c.cscale_factor_max, *c.cscale_factor_min,
                       *c.cscale_factor_max};
 }

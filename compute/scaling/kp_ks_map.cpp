@@ -270,7 +270,9 @@ KpKsMap kp_ks_map(const ScaledEncounter& enc, const KpKsMapOptions& o) {
       const std::vector<double>& free = along_ks ? m.ks : m.kp;
       const Matrix2d& a_free = along_ks ? enc.cov_secondary : enc.cov_primary;
       const Matrix2d& a_fixed = along_ks ? enc.cov_primary : enc.cov_secondary;
-      auto at = [&](size_t f, size_t v) { return m.log10_pc[along_ks ? m.index(v, f) : m.index(f, v)]; };
+      auto at = [&](size_t f, size_t v) {
+        return m.log10_pc[along_ks ? m.index(v, f) : m.index(f, v)];
+      };
       std::vector<std::array<double, 2>>& out = along_ks ? m.ridge_ks_of_kp : m.ridge_kp_of_ks;
       const size_t nfree = free.size();
       for (size_t f = 0; f < fixed.size(); ++f) {
@@ -281,11 +283,12 @@ KpKsMap kp_ks_map(const ScaledEncounter& enc, const KpKsMapOptions& o) {
         double k = free[best];
         const double lo = free[best > 0 ? best - 1 : 0], hi = free[std::min(best + 1, nfree - 1)];
         if (lo > 0) {
-          const ScaleMaximum s = maximize_over_scale(enc.miss, a_free, fixed[f] * fixed[f] * a_fixed,
-                                                     enc.hbr, lo, hi, 3);
+          const ScaleMaximum s = maximize_over_scale(
+              enc.miss, a_free, fixed[f] * fixed[f] * a_fixed, enc.hbr, lo, hi, 3);
           if (std::isfinite(s.k_star)) k = s.k_star;
         }
-        out.push_back(along_ks ? std::array<double, 2>{fixed[f], k} : std::array<double, 2>{k, fixed[f]});
+        out.push_back(along_ks ? std::array<double, 2>{fixed[f], k}
+                               : std::array<double, 2>{k, fixed[f]});
       }
     };
     ridge(true);

@@ -1,6 +1,6 @@
 // compute/stats/normal.h: standard-normal probabilities in log form, accurate in both tails, and
-// the plain CDF and its inverse written out here (../shared/specs/uq-mav.md 2.1: our own transforms,
-// so that sampled inputs do not depend on a standard library's <random> distributions).
+// the plain CDF and its inverse written out here (../shared/specs/uq-mav.md 2.1: our own
+// transforms, so that sampled inputs do not depend on a standard library's <random> distributions).
 #pragma once
 
 namespace apsis::compute {

@@ -149,8 +149,8 @@ std::optional<Epoch> parse_epoch(std::string_view t, std::string* why) {
     }
     const int ndays = is_leap(c.year) ? 366 : 365;
     if (doy < 1 || doy > ndays) {
-      fail(why, "non-existent date: day " + std::to_string(doy) + " of " +
-                    std::to_string(c.year) + " (" + std::to_string(ndays) + " days)");
+      fail(why, "non-existent date: day " + std::to_string(doy) + " of " + std::to_string(c.year) +
+                    " (" + std::to_string(ndays) + " days)");
       return std::nullopt;
     }
     c.month = 1;
@@ -160,8 +160,7 @@ std::optional<Epoch> parse_epoch(std::string_view t, std::string* why) {
       ++c.month;
     }
   } else {
-    if (!digits(t, p, 2, c.month) || p >= t.size() || t[p] != '-' ||
-        !digits(t, ++p, 2, c.day)) {
+    if (!digits(t, p, 2, c.month) || p >= t.size() || t[p] != '-' || !digits(t, ++p, 2, c.day)) {
       fail(why, "expected a date YYYY-MM-DDThh:mm:ss or YYYY-DDDThh:mm:ss, got '" +
                     std::string(t.substr(0, 40)) + "'");
       return std::nullopt;
@@ -174,9 +173,8 @@ std::optional<Epoch> parse_epoch(std::string_view t, std::string* why) {
     }
   }
   int sec = 0;
-  if (p >= t.size() || t[p] != 'T' || !digits(t, ++p, 2, c.hour) || p >= t.size() ||
-      t[p] != ':' || !digits(t, ++p, 2, c.minute) || p >= t.size() || t[p] != ':' ||
-      !digits(t, ++p, 2, sec)) {
+  if (p >= t.size() || t[p] != 'T' || !digits(t, ++p, 2, c.hour) || p >= t.size() || t[p] != ':' ||
+      !digits(t, ++p, 2, c.minute) || p >= t.size() || t[p] != ':' || !digits(t, ++p, 2, sec)) {
     fail(why, "expected a time of day Thh:mm:ss after the date in '" +
                   std::string(t.substr(0, 40)) + "'");
     return std::nullopt;

@@ -19,7 +19,7 @@ enum Stream : uint64_t {
   kStreamSobolA = 2,
   kStreamSobolB = 3,
   kStreamSobolBootstrap = 4,
-  kStreamCdfBootstrap = 100,   // + output index
+  kStreamCdfBootstrap = 100,    // + output index
   kStreamTrendBootstrap = 200,  // + requirement index
 };
 
@@ -82,12 +82,14 @@ std::vector<SobolIndices> sobol_study_indices(const SobolSample& s, int bootstra
   std::vector<bool> drop(static_cast<size_t>(s.n), false);
   for (int j : failed) drop[static_cast<size_t>(j)] = true;
   const int kept = s.n - static_cast<int>(failed.size());
-  if (kept < 2) throw std::invalid_argument("Sobol design: fewer than 2 base rows without a failed run");
+  if (kept < 2)
+    throw std::invalid_argument("Sobol design: fewer than 2 base rows without a failed run");
   Eigen::MatrixXd y(static_cast<Eigen::Index>(kept) * (k + 2), s.table.y.cols());
   Eigen::Index r = 0;
   for (int b = 0; b < k + 2; ++b) {
     for (int j = 0; j < s.n; ++j) {
-      if (!drop[static_cast<size_t>(j)]) y.row(r++) = s.table.y.row(static_cast<Eigen::Index>(b) * s.n + j);
+      if (!drop[static_cast<size_t>(j)])
+        y.row(r++) = s.table.y.row(static_cast<Eigen::Index>(b) * s.n + j);
     }
   }
   return sobol_indices(y, k, o);
@@ -196,11 +198,13 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
     TrendOptions rank_options = to;
     rank_options.replicates = 0;
     ra.ranking = percentile_trends(sample.x, names, y, rank_options);
-    std::sort(ra.ranking.begin(), ra.ranking.end(), [](const InputTrend& x, const InputTrend& z) { return x.rank < z.rank; });
+    std::sort(ra.ranking.begin(), ra.ranking.end(),
+              [](const InputTrend& x, const InputTrend& z) { return x.rank < z.rank; });
     const Eigen::MatrixXd xj = sample.x.col(q.input);
     ra.trend = percentile_trends(xj, {names[q.input]}, y, to).front();
     RequirementOptions ro;
-    ro.bins = std::min(ro.bins, std::max(2, static_cast<int>(n / 10)));  // 20 by default, >= 10 runs a bin
+    ro.bins = std::min(ro.bins,
+                       std::max(2, static_cast<int>(n / 10)));  // 20 by default, >= 10 runs a bin
     ro.p_low = q.p_lo;
     ro.p_high = q.p_hi;
     ra.solve = solve_requirement(sample.x.col(q.input), y, q.min, q.max, ro);
@@ -213,7 +217,8 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
   // (least squares wants N >= 2 P; below that the fit is not reported).
   if (st.pce) {
     const int k = static_cast<int>(inputs.size());
-    const std::vector<MultiIndex> basis = total_degree_indices(k, st.pce_degree, st.pce_interaction);
+    const std::vector<MultiIndex> basis =
+        total_degree_indices(k, st.pce_degree, st.pce_interaction);
     // Fitted on the nominal runs only: a smooth metamodel cannot follow a failed run's jump,
     // and one such run would spread its residual over every coefficient.
     std::vector<Eigen::Index> rows;
@@ -230,7 +235,8 @@ UqAnalysis analyse_sample(const UqModel& model, const std::vector<Distribution>&
       }
       Eigen::MatrixXd y(m, static_cast<Eigen::Index>(st.outputs.size()));
       for (size_t i = 0; i < st.outputs.size(); ++i) {
-        for (Eigen::Index r = 0; r < m; ++r) y(r, static_cast<Eigen::Index>(i)) = sample.y(rows[r], st.outputs[i]);
+        for (Eigen::Index r = 0; r < m; ++r)
+          y(r, static_cast<Eigen::Index>(i)) = sample.y(rows[r], st.outputs[i]);
       }
       a.pce = fit_pce(xi, germs, y, basis);
       a.pce_runs = static_cast<int>(m);
@@ -245,13 +251,15 @@ namespace apsis::compute {
 
 namespace {
 
-
-nlohmann::json line_json(const LineFit& f) { return {{"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2}}; }
+nlohmann::json line_json(const LineFit& f) {
+  return {{"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2}};
+}
 
 nlohmann::json fit_json(const RequirementFit& f) {
-  return {{"low", line_json(f.low)},   {"high", line_json(f.high)}, {"score", f.score},
-          {"status", requirement_status_name(f.status)}, {"d_max", f.d_max}, {"x_lo", f.x_lo},
-          {"x_hi", f.x_hi}, {"extrapolated", f.extrapolated}};
+  return {{"low", line_json(f.low)}, {"high", line_json(f.high)},
+          {"score", f.score},        {"status", requirement_status_name(f.status)},
+          {"d_max", f.d_max},        {"x_lo", f.x_lo},
+          {"x_hi", f.x_hi},          {"extrapolated", f.extrapolated}};
 }
 
 nlohmann::json requirement_json(const UqModel& model, const RequirementAnalysis& r) {
@@ -273,13 +281,18 @@ nlohmann::json requirement_json(const UqModel& model, const RequirementAnalysis&
   j["d_max"] = c.d_max;
   nlohmann::json lines = nlohmann::json::array();
   for (const TrendLine& l : r.trend.lines) {
-    lines.push_back({{"level", l.level}, {"fit", line_json(l.fit)}, {"swing", l.swing},
-                     {"normalised_swing", l.normalised_swing}, {"slope_ci", {l.slope_ci_lo, l.slope_ci_hi}},
+    lines.push_back({{"level", l.level},
+                     {"fit", line_json(l.fit)},
+                     {"swing", l.swing},
+                     {"normalised_swing", l.normalised_swing},
+                     {"slope_ci", {l.slope_ci_lo, l.slope_ci_hi}},
                      {"nonlinear", l.nonlinear}});
   }
   j["trend"] = lines;
   nlohmann::json ranking = nlohmann::json::array();
-  for (const InputTrend& t : r.ranking) ranking.push_back({{"input", t.name}, {"rank", t.rank}, {"max_normalised_swing", t.max_normalised_swing}});
+  for (const InputTrend& t : r.ranking)
+    ranking.push_back(
+        {{"input", t.name}, {"rank", t.rank}, {"max_normalised_swing", t.max_normalised_swing}});
   j["ranking"] = ranking;
   return j;
 }
@@ -296,8 +309,10 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
   j["status_counts"] = sc;
   nlohmann::json in = nlohmann::json::object();
   for (size_t i = 0; i < model.inputs.size(); ++i) {
-    in[model.inputs[i].name] = {{"unit", model.inputs[i].unit}, {"distribution", inputs[i].describe()},
-                                {"mean", inputs[i].mean()}, {"sd", inputs[i].sd()}};
+    in[model.inputs[i].name] = {{"unit", model.inputs[i].unit},
+                                {"distribution", inputs[i].describe()},
+                                {"mean", inputs[i].mean()},
+                                {"sd", inputs[i].sd()}};
   }
   j["inputs"] = in;
   nlohmann::json outs = nlohmann::json::object();
@@ -308,7 +323,8 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     e["sd"] = o.summary.sd;
     e["min"] = o.summary.min;
     e["max"] = o.summary.max;
-    nlohmann::json p = nlohmann::json::object(), b = nlohmann::json::object(), beyond = nlohmann::json::object();
+    nlohmann::json p = nlohmann::json::object(), b = nlohmann::json::object(),
+                   beyond = nlohmann::json::object();
     nlohmann::json unresolved = nlohmann::json::array();
     for (size_t i = 0; i < o.summary.p.size(); ++i) {
       const std::string key = percent_level(o.summary.p[i]);
@@ -342,7 +358,11 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     e["method"] = ks2_method_name(p.filtering.method);
     nlohmann::json ins = nlohmann::json::object();
     for (const FilteringInput& fi : p.filtering.inputs) {
-      ins[fi.name] = {{"D", fi.d}, {"p", fi.p}, {"p_holm", fi.p_holm}, {"significant", fi.significant}, {"rank", fi.rank}};
+      ins[fi.name] = {{"D", fi.d},
+                      {"p", fi.p},
+                      {"p_holm", fi.p_holm},
+                      {"significant", fi.significant},
+                      {"rank", fi.rank}};
     }
     e["inputs"] = ins;
     filt.push_back(e);
@@ -361,7 +381,8 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     t["importance"] = imp;
     nlohmann::json nodes = nlohmann::json::array();
     for (const CartNode& n : a.tree->nodes) {
-      nlohmann::json e = {{"n", n.n}, {"class_count", n.class_count}, {"entropy", n.entropy}, {"depth", n.depth}};
+      nlohmann::json e = {
+          {"n", n.n}, {"class_count", n.class_count}, {"entropy", n.entropy}, {"depth", n.depth}};
       if (n.input >= 0) {
         e["input"] = names[n.input];
         e["threshold"] = n.threshold;
@@ -386,7 +407,9 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
     nlohmann::json po = nlohmann::json::object();
     for (size_t c = 0; c < st.outputs.size(); ++c) {
       const Eigen::Index cc = static_cast<Eigen::Index>(c);
-      nlohmann::json e = {{"loo_error", a.pce->loo_error[cc]}, {"mean", a.pce->mean[cc]}, {"variance", a.pce->variance[cc]}};
+      nlohmann::json e = {{"loo_error", a.pce->loo_error[cc]},
+                          {"mean", a.pce->mean[cc]},
+                          {"variance", a.pce->variance[cc]}};
       nlohmann::json s = nlohmann::json::object(), t = nlohmann::json::object();
       for (size_t i = 0; i < model.inputs.size(); ++i) {
         s[model.inputs[i].name] = a.pce->S(static_cast<Eigen::Index>(i), cc);
@@ -402,7 +425,8 @@ nlohmann::json analysis_json(const UqModel& model, const std::vector<Distributio
   return j;
 }
 
-nlohmann::json sobol_json(const UqModel& model, const SobolSample& s, const std::vector<SobolIndices>& indices) {
+nlohmann::json sobol_json(const UqModel& model, const SobolSample& s,
+                          const std::vector<SobolIndices>& indices) {
   nlohmann::json j = nlohmann::json::object();
   nlohmann::json design;
   design["N"] = s.n;
@@ -414,28 +438,31 @@ nlohmann::json sobol_json(const UqModel& model, const SobolSample& s, const std:
   design["excluded_base_rows"] = excluded;
   design["N_used"] = s.n - static_cast<int>(excluded.size());
   design["layout"] = "rows [A; B; AB_1..AB_k], AB_i = A with column i from B";
-  design["estimators"] = "S: Saltelli 2010 on outputs centred by the pooled mean of A and B; ST: Jansen 1999; "
-                         "intervals: bootstrap percentile 2.5/97.5 % of the base rows";
+  design["estimators"] =
+      "S: Saltelli 2010 on outputs centred by the pooled mean of A and B; ST: Jansen 1999; "
+      "intervals: bootstrap percentile 2.5/97.5 % of the base rows";
   nlohmann::json outs = nlohmann::json::object();
   for (size_t o = 0; o < indices.size() && o < model.outputs.size(); ++o) {
     const SobolIndices& si = indices[o];
-    outs[model.outputs[o].name] = {{"mean", si.mean},         {"variance", si.variance},   {"constant", si.constant},
-                                   {"sum_S", si.sum_S},       {"sum_ST", si.sum_ST},       {"sum_S_lo", si.sum_S_lo},
-                                   {"sum_S_hi", si.sum_S_hi}, {"sum_ST_lo", si.sum_ST_lo}, {"sum_ST_hi", si.sum_ST_hi}};
+    outs[model.outputs[o].name] = {
+        {"mean", si.mean},         {"variance", si.variance},   {"constant", si.constant},
+        {"sum_S", si.sum_S},       {"sum_ST", si.sum_ST},       {"sum_S_lo", si.sum_S_lo},
+        {"sum_S_hi", si.sum_S_hi}, {"sum_ST_lo", si.sum_ST_lo}, {"sum_ST_hi", si.sum_ST_hi}};
     // The caveats of each index (sobol_warnings), so that a reader of the JSON is told what the
     // report's page says: a wide interval, S above S_T beyond noise, an interval past [0, 1].
     std::vector<nlohmann::json> warn(model.inputs.size(), nlohmann::json::array());
     for (const SobolWarning& w : sobol_warnings(si)) {
-      if (w.input >= 0 && static_cast<size_t>(w.input) < warn.size()) warn[static_cast<size_t>(w.input)].push_back(w.index + ": " + w.kind);
+      if (w.input >= 0 && static_cast<size_t>(w.input) < warn.size())
+        warn[static_cast<size_t>(w.input)].push_back(w.index + ": " + w.kind);
     }
     nlohmann::json e = nlohmann::json::object();
     for (size_t i = 0; i < model.inputs.size(); ++i) {
       const Eigen::Index k = static_cast<Eigen::Index>(i);
-      e[model.inputs[i].name] = {{"S", si.S[k]},         {"S_lo", si.S_lo[k]},
-                                 {"S_hi", si.S_hi[k]},   {"S_sd", si.S_sd[k]},
-                                 {"ST", si.ST[k]},       {"ST_lo", si.ST_lo[k]},
-                                 {"ST_hi", si.ST_hi[k]}, {"ST_sd", si.ST_sd[k]},
-                                 {"check", sobol_check_name(si.check[i])}, {"warnings", warn[i]}};
+      e[model.inputs[i].name] = {
+          {"S", si.S[k]},         {"S_lo", si.S_lo[k]},   {"S_hi", si.S_hi[k]},
+          {"S_sd", si.S_sd[k]},   {"ST", si.ST[k]},       {"ST_lo", si.ST_lo[k]},
+          {"ST_hi", si.ST_hi[k]}, {"ST_sd", si.ST_sd[k]}, {"check", sobol_check_name(si.check[i])},
+          {"warnings", warn[i]}};
     }
     j[model.outputs[o].name] = e;
   }

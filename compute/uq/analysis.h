@@ -57,13 +57,13 @@ struct UqRequirement {
 };
 
 struct UqAnalysisSettings {
-  std::vector<int> outputs;              // the outputs to report (indices)
-  std::vector<UqPredicate> predicates;   // filtering; the first also drives the tree
+  std::vector<int> outputs;             // the outputs to report (indices)
+  std::vector<UqPredicate> predicates;  // filtering; the first also drives the tree
   std::vector<UqRequirement> requirements;
-  int bootstrap = 1000;                  // resamples for CDF and percentile bands
-  uint64_t seed = 2027;                  // of every bootstrap (own sub-streams)
-  double alpha = 0.05;                   // KS significance (after Holm)
-  int trend_bins = 10;                   // equiprobable bins a trend fit
+  int bootstrap = 1000;  // resamples for CDF and percentile bands
+  uint64_t seed = 2027;  // of every bootstrap (own sub-streams)
+  double alpha = 0.05;   // KS significance (after Holm)
+  int trend_bins = 10;   // equiprobable bins a trend fit
   int tree_depth = 3;
   double tree_min_leaf_fraction = 0.01;  // of the sample
   bool pce = true;
@@ -79,8 +79,8 @@ SampleTable run_lhs_sample(const UqModel& model, const std::vector<Distribution>
 // The pick-freeze design of N (k + 2) runs: A and B two independent Latin hypercubes (seed's
 // streams 2 and 3, DAKOTA's choice), rows [A; B; AB_1..AB_k], run in parallel.
 struct SobolSample {
-  int n = 0;                 // N, the base size
-  SampleTable table;         // N (k + 2) rows in block order
+  int n = 0;          // N, the base size
+  SampleTable table;  // N (k + 2) rows in block order
 };
 SobolSample run_sobol_sample(const UqModel& model, const std::vector<Distribution>& inputs, int n,
                              uint64_t seed, const RunOptions& run = {});
@@ -105,22 +105,23 @@ int top_ks_input(const FilteringResult& f);
 // --- The analysis of one sample --------------------------------------------------------
 
 struct OutputAnalysis {
-  int output = 0;               // index into the model's outputs
-  EmpiricalSummary summary;     // the paper's percentiles, mean, sd, min, max
-  BootstrapResult bootstrap;    // 3-sigma bands on the CDF (200-point grid) and percentiles
+  int output = 0;             // index into the model's outputs
+  EmpiricalSummary summary;   // the paper's percentiles, mean, sd, min, max
+  BootstrapResult bootstrap;  // 3-sigma bands on the CDF (200-point grid) and percentiles
 };
 
 struct PredicateAnalysis {
   UqPredicate predicate;
-  FilteringResult filtering;    // two-sample KS per input, Holm
+  FilteringResult filtering;  // two-sample KS per input, Holm
 };
 
 struct RequirementAnalysis {
   UqRequirement requirement;
-  InputTrend trend;              // the input's percentile lines over equiprobable bins (bootstrap CI)
-  std::vector<InputTrend> ranking;  // every input's trend on the same output (no bootstrap), by rank
-  RequirementSolve solve;        // the input range that keeps the tails inside the band
-  BinnedPercentiles abs_bins;    // the output's tails over bins of |x - centre| (what the solve fits)
+  InputTrend trend;  // the input's percentile lines over equiprobable bins (bootstrap CI)
+  std::vector<InputTrend>
+      ranking;                 // every input's trend on the same output (no bootstrap), by rank
+  RequirementSolve solve;      // the input range that keeps the tails inside the band
+  BinnedPercentiles abs_bins;  // the output's tails over bins of |x - centre| (what the solve fits)
 };
 
 struct UqAnalysis {
@@ -128,10 +129,10 @@ struct UqAnalysis {
   std::vector<std::pair<int, int>> status_counts;  // (status, runs) for every status seen
   std::vector<OutputAnalysis> outputs;
   std::vector<PredicateAnalysis> predicates;
-  std::optional<CartTree> tree;                    // on the first predicate (when both classes)
+  std::optional<CartTree> tree;  // on the first predicate (when both classes)
   std::vector<RequirementAnalysis> requirements;
-  std::optional<PceFit> pce;                       // every reported output, on the nominal runs
-  int pce_runs = 0;                                // the runs it was fitted on (status 0)
+  std::optional<PceFit> pce;  // every reported output, on the nominal runs
+  int pce_runs = 0;           // the runs it was fitted on (status 0)
 };
 
 // Everything above, deterministic for the same sample and settings.

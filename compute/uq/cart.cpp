@@ -44,9 +44,9 @@ struct Builder {
     }
     node.weight = std::accumulate(node.class_weighted.begin(), node.class_weighted.end(), 0.0);
     node.entropy = entropy_bits(node.class_weighted, node.weight);
-    node.majority = static_cast<int>(
-        std::max_element(node.class_weighted.begin(), node.class_weighted.end()) -
-        node.class_weighted.begin());
+    node.majority =
+        static_cast<int>(std::max_element(node.class_weighted.begin(), node.class_weighted.end()) -
+                         node.class_weighted.begin());
   }
 
   // sorted[f]: the node's rows in ascending order of input f. Returns the node's index.
@@ -128,8 +128,7 @@ CartTree fit_cart(const Eigen::MatrixXd& X, const std::vector<int>& y, int n_cla
   for (int c : y) {
     if (c < 0 || c >= n_classes) throw std::invalid_argument("fit_cart: label out of range");
   }
-  if (!options.class_weight.empty() &&
-      static_cast<int>(options.class_weight.size()) != n_classes) {
+  if (!options.class_weight.empty() && static_cast<int>(options.class_weight.size()) != n_classes) {
     throw std::invalid_argument("fit_cart: one class weight per class");
   }
   Builder b{X, y, n_classes, options, {}, 0, {}, std::vector<char>(n)};
@@ -177,7 +176,8 @@ std::vector<int> cart_leaves(const CartTree& tree) {
   return v;
 }
 
-std::vector<std::string> cart_rules(const CartTree& tree, const std::vector<std::string>& input_names,
+std::vector<std::string> cart_rules(const CartTree& tree,
+                                    const std::vector<std::string>& input_names,
                                     const std::vector<std::string>& class_names) {
   if (static_cast<int>(input_names.size()) != tree.n_inputs ||
       static_cast<int>(class_names.size()) != tree.n_classes) {

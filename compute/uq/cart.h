@@ -3,10 +3,9 @@
 // inputs separate behavioural from non-behavioural runs. Semantics follow scikit-learn's
 // DecisionTreeClassifier(criterion="entropy") so that it can serve as the oracle.
 #pragma once
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace apsis::compute {
 
@@ -22,16 +21,16 @@ struct CartOptions {
 };
 
 struct CartNode {
-  int input = -1;          // split input, -1 for a leaf
-  double threshold = 0;    // left child: x[input] <= threshold (input's units)
-  int n = 0;               // samples in the node
-  double weight = 0;       // their summed class weights
+  int input = -1;                      // split input, -1 for a leaf
+  double threshold = 0;                // left child: x[input] <= threshold (input's units)
+  int n = 0;                           // samples in the node
+  double weight = 0;                   // their summed class weights
   std::vector<int> class_count;        // samples of each class
   std::vector<double> class_weighted;  // class_count * class_weight
-  double entropy = 0;      // -sum p_c log2 p_c of the weighted frequencies [bits]
-  double gain = 0;         // H - (W_L/W) H_L - (W_R/W) H_R of the split [bits]; 0 for a leaf
+  double entropy = 0;                  // -sum p_c log2 p_c of the weighted frequencies [bits]
+  double gain = 0;  // H - (W_L/W) H_L - (W_R/W) H_R of the split [bits]; 0 for a leaf
   int left = -1, right = -1, parent = -1, depth = 0;
-  int majority = 0;        // class with the largest weighted count (lowest index on ties)
+  int majority = 0;  // class with the largest weighted count (lowest index on ties)
 };
 
 struct CartTree {
@@ -64,7 +63,8 @@ std::vector<int> cart_leaves(const CartTree& tree);
 // use; values with 4 significant digits), the leaf's majority class and how many of its samples
 // are of that class: "att_pitch <= 0.21 and k_Cm > 1.1 -> non-behavioural, 412 of 480".
 // The root alone reads "(all) -> ...".
-std::vector<std::string> cart_rules(const CartTree& tree, const std::vector<std::string>& input_names,
+std::vector<std::string> cart_rules(const CartTree& tree,
+                                    const std::vector<std::string>& input_names,
                                     const std::vector<std::string>& class_names);
 
 }  // namespace apsis::compute

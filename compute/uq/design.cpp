@@ -72,7 +72,8 @@ Eigen::MatrixXd latin_hypercube(int n, int k, uint64_t seed, uint64_t stream,
   return u;
 }
 
-Eigen::MatrixXd map_design(const Eigen::MatrixXd& u, const std::vector<Distribution>& distributions) {
+Eigen::MatrixXd map_design(const Eigen::MatrixXd& u,
+                           const std::vector<Distribution>& distributions) {
   if (u.cols() != static_cast<Eigen::Index>(distributions.size())) {
     throw std::invalid_argument("map_design: the design has " + std::to_string(u.cols()) +
                                 " columns for " + std::to_string(distributions.size()) +

@@ -41,6 +41,7 @@ Eigen::MatrixXd latin_hypercube(int n, int k, uint64_t seed, uint64_t stream = 0
 
 // X(i, j) = distributions[j].quantile(U(i, j)) in the inputs' units. Throws
 // std::invalid_argument when U has not distributions.size() columns.
-Eigen::MatrixXd map_design(const Eigen::MatrixXd& u, const std::vector<Distribution>& distributions);
+Eigen::MatrixXd map_design(const Eigen::MatrixXd& u,
+                           const std::vector<Distribution>& distributions);
 
 }  // namespace apsis::compute

@@ -2,11 +2,10 @@
 // for independent peers (bench/openturns_sobol.py) and for the report. Written through
 // write_file_atomically, so a reader never sees half a file.
 #pragma once
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "compute/uq/model.h"
 #include "compute/uq/pce.h"

@@ -59,8 +59,8 @@ Distribution Distribution::truncated_normal(double mu, double sd, double lo, dou
   d.alpha_ = (lo - mu) / sd;
   d.beta_ = (hi - mu) / sd;
   require(log_normal_interval(d.alpha_, d.beta_) > -690.0,
-          "truncated normal: [" + fmt(lo) + ", " + fmt(hi) + "] has probability below 1e-300 under N(" +
-              fmt(mu) + ", " + fmt(sd) + ")");
+          "truncated normal: [" + fmt(lo) + ", " + fmt(hi) +
+              "] has probability below 1e-300 under N(" + fmt(mu) + ", " + fmt(sd) + ")");
   // Both bounds above the mean: work with upper-tail probabilities Q = 1 - Phi, which keep
   // their digits where Phi would round to 1.
   d.upper_ = d.alpha_ > 0;
@@ -82,7 +82,8 @@ Distribution Distribution::lognormal(double mu_log, double sd_log) {
 
 Distribution Distribution::lognormal_from_moments(double mean, double sd) {
   require(finite(mean) && mean > 0, "lognormal: the mean must be > 0 (got " + fmt(mean) + ")");
-  require(finite(sd) && sd > 0, "lognormal: the standard deviation must be > 0 (got " + fmt(sd) + ")");
+  require(finite(sd) && sd > 0,
+          "lognormal: the standard deviation must be > 0 (got " + fmt(sd) + ")");
   const double cv = sd / mean;
   const double s2 = std::log1p(cv * cv);
   return lognormal(std::log(mean) - 0.5 * s2, std::sqrt(s2));
@@ -97,22 +98,30 @@ Distribution Distribution::triangular(double a, double mode, double b) {
 
 std::string Distribution::kind_name() const {
   switch (kind_) {
-    case Kind::Normal: return "normal";
-    case Kind::Uniform: return "uniform";
-    case Kind::TruncatedNormal: return "truncated_normal";
-    case Kind::Lognormal: return "lognormal";
-    case Kind::Triangular: return "triangular";
+    case Kind::Normal:
+      return "normal";
+    case Kind::Uniform:
+      return "uniform";
+    case Kind::TruncatedNormal:
+      return "truncated_normal";
+    case Kind::Lognormal:
+      return "lognormal";
+    case Kind::Triangular:
+      return "triangular";
   }
   return "?";
 }
 
 std::string Distribution::describe() const {
   switch (kind_) {
-    case Kind::Normal: return "N(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
-    case Kind::Uniform: return "U(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
+    case Kind::Normal:
+      return "N(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
+    case Kind::Uniform:
+      return "U(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
     case Kind::TruncatedNormal:
       return "TN(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ", [" + fmt(p_[2]) + ", " + fmt(p_[3]) + "])";
-    case Kind::Lognormal: return "LN(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
+    case Kind::Lognormal:
+      return "LN(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
     case Kind::Triangular:
       return "Tri(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ", " + fmt(p_[2]) + ")";
   }
@@ -124,7 +133,8 @@ double Distribution::quantile(double u) const {
     throw std::invalid_argument(describe() + ": quantile needs u in [0, 1] (got " + fmt(u) + ")");
   }
   switch (kind_) {
-    case Kind::Normal: return p_[0] + p_[1] * normal_quantile(u);
+    case Kind::Normal:
+      return p_[0] + p_[1] * normal_quantile(u);
     case Kind::Uniform: {
       if (u == 1.0) return p_[1];
       return p_[0] + u * (p_[1] - p_[0]);
@@ -141,7 +151,8 @@ double Distribution::quantile(double u) const {
       // Rounding may step a hair outside the truncation; the support is closed.
       return std::fmin(std::fmax(p_[0] + p_[1] * z, p_[2]), p_[3]);
     }
-    case Kind::Lognormal: return std::exp(p_[0] + p_[1] * normal_quantile(u));
+    case Kind::Lognormal:
+      return std::exp(p_[0] + p_[1] * normal_quantile(u));
     case Kind::Triangular: {
       const double a = p_[0], c = p_[1], b = p_[2];
       const double fc = (c - a) / (b - a);  // F at the mode
@@ -155,7 +166,8 @@ double Distribution::quantile(double u) const {
 double Distribution::cdf(double x) const {
   if (std::isnan(x)) return x;
   switch (kind_) {
-    case Kind::Normal: return normal_cdf((x - p_[0]) / p_[1]);
+    case Kind::Normal:
+      return normal_cdf((x - p_[0]) / p_[1]);
     case Kind::Uniform:
       if (x <= p_[0]) return 0.0;
       if (x >= p_[1]) return 1.0;
@@ -183,23 +195,29 @@ double Distribution::cdf(double x) const {
 
 double Distribution::mean() const {
   switch (kind_) {
-    case Kind::Normal: return p_[0];
-    case Kind::Uniform: return 0.5 * (p_[0] + p_[1]);
+    case Kind::Normal:
+      return p_[0];
+    case Kind::Uniform:
+      return 0.5 * (p_[0] + p_[1]);
     case Kind::TruncatedNormal: {
       // mu + sd (phi(alpha) - phi(beta)) / Z (Johnson, Kotz and Balakrishnan 1994, 10.1).
       const double log_z = log_normal_interval(alpha_, beta_);
       return p_[0] + p_[1] * (phi_over(alpha_, log_z) - phi_over(beta_, log_z));
     }
-    case Kind::Lognormal: return std::exp(p_[0] + 0.5 * p_[1] * p_[1]);
-    case Kind::Triangular: return (p_[0] + p_[1] + p_[2]) / 3.0;
+    case Kind::Lognormal:
+      return std::exp(p_[0] + 0.5 * p_[1] * p_[1]);
+    case Kind::Triangular:
+      return (p_[0] + p_[1] + p_[2]) / 3.0;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 double Distribution::sd() const {
   switch (kind_) {
-    case Kind::Normal: return p_[1];
-    case Kind::Uniform: return (p_[1] - p_[0]) / std::sqrt(12.0);
+    case Kind::Normal:
+      return p_[1];
+    case Kind::Uniform:
+      return (p_[1] - p_[0]) / std::sqrt(12.0);
     case Kind::TruncatedNormal: {
       // Var = sd^2 [1 + (alpha phi(alpha) - beta phi(beta))/Z - ((phi(alpha) - phi(beta))/Z)^2];
       // the bracket cancels for a truncation far in one tail (alpha > ~5 loses ~alpha^2 ulps).
@@ -225,29 +243,41 @@ double Distribution::sd() const {
 Germ Distribution::germ() const {
   switch (kind_) {
     case Kind::Uniform:
-    case Kind::Triangular: return Germ::Legendre;
-    default: return Germ::Hermite;
+    case Kind::Triangular:
+      return Germ::Legendre;
+    default:
+      return Germ::Hermite;
   }
 }
 
 double Distribution::to_germ(double x) const {
   switch (kind_) {
-    case Kind::Normal: return (x - p_[0]) / p_[1];
-    case Kind::Uniform: return (2.0 * x - p_[0] - p_[1]) / (p_[1] - p_[0]);
-    case Kind::Lognormal: return (std::log(x) - p_[0]) / p_[1];
-    case Kind::TruncatedNormal: return normal_quantile(cdf(x));
-    case Kind::Triangular: return 2.0 * cdf(x) - 1.0;
+    case Kind::Normal:
+      return (x - p_[0]) / p_[1];
+    case Kind::Uniform:
+      return (2.0 * x - p_[0] - p_[1]) / (p_[1] - p_[0]);
+    case Kind::Lognormal:
+      return (std::log(x) - p_[0]) / p_[1];
+    case Kind::TruncatedNormal:
+      return normal_quantile(cdf(x));
+    case Kind::Triangular:
+      return 2.0 * cdf(x) - 1.0;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 double Distribution::from_germ(double xi) const {
   switch (kind_) {
-    case Kind::Normal: return p_[0] + p_[1] * xi;
-    case Kind::Uniform: return 0.5 * (p_[0] + p_[1]) + 0.5 * (p_[1] - p_[0]) * xi;
-    case Kind::Lognormal: return std::exp(p_[0] + p_[1] * xi);
-    case Kind::TruncatedNormal: return quantile(normal_cdf(xi));
-    case Kind::Triangular: return quantile(std::fmin(std::fmax(0.5 * (xi + 1.0), 0.0), 1.0));
+    case Kind::Normal:
+      return p_[0] + p_[1] * xi;
+    case Kind::Uniform:
+      return 0.5 * (p_[0] + p_[1]) + 0.5 * (p_[1] - p_[0]) * xi;
+    case Kind::Lognormal:
+      return std::exp(p_[0] + p_[1] * xi);
+    case Kind::TruncatedNormal:
+      return quantile(normal_cdf(xi));
+    case Kind::Triangular:
+      return quantile(std::fmin(std::fmax(0.5 * (xi + 1.0), 0.0), 1.0));
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -257,9 +287,9 @@ nlohmann::json to_json(const Distribution& d) {
   const int np[] = {2, 2, 4, 2, 3};
   nlohmann::json p = nlohmann::json::array();
   for (int i = 0; i < np[static_cast<int>(d.kind())]; ++i) p.push_back(num(d.parameter(i)));
-  return {{"kind", d.kind_name()}, {"describe", d.describe()}, {"parameters", p},
-          {"mean", num(d.mean())}, {"sd", num(d.sd())},
-          {"germ", d.germ() == Germ::Hermite ? "hermite" : "legendre"}};
+  return {{"kind", d.kind_name()}, {"describe", d.describe()},
+          {"parameters", p},       {"mean", num(d.mean())},
+          {"sd", num(d.sd())},     {"germ", d.germ() == Germ::Hermite ? "hermite" : "legendre"}};
 }
 
 }  // namespace apsis::compute

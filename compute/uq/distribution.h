@@ -3,8 +3,8 @@
 // to the polynomial-chaos germ, mean and standard deviation for tables. Inputs are independent
 // (the Sobol decomposition assumes it), so a vector of these describes an input space.
 #pragma once
-#include <string>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "compute/uq/germ.h"
 

@@ -35,7 +35,8 @@ double order_stat(const std::vector<double>& sorted, const std::vector<int>& cum
 std::vector<double> sorted_copy(const SampleRef& y) {
   std::vector<double> s(static_cast<size_t>(y.size()));
   for (Eigen::Index i = 0; i < y.size(); ++i) {
-    if (std::isnan(y(i))) throw std::invalid_argument("sample value " + std::to_string(i) + " is NaN");
+    if (std::isnan(y(i)))
+      throw std::invalid_argument("sample value " + std::to_string(i) + " is NaN");
     s[static_cast<size_t>(i)] = y(i);
   }
   std::sort(s.begin(), s.end());
@@ -51,7 +52,8 @@ double ecdf_sorted(const std::vector<double>& sorted, double t) {
 double quantile_type7_sorted(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) throw std::invalid_argument("percentile of an empty sample");
   if (!(p >= 0.0 && p <= 1.0)) {
-    throw std::invalid_argument("percentile level must be in [0, 1] (got " + std::to_string(p) + ")");
+    throw std::invalid_argument("percentile level must be in [0, 1] (got " + std::to_string(p) +
+                                ")");
   }
   const double h = static_cast<double>(sorted.size() - 1) * p;
   const size_t j = static_cast<size_t>(std::floor(h));
@@ -102,12 +104,16 @@ std::vector<double> cdf_grid(const SampleRef& y, int points) {
 }
 
 std::vector<double> cdf_grid_ranks(const SampleRef& y, int points) {
-  if (y.size() < 1 || points < 1) throw std::invalid_argument("cdf_grid_ranks: empty sample or grid");
+  if (y.size() < 1 || points < 1)
+    throw std::invalid_argument("cdf_grid_ranks: empty sample or grid");
   const std::vector<double> s = sorted_copy(y);
   const size_t n = s.size();
   std::vector<double> g;
   for (int i = 0; i < points; ++i) {
-    const size_t r = points == 1 ? 0 : static_cast<size_t>(std::llround(static_cast<double>(i) * (n - 1) / (points - 1)));
+    const size_t r =
+        points == 1
+            ? 0
+            : static_cast<size_t>(std::llround(static_cast<double>(i) * (n - 1) / (points - 1)));
     if (g.empty() || s[r] > g.back()) g.push_back(s[r]);
   }
   return g;
@@ -207,18 +213,24 @@ double dkw_epsilon(int n, double alpha) {
 }
 
 nlohmann::json to_json(const EmpiricalSummary& s) {
-  return {{"n", s.n}, {"mean", s.mean}, {"sd", s.sd}, {"min", s.min}, {"max", s.max},
-          {"p", s.p}, {"q", s.q}};
+  return {{"n", s.n},     {"mean", s.mean}, {"sd", s.sd}, {"min", s.min},
+          {"max", s.max}, {"p", s.p},       {"q", s.q}};
 }
 
 nlohmann::json to_json(const BootstrapBand& b) {
-  return {{"at", b.at}, {"estimate", b.estimate}, {"sd", b.sd}, {"lower", b.lower},
-          {"upper", b.upper}, {"pct_lower", b.pct_lower}, {"pct_upper", b.pct_upper}};
+  return {{"at", b.at},
+          {"estimate", b.estimate},
+          {"sd", b.sd},
+          {"lower", b.lower},
+          {"upper", b.upper},
+          {"pct_lower", b.pct_lower},
+          {"pct_upper", b.pct_upper}};
 }
 
 nlohmann::json to_json(const BootstrapResult& r) {
-  return {{"n", r.n}, {"replicates", r.replicates}, {"seed", r.seed}, {"stream", r.stream},
-          {"cdf", to_json(r.cdf)}, {"percentiles", to_json(r.percentiles)}};
+  return {
+      {"n", r.n},           {"replicates", r.replicates}, {"seed", r.seed},
+      {"stream", r.stream}, {"cdf", to_json(r.cdf)},      {"percentiles", to_json(r.percentiles)}};
 }
 
 }  // namespace apsis::compute

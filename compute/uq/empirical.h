@@ -42,31 +42,32 @@ struct EmpiricalSummary {
   int n = 0;
   double mean = 0, sd = 0;  // sd with the n - 1 denominator [output unit]
   double min = 0, max = 0;
-  std::vector<double> p;    // levels [-]
-  std::vector<double> q;    // type-7 percentiles at p [output unit]
+  std::vector<double> p;  // levels [-]
+  std::vector<double> q;  // type-7 percentiles at p [output unit]
 };
 
 // Summary of a sample (n >= 1; sd = 0 for n = 1).
-EmpiricalSummary summarize(const SampleRef& y, const std::vector<double>& p = paper_percentile_levels());
+EmpiricalSummary summarize(const SampleRef& y,
+                           const std::vector<double>& p = paper_percentile_levels());
 
 struct BootstrapOptions {
-  int replicates = 1000;           // R
-  uint64_t seed = 20261214;        // fixed: the same sample gives the same bands
-  uint64_t stream = 0;             // sub-stream, so that other draws of a study stay unchanged
-  double k_sigma = 3.0;            // band = estimate +/- k_sigma sd of the replicates
-  double interval_lo = 0.00135;    // levels of the bootstrap percentile interval (the
-  double interval_hi = 0.99865;    // one-sided 3-sigma levels; needs R >= ~5000 to be steady)
+  int replicates = 1000;         // R
+  uint64_t seed = 20261214;      // fixed: the same sample gives the same bands
+  uint64_t stream = 0;           // sub-stream, so that other draws of a study stay unchanged
+  double k_sigma = 3.0;          // band = estimate +/- k_sigma sd of the replicates
+  double interval_lo = 0.00135;  // levels of the bootstrap percentile interval (the
+  double interval_hi = 0.99865;  // one-sided 3-sigma levels; needs R >= ~5000 to be steady)
 };
 
 // One band per grid point or per percentile level.
 struct BootstrapBand {
-  std::vector<double> at;        // grid point t_g [output unit] or level p [-]
-  std::vector<double> estimate;  // F_n(t_g) or Q(p) of the sample itself
-  std::vector<double> sd;        // sd of the R replicates (R - 1 denominator)
-  std::vector<double> lower;     // estimate - k sd (clipped to [0, 1] for the CDF)
-  std::vector<double> upper;     // estimate + k sd (clipped to [0, 1] for the CDF)
-  std::vector<double> pct_lower; // type-7 percentile interval_lo of the replicates
-  std::vector<double> pct_upper; // type-7 percentile interval_hi of the replicates
+  std::vector<double> at;         // grid point t_g [output unit] or level p [-]
+  std::vector<double> estimate;   // F_n(t_g) or Q(p) of the sample itself
+  std::vector<double> sd;         // sd of the R replicates (R - 1 denominator)
+  std::vector<double> lower;      // estimate - k sd (clipped to [0, 1] for the CDF)
+  std::vector<double> upper;      // estimate + k sd (clipped to [0, 1] for the CDF)
+  std::vector<double> pct_lower;  // type-7 percentile interval_lo of the replicates
+  std::vector<double> pct_upper;  // type-7 percentile interval_hi of the replicates
 };
 
 struct BootstrapResult {

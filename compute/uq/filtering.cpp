@@ -18,7 +18,8 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
     throw std::invalid_argument("mc_filtering: mask of " + std::to_string(behavioural.size()) +
                                 " rows for a sample of " + std::to_string(N));
   }
-  if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("mc_filtering: alpha must be in (0, 1)");
+  if (!(alpha > 0 && alpha < 1))
+    throw std::invalid_argument("mc_filtering: alpha must be in (0, 1)");
 
   FilteringResult r;
   r.alpha = alpha;
@@ -27,7 +28,8 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
   if (r.n_behavioural == 0 || r.n_other == 0) {
     r.computable = false;
     r.reason = r.n_behavioural == 0
-                   ? "no behavioural run among " + std::to_string(N) + ": the two-sample test needs both classes"
+                   ? "no behavioural run among " + std::to_string(N) +
+                         ": the two-sample test needs both classes"
                    : "every one of the " + std::to_string(N) +
                          " runs is behavioural: the two-sample test needs both classes";
     return r;
@@ -43,7 +45,8 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
   for (Eigen::Index j = 0; j < k; ++j) {
     a.clear();
     b.clear();
-    for (Eigen::Index i = 0; i < N; ++i) (behavioural[static_cast<size_t>(i)] ? a : b).push_back(x(i, j));
+    for (Eigen::Index i = 0; i < N; ++i)
+      (behavioural[static_cast<size_t>(i)] ? a : b).push_back(x(i, j));
     const Ks2Result t = ks2_test(a, b, r.method);
     FilteringInput in;
     in.name = names[static_cast<size_t>(j)];
@@ -65,8 +68,8 @@ FilteringResult mc_filtering(const Eigen::MatrixXd& x, const std::vector<std::st
   return r;
 }
 
-std::vector<bool> behavioural_mask(const Eigen::MatrixXd& y,
-                                   const std::function<bool(const Eigen::RowVectorXd&)>& predicate) {
+std::vector<bool> behavioural_mask(
+    const Eigen::MatrixXd& y, const std::function<bool(const Eigen::RowVectorXd&)>& predicate) {
   std::vector<bool> mask(static_cast<size_t>(y.rows()));
   for (Eigen::Index i = 0; i < y.rows(); ++i) mask[static_cast<size_t>(i)] = predicate(y.row(i));
   return mask;
@@ -75,11 +78,15 @@ std::vector<bool> behavioural_mask(const Eigen::MatrixXd& y,
 nlohmann::json to_json(const FilteringResult& r) {
   nlohmann::json in = nlohmann::json::array();
   for (const FilteringInput& i : r.inputs) {
-    in.push_back({{"name", i.name}, {"d", i.d}, {"p", i.p}, {"p_holm", i.p_holm},
-                  {"significant", i.significant}, {"rank", i.rank}});
+    in.push_back({{"name", i.name},
+                  {"d", i.d},
+                  {"p", i.p},
+                  {"p_holm", i.p_holm},
+                  {"significant", i.significant},
+                  {"rank", i.rank}});
   }
   return {{"computable", r.computable}, {"reason", r.reason}, {"n_behavioural", r.n_behavioural},
-          {"n_other", r.n_other}, {"alpha", r.alpha}, {"method", ks2_method_name(r.method)},
+          {"n_other", r.n_other},       {"alpha", r.alpha},   {"method", ks2_method_name(r.method)},
           {"d_critical", r.d_critical}, {"inputs", in}};
 }
 

@@ -6,9 +6,9 @@
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-#include <nlohmann/json_fwd.hpp>
 
 #include "compute/uq/ks2.h"
 
@@ -16,22 +16,23 @@ namespace apsis::compute {
 
 struct FilteringInput {
   std::string name;
-  double d = 0;        // sup |F_B - F_Bbar| of the input [-]
-  double p = 1;        // P(D >= d) under "same distribution" [-]
-  double p_holm = 1;   // Holm-adjusted over the k inputs [-]
+  double d = 0;              // sup |F_B - F_Bbar| of the input [-]
+  double p = 1;              // P(D >= d) under "same distribution" [-]
+  double p_holm = 1;         // Holm-adjusted over the k inputs [-]
   bool significant = false;  // p_holm <= alpha
-  int rank = 0;        // 1 = largest D (ties: input order)
+  int rank = 0;              // 1 = largest D (ties: input order)
 };
 
 struct FilteringResult {
-  bool computable = false;  // false when a class is empty: then `reason` says which, inputs is empty
+  bool computable =
+      false;  // false when a class is empty: then `reason` says which, inputs is empty
   std::string reason;
-  int n_behavioural = 0;    // n
-  int n_other = 0;          // m
+  int n_behavioural = 0;  // n
+  int n_other = 0;        // m
   double alpha = 0.05;
   Ks2Method method = Ks2Method::Exact;  // as resolved from Auto for these n, m
-  double d_critical = 0;    // c(alpha) sqrt((n + m)/(n m)), the unadjusted asymptotic threshold
-  std::vector<FilteringInput> inputs;   // in the input order of x
+  double d_critical = 0;  // c(alpha) sqrt((n + m)/(n m)), the unadjusted asymptotic threshold
+  std::vector<FilteringInput> inputs;  // in the input order of x
 };
 
 // Filtering of the N x k sample x (inputs' units) with names[k] by the mask behavioural[N].

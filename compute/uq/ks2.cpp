@@ -42,7 +42,9 @@ double ks2_pvalue_exact(int n, int m, double d) {
   double t = d * static_cast<double>(L);
   const double tr = std::round(t);
   if (std::fabs(t - tr) <= 1e-9 * std::max(1.0, t)) t = tr;
-  auto inside = [&](int64_t i, int64_t j) { return static_cast<double>(std::llabs(static_cast<long long>(i * sa - j * sb))) < t; };
+  auto inside = [&](int64_t i, int64_t j) {
+    return static_cast<double>(std::llabs(static_cast<long long>(i * sa - j * sb))) < t;
+  };
 
   // log k! for the path counts C(i + j, i) and C(n + m - i - j, n - i) of the exit terms.
   std::vector<double> lf(static_cast<size_t>(n + m + 1));
@@ -91,8 +93,8 @@ double kolmogorov_q(double lambda) {
   if (lambda <= 0) return 1.0;
   constexpr double kPi = 3.14159265358979323846;
   if (lambda < 1.0) {
-    // Jacobi's theta identity: P(K <= lambda) = sqrt(2 pi)/lambda sum exp(-(2k-1)^2 pi^2/(8 lambda^2)),
-    // whose terms fall at least as fast as exp(-8 k pi^2/8) here.
+    // Jacobi's theta identity: P(K <= lambda) = sqrt(2 pi)/lambda sum exp(-(2k-1)^2 pi^2/(8
+    // lambda^2)), whose terms fall at least as fast as exp(-8 k pi^2/8) here.
     const double c = -kPi * kPi / (8.0 * lambda * lambda);
     double s = 0;
     for (int k = 1; k <= 20; ++k) {
@@ -112,7 +114,8 @@ double kolmogorov_q(double lambda) {
 }
 
 double ks2_pvalue_asymptotic(int n, int m, double d, bool stephens) {
-  if (n < 1 || m < 1) throw std::invalid_argument("ks2_pvalue_asymptotic: sample sizes must be >= 1");
+  if (n < 1 || m < 1)
+    throw std::invalid_argument("ks2_pvalue_asymptotic: sample sizes must be >= 1");
   const double ne = static_cast<double>(n) * m / (static_cast<double>(n) + m);
   const double s = std::sqrt(ne);
   const double lambda = stephens ? (s + 0.12 + 0.11 / s) * d : s * d;
@@ -121,10 +124,14 @@ double ks2_pvalue_asymptotic(int n, int m, double d, bool stephens) {
 
 std::string ks2_method_name(Ks2Method m) {
   switch (m) {
-    case Ks2Method::Auto: return "auto";
-    case Ks2Method::Exact: return "exact";
-    case Ks2Method::Asymptotic: return "asymptotic";
-    case Ks2Method::Stephens: return "stephens";
+    case Ks2Method::Auto:
+      return "auto";
+    case Ks2Method::Exact:
+      return "exact";
+    case Ks2Method::Asymptotic:
+      return "asymptotic";
+    case Ks2Method::Stephens:
+      return "stephens";
   }
   return "?";
 }
@@ -142,9 +149,15 @@ Ks2Result ks2_pvalue(int n, int m, double d, Ks2Method method) {
   r.m = m;
   r.method = method;
   switch (method) {
-    case Ks2Method::Exact: r.p = ks2_pvalue_exact(n, m, d); break;
-    case Ks2Method::Asymptotic: r.p = ks2_pvalue_asymptotic(n, m, d, false); break;
-    default: r.p = ks2_pvalue_asymptotic(n, m, d, true); break;
+    case Ks2Method::Exact:
+      r.p = ks2_pvalue_exact(n, m, d);
+      break;
+    case Ks2Method::Asymptotic:
+      r.p = ks2_pvalue_asymptotic(n, m, d, false);
+      break;
+    default:
+      r.p = ks2_pvalue_asymptotic(n, m, d, true);
+      break;
   }
   return r;
 }

@@ -3,9 +3,9 @@
 // p-value by lattice-path counting (Hodges 1957), the asymptotic Kolmogorov law plain and with
 // Stephens' (1970) correction, critical values and Holm's (1979) step-down adjustment.
 #pragma once
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-#include <nlohmann/json_fwd.hpp>
 
 namespace apsis::compute {
 
@@ -35,9 +35,9 @@ double kolmogorov_q(double lambda);
 double ks2_pvalue_asymptotic(int n, int m, double d, bool stephens);
 
 enum class Ks2Method {
-  Auto,       // Exact when n m <= 1e6, else Stephens
+  Auto,  // Exact when n m <= 1e6, else Stephens
   Exact,
-  Asymptotic, // plain Smirnov lambda
+  Asymptotic,  // plain Smirnov lambda
   Stephens,
 };
 std::string ks2_method_name(Ks2Method m);  // "auto", "exact", "asymptotic", "stephens"

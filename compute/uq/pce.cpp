@@ -57,7 +57,8 @@ std::vector<MultiIndex> total_degree_indices(int k, int p, int max_interaction, 
   MultiIndex a(k, 0);
   // Depth-first over inputs; pruned on remaining degree, non-zero count and q-norm budget,
   // all three monotone along the recursion, so only admissible prefixes are visited.
-  std::function<void(int, int, int, double)> visit = [&](int i, int left, int nonzero, double qsum) {
+  std::function<void(int, int, int, double)> visit = [&](int i, int left, int nonzero,
+                                                         double qsum) {
     if (i == k) {
       out.push_back(a);
       return;
@@ -208,7 +209,8 @@ PceFit fit_pce(const Eigen::MatrixXd& xi, const std::vector<Germ>& germs, const 
       fit.ST.col(o) /= d;
     }
     const double var_y =
-        n > 1 ? (y.col(o).array() - y.col(o).mean()).square().sum() / static_cast<double>(n - 1) : 0;
+        n > 1 ? (y.col(o).array() - y.col(o).mean()).square().sum() / static_cast<double>(n - 1)
+              : 0;
     const Eigen::ArrayXd loo = resid.col(o).array() / (1 - h.array());
     fit.loo_error[o] = var_y > 0 ? loo.square().mean() / var_y : 0;
     fit.empirical_error[o] = var_y > 0 ? resid.col(o).squaredNorm() / n / var_y : 0;

@@ -3,10 +3,9 @@
 // every output, the leave-one-out error, and Sobol indices from the coefficients (Sudret 2008;
 // Xiu and Karniadakis 2002; Blatman and Sudret 2011 for the LOO error).
 #pragma once
+#include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "compute/uq/germ.h"
 
@@ -21,8 +20,7 @@ using MultiIndex = std::vector<int>;
 // Order: by total degree, then lexicographically descending (so (1,0,0) before (0,1,0));
 // the first is the constant term. Full set size C(k + p, p) (checked by pce_basis_size).
 // Throws std::invalid_argument for k < 1, p < 0 or q outside (0, 1].
-std::vector<MultiIndex> total_degree_indices(int k, int p, int max_interaction = 0,
-                                             double q = 1.0);
+std::vector<MultiIndex> total_degree_indices(int k, int p, int max_interaction = 0, double q = 1.0);
 
 // C(k + p, p), the size of the full total-degree set (overflow-checked, throws beyond 2^63).
 uint64_t pce_basis_size(int k, int p);

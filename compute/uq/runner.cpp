@@ -29,24 +29,28 @@ void draw_bar(const std::string& label, long done, long total, double elapsed_s,
 }  // namespace
 
 int RunResult::failures() const {
-  return static_cast<int>(std::count_if(status.begin(), status.end(), [](int s) { return s != 0; }));
+  return static_cast<int>(
+      std::count_if(status.begin(), status.end(), [](int s) { return s != 0; }));
 }
 
 RunResult run_model(const UqModel& model, const Eigen::MatrixXd& x, const RunOptions& options) {
   const int nin = static_cast<int>(model.inputs.size());
   const int nout = static_cast<int>(model.outputs.size());
-  if (!model.evaluate) throw std::invalid_argument("run_model: model '" + model.name + "' has no evaluate");
+  if (!model.evaluate)
+    throw std::invalid_argument("run_model: model '" + model.name + "' has no evaluate");
   if (x.cols() != nin) {
-    throw std::invalid_argument("run_model: model '" + model.name + "' takes " + std::to_string(nin) +
-                                " inputs, the design has " + std::to_string(x.cols()) + " columns");
+    throw std::invalid_argument("run_model: model '" + model.name + "' takes " +
+                                std::to_string(nin) + " inputs, the design has " +
+                                std::to_string(x.cols()) + " columns");
   }
   const long n = static_cast<long>(x.rows());
   RunResult result;
   result.y = Eigen::MatrixXd::Zero(n, nout);
   result.status.assign(static_cast<size_t>(n), 0);
 
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = options.threads > 0
+                    ? options.threads
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::max<long>(1, std::min<long>(threads, n)));
   result.threads = threads;
   // Chunks small enough to balance uneven run times (a failing MAV run stops early), large
@@ -117,8 +121,8 @@ RunResult run_model(const UqModel& model, const Eigen::MatrixXd& x, const RunOpt
   if (show) draw_bar(options.label, done.load(), n, result.elapsed_s, true);
 
   if (error_row >= 0) {
-    throw std::runtime_error("model '" + model.name + "' threw at row " + std::to_string(error_row) +
-                             ": " + error_what);
+    throw std::runtime_error("model '" + model.name + "' threw at row " +
+                             std::to_string(error_row) + ": " + error_what);
   }
   return result;
 }

@@ -10,10 +10,10 @@
 namespace apsis::compute {
 
 struct RunOptions {
-  int threads = 0;             // worker threads; 0 = std::thread::hardware_concurrency()
-  bool progress = false;       // ask for a progress bar on stderr, shown only if it is a terminal
-  bool force_progress = false; // show the bar even when stderr is not a terminal (logs, tests)
-  std::string label;           // text before the bar ("MAV LHS 10000")
+  int threads = 0;              // worker threads; 0 = std::thread::hardware_concurrency()
+  bool progress = false;        // ask for a progress bar on stderr, shown only if it is a terminal
+  bool force_progress = false;  // show the bar even when stderr is not a terminal (logs, tests)
+  std::string label;            // text before the bar ("MAV LHS 10000")
 };
 
 struct RunResult {

@@ -56,10 +56,15 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
   for (const UqVariable& v : model.inputs) expected.push_back(v.name);
   for (const UqVariable& v : model.outputs) expected.push_back(v.name);
   for (size_t c = 0; c < std::max(header.size(), expected.size()); ++c) {
-    if (c >= header.size()) throw InputError(path, 1, expected[c], "column missing from the header");
-    if (c >= expected.size()) throw InputError(path, 1, header[c], "unexpected column (not a " + model.name + " input or output)");
+    if (c >= header.size())
+      throw InputError(path, 1, expected[c], "column missing from the header");
+    if (c >= expected.size())
+      throw InputError(path, 1, header[c],
+                       "unexpected column (not a " + model.name + " input or output)");
     if (header[c] != expected[c]) {
-      throw InputError(path, 1, header[c], "expected column \"" + expected[c] + "\" here (column " + std::to_string(c + 1) + ")");
+      throw InputError(
+          path, 1, header[c],
+          "expected column \"" + expected[c] + "\" here (column " + std::to_string(c + 1) + ")");
     }
   }
   const size_t k = model.inputs.size(), q = model.outputs.size();
@@ -72,8 +77,9 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() != expected.size()) {
-      throw InputError(path, line_no, "", std::to_string(cells.size()) + " values where the header has " +
-                                              std::to_string(expected.size()));
+      throw InputError(path, line_no, "",
+                       std::to_string(cells.size()) + " values where the header has " +
+                           std::to_string(expected.size()));
     }
     std::vector<double> v(k + q);
     for (size_t c = 0; c < cells.size(); ++c) {
@@ -84,18 +90,22 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
       // Underflow is not an error: %.17g writes a subnormal as such and strtod reads it back
       // exactly (with ERANGE set). Overflow, "nan" and "inf" are: the model's outputs are
       // always finite (uq-mav.md 4.8), so a non-finite value is a damaged file.
-      if (end == s || *end != '\0' || !std::isfinite(d) || (errno == ERANGE && std::abs(d) >= 1.0)) {
+      if (end == s || *end != '\0' || !std::isfinite(d) ||
+          (errno == ERANGE && std::abs(d) >= 1.0)) {
         throw InputError(path, line_no, expected[c], "\"" + cells[c] + "\" is not a finite number");
       }
       if (c == 0) {
         // Row order is the design: a pick-freeze file's blocks [A; B; AB_1..AB_k] are told
         // apart by position alone, so a sorted, filtered or concatenated file must not be read.
         if (d != static_cast<double>(rows.size())) {
-          throw InputError(path, line_no, "run", "is " + cells[c] + " where the row order gives " + std::to_string(rows.size()) +
-                                                     " (rows must stay in the order written)");
+          throw InputError(path, line_no, "run",
+                           "is " + cells[c] + " where the row order gives " +
+                               std::to_string(rows.size()) +
+                               " (rows must stay in the order written)");
         }
       } else if (c == 1) {
-        if (d != std::floor(d) || std::abs(d) > 1e9) throw InputError(path, line_no, "status", "must be an integer");
+        if (d != std::floor(d) || std::abs(d) > 1e9)
+          throw InputError(path, line_no, "status", "must be an integer");
         status.push_back(static_cast<int>(d));
       } else {
         v[c - 2] = d;

@@ -77,11 +77,16 @@ Estimate estimate(const double* z, int n, int k, const std::vector<int>& idx, do
 
 const char* sobol_check_name(SobolCheck c) {
   switch (c) {
-    case SobolCheck::ok: return "ok";
-    case SobolCheck::negative_within_noise: return "negative_within_noise";
-    case SobolCheck::negative_beyond_noise: return "negative_beyond_noise";
-    case SobolCheck::above_total_within_noise: return "above_total_within_noise";
-    case SobolCheck::above_total_beyond_noise: return "above_total_beyond_noise";
+    case SobolCheck::ok:
+      return "ok";
+    case SobolCheck::negative_within_noise:
+      return "negative_within_noise";
+    case SobolCheck::negative_beyond_noise:
+      return "negative_beyond_noise";
+    case SobolCheck::above_total_within_noise:
+      return "above_total_within_noise";
+    case SobolCheck::above_total_beyond_noise:
+      return "above_total_beyond_noise";
   }
   return "?";
 }
@@ -122,7 +127,8 @@ std::vector<SobolIndices> sobol_indices(const Eigen::MatrixXd& y, int k,
     const double mu = y.col(o).head(2 * n).mean();
     z.col(o).array() -= mu;
     // Below this V is round-off of values of size max|y| (SALib guards the same 0/0).
-    const double round_off = 64 * std::numeric_limits<double>::epsilon() * y.col(o).cwiseAbs().maxCoeff();
+    const double round_off =
+        64 * std::numeric_limits<double>::epsilon() * y.col(o).cwiseAbs().maxCoeff();
     v_floor[o] = round_off * round_off;
     SobolIndices& r = res[o];
     r.n = n;
@@ -157,8 +163,8 @@ std::vector<SobolIndices> sobol_indices(const Eigen::MatrixXd& y, int k,
 
   for (Eigen::Index o = 0; o < outputs; ++o) {
     SobolIndices& r = res[o];
-    for (Eigen::VectorXd* v : {&r.S_lo, &r.S_hi, &r.ST_lo, &r.ST_hi, &r.S_sd, &r.ST_sd,
-                               &r.S_conf, &r.ST_conf}) {
+    for (Eigen::VectorXd* v :
+         {&r.S_lo, &r.S_hi, &r.ST_lo, &r.ST_hi, &r.S_sd, &r.ST_sd, &r.S_conf, &r.ST_conf}) {
       v->setZero(k);
     }
     r.check.assign(k, SobolCheck::ok);
@@ -219,8 +225,10 @@ std::vector<SobolWarning> sobol_warnings(const SobolIndices& s, double wide) {
   if (s.constant) return out;
   for (Eigen::Index i = 0; i < s.S.size(); ++i) {
     const int in = static_cast<int>(i);
-    const SobolCheck c = s.check.size() > static_cast<size_t>(i) ? s.check[static_cast<size_t>(i)] : SobolCheck::ok;
-    if (c == SobolCheck::above_total_beyond_noise) out.push_back({in, "S", "above_total_beyond_noise"});
+    const SobolCheck c =
+        s.check.size() > static_cast<size_t>(i) ? s.check[static_cast<size_t>(i)] : SobolCheck::ok;
+    if (c == SobolCheck::above_total_beyond_noise)
+      out.push_back({in, "S", "above_total_beyond_noise"});
     if (c == SobolCheck::negative_beyond_noise) out.push_back({in, "S", "negative_beyond_noise"});
     const bool have_ci = s.S_lo.size() == s.S.size() && s.ST_lo.size() == s.ST.size();
     if (!have_ci) continue;

@@ -2,11 +2,10 @@
 // (spec uq-mav.md 2.8): the design layout, the centred Saltelli 2010 first-order and Jansen 1999
 // total-order estimators, and a row bootstrap for their confidence intervals.
 #pragma once
+#include <Eigen/Dense>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace apsis::compute {
 
@@ -39,17 +38,17 @@ inline constexpr double kSobolZ95 = 1.959963985;
 // The indices of one output. All index quantities are [-]; mean in the output's units,
 // variance in its units squared.
 struct SobolIndices {
-  int n = 0;            // N, rows per block
-  double mean = 0;      // pooled mean of {fA, fB}
-  double variance = 0;  // V, population variance of the pooled 2N values
-  bool constant = false;  // output constant to round-off: every index, sd and CI is 0
-  Eigen::VectorXd S, ST;         // first (Saltelli 2010) and total (Jansen 1999) order, k each
-  Eigen::VectorXd S_lo, S_hi;    // bootstrap percentile interval, 2.5 % and 97.5 % (type 7)
+  int n = 0;                   // N, rows per block
+  double mean = 0;             // pooled mean of {fA, fB}
+  double variance = 0;         // V, population variance of the pooled 2N values
+  bool constant = false;       // output constant to round-off: every index, sd and CI is 0
+  Eigen::VectorXd S, ST;       // first (Saltelli 2010) and total (Jansen 1999) order, k each
+  Eigen::VectorXd S_lo, S_hi;  // bootstrap percentile interval, 2.5 % and 97.5 % (type 7)
   Eigen::VectorXd ST_lo, ST_hi;
-  Eigen::VectorXd S_sd, ST_sd;   // bootstrap sd (n - 1 denominator); SALib's conf = z * sd
+  Eigen::VectorXd S_sd, ST_sd;      // bootstrap sd (n - 1 denominator); SALib's conf = z * sd
   Eigen::VectorXd S_conf, ST_conf;  // kSobolZ95 * sd
   std::vector<SobolCheck> check;    // step 5, one per input
-  double sum_S = 0, sum_ST = 0;  // ~1 both when the model is additive
+  double sum_S = 0, sum_ST = 0;     // ~1 both when the model is additive
   // The bootstrap replicates (R x k), kept so that a statement on several indices at once (a
   // sum, a ranking, a threshold) is judged on the same resamples as the intervals; 0 x k
   // without a bootstrap or for a constant output.
@@ -88,6 +87,7 @@ int sobol_decimals(double lo, double hi);
 std::vector<SobolIndices> sobol_indices(const Eigen::MatrixXd& y, int k,
                                         const SobolOptions& options = {});
 // One output (a separate name, so that Eigen expressions never make the call ambiguous).
-SobolIndices sobol_indices_single(const Eigen::VectorXd& y, int k, const SobolOptions& options = {});
+SobolIndices sobol_indices_single(const Eigen::VectorXd& y, int k,
+                                  const SobolOptions& options = {});
 
 }  // namespace apsis::compute

@@ -25,8 +25,8 @@ std::vector<size_t> sort_order(const SampleRef& x) {
 }
 
 // Bins of a sample already sorted by x (ys aligned with xs).
-BinnedPercentiles bins_of_sorted(const std::vector<double>& xs, const std::vector<double>& ys, int bins,
-                                 const std::vector<double>& levels) {
+BinnedPercentiles bins_of_sorted(const std::vector<double>& xs, const std::vector<double>& ys,
+                                 int bins, const std::vector<double>& levels) {
   const size_t n = xs.size();
   BinnedPercentiles bp;
   bp.q.assign(levels.size(), std::vector<double>(static_cast<size_t>(bins)));
@@ -34,11 +34,14 @@ BinnedPercentiles bins_of_sorted(const std::vector<double>& xs, const std::vecto
   for (int b = 0; b < bins; ++b) {
     const size_t i0 = n * static_cast<size_t>(b) / static_cast<size_t>(bins);
     const size_t i1 = n * static_cast<size_t>(b + 1) / static_cast<size_t>(bins);
-    bx.assign(xs.begin() + static_cast<std::ptrdiff_t>(i0), xs.begin() + static_cast<std::ptrdiff_t>(i1));
-    by.assign(ys.begin() + static_cast<std::ptrdiff_t>(i0), ys.begin() + static_cast<std::ptrdiff_t>(i1));
+    bx.assign(xs.begin() + static_cast<std::ptrdiff_t>(i0),
+              xs.begin() + static_cast<std::ptrdiff_t>(i1));
+    by.assign(ys.begin() + static_cast<std::ptrdiff_t>(i0),
+              ys.begin() + static_cast<std::ptrdiff_t>(i1));
     std::sort(by.begin(), by.end());  // bx is sorted already
     bp.x.push_back(quantile_type7_sorted(bx, 0.5));
-    for (size_t l = 0; l < levels.size(); ++l) bp.q[l][static_cast<size_t>(b)] = quantile_type7_sorted(by, levels[l]);
+    for (size_t l = 0; l < levels.size(); ++l)
+      bp.q[l][static_cast<size_t>(b)] = quantile_type7_sorted(by, levels[l]);
   }
   return bp;
 }
@@ -46,8 +49,8 @@ BinnedPercentiles bins_of_sorted(const std::vector<double>& xs, const std::vecto
 void check_bins(Eigen::Index n, Eigen::Index ny, int bins) {
   if (n != ny) throw std::invalid_argument("trend: x and y differ in length");
   if (bins < 2 || bins > n) {
-    throw std::invalid_argument("trend: needs 2 <= bins <= N (bins " + std::to_string(bins) + ", N " +
-                                std::to_string(n) + ")");
+    throw std::invalid_argument("trend: needs 2 <= bins <= N (bins " + std::to_string(bins) +
+                                ", N " + std::to_string(n) + ")");
   }
 }
 
@@ -77,7 +80,8 @@ std::pair<double, double> feasible(const LineFit& low, const LineFit& high, doub
 }  // namespace
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.size() < 2) throw std::invalid_argument("fit_line: needs >= 2 paired points");
+  if (x.size() != y.size() || x.size() < 2)
+    throw std::invalid_argument("fit_line: needs >= 2 paired points");
   const double n = static_cast<double>(x.size());
   const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
   const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
@@ -108,16 +112,20 @@ BinnedPercentiles binned_percentiles(const SampleRef& x, const SampleRef& y, int
   return bins_of_sorted(xs, ys, bins, levels);
 }
 
-std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x, const std::vector<std::string>& names,
-                                          const SampleRef& y, const TrendOptions& o) {
+std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x,
+                                          const std::vector<std::string>& names, const SampleRef& y,
+                                          const TrendOptions& o) {
   const Eigen::Index n = x.rows(), k = x.cols();
-  if (static_cast<Eigen::Index>(names.size()) != k) throw std::invalid_argument("percentile_trends: names and columns differ");
+  if (static_cast<Eigen::Index>(names.size()) != k)
+    throw std::invalid_argument("percentile_trends: names and columns differ");
   check_bins(n, y.size(), o.bins);
   if (o.levels.empty()) throw std::invalid_argument("percentile_trends: no percentile level");
-  const size_t L = o.levels.size(), K = static_cast<size_t>(o.bins), R = static_cast<size_t>(std::max(0, o.replicates));
+  const size_t L = o.levels.size(), K = static_cast<size_t>(o.bins),
+               R = static_cast<size_t>(std::max(0, o.replicates));
 
   const std::vector<double> ysorted = sorted_copy(y);
-  const double spread = quantile_type7_sorted(ysorted, 0.99865) - quantile_type7_sorted(ysorted, 0.00135);
+  const double spread =
+      quantile_type7_sorted(ysorted, 0.99865) - quantile_type7_sorted(ysorted, 0.00135);
 
   std::vector<std::vector<size_t>> orders;
   std::vector<InputTrend> out(static_cast<size_t>(k));
@@ -150,7 +158,8 @@ std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x, const std::v
     std::vector<std::vector<std::vector<double>>> slopes(static_cast<size_t>(k),
                                                          std::vector<std::vector<double>>(L));
     std::vector<std::vector<std::vector<std::vector<double>>>> qb(
-        static_cast<size_t>(k), std::vector<std::vector<std::vector<double>>>(L, std::vector<std::vector<double>>(K)));
+        static_cast<size_t>(k),
+        std::vector<std::vector<std::vector<double>>>(L, std::vector<std::vector<double>>(K)));
     Xoshiro256pp gen = sub_stream(o.seed, o.stream, 0);
     std::vector<int> count(static_cast<size_t>(n));
     std::vector<double> xs, ys;
@@ -198,21 +207,26 @@ std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x, const std::v
   }
 
   for (InputTrend& t : out) {
-    for (const TrendLine& l : t.lines) t.max_normalised_swing = std::max(t.max_normalised_swing, l.normalised_swing);
+    for (const TrendLine& l : t.lines)
+      t.max_normalised_swing = std::max(t.max_normalised_swing, l.normalised_swing);
   }
   std::vector<size_t> order(out.size());
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return out[a].max_normalised_swing > out[b].max_normalised_swing; });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return out[a].max_normalised_swing > out[b].max_normalised_swing;
+  });
   for (size_t r = 0; r < order.size(); ++r) out[order[r]].rank = static_cast<int>(r) + 1;
   return out;
 }
 
 std::string requirement_status_name(RequirementStatus s) {
   switch (s) {
-    case RequirementStatus::NotMetAtNominal: return "not_met_at_nominal";
-    case RequirementStatus::Bounded: return "bounded";
-    case RequirementStatus::MetOverSampledRange: return "met_over_sampled_range";
+    case RequirementStatus::NotMetAtNominal:
+      return "not_met_at_nominal";
+    case RequirementStatus::Bounded:
+      return "bounded";
+    case RequirementStatus::MetOverSampledRange:
+      return "met_over_sampled_range";
   }
   return "?";
 }
@@ -220,8 +234,10 @@ std::string requirement_status_name(RequirementStatus s) {
 RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, double lo, double hi,
                                    const RequirementOptions& o) {
   check_bins(x.size(), y.size(), o.bins);
-  if (std::isnan(lo) || std::isnan(hi) || !(lo < hi)) throw std::invalid_argument("solve_requirement: needs lo < hi");
-  if (lo == -kInf && hi == kInf) throw std::invalid_argument("solve_requirement: the band is open on both sides");
+  if (std::isnan(lo) || std::isnan(hi) || !(lo < hi))
+    throw std::invalid_argument("solve_requirement: needs lo < hi");
+  if (lo == -kInf && hi == kInf)
+    throw std::invalid_argument("solve_requirement: the band is open on both sides");
   RequirementSolve s;
   s.lo = lo;
   s.hi = hi;
@@ -274,17 +290,22 @@ RequirementSolve solve_requirement(const SampleRef& x, const SampleRef& y, doubl
     } else {
       f.crossed_lo = l > s.sampled_min;
       f.crossed_hi = u < s.sampled_max;
-      f.status = f.crossed_lo || f.crossed_hi ? RequirementStatus::Bounded : RequirementStatus::MetOverSampledRange;
+      f.status = f.crossed_lo || f.crossed_hi ? RequirementStatus::Bounded
+                                              : RequirementStatus::MetOverSampledRange;
       f.x_lo = o.allow_extrapolation ? l : std::max(l, s.sampled_min);
       f.x_hi = o.allow_extrapolation ? u : std::min(u, s.sampled_max);
       f.extrapolated = o.allow_extrapolation && (l < s.sampled_min || u > s.sampled_max);
       // The allowed deviation comes from the crossings only: a side without one is limited by
       // where the sample ends, which says nothing of the requirement (the sampled minimum was
       // reported as a bound before).
-      if (f.crossed_lo && f.crossed_hi) f.d_max = std::min(c - f.x_lo, f.x_hi - c);
-      else if (f.crossed_lo) f.d_max = c - f.x_lo;
-      else if (f.crossed_hi) f.d_max = f.x_hi - c;
-      else f.d_max = std::min(c - f.x_lo, f.x_hi - c);
+      if (f.crossed_lo && f.crossed_hi)
+        f.d_max = std::min(c - f.x_lo, f.x_hi - c);
+      else if (f.crossed_lo)
+        f.d_max = c - f.x_lo;
+      else if (f.crossed_hi)
+        f.d_max = f.x_hi - c;
+      else
+        f.d_max = std::min(c - f.x_lo, f.x_hi - c);
     }
   }
   s.used_abs = s.abs_fit.score >= s.signed_fit.score;
@@ -297,9 +318,10 @@ nlohmann::json line_json(const LineFit& f) {
   return {{"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2}};
 }
 nlohmann::json fit_json(const RequirementFit& f) {
-  return {{"low", line_json(f.low)}, {"high", line_json(f.high)}, {"score", f.score},
-          {"status", requirement_status_name(f.status)}, {"d_max", num(f.d_max)},
-          {"x_lo", num(f.x_lo)}, {"x_hi", num(f.x_hi)}, {"extrapolated", f.extrapolated},
+  return {{"low", line_json(f.low)},    {"high", line_json(f.high)},
+          {"score", f.score},           {"status", requirement_status_name(f.status)},
+          {"d_max", num(f.d_max)},      {"x_lo", num(f.x_lo)},
+          {"x_hi", num(f.x_hi)},        {"extrapolated", f.extrapolated},
           {"crossed_lo", f.crossed_lo}, {"crossed_hi", f.crossed_hi}};
 }
 }  // namespace
@@ -307,19 +329,32 @@ nlohmann::json fit_json(const RequirementFit& f) {
 nlohmann::json to_json(const InputTrend& t) {
   nlohmann::json lines = nlohmann::json::array();
   for (const TrendLine& l : t.lines) {
-    lines.push_back({{"level", l.level}, {"x", l.x}, {"q", l.q}, {"fit", line_json(l.fit)},
-                     {"swing", l.swing}, {"normalised_swing", l.normalised_swing},
-                     {"slope_sd", l.slope_sd}, {"slope_ci", {l.slope_ci_lo, l.slope_ci_hi}},
-                     {"range", l.range}, {"noise", l.noise}, {"nonlinear", l.nonlinear}});
+    lines.push_back({{"level", l.level},
+                     {"x", l.x},
+                     {"q", l.q},
+                     {"fit", line_json(l.fit)},
+                     {"swing", l.swing},
+                     {"normalised_swing", l.normalised_swing},
+                     {"slope_sd", l.slope_sd},
+                     {"slope_ci", {l.slope_ci_lo, l.slope_ci_hi}},
+                     {"range", l.range},
+                     {"noise", l.noise},
+                     {"nonlinear", l.nonlinear}});
   }
-  return {{"name", t.name}, {"rank", t.rank}, {"max_normalised_swing", t.max_normalised_swing},
+  return {{"name", t.name},
+          {"rank", t.rank},
+          {"max_normalised_swing", t.max_normalised_swing},
           {"lines", lines}};
 }
 
 nlohmann::json to_json(const RequirementSolve& s) {
-  return {{"lo", num(s.lo)}, {"hi", num(s.hi)}, {"centre", s.centre},
-          {"sampled_min", s.sampled_min}, {"sampled_max", s.sampled_max},
-          {"model", s.used_abs ? "abs" : "signed"}, {"abs", fit_json(s.abs_fit)},
+  return {{"lo", num(s.lo)},
+          {"hi", num(s.hi)},
+          {"centre", s.centre},
+          {"sampled_min", s.sampled_min},
+          {"sampled_max", s.sampled_max},
+          {"model", s.used_abs ? "abs" : "signed"},
+          {"abs", fit_json(s.abs_fit)},
           {"signed", fit_json(s.signed_fit)}};
 }
 

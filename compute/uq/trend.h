@@ -36,13 +36,13 @@ BinnedPercentiles binned_percentiles(const SampleRef& x, const SampleRef& y, int
                                      const std::vector<double>& levels);
 
 struct TrendOptions {
-  int bins = 10;                                   // K
+  int bins = 10;  // K
   std::vector<double> levels = {0.00135, 0.5, 0.99865};
-  int replicates = 200;                            // bootstrap R (0: no bootstrap)
+  int replicates = 200;  // bootstrap R (0: no bootstrap)
   uint64_t seed = 20261215;
   uint64_t stream = 0;
-  double ci_level = 0.95;                          // central bootstrap percentile interval
-  double nonlinear_r2 = 0.5;                       // "nonlinear" needs R^2 below this ...
+  double ci_level = 0.95;     // central bootstrap percentile interval
+  double nonlinear_r2 = 0.5;  // "nonlinear" needs R^2 below this ...
   // ... and max - min of the bin percentiles above noise_factor x the bootstrap noise (the
   // mean over bins of the replicates' sd of q_b). With K = 10 pure-noise bins the range of K
   // iid normals has mean 3.08 sd and sd 0.80 sd, so 6 is 3.7 sd above what noise alone gives.
@@ -51,39 +51,40 @@ struct TrendOptions {
 
 // One input, one percentile level.
 struct TrendLine {
-  double level = 0;                // p [-]
-  std::vector<double> x;           // bin medians of the input [input unit]
-  std::vector<double> q;           // bin percentiles of the output [output unit]
+  double level = 0;       // p [-]
+  std::vector<double> x;  // bin medians of the input [input unit]
+  std::vector<double> q;  // bin percentiles of the output [output unit]
   LineFit fit;
-  double swing = 0;                // slope (x_K - x_1) [output unit]
-  double normalised_swing = 0;     // |swing| / (Q(0.99865) - Q(0.00135)) of the whole output
-                                   // (0 for a constant output) [-]
-  double slope_sd = 0;             // bootstrap sd of the slope (0 without bootstrap)
+  double swing = 0;             // slope (x_K - x_1) [output unit]
+  double normalised_swing = 0;  // |swing| / (Q(0.99865) - Q(0.00135)) of the whole output
+                                // (0 for a constant output) [-]
+  double slope_sd = 0;          // bootstrap sd of the slope (0 without bootstrap)
   double slope_ci_lo = 0, slope_ci_hi = 0;  // bootstrap percentile interval at ci_level
-  double range = 0;                // max - min of q [output unit]
-  double noise = 0;                // mean bootstrap sd of q_b [output unit]
-  bool nonlinear = false;          // R^2 < nonlinear_r2 and range > noise_factor noise
+  double range = 0;                         // max - min of q [output unit]
+  double noise = 0;                         // mean bootstrap sd of q_b [output unit]
+  bool nonlinear = false;                   // R^2 < nonlinear_r2 and range > noise_factor noise
 };
 
 struct InputTrend {
   std::string name;
-  std::vector<TrendLine> lines;    // one per level, in the order of TrendOptions::levels
-  double max_normalised_swing = 0; // over the levels: the ranking key
-  int rank = 0;                    // 1 = largest max_normalised_swing (ties: input order)
+  std::vector<TrendLine> lines;     // one per level, in the order of TrendOptions::levels
+  double max_normalised_swing = 0;  // over the levels: the ranking key
+  int rank = 0;                     // 1 = largest max_normalised_swing (ties: input order)
 };
 
 // The trends of output y (N) over each input column of x (N x k) with names[k]. The bootstrap
 // resamples whole rows (x and y together) R times and repeats the binning and the fits.
-std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x, const std::vector<std::string>& names,
-                                          const SampleRef& y, const TrendOptions& options = {});
+std::vector<InputTrend> percentile_trends(const Eigen::MatrixXd& x,
+                                          const std::vector<std::string>& names, const SampleRef& y,
+                                          const TrendOptions& options = {});
 
 // ---- Requirement solve ----------------------------------------------------------------------
 
 struct RequirementOptions {
-  int bins = 20;          // equiprobable bins of the fits; the percentile of a bin is reached near
-                          // its far edge, so d_max is conservative by up to half a bin width
+  int bins = 20;  // equiprobable bins of the fits; the percentile of a bin is reached near
+                  // its far edge, so d_max is conservative by up to half a bin width
   double p_low = 0.00135, p_high = 0.99865;  // the tails held inside the band
-  std::optional<double> centre;  // c: the input's nominal; default the sample median of x
+  std::optional<double> centre;      // c: the input's nominal; default the sample median of x
   bool allow_extrapolation = false;  // report bounds beyond the sampled range of x
 };
 
@@ -97,12 +98,12 @@ std::string requirement_status_name(RequirementStatus s);  // "not_met_at_nomina
 
 // One model of the tails: as lines of t = |x - c| (abs: V-shaped responses) or of x (signed).
 struct RequirementFit {
-  LineFit low, high;            // fitted p_low and p_high percentile lines
-  double score = 0;             // min R^2 over the tails the band constrains [-]
+  LineFit low, high;  // fitted p_low and p_high percentile lines
+  double score = 0;   // min R^2 over the tails the band constrains [-]
   RequirementStatus status = RequirementStatus::NotMetAtNominal;
-  double d_max = 0;             // largest allowed |x - c| [input unit] (0 when not met)
-  double x_lo = 0, x_hi = 0;    // allowed signed interval [input unit] (c, c when not met)
-  bool extrapolated = false;    // a reported bound lies beyond the sampled range
+  double d_max = 0;           // largest allowed |x - c| [input unit] (0 when not met)
+  double x_lo = 0, x_hi = 0;  // allowed signed interval [input unit] (c, c when not met)
+  bool extrapolated = false;  // a reported bound lies beyond the sampled range
   // Whether a fitted tail line leaves the band inside the sampled range below c (signed fit
   // only) and above it: a side without a crossing is bounded by the sample, not the
   // requirement, and its x_lo / x_hi is the sampled edge.
@@ -110,11 +111,11 @@ struct RequirementFit {
 };
 
 struct RequirementSolve {
-  double lo = 0, hi = 0;                 // the band [output unit]; -inf / +inf when open
-  double centre = 0;                     // c [input unit]
+  double lo = 0, hi = 0;                    // the band [output unit]; -inf / +inf when open
+  double centre = 0;                        // c [input unit]
   double sampled_min = 0, sampled_max = 0;  // of x [input unit]
   RequirementFit abs_fit, signed_fit;
-  bool used_abs = true;                  // abs_fit.score >= signed_fit.score
+  bool used_abs = true;  // abs_fit.score >= signed_fit.score
   const RequirementFit& chosen() const { return used_abs ? abs_fit : signed_fit; }
 };
 

@@ -38,8 +38,7 @@ Framebuffer::Framebuffer(int width, int height, int samples)
   glGenRenderbuffers(1, &resolve_color_);
   glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                            resolve_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
   check_complete("resolve");
 }
 

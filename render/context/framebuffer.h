@@ -15,7 +15,7 @@ class Framebuffer {
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
 
-  void bind();  // binds the multisampled target and sets the viewport
+  void bind();          // binds the multisampled target and sets the viewport
   RgbImage read_rgb();  // resolves, reads back and flips to top-down rows
 
   int width() const { return width_; }

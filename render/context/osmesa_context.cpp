@@ -2,7 +2,6 @@
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
-
 #include <unistd.h>
 
 #include <cstdlib>

@@ -7,8 +7,8 @@ namespace apsis::render {
 using Mat4 = Eigen::Matrix4d;
 
 struct Camera {
-  Eigen::Vector3d eye = Eigen::Vector3d(0, 0, 1);     // position [scene units]
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();   // look-at point
+  Eigen::Vector3d eye = Eigen::Vector3d(0, 0, 1);    // position [scene units]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // look-at point
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   double fov_y_rad = 0.56;  // vertical field of view [rad]
   double aspect = 4.0 / 3.0;

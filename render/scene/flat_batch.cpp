@@ -50,7 +50,8 @@ void FlatBatch::polyline(const std::vector<Eigen::Vector3d>& pts, double width_p
   auto offset = [&](size_t i) {
     const Eigen::Vector2d d = s[std::min(i + 1, n - 1)] - s[i == 0 ? 0 : i - 1];
     const double len = d.norm();
-    Eigen::Vector2d nrm = len > 0 ? Eigen::Vector2d(-d.y() / len, d.x() / len) : Eigen::Vector2d(0, 1);
+    Eigen::Vector2d nrm =
+        len > 0 ? Eigen::Vector2d(-d.y() / len, d.x() / len) : Eigen::Vector2d(0, 1);
     // Pixel offset to clip offset: x_ndc = x_px / (W/2), clip = ndc * w.
     return Eigen::Vector4d(nrm.x() * half / (0.5 * width_) * c[i].w(),
                            nrm.y() * half / (0.5 * height_) * c[i].w(), 0, 0);
@@ -110,8 +111,10 @@ void FlatBatch::draw(const ShaderProgram& program, bool depth_test) {
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                         reinterpret_cast<void*>(4 * sizeof(float)));
   program.use();
-  if (depth_test) glEnable(GL_DEPTH_TEST);
-  else glDisable(GL_DEPTH_TEST);
+  if (depth_test)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -76,7 +76,7 @@ void add_track(FlatBatch& batch, const AscentTrack& t, double scale, double widt
       pts.push_back(t.r[j] * scale);
       if (!t.phase.empty() && t.phase[j] != phase) break;
     }
-    const float* c = t.failed ? kFailedColor
+    const float* c = t.failed     ? kFailedColor
                      : phase == 0 ? kBurn1Color
                      : phase == 1 ? kCoastColor
                                   : kBurn2Color;
@@ -97,8 +97,8 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
 
   // Scene units are Mars radii.
   const double scale = 1.0 / in.planet_radius;
-  const Vector3d site = in.launch_site.norm() > 0 ? Vector3d(in.launch_site * scale)
-                                                  : Vector3d(1, 0, 0);
+  const Vector3d site =
+      in.launch_site.norm() > 0 ? Vector3d(in.launch_site * scale) : Vector3d(1, 0, 0);
 
   // Frame the nominal ascent (or the whole fan when there is no nominal) and the launch site;
   // for burn 1 only the burn-1 points of every track.
@@ -159,7 +159,8 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
     const Eigen::Matrix4f mvp = cam.view_projection().cast<float>();
     // Light from behind the camera's left shoulder and above, so the arc's ground track is lit.
     const Vector3d right = dir.cross(cam.up).normalized();
-    const Eigen::Vector3f sun = (0.75 * dir - 0.45 * right + 0.5 * cam.up).normalized().cast<float>();
+    const Eigen::Vector3f sun =
+        (0.75 * dir - 0.45 * right + 0.5 * cam.up).normalized().cast<float>();
     const Eigen::Vector3f eye = cam.eye.cast<float>();
     const Eigen::Vector3f pole = in.spin_axis.normalized().cast<float>();
     Vector3d meridian = site - site.dot(in.spin_axis.normalized()) * in.spin_axis.normalized();
@@ -194,7 +195,8 @@ ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOption
   }
   // The fan: many thin translucent lines so that density shows where most runs went.
   FlatBatch fan(cam, opt.width, opt.height);
-  for (const AscentTrack& t : in.tracks) add_track(fan, t, scale, 1.3 * line_px, t.failed ? 0.95f : 0.45f);
+  for (const AscentTrack& t : in.tracks)
+    add_track(fan, t, scale, 1.3 * line_px, t.failed ? 0.95f : 0.45f);
   fan.draw(*flat, true);
   if (!in.nominal.r.empty()) {
     FlatBatch nominal(cam, opt.width, opt.height);

@@ -20,12 +20,12 @@ struct AscentTrack {
 };
 
 struct MavAscentViewInput {
-  std::vector<AscentTrack> tracks;         // the fan (dispersed runs)
-  AscentTrack nominal;                     // drawn wider, on top
-  std::vector<Eigen::Vector3d> target_orbit;  // one revolution of the target orbit [m]
+  std::vector<AscentTrack> tracks;                        // the fan (dispersed runs)
+  AscentTrack nominal;                                    // drawn wider, on top
+  std::vector<Eigen::Vector3d> target_orbit;              // one revolution of the target orbit [m]
   Eigen::Vector3d launch_site = Eigen::Vector3d::Zero();  // [m]
   Eigen::Vector3d spin_axis = Eigen::Vector3d::UnitZ();   // Mars' pole in the same frame
-  double planet_radius = 3396190.0;                        // [m]
+  double planet_radius = 3396190.0;                       // [m]
   // What the camera frames: the whole ascent seen from the side of the flight plane (the
   // climb, the coast arc and the circularisation over the limb), or burn 1 alone, close up
   // from above and behind the pad, where the fan spreads most (the lander-fixed azimuth).

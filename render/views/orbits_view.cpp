@@ -1,8 +1,7 @@
 #include "render/views/orbits_view.h"
 
-#include <limits>
-
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "compute/core/constants.h"
@@ -114,7 +113,8 @@ ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt)
   Camera cam;
   cam.fov_y_rad = 32.0 * compute::kPi / 180.0;
   cam.aspect = static_cast<double>(opt.width) / opt.height;
-  const double half_fov = 0.5 * std::min(cam.fov_y_rad, 2 * std::atan(std::tan(0.5 * cam.fov_y_rad) * cam.aspect));
+  const double half_fov =
+      0.5 * std::min(cam.fov_y_rad, 2 * std::atan(std::tan(0.5 * cam.fov_y_rad) * cam.aspect));
   const double distance = radius / std::sin(half_fov) * 1.04;
   cam.target = center;
   cam.eye = center + distance * dir;

@@ -12,8 +12,8 @@
 namespace apsis::render {
 
 struct OrbitsViewInput {
-  compute::Epoch tca;                             // sets the Earth's rotation and the Sun
-  compute::CartesianState primary, secondary;     // inertial states at TCA [m, m/s]
+  compute::Epoch tca;                          // sets the Earth's rotation and the Sun
+  compute::CartesianState primary, secondary;  // inertial states at TCA [m, m/s]
 };
 
 OrbitsViewInput orbits_input(const compute::Conjunction& c);
@@ -30,7 +30,7 @@ struct ViewResult {
   // leader-follower pair, co-located GEO slots): the one drawn last hides the other, and the
   // picture must say so.
   bool orbits_coincide = false;
-  std::string fingerprint;            // GL renderer and version
+  std::string fingerprint;  // GL renderer and version
 };
 
 // Colours of the two objects in every picture apsis draws (Okabe-Ito sky blue and orange,

@@ -15,15 +15,15 @@
 #include "compute/core/read_file.h"
 #include "compute/pc/pc_method.h"
 #include "compute/time/epoch.h"
+#include "render/views/orbits_view.h"
 #include "report/brief/json_read.h"
+#include "report/brief/scaled_pc_figures.h"
 #include "report/pdf/pdf_document.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
 #include "report/plot/ticks.h"
 #include "report/template/mustache_fill.h"
 #include "report/template/report_pipeline.h"
-#include "report/brief/scaled_pc_figures.h"
-#include "render/views/orbits_view.h"
 
 #ifndef APSIS_VERSION
 #define APSIS_VERSION "0.0.0"
@@ -88,7 +88,8 @@ json object_fields(const json& o) {
 
 compute::CartesianState state_of(const json& o) {
   const std::vector<double> r = numbers(o.at("r_eci_m")), v = numbers(o.at("v_eci_mps"));
-  return {compute::Vector3d(r.at(0), r.at(1), r.at(2)), compute::Vector3d(v.at(0), v.at(1), v.at(2))};
+  return {compute::Vector3d(r.at(0), r.at(1), r.at(2)),
+          compute::Vector3d(v.at(0), v.at(1), v.at(2))};
 }
 
 // The orbits view with its labels: the objects' names in a legend and "TCA" by the marker.
@@ -150,7 +151,7 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   const auto overlaps_legend = [&](double x, double yy) {
     return x < legend_right && yy - lh / 2 - 2 < legend_bottom;
   };
-  if (overlaps_legend(lx, ly)) ly = ty + 10;            // below the marker instead
+  if (overlaps_legend(lx, ly)) ly = ty + 10;             // below the marker instead
   if (overlaps_legend(lx, ly)) ly = legend_bottom + lh;  // still under it: below the legend
   ly = std::clamp(ly, lh / 2 + 3, fig.height() - lh / 2 - 14);
   cairo_rectangle(cr, lx - 2.5, ly - lh / 2 - 1.5, lw + 5, lh + 3);
@@ -163,7 +164,8 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   note.valign = VAlign::bottom;
   fig.text(8, fig.height() - 5, "faint: behind the Earth", note);
   if (view.orbits_coincide) {
-    fig.text(8, fig.height() - 14, "the orbits coincide at this scale: the secondary's hides the primary's", note);
+    fig.text(8, fig.height() - 14,
+             "the orbits coincide at this scale: the secondary's hides the primary's", note);
   }
   // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
   // took 160 ms for these 800 x 800 pixels (level 6; the plots, mostly flat colour, take 20-60).
@@ -259,9 +261,12 @@ json brief_fields(const json& d) {
   const std::string pc_text =
       probability(a.at("pc").at(decision_method), a.at("log10_pc").at(decision_method), 3);
   std::string title;
-  if (verdict == "green") title = std::string("GREEN ") + compute::kEmDash + " no action";
-  else if (verdict == "yellow") title = std::string("YELLOW ") + compute::kEmDash + " watch";
-  else title = std::string("RED ") + compute::kEmDash + " plan a manoeuvre";
+  if (verdict == "green")
+    title = std::string("GREEN ") + compute::kEmDash + " no action";
+  else if (verdict == "yellow")
+    title = std::string("YELLOW ") + compute::kEmDash + " watch";
+  else
+    title = std::string("RED ") + compute::kEmDash + " plan a manoeuvre";
   // The reasons, each a sentence computed with the decision.
   std::string reason;
   json reasons = json::array();
@@ -341,8 +346,10 @@ json brief_fields(const json& d) {
       }
     }
     std::string label = name;
-    if (name == decision_method) label = "**" + name + "** (decision)";
-    else if (noted.count(name)) label += " \xE2\x80\xA0";  // a dagger: see its note in the JSON
+    if (name == decision_method)
+      label = "**" + name + "** (decision)";
+    else if (noted.count(name))
+      label += " \xE2\x80\xA0";  // a dagger: see its note in the JSON
     pcs.push_back({{"method", name},
                    {"label", label},
                    {"pc", probability(a.at("pc").at(name), a.at("log10_pc").at(name), 4)},
@@ -355,10 +362,12 @@ json brief_fields(const json& d) {
   for (const auto& [fname, f] : a.at("flags").items()) {
     if (!f.at("raised").get<bool>()) continue;
     flags.push_back({{"name", fname}, {"note", f.at("note")}});
-    flags_text += (flags_text.empty() ? "" : "; ") + fname + " (" + f.at("note").get<std::string>() + ")";
+    flags_text +=
+        (flags_text.empty() ? "" : "; ") + fname + " (" + f.at("note").get<std::string>() + ")";
   }
   const json& miss_rtn = a.at("miss_rtn_m");
-  const double miss = number_at(a, "miss_distance_m"), miss_plane = number_at(a, "miss_projected_m");
+  const double miss = number_at(a, "miss_distance_m"),
+               miss_plane = number_at(a, "miss_projected_m");
   const double tca_offset = number_at(a, "tca_offset_s");
   // The Pc is computed at the linearly refined TCA: when that moves the miss visibly, both are
   // on the page, and which one the Pc uses.
@@ -492,7 +501,8 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
                    " CDM created " + created.iso(0) + " UTC";
     b.pdf = markdown_to_pdf(markdown, b.figures, info, style, tpl.path);
   } catch (const json::exception& e) {
-    throw InputError(source, 0, "", std::string("not a decision JSON apsis can lay out: ") + e.what());
+    throw InputError(source, 0, "",
+                     std::string("not a decision JSON apsis can lay out: ") + e.what());
   }
   return b;
 }

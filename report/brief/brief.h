@@ -16,8 +16,8 @@ struct BriefOptions {
 };
 
 struct Brief {
-  std::string pdf;                    // the document
-  nlohmann::json fields;              // what the template was filled with
+  std::string pdf;        // the document
+  nlohmann::json fields;  // what the template was filled with
   std::map<std::string, FigureImage> figures;
   std::vector<std::string> warnings;  // the assessment's and the renderer's
 };

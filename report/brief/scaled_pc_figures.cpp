@@ -37,8 +37,9 @@ std::unique_ptr<Figure> kp_ks_map_figure(const nlohmann::json& m, double yellow,
   d.red = red;
   const nlohmann::json& box = m.at("box");
   if (!box.is_null()) {
-    d.box = std::array<double, 4>{box.at("kp").at(0).get<double>(), box.at("kp").at(1).get<double>(),
-                                  box.at("ks").at(0).get<double>(), box.at("ks").at(1).get<double>()};
+    d.box =
+        std::array<double, 4>{box.at("kp").at(0).get<double>(), box.at("kp").at(1).get<double>(),
+                              box.at("ks").at(0).get<double>(), box.at("ks").at(1).get<double>()};
     d.box_max = Eigen::Vector2d(box.at("at").at(0).get<double>(), box.at("at").at(1).get<double>());
   }
   const double k_star = number_at(m.at("combined"), "k_star");

@@ -2,8 +2,8 @@
 // (the Kp-Ks map, the Pc-versus-K curves, the KS plot, the event history), as the briefing's
 // second page and `apsis dilution|realism|history --png` draw them.
 #pragma once
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "compute/history/event_history.h"
 #include "compute/realism/scale_interval.h"

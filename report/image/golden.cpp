@@ -1,7 +1,5 @@
 #include "report/image/golden.h"
 
-#include "compute/core/read_file.h"
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +9,7 @@
 
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 
 namespace apsis::report {
 
@@ -76,11 +75,10 @@ GoldenResult compare_with_golden(const render::RgbImage& actual, const std::stri
     r.message = "golden rewritten: " + golden.string() + " (look at it before committing)";
     return r;
   }
-  const std::string fp_note =
-      fingerprint.empty() ? "" : "\n  renderer now: " + fingerprint + [&] {
-        const fs::path f = fs::path(golden_root) / "FINGERPRINT";
-        return fs::exists(f) ? "\n  goldens made with: " + read_all(f) : std::string();
-      }();
+  const std::string fp_note = fingerprint.empty() ? "" : "\n  renderer now: " + fingerprint + [&] {
+    const fs::path f = fs::path(golden_root) / "FINGERPRINT";
+    return fs::exists(f) ? "\n  goldens made with: " + read_all(f) : std::string();
+  }();
   fs::create_directories(art);
   const fs::path actual_png = art / (name + ".actual.png");
   if (!fs::exists(golden)) {

@@ -44,7 +44,9 @@ int decimals_for(double sd) {
 
 std::string idx(double x) { return fixed(x, 3); }
 
-std::string unit_suffix(const std::string& unit) { return unit.empty() ? "[\xE2\x88\x92]" : "[" + unit + "]"; }
+std::string unit_suffix(const std::string& unit) {
+  return unit.empty() ? "[\xE2\x88\x92]" : "[" + unit + "]";
+}
 
 // The description without its parenthesis: "periapsis altitude" for tables and titles.
 std::string short_name(const UqVariable& v) {
@@ -63,7 +65,8 @@ FigureImage image_of(Figure& f) { return figure_image(f); }
 // The 3-D fan: the first `count` runs of the sample (a Latin hypercube's rows are in random
 // order, so the first rows are a fair draw) re-run with their trajectories recorded, drawn
 // twice: the whole ascent from the side of the flight plane, and burn 1 close up.
-std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const MavReportOptions& opt, int& drawn,
+std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in,
+                                                const MavReportOptions& opt, int& drawn,
                                                 int& failed, std::vector<std::string>& warnings) {
   using namespace compute;
   render::MavAscentViewInput view;
@@ -88,7 +91,8 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const 
     const CartesianState s{last.r, last.v};
     const double period = orbital_period(s, kMuMars);
     if (std::isfinite(period)) {
-      for (int k = 0; k <= 360; ++k) view.target_orbit.push_back(propagate_two_body(s, period * k / 360.0, kMuMars).r);
+      for (int k = 0; k <= 360; ++k)
+        view.target_orbit.push_back(propagate_two_body(s, period * k / 360.0, kMuMars).r);
     }
   }
   drawn = 0;
@@ -102,7 +106,8 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const 
     view.tracks.push_back(std::move(track));
     ++drawn;
   }
-  const auto draw = [&](render::MavAscentViewInput::Framing framing, bool legend, const char* note) {
+  const auto draw = [&](render::MavAscentViewInput::Framing framing, bool legend,
+                        const char* note) {
     view.framing = framing;
     render::ViewOptions vo;
     vo.width = opt.render_width;
@@ -121,8 +126,10 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const 
       const struct {
         const float* c;
         const char* name;
-      } items[] = {{render::kBurn1Color, "burn 1"}, {render::kCoastColor, "coast"},
-                   {render::kBurn2Color, "burn 2"}, {render::kFailedColor, "failed run"}};
+      } items[] = {{render::kBurn1Color, "burn 1"},
+                   {render::kCoastColor, "coast"},
+                   {render::kBurn2Color, "burn 2"},
+                   {render::kFailedColor, "failed run"}};
       cairo_rectangle(cr, 4, 4, 62, 4 * 9 + 6);
       cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
       cairo_fill(cr);
@@ -139,8 +146,10 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const 
     }
     TextStyle site = ts;
     site.bold = true;
-    const double sx = rendered.tca_x * width_pt / vo.width, sy = rendered.tca_y * width_pt / vo.width;
-    if (sx > 0 && sx < width_pt && sy > 0 && sy < fig.height()) fig.text(sx + 7, sy + 8, "launch", site);
+    const double sx = rendered.tca_x * width_pt / vo.width,
+                 sy = rendered.tca_y * width_pt / vo.width;
+    if (sx > 0 && sx < width_pt && sy > 0 && sy < fig.height())
+      fig.text(sx + 7, sy + 8, "launch", site);
     TextStyle ns = ts;
     ns.size_pt = 5.8;
     ns.color = {0.72, 0.75, 0.82, 1};
@@ -149,8 +158,10 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in, const 
     fig.text(width_pt - 5, fig.height() - 4, note, ns);
     return image_of(fig);
   };
-  FigureImage whole = draw(render::MavAscentViewInput::Framing::whole_ascent, true, "graticule 15\xC2\xB0");
-  FigureImage close = draw(render::MavAscentViewInput::Framing::burn1, false, "burn 1 close up; graticule 1\xC2\xB0 (59 km)");
+  FigureImage whole =
+      draw(render::MavAscentViewInput::Framing::whole_ascent, true, "graticule 15\xC2\xB0");
+  FigureImage close = draw(render::MavAscentViewInput::Framing::burn1, false,
+                           "burn 1 close up; graticule 1\xC2\xB0 (59 km)");
   return {whole, close};
 }
 
@@ -166,9 +177,12 @@ std::string predicate_rule(const compute::UqPredicate& p) {
     const UqVariable& v = outs[c.output];
     const std::string unit = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "" : " " + v.unit;
     if (!s.empty()) s += " and ";
-    if (std::isfinite(c.min) && std::isfinite(c.max)) s += fixed(c.min, 1) + " \xE2\x89\xA4 " + v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
-    else if (std::isfinite(c.min)) s += v.name + " \xE2\x89\xA5 " + fixed(c.min, 1) + unit;
-    else s += v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
+    if (std::isfinite(c.min) && std::isfinite(c.max))
+      s += fixed(c.min, 1) + " \xE2\x89\xA4 " + v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
+    else if (std::isfinite(c.min))
+      s += v.name + " \xE2\x89\xA5 " + fixed(c.min, 1) + unit;
+    else
+      s += v.name + " \xE2\x89\xA4 " + fixed(c.max, 1) + unit;
   }
   if (p.require_nominal) s += (s.empty() ? "" : ", ") + std::string("status nominal");
   return s;
@@ -191,7 +205,9 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
   fj["figures"] = nlohmann::json::array();
   if (!a.predicates.empty()) {
     const PredicateAnalysis& pa = a.predicates[0];
-    pred = {{"name", pa.predicate.name}, {"description", pa.predicate.description}, {"rule", predicate_rule(pa.predicate)}};
+    pred = {{"name", pa.predicate.name},
+            {"description", pa.predicate.description},
+            {"rule", predicate_rule(pa.predicate)}};
     const FilteringResult& r = pa.filtering;
     fj["n"] = std::to_string(r.n_behavioural);
     fj["m"] = std::to_string(r.n_other);
@@ -201,11 +217,15 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
     if (r.computable) {
       std::vector<int> order(r.inputs.size());
       std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return r.inputs[x].rank < r.inputs[y].rank; });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return r.inputs[x].rank < r.inputs[y].rank; });
       for (size_t k = 0; k < order.size() && k < 10; ++k) {
         const FilteringInput& fi = r.inputs[order[k]];
-        fj["rows"].push_back({{"rank", std::to_string(fi.rank)}, {"name", fi.name}, {"d", fixed(fi.d, 3)},
-                              {"p", p_text(fi.p)}, {"p_holm", p_text(fi.p_holm)},
+        fj["rows"].push_back({{"rank", std::to_string(fi.rank)},
+                              {"name", fi.name},
+                              {"d", fixed(fi.d, 3)},
+                              {"p", p_text(fi.p)},
+                              {"p_holm", p_text(fi.p_holm)},
                               {"significant", fi.significant ? "yes" : "no"}});
       }
       // The classic MCF picture for the two leading inputs.
@@ -220,17 +240,24 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
         d.title = "<b>" + ins[j].name + "</b>: behavioural vs not";
         d.xlabel = label(ins[j]);
         for (Eigen::Index row = 0; row < in.sample.x.rows(); ++row) {
-          (beh[static_cast<size_t>(row)] ? d.behavioural : d.non_behavioural).push_back(in.sample.x(row, j));
+          (beh[static_cast<size_t>(row)] ? d.behavioural : d.non_behavioural)
+              .push_back(in.sample.x(row, j));
         }
         d.d = r.inputs[j].d;
         d.p = r.inputs[j].p;
         auto fig = filtering_cdf_plot(d, 250, 4.0);
         const std::string name = "mcf_" + ins[j].name;
         rep.figures[name] = image_of(*fig);
-        fj["figures"].push_back({{"name", name}, {"caption", "CDFs of " + ins[j].name + " in the two classes"}});
+        fj["figures"].push_back(
+            {{"name", name}, {"caption", "CDFs of " + ins[j].name + " in the two classes"}});
       }
     } else {
-      fj["rows"].push_back({{"rank", ""}, {"name", r.reason}, {"d", ""}, {"p", ""}, {"p_holm", ""}, {"significant", ""}});
+      fj["rows"].push_back({{"rank", ""},
+                            {"name", r.reason},
+                            {"d", ""},
+                            {"p", ""},
+                            {"p_holm", ""},
+                            {"significant", ""}});
     }
   }
   f["predicate"] = pred;
@@ -240,14 +267,17 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
   if (a.tree) {
     const CartTree& t = *a.tree;
     TreeDiagramData td;
-    td.title = "<b>Classification tree</b> of the " + std::string(a.predicates[0].predicate.name) + " predicate";
+    td.title = "<b>Classification tree</b> of the " + std::string(a.predicates[0].predicate.name) +
+               " predicate";
     td.class_name = "behavioural";
     td.max_depth = in.study.analysis.tree_depth;
     for (const CartNode& n : t.nodes) {
       TreeDiagramNode d;
-      if (n.input >= 0) d.split = ins[n.input].name + " \xE2\x89\xA4 " + threshold_text(n.threshold, ins[n.input]);
+      if (n.input >= 0)
+        d.split = ins[n.input].name + " \xE2\x89\xA4 " + threshold_text(n.threshold, ins[n.input]);
       d.n = n.n;
-      d.behavioural_fraction = n.n > 0 && n.class_count.size() > 1 ? static_cast<double>(n.class_count[1]) / n.n : 0;
+      d.behavioural_fraction =
+          n.n > 0 && n.class_count.size() > 1 ? static_cast<double>(n.class_count[1]) / n.n : 0;
       d.left = n.left;
       d.right = n.right;
       td.nodes.push_back(d);
@@ -257,13 +287,17 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
     std::vector<std::string> names;
     for (const UqVariable& v : ins) names.push_back(v.name);
     nlohmann::json tj;
-    tj["caption"] = "CART tree (entropy criterion, classes weighted to balance, depth \xE2\x89\xA4 " + std::to_string(td.max_depth) +
-                    ", leaves \xE2\x89\xA5 " + format_number(100 * in.study.analysis.tree_min_leaf_fraction, 2, false) +
-                    " % of the runs); yes: the condition holds; boxes give the runs and their behavioural share";
+    tj["caption"] =
+        "CART tree (entropy criterion, classes weighted to balance, depth \xE2\x89\xA4 " +
+        std::to_string(td.max_depth) + ", leaves \xE2\x89\xA5 " +
+        format_number(100 * in.study.analysis.tree_min_leaf_fraction, 2, false) +
+        " % of the runs); yes: the condition holds; boxes give the runs and their behavioural "
+        "share";
     // The main leaves: those richest in non-behavioural runs first, each with its lift over the
     // base rate (the conditions from cart_rules, in the order of the leaves it lists).
     {
-      const std::vector<std::string> rules = cart_rules(t, names, {"non-behavioural", "behavioural"});
+      const std::vector<std::string> rules =
+          cart_rules(t, names, {"non-behavioural", "behavioural"});
       const std::vector<int> leaves = cart_leaves(t);
       const CartNode& root = t.nodes[0];
       const double base = root.n > 0 ? static_cast<double>(root.class_count[0]) / root.n : 0;
@@ -273,26 +307,34 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
         const CartNode& n = t.nodes[leaves[i]];
         return n.n > 0 ? static_cast<double>(n.class_count[0]) / n.n : 0.0;
       };
-      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return share(a) > share(b); });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](size_t a, size_t b) { return share(a) > share(b); });
       nlohmann::json lines = nlohmann::json::array();
       for (size_t k = 0; k < order.size() && k < 6 && k < rules.size(); ++k) {
         const size_t i = order[k];
         const CartNode& n = t.nodes[leaves[i]];
         std::string cond = rules[i].substr(0, rules[i].find(" -> "));
-        for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"<=", "\xE2\x89\xA4"}, {">", ">"}}) {
-          for (size_t at = cond.find(from); at != std::string::npos; at = cond.find(from, at + to.size())) cond.replace(at, from.size(), to);
+        for (const auto& [from, to] :
+             std::vector<std::pair<std::string, std::string>>{{"<=", "\xE2\x89\xA4"}, {">", ">"}}) {
+          for (size_t at = cond.find(from); at != std::string::npos;
+               at = cond.find(from, at + to.size()))
+            cond.replace(at, from.size(), to);
         }
         const double sh = share(i);
-        std::string line = cond + ": " + std::to_string(n.class_count[0]) + " of " + std::to_string(n.n) +
-                           " runs non-behavioural (" + fixed(100 * sh, 1) + " %";
-        if (base > 0) line += ", " + fixed(sh / base, 1) + "\xC3\x97 the " + fixed(100 * base, 1) + " % base rate";
+        std::string line = cond + ": " + std::to_string(n.class_count[0]) + " of " +
+                           std::to_string(n.n) + " runs non-behavioural (" + fixed(100 * sh, 1) +
+                           " %";
+        if (base > 0)
+          line +=
+              ", " + fixed(sh / base, 1) + "\xC3\x97 the " + fixed(100 * base, 1) + " % base rate";
         lines.push_back(line + ")");
       }
       tj["rules"] = lines;
     }
     std::vector<int> order(t.importance.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return t.importance[x] > t.importance[y]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return t.importance[x] > t.importance[y]; });
     std::string imp;
     for (size_t k = 0; k < order.size() && k < 5; ++k) {
       if (t.importance[order[k]] <= 0) break;
@@ -322,24 +364,34 @@ std::string requirement_sentence(const compute::RequirementAnalysis& r, bool wit
   const UqVariable& out = outs[r.requirement.output];
   const RequirementFit& f = r.solve.chosen();
   const std::string iu = unit_text(in), ou = unit_text(out);
-  const std::string band = "[" + fixed(r.requirement.min, 1) + ", " + fixed(r.requirement.max, 1) + "] " + ou;
-  const std::string tails = percent_label(r.requirement.p_lo) + " and " + percent_label(r.requirement.p_hi) + " tails of " + out.name;
+  const std::string band =
+      "[" + fixed(r.requirement.min, 1) + ", " + fixed(r.requirement.max, 1) + "] " + ou;
+  const std::string tails = percent_label(r.requirement.p_lo) + " and " +
+                            percent_label(r.requirement.p_hi) + " tails of " + out.name;
   const std::string head = with_name ? "**" + r.requirement.name + "**: " : "";
   switch (f.status) {
     case RequirementStatus::NotMetAtNominal:
-      return head + "Not met even with " + in.name + " at its median: the other inputs alone push the " +
-             tails + " out of " + band + ".";
+      return head + "Not met even with " + in.name +
+             " at its median: the other inputs alone push the " + tails + " out of " + band + ".";
     case RequirementStatus::Bounded:
       // A side of the signed fit without a crossing ends at the sampled edge: that edge is
       // where the runs stop, not a bound, so it is named as such.
       if (!r.solve.used_abs && f.crossed_lo != f.crossed_hi) {
-        const std::string edge = f.crossed_hi ? "minimum " + with_unit(f.x_lo, iu) : "maximum " + with_unit(f.x_hi, iu);
-        return head + in.name + (f.crossed_hi ? " must stay at or below " + with_unit(f.x_hi, iu) : " must stay at or above " + with_unit(f.x_lo, iu)) +
-               " (signed fit, " + with_unit(f.d_max, iu) + " from its median) for the " + tails + " to stay in " + band +
-               "; on the other side the fitted tails never leave the band: no crossing out to the sampled " + edge + ".";
+        const std::string edge =
+            f.crossed_hi ? "minimum " + with_unit(f.x_lo, iu) : "maximum " + with_unit(f.x_hi, iu);
+        return head + in.name +
+               (f.crossed_hi ? " must stay at or below " + with_unit(f.x_hi, iu)
+                             : " must stay at or above " + with_unit(f.x_lo, iu)) +
+               " (signed fit, " + with_unit(f.d_max, iu) + " from its median) for the " + tails +
+               " to stay in " + band +
+               "; on the other side the fitted tails never leave the band: no crossing out to the "
+               "sampled " +
+               edge + ".";
       }
       return head + in.name + " must be known to within \xC2\xB1" + with_unit(f.d_max, iu) +
-             (r.solve.used_abs ? "" : " (signed fit: " + with_unit(f.x_lo, iu) + " to " + with_unit(f.x_hi, iu) + ")") +
+             (r.solve.used_abs ? ""
+                               : " (signed fit: " + with_unit(f.x_lo, iu) + " to " +
+                                     with_unit(f.x_hi, iu) + ")") +
              " for the " + tails + " to stay in " + band + ".";
     default:
       return head + "Met over the whole sampled range of " + in.name + " (\xC2\xB1" +
@@ -372,18 +424,23 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       const int per_bin = in.analysis.runs / bins;
       const double beyond = tail_runs_expected(per_bin, r.requirement.p_lo);
       j["bin_note"] = beyond < kTailRunsResolved
-                          ? " Each of the solve's " + std::to_string(bins) + " bins holds about " + std::to_string(per_bin) + " runs, so " +
-                                format_number(beyond, 2, false) + " are expected beyond its " + percent_label(r.requirement.p_lo) +
-                                " level: the tail lines are fitted through the bins' most extreme runs, not through resolved percentiles."
+                          ? " Each of the solve's " + std::to_string(bins) + " bins holds about " +
+                                std::to_string(per_bin) + " runs, so " +
+                                format_number(beyond, 2, false) + " are expected beyond its " +
+                                percent_label(r.requirement.p_lo) +
+                                " level: the tail lines are fitted through the bins' most extreme "
+                                "runs, not through resolved percentiles."
                           : "";
     }
-    // The figure: the tails over bins of |x - c| (or x for a signed fit), the fitted lines, the band.
+    // The figure: the tails over bins of |x - c| (or x for a signed fit), the fitted lines, the
+    // band.
     TrendPlotData d;
     d.title = "<b>" + ov.name + "</b> against |" + iv.name + " \xE2\x88\x92 median|";
     d.xlabel = "|" + iv.name + " \xE2\x88\x92 median| " + unit_suffix(unit_text(iv));
     d.ylabel = label(ov);
     const char* names[3] = {"", "50 %", ""};
-    const std::string lo_name = percent_label(r.requirement.p_lo), hi_name = percent_label(r.requirement.p_hi);
+    const std::string lo_name = percent_label(r.requirement.p_lo),
+                      hi_name = percent_label(r.requirement.p_hi);
     names[0] = lo_name.c_str();
     names[2] = hi_name.c_str();
     {
@@ -392,7 +449,9 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
         line.label = names[l];
         line.x = r.abs_bins.x;
         line.q = r.abs_bins.q[l];
-        const LineFit lf = l == 0 ? r.solve.abs_fit.low : l == 2 ? r.solve.abs_fit.high : fit_line(r.abs_bins.x, r.abs_bins.q[1]);
+        const LineFit lf = l == 0   ? r.solve.abs_fit.low
+                           : l == 2 ? r.solve.abs_fit.high
+                                    : fit_line(r.abs_bins.x, r.abs_bins.q[1]);
         line.slope = lf.slope;
         line.intercept = lf.intercept;
         d.lines.push_back(line);
@@ -418,19 +477,26 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     // "no crossing" (the shaded range then ends at the sampled edge, which bounds nothing).
     if (abs_fit.status != RequirementStatus::NotMetAtNominal) {
       d.solved = std::make_pair(0.0, abs_fit.d_max);
-      d.solved_label = abs_fit.crossed_hi ? "allowed by this fit: |" + iv.name + " \xE2\x88\x92 median| \xE2\x89\xA4 " + with_unit(abs_fit.d_max, unit_text(iv))
-                                          : "no crossing up to the sampled edge, " + with_unit(abs_fit.d_max, unit_text(iv));
+      d.solved_label =
+          abs_fit.crossed_hi
+              ? "allowed by this fit: |" + iv.name + " \xE2\x88\x92 median| \xE2\x89\xA4 " +
+                    with_unit(abs_fit.d_max, unit_text(iv))
+              : "no crossing up to the sampled edge, " + with_unit(abs_fit.d_max, unit_text(iv));
     }
     const RequirementFit& signed_fit = r.solve.signed_fit;
     if (signed_fit.status != RequirementStatus::NotMetAtNominal) {
       sd.solved = std::make_pair(signed_fit.x_lo, signed_fit.x_hi);
       const std::string iu = unit_text(iv);
       if (signed_fit.crossed_lo && signed_fit.crossed_hi) {
-        sd.solved_label = "allowed by this fit: " + with_unit(signed_fit.x_lo, iu) + " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " + with_unit(signed_fit.x_hi, iu);
+        sd.solved_label = "allowed by this fit: " + with_unit(signed_fit.x_lo, iu) +
+                          " \xE2\x89\xA4 " + iv.name + " \xE2\x89\xA4 " +
+                          with_unit(signed_fit.x_hi, iu);
       } else if (signed_fit.crossed_hi) {
-        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA4 " + with_unit(signed_fit.x_hi, iu) + "; no crossing below";
+        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA4 " +
+                          with_unit(signed_fit.x_hi, iu) + "; no crossing below";
       } else if (signed_fit.crossed_lo) {
-        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA5 " + with_unit(signed_fit.x_lo, iu) + "; no crossing above";
+        sd.solved_label = "allowed by this fit: " + iv.name + " \xE2\x89\xA5 " +
+                          with_unit(signed_fit.x_lo, iu) + "; no crossing above";
       } else {
         sd.solved_label = "no crossing inside the sampled range";
       }
@@ -451,9 +517,11 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     auto sfig = trend_plot(sd, 250, 4.0);
     rep.figures[fname + "_signed"] = image_of(*sfig);
     j["figure_signed"] = fname + "_signed";
-    j["caption_signed"] = "The same in " + std::to_string(r.trend.lines[0].x.size()) + " bins of " + iv.name +
+    j["caption_signed"] = "The same in " + std::to_string(r.trend.lines[0].x.size()) + " bins of " +
+                          iv.name +
                           std::string(r.solve.used_abs ? "" : " (the fit the solve kept)");
-    j["caption"] = "Tails and median in " + std::to_string(r.abs_bins.x.size()) + " bins of |" + iv.name + " \xE2\x88\x92 median|" +
+    j["caption"] = "Tails and median in " + std::to_string(r.abs_bins.x.size()) + " bins of |" +
+                   iv.name + " \xE2\x88\x92 median|" +
                    std::string(r.solve.used_abs ? " (the fit the solve kept)" : "");
     nlohmann::json ranking = nlohmann::json::array();
     const double range = std::max(1e-300, 0.0);
@@ -464,7 +532,8 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       const std::string per = " " + ov.unit + "/" + (jn >= 0 ? unit_text(ins[jn]) : "");
       bool nonlinear = false;
       for (const auto& l : t.lines) nonlinear = nonlinear || l.nonlinear;
-      ranking.push_back({{"rank", std::to_string(t.rank)}, {"input", t.name},
+      ranking.push_back({{"rank", std::to_string(t.rank)},
+                         {"input", t.name},
                          {"s_lo", format_number(t.lines[0].fit.slope, 3, true)},
                          {"s_mid", format_number(t.lines[1].fit.slope, 3, true)},
                          {"s_hi", format_number(t.lines[2].fit.slope, 3, true)},
@@ -480,7 +549,9 @@ void fill_requirement_fields(const MavReportInput& in, nlohmann::json& f, MavRep
 
 // An index and its 95 % interval at the decimals the interval justifies (compute::
 // sobol_decimals): N = 64 gives intervals of +-0.2, and three decimals would claim 0.001.
-std::string index_at(double x, double lo, double hi) { return fixed(x, compute::sobol_decimals(lo, hi)); }
+std::string index_at(double x, double lo, double hi) {
+  return fixed(x, compute::sobol_decimals(lo, hi));
+}
 std::string interval(double lo, double hi) {
   const int d = compute::sobol_decimals(lo, hi);
   return "[" + fixed(lo, d) + ", " + fixed(hi, d) + "]";
@@ -494,10 +565,16 @@ std::string warning_mark(const std::string& kind) {
   return "interval outside [0, 1]";
 }
 std::string warning_sentence(const std::string& kind) {
-  if (kind == "wide_interval") return "*wide*: the 95 % interval is wider than 0.2, so the index is known no better than \xC2\xB1 0.1 and only the digits shown are justified";
-  if (kind == "above_total_beyond_noise") return "*S > S_T*: the first-order estimate exceeds the total by more than 2 bootstrap sd, which no model allows: the design is too small for this input";
-  if (kind == "negative_beyond_noise") return "*S < 0*: the first-order estimate is below 0 by more than 2 bootstrap sd";
-  return "*interval outside [0, 1]*: the interval reaches below 0 or past 1, where no index lies (the estimators are not clipped): sampling noise of this size";
+  if (kind == "wide_interval")
+    return "*wide*: the 95 % interval is wider than 0.2, so the index is known no better than "
+           "\xC2\xB1 0.1 and only the digits shown are justified";
+  if (kind == "above_total_beyond_noise")
+    return "*S > S_T*: the first-order estimate exceeds the total by more than 2 bootstrap sd, "
+           "which no model allows: the design is too small for this input";
+  if (kind == "negative_beyond_noise")
+    return "*S < 0*: the first-order estimate is below 0 by more than 2 bootstrap sd";
+  return "*interval outside [0, 1]*: the interval reaches below 0 or past 1, where no index lies "
+         "(the estimators are not clipped): sampling noise of this size";
 }
 
 std::vector<int> order_by(const Eigen::VectorXd& v) {
@@ -520,10 +597,14 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
     // The indices are over the base rows whose k + 2 runs all flew (sobol_study_indices): say
     // how many were left out, or the table reads as N rows' worth of estimates.
     const std::vector<int> excluded = sobol_failed_base_rows(*in.sobol);
-    s["excluded"] = excluded.empty() ? "" : " " + std::to_string(excluded.size()) + " of the " + std::to_string(in.sobol->n) +
-                                               " base rows had a failed run and are left out of every block (N used = " +
-                                               std::to_string(in.sobol->n - static_cast<int>(excluded.size())) + ").";
-    nlohmann::json rows = nlohmann::json::array(), sums = nlohmann::json::array(), figs = nlohmann::json::array();
+    s["excluded"] =
+        excluded.empty()
+            ? ""
+            : " " + std::to_string(excluded.size()) + " of the " + std::to_string(in.sobol->n) +
+                  " base rows had a failed run and are left out of every block (N used = " +
+                  std::to_string(in.sobol->n - static_cast<int>(excluded.size())) + ").";
+    nlohmann::json rows = nlohmann::json::array(), sums = nlohmann::json::array(),
+                   figs = nlohmann::json::array();
     nlohmann::json row_figs = nlohmann::json::array();
     std::vector<std::string> kinds_seen;  // the warnings of the quoted rows, in first-seen order
     nlohmann::json warnings_json = nlohmann::json::array();
@@ -533,21 +614,31 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       const std::string oname = short_name(outs[o]);
       const std::vector<SobolWarning> warns = sobol_warnings(si);
       for (const SobolWarning& w : warns) {
-        warnings_json.push_back({{"output", outs[o].name}, {"input", ins[w.input].name}, {"index", w.index}, {"kind", w.kind}});
+        warnings_json.push_back({{"output", outs[o].name},
+                                 {"input", ins[w.input].name},
+                                 {"index", w.index},
+                                 {"kind", w.kind}});
       }
       for (int r = 0; r < 4 && r < static_cast<int>(order.size()); ++r) {
         const int j = order[r];
         std::string note;
         for (const SobolWarning& w : warns) {
           if (w.input != j) continue;
-          const std::string m = (w.kind == "above_total_beyond_noise" || w.kind == "negative_beyond_noise") ? warning_mark(w.kind)
-                                                                                                           : (w.index == "ST" ? "S_T" : w.index) + " " + warning_mark(w.kind);
+          const std::string m =
+              (w.kind == "above_total_beyond_noise" || w.kind == "negative_beyond_noise")
+                  ? warning_mark(w.kind)
+                  : (w.index == "ST" ? "S_T" : w.index) + " " + warning_mark(w.kind);
           if (note.find(m) == std::string::npos) note += (note.empty() ? "" : "; ") + m;
-          if (std::find(kinds_seen.begin(), kinds_seen.end(), w.kind) == kinds_seen.end()) kinds_seen.push_back(w.kind);
+          if (std::find(kinds_seen.begin(), kinds_seen.end(), w.kind) == kinds_seen.end())
+            kinds_seen.push_back(w.kind);
         }
-        rows.push_back({{"output", r == 0 ? oname : ""}, {"input", ins[j].name}, {"s", index_at(si.S[j], si.S_lo[j], si.S_hi[j])},
-                        {"s_ci", interval(si.S_lo[j], si.S_hi[j])}, {"st", index_at(si.ST[j], si.ST_lo[j], si.ST_hi[j])},
-                        {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])}, {"note", note}});
+        rows.push_back({{"output", r == 0 ? oname : ""},
+                        {"input", ins[j].name},
+                        {"s", index_at(si.S[j], si.S_lo[j], si.S_hi[j])},
+                        {"s_ci", interval(si.S_lo[j], si.S_hi[j])},
+                        {"st", index_at(si.ST[j], si.ST_lo[j], si.ST_hi[j])},
+                        {"st_ci", interval(si.ST_lo[j], si.ST_hi[j])},
+                        {"note", note}});
       }
       // The sums with their intervals; "interactions" only when the 95 % interval of
       // sum S_T - sum S (the same resamples) lies above 0.2, "close to additive" only when
@@ -555,16 +646,21 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       double gap_lo = si.sum_ST - si.sum_S, gap_hi = gap_lo;
       if (si.ST_boot.rows() > 0) {
         std::vector<double> g(static_cast<size_t>(si.ST_boot.rows()));
-        for (Eigen::Index b = 0; b < si.ST_boot.rows(); ++b) g[static_cast<size_t>(b)] = si.ST_boot.row(b).sum() - si.S_boot.row(b).sum();
+        for (Eigen::Index b = 0; b < si.ST_boot.rows(); ++b)
+          g[static_cast<size_t>(b)] = si.ST_boot.row(b).sum() - si.S_boot.row(b).sum();
         std::sort(g.begin(), g.end());
         gap_lo = quantile_type7_sorted(g, 0.025);
         gap_hi = quantile_type7_sorted(g, 0.975);
       }
       (void)gap_hi;
-      sums.push_back("**" + oname + "**: \xCE\xA3S = " + index_at(si.sum_S, si.sum_S_lo, si.sum_S_hi) + " " +
-                     interval(si.sum_S_lo, si.sum_S_hi) + ", \xCE\xA3S_T = " + index_at(si.sum_ST, si.sum_ST_lo, si.sum_ST_hi) +
-                     " " + interval(si.sum_ST_lo, si.sum_ST_hi) +
-                     (gap_lo > 0.2 ? " (interactions)" : si.sum_S_lo > 0.85 ? " (close to additive)" : ""));
+      sums.push_back("**" + oname +
+                     "**: \xCE\xA3S = " + index_at(si.sum_S, si.sum_S_lo, si.sum_S_hi) + " " +
+                     interval(si.sum_S_lo, si.sum_S_hi) +
+                     ", \xCE\xA3S_T = " + index_at(si.sum_ST, si.sum_ST_lo, si.sum_ST_hi) + " " +
+                     interval(si.sum_ST_lo, si.sum_ST_hi) +
+                     (gap_lo > 0.2         ? " (interactions)"
+                      : si.sum_S_lo > 0.85 ? " (close to additive)"
+                                           : ""));
       SobolBarsData bd;
       bd.title = "<b>" + oname + "</b>";
       for (const UqVariable& v : ins) bd.names.push_back(v.name);
@@ -601,7 +697,8 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
       sd.axis_max = std::numeric_limits<double>::infinity();  // a sum of S_T may reach k
       auto fig = sobol_bars_plot(sd, 250, 4.0);
       rep.figures["sobol_sums"] = image_of(*fig);
-      row_figs.push_back({{"name", "sobol_sums"}, {"caption", "\xCE\xA3S and \xCE\xA3S_T: near 1 both when additive"}});
+      row_figs.push_back({{"name", "sobol_sums"},
+                          {"caption", "\xCE\xA3S and \xCE\xA3S_T: near 1 both when additive"}});
       if (row_figs.size() == 2) {
         figs.push_back({{"figures", row_figs}});
         row_figs = nlohmann::json::array();
@@ -656,7 +753,8 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
         SobolBarsData bd;
         bd.title = "<b>" + short_name(outs[o]) + "</b> (PCE)";
         for (const UqVariable& v : ins) bd.names.push_back(v.name);
-        const Eigen::VectorXd ps = p.S.col(static_cast<Eigen::Index>(c)), pt = p.ST.col(static_cast<Eigen::Index>(c));
+        const Eigen::VectorXd ps = p.S.col(static_cast<Eigen::Index>(c)),
+                              pt = p.ST.col(static_cast<Eigen::Index>(c));
         bd.s.assign(ps.data(), ps.data() + ps.size());
         bd.st.assign(pt.data(), pt.data() + pt.size());
         bd.top = 8;
@@ -685,7 +783,8 @@ void fill_sensitivity_fields(const MavReportInput& in, nlohmann::json& f, MavRep
 }
 
 // One sentence an output, a predicate and a requirement, from the numbers themselves.
-nlohmann::json findings(const MavReportInput& in, const std::vector<compute::AcceptanceCheck>& criteria) {
+nlohmann::json findings(const MavReportInput& in,
+                        const std::vector<compute::AcceptanceCheck>& criteria) {
   using namespace compute;
   (void)criteria;
   const std::vector<UqVariable> ins = mav_input_variables(), outs = mav_output_variables();
@@ -725,8 +824,9 @@ nlohmann::json findings(const MavReportInput& in, const std::vector<compute::Acc
     const FilteringResult& r = a.predicates[0].filtering;
     const int top = top_ks_input(r);
     const double share = 100.0 * r.n_behavioural / std::max(1, r.n_behavioural + r.n_other);
-    out.push_back(fixed(share, 1) + " % of the runs meet **" + a.predicates[0].predicate.name + "**; the KS ranking puts " +
-                  ins[top].name + " first (D = " + fixed(r.inputs[top].d, 3) + ").");
+    out.push_back(fixed(share, 1) + " % of the runs meet **" + a.predicates[0].predicate.name +
+                  "**; the KS ranking puts " + ins[top].name +
+                  " first (D = " + fixed(r.inputs[top].d, 3) + ").");
   }
   for (const RequirementAnalysis& r : a.requirements) {
     out.push_back(requirement_sentence(r));
@@ -755,22 +855,29 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
                 fixed(in.study.model.target_inclination * 180.0 / kPi, 1) + "\xC2\xB0";
   f["input_count"] = std::to_string(ins.size());
   f["model_description"] =
-      "single-stage restartable vehicle with liquid-injection TVC, 3-DOF RK4; burn 1 cut off on the navigated "
-      "apoapsis, coast to it, burn 2 cut off on the navigated circular speed; guidance on an inertial navigation "
+      "single-stage restartable vehicle with liquid-injection TVC, 3-DOF RK4; burn 1 cut off on "
+      "the navigated "
+      "apoapsis, coast to it, burn 2 cut off on the navigated circular speed; guidance on an "
+      "inertial navigation "
       "solution with attitude-knowledge and IMU errors";
   {
     int normals = 0, uniforms = 0, others = 0;
     for (const Distribution& d : in.study.inputs) {
-      if (d.kind() == Distribution::Kind::Normal) ++normals;
-      else if (d.kind() == Distribution::Kind::Uniform) ++uniforms;
-      else ++others;
+      if (d.kind() == Distribution::Kind::Normal)
+        ++normals;
+      else if (d.kind() == Distribution::Kind::Uniform)
+        ++uniforms;
+      else
+        ++others;
     }
-    f["input_kinds"] = std::to_string(normals) + " normal, " + std::to_string(uniforms) + " uniform" +
-                       (others ? ", " + std::to_string(others) + " other" : "");
+    f["input_kinds"] = std::to_string(normals) + " normal, " + std::to_string(uniforms) +
+                       " uniform" + (others ? ", " + std::to_string(others) + " other" : "");
   }
   f["lhs_kind"] = in.study.centred_lhs ? "centred" : "random";
   {
-    std::string t = a.failures == 0 ? "no failed runs" : std::to_string(a.failures) + (a.failures == 1 ? " failed run (" : " failed runs (");
+    std::string t = a.failures == 0 ? "no failed runs"
+                                    : std::to_string(a.failures) +
+                                          (a.failures == 1 ? " failed run (" : " failed runs (");
     if (a.failures > 0) {
       bool first = true;
       for (const auto& [s, c] : a.status_counts) {
@@ -786,12 +893,14 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   }
   {
     // Only what was computed: a PCE is named when one was fitted, and why not otherwise.
-    const std::string no_pce = st.pce ? "no polynomial chaos metamodel (too few nominal runs for its basis)"
-                                      : "no polynomial chaos metamodel (disabled in the study)";
+    const std::string no_pce =
+        st.pce ? "no polynomial chaos metamodel (too few nominal runs for its basis)"
+               : "no polynomial chaos metamodel (disabled in the study)";
     const std::string pce = a.pce ? "a polynomial chaos metamodel on the LHS runs" : no_pce;
-    f["sensitivity_design"] = have_sobol ? "pick-freeze Sobol, N = " + std::to_string(in.sobol->n) + " (" +
-                                               std::to_string(in.sobol->table.x.rows()) + " runs); " + pce
-                                         : pce + "; no pick-freeze design given";
+    f["sensitivity_design"] = have_sobol
+                                  ? "pick-freeze Sobol, N = " + std::to_string(in.sobol->n) + " (" +
+                                        std::to_string(in.sobol->table.x.rows()) + " runs); " + pce
+                                  : pce + "; no pick-freeze design given";
   }
 
   // Table 1 and the distribution figures.
@@ -817,13 +926,17 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
       for (size_t i = 0; i < levels.size() / 2; ++i) {
         const double t = tail_runs_expected(a.runs, levels[i]);
         if (t >= kTailRunsResolved) continue;
-        pairs += std::string(parts++ ? "; " : "") + format_number(t, 2, false) + " beyond the " + percent_label(levels[i]) +
-                 " and the same above the " + percent_label(levels[levels.size() - 1 - i]);
+        pairs += std::string(parts++ ? "; " : "") + format_number(t, 2, false) + " beyond the " +
+                 percent_label(levels[i]) + " and the same above the " +
+                 percent_label(levels[levels.size() - 1 - i]);
       }
-      note = " \xE2\x80\xA0 Not resolved: of the " + std::to_string(a.runs) + " runs, n p are expected beyond a level (" + pairs +
-             "), fewer than " + fixed(kTailRunsResolved, 0) +
-             ", so the percentile is interpolated between the sample's few most extreme runs and its \xC2\xB1 3\xCF\x83, resampled from those "
-             "same runs, understates that. About " + fixed(std::ceil(kTailRunsResolved / levels.front()), 0) +
+      note = " \xE2\x80\xA0 Not resolved: of the " + std::to_string(a.runs) +
+             " runs, n p are expected beyond a level (" + pairs + "), fewer than " +
+             fixed(kTailRunsResolved, 0) +
+             ", so the percentile is interpolated between the sample's few most extreme runs and "
+             "its \xC2\xB1 3\xCF\x83, resampled from those "
+             "same runs, understates that. About " +
+             fixed(std::ceil(kTailRunsResolved / levels.front()), 0) +
              " runs resolve the 0.135 % level.";
     }
     f["tail_note"] = note;
@@ -855,7 +968,8 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     CdfBandPlotData cd;
     cd.title = "<b>" + short_name(v) + "</b>";
     cd.xlabel = label(v);
-    cd.values.assign(in.sample.y.col(o.output).data(), in.sample.y.col(o.output).data() + in.sample.y.rows());
+    cd.values.assign(in.sample.y.col(o.output).data(),
+                     in.sample.y.col(o.output).data() + in.sample.y.rows());
     cd.grid = o.bootstrap.cdf.at;
     cd.lo = o.bootstrap.cdf.lower;
     cd.hi = o.bootstrap.cdf.upper;
@@ -887,8 +1001,9 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
     auto hist = histogram_plot(hd, 250, 4.0);
     const std::string hname = "hist_" + v.name;
     rep.figures[hname] = image_of(*hist);
-    cdf_rows.push_back({{"figures", {{{"name", cname}, {"caption", "CDF of " + v.name}},
-                                     {{"name", hname}, {"caption", "histogram of " + v.name}}}}});
+    cdf_rows.push_back({{"figures",
+                         {{{"name", cname}, {"caption", "CDF of " + v.name}},
+                          {{"name", hname}, {"caption", "histogram of " + v.name}}}}});
     if (!band_median) {
       // The band's half-width at the grid point nearest the median beside 3 sqrt(F(1-F)/n) at
       // that same F (the exact bootstrap sd). Comparing with F = 1/2 while reading the band at
@@ -896,8 +1011,11 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
       const BandAtMedian m = band_at_median(o.bootstrap);
       if (m.found) {
         band_median = m.sd;
-        f["band_median"] = "\xC2\xB1" + fixed(3 * m.sd, 4) + " at F = " + fixed(m.f, 3) + " of " + outs[o.output].name +
-                           " (3 \xE2\x88\x9A(F(1\xE2\x88\x92" "F)/n) = \xC2\xB1" + fixed(3 * m.binomial_sd, 4) + ")";
+        f["band_median"] = "\xC2\xB1" + fixed(3 * m.sd, 4) + " at F = " + fixed(m.f, 3) + " of " +
+                           outs[o.output].name +
+                           " (3 \xE2\x88\x9A(F(1\xE2\x88\x92"
+                           "F)/n) = \xC2\xB1" +
+                           fixed(3 * m.binomial_sd, 4) + ")";
       }
     }
   }
@@ -925,7 +1043,9 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   rep.criteria = mav_acceptance(in.study, in.sample, a, in.sobol_indices);
   nlohmann::json crit = nlohmann::json::array();
   for (const AcceptanceCheck& c : rep.criteria) {
-    crit.push_back({{"id", std::to_string(c.id)}, {"text", c.text}, {"measured", c.measured},
+    crit.push_back({{"id", std::to_string(c.id)},
+                    {"text", c.text},
+                    {"measured", c.measured},
                     {"result", acceptance_result_name(c.result)}});
   }
   f["criteria"] = crit;
@@ -935,7 +1055,9 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   nlohmann::json inputs = nlohmann::json::array();
   for (size_t i = 0; i < ins.size(); ++i) {
     const std::string unit = ins[i].unit.empty() ? "" : " " + ins[i].unit;
-    inputs.push_back({{"index", std::to_string(i + 1)}, {"name", ins[i].name}, {"description", ins[i].description},
+    inputs.push_back({{"index", std::to_string(i + 1)},
+                      {"name", ins[i].name},
+                      {"description", ins[i].description},
                       {"distribution", in.study.inputs[i].describe() + unit}});
   }
   f["inputs"] = inputs;
@@ -945,7 +1067,8 @@ MavReport make_mav_report(const MavReportInput& in, const MavReportOptions& opt)
   const std::string markdown = fill_template(tpl.text, f, tpl.path);
   PdfInfo info;
   info.title = "Mars ascent vehicle: uncertainty and sensitivity study";
-  info.subject = "MAV-lite, " + std::to_string(a.runs) + " LHS runs, seed " + std::to_string(in.study.seed);
+  info.subject =
+      "MAV-lite, " + std::to_string(a.runs) + " LHS runs, seed " + std::to_string(in.study.seed);
   info.author = "apsis " APSIS_VERSION;
   // A study has no date of its own: the epoch, or SOURCE_DATE_EPOCH when set.
   info.creation_unix_seconds = document_date(0);

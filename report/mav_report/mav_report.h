@@ -19,17 +19,17 @@ namespace apsis::report {
 
 struct MavReportInput {
   compute::MavStudy study;
-  compute::SampleTable sample;    // the LHS runs
-  compute::UqAnalysis analysis;   // of `sample` under study.analysis
-  std::optional<compute::SobolSample> sobol;                // the pick-freeze runs, if given
-  std::vector<compute::SobolIndices> sobol_indices;         // one per model output
-  int sobol_bootstrap = 0;        // resamples behind their intervals (0: the study's bootstrap)
-  std::string run_name;           // shown in the footer ("runs of out/mav")
+  compute::SampleTable sample;                       // the LHS runs
+  compute::UqAnalysis analysis;                      // of `sample` under study.analysis
+  std::optional<compute::SobolSample> sobol;         // the pick-freeze runs, if given
+  std::vector<compute::SobolIndices> sobol_indices;  // one per model output
+  int sobol_bootstrap = 0;  // resamples behind their intervals (0: the study's bootstrap)
+  std::string run_name;     // shown in the footer ("runs of out/mav")
 };
 
 struct MavReportOptions {
-  std::string template_dir;        // holds report.md; empty = the bundled templates/mav
-  int fan_runs = 60;               // dispersed ascents drawn in the 3-D view
+  std::string template_dir;  // holds report.md; empty = the bundled templates/mav
+  int fan_runs = 60;         // dispersed ascents drawn in the 3-D view
   int render_width = 1500, render_height = 900;  // [px]
 };
 

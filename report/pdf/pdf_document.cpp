@@ -44,8 +44,8 @@ void PdfDocument::set_info(const PdfInfo& info) {
   const std::time_t t = static_cast<std::time_t>(info.creation_unix_seconds);
   std::tm tm{};
   gmtime_r(&t, &tm);
-  HPDF_Date d{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
-              'Z', 0, 0};
+  HPDF_Date d{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min,
+              tm.tm_sec,         'Z',           0,          0};
   HPDF_SetInfoDateAttr(doc_, HPDF_INFO_CREATION_DATE, d);
   check("document information");
 }
@@ -74,8 +74,8 @@ HPDF_Font PdfDocument::font(FontFace face) {
 }
 
 double PdfDocument::text_width(FontFace face, double size, const std::string& s) {
-  const HPDF_TextWidth tw = HPDF_Font_TextWidth(font(face), reinterpret_cast<const HPDF_BYTE*>(s.data()),
-                                                static_cast<HPDF_UINT>(s.size()));
+  const HPDF_TextWidth tw = HPDF_Font_TextWidth(
+      font(face), reinterpret_cast<const HPDF_BYTE*>(s.data()), static_cast<HPDF_UINT>(s.size()));
   return tw.width * size / 1000.0;
 }
 
@@ -97,8 +97,8 @@ void PdfDocument::fill_rect(HPDF_Page p, double x, double y, double w, double hh
   HPDF_Page_Fill(p);
 }
 
-void PdfDocument::stroke_rect(HPDF_Page p, double x, double y, double w, double hh,
-                              const Color& c, double width) {
+void PdfDocument::stroke_rect(HPDF_Page p, double x, double y, double w, double hh, const Color& c,
+                              double width) {
   const double h = HPDF_Page_GetHeight(p);
   HPDF_Page_SetRGBStroke(p, c.r, c.g, c.b);
   HPDF_Page_SetLineWidth(p, width);
@@ -127,10 +127,9 @@ void PdfDocument::image(HPDF_Page p, const std::string& png, double x, double y,
 
 void PdfDocument::image(HPDF_Page p, const render::RgbImage& rgb, double x, double y, double w,
                         double hh) {
-  HPDF_Image img = HPDF_LoadRawImageFromMem(doc_, rgb.pixels.data(),
-                                            static_cast<HPDF_UINT>(rgb.width),
-                                            static_cast<HPDF_UINT>(rgb.height),
-                                            HPDF_CS_DEVICE_RGB, 8);
+  HPDF_Image img =
+      HPDF_LoadRawImageFromMem(doc_, rgb.pixels.data(), static_cast<HPDF_UINT>(rgb.width),
+                               static_cast<HPDF_UINT>(rgb.height), HPDF_CS_DEVICE_RGB, 8);
   check("raw image");
   const double h = HPDF_Page_GetHeight(p);
   HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
@@ -138,8 +137,8 @@ void PdfDocument::image(HPDF_Page p, const render::RgbImage& rgb, double x, doub
 
 void PdfDocument::image_jpeg(HPDF_Page p, const std::string& jpeg, double x, double y, double w,
                              double hh) {
-  HPDF_Image img = HPDF_LoadJpegImageFromMem(
-      doc_, reinterpret_cast<const HPDF_BYTE*>(jpeg.data()), static_cast<HPDF_UINT>(jpeg.size()));
+  HPDF_Image img = HPDF_LoadJpegImageFromMem(doc_, reinterpret_cast<const HPDF_BYTE*>(jpeg.data()),
+                                             static_cast<HPDF_UINT>(jpeg.size()));
   check("JPEG image");
   const double h = HPDF_Page_GetHeight(p);
   HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);

@@ -1,13 +1,13 @@
 // report/pdf/pdf_document.h: a PDF document on libharu: A4 pages, embedded DejaVu fonts (UTF-8),
 // PNG images, text measured for layout, deterministic bytes (no date but the one given).
 #pragma once
-#include "render/image/rgb_image.h"
 #include <hpdf.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "render/image/rgb_image.h"
 #include "report/plot/figure.h"
 #include "report/text/fonts.h"
 

@@ -12,7 +12,6 @@ namespace apsis::report {
 // a chain of points in (x, y) units, closed ones end where they start. NaN corners end a line.
 std::vector<std::vector<Eigen::Vector2d>> contour_lines(const Eigen::MatrixXd& z,
                                                         const std::vector<double>& x,
-                                                        const std::vector<double>& y,
-                                                        double level);
+                                                        const std::vector<double>& y, double level);
 
 }  // namespace apsis::report

@@ -23,7 +23,8 @@ std::vector<Eigen::Vector2d> ellipse(const compute::Vector2d& c, const compute::
   std::vector<Eigen::Vector2d> pts;
   for (int i = 0; i <= 180; ++i) {
     const double t = 2 * M_PI * i / 180;
-    pts.push_back(c + k * es.eigenvectors() * compute::Vector2d(s(0) * std::cos(t), s(1) * std::sin(t)));
+    pts.push_back(c + k * es.eigenvectors() *
+                          compute::Vector2d(s(0) * std::cos(t), s(1) * std::sin(t)));
   }
   return pts;
 }

@@ -79,10 +79,18 @@ double Figure::text(double x, double y, const std::string& markup, const TextSty
   if (st.align == Align::center) dx = -w / 2;
   if (st.align == Align::right) dx = -w;
   switch (st.valign) {
-    case VAlign::top: dy = 0; break;
-    case VAlign::middle: dy = -h / 2; break;
-    case VAlign::baseline: dy = -baseline; break;
-    case VAlign::bottom: dy = -h; break;
+    case VAlign::top:
+      dy = 0;
+      break;
+    case VAlign::middle:
+      dy = -h / 2;
+      break;
+    case VAlign::baseline:
+      dy = -baseline;
+      break;
+    case VAlign::bottom:
+      dy = -h;
+      break;
   }
   {
     // The box's corners, rotated about the anchor as Cairo will draw them (y down).
@@ -121,7 +129,8 @@ void Figure::paint_raster(const render::RgbImage& src) {
     auto* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * stride);
     const uint8_t* in = src.row(y);
     for (int x = 0; x < src.width; ++x) {
-      row[x] = (static_cast<uint32_t>(in[3 * x]) << 16) | (static_cast<uint32_t>(in[3 * x + 1]) << 8) | in[3 * x + 2];
+      row[x] = (static_cast<uint32_t>(in[3 * x]) << 16) |
+               (static_cast<uint32_t>(in[3 * x + 1]) << 8) | in[3 * x + 2];
     }
   }
   cairo_surface_mark_dirty(img);
@@ -135,7 +144,8 @@ void Figure::paint_raster(const render::RgbImage& src) {
 
 render::RgbImage Figure::image() {
   cairo_surface_flush(surface_);
-  const int w = cairo_image_surface_get_width(surface_), h = cairo_image_surface_get_height(surface_);
+  const int w = cairo_image_surface_get_width(surface_),
+            h = cairo_image_surface_get_height(surface_);
   const int stride = cairo_image_surface_get_stride(surface_);
   const unsigned char* data = cairo_image_surface_get_data(surface_);
   render::RgbImage img(w, h);

@@ -111,7 +111,8 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
   }
   if (d.box) legend.push_back({LegendEntry::Kind::patch, "realistic box", kBox, Color{0, 0, 0, 0}});
   if (d.box_max) legend.push_back({LegendEntry::Kind::marker, "box maximum", kInk, kBox});
-  if (d.k_star) legend.push_back({LegendEntry::Kind::marker, "K* (both scaled)", kInk, hex("#e69f00")});
+  if (d.k_star)
+    legend.push_back({LegendEntry::Kind::marker, "K* (both scaled)", kInk, hex("#e69f00")});
 
   const double left = 38, top = 16, bar_w = 9, bar_gap = 8, right = 34;
   const double aw = width - left - bar_gap - bar_w - right;
@@ -134,7 +135,9 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
       uint32_t* row = reinterpret_cast<uint32_t*>(data + (ny - 1 - i) * stride);  // ks up
       for (long j = 0; j < nx; ++j) {
         const Color c = viridis((lg(i, j) - c_lo) / (c_hi - c_lo));
-        const auto b = [](double v) { return static_cast<uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+        const auto b = [](double v) {
+          return static_cast<uint32_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+        };
         row[j] = (b(c.r) << 16) | (b(c.g) << 8) | b(c.b);
       }
     }
@@ -386,10 +389,12 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
       {LegendEntry::Kind::line, "red " + format_number(d.red, 2), kBox},
       {LegendEntry::Kind::line, "yellow " + format_number(d.yellow, 2), hex("#e69f00"), {}, true}};
   if (!d.pc_box_max.empty()) {
-    legend.insert(legend.begin() + 1, {LegendEntry::Kind::line, "box maximum Pc", hex("#21918c"), {}, true});
+    legend.insert(legend.begin() + 1,
+                  {LegendEntry::Kind::line, "box maximum Pc", hex("#21918c"), {}, true});
   }
   legend.push_back({LegendEntry::Kind::line, "miss distance", hex("#440154")});
-  legend.push_back({LegendEntry::Kind::line, "covariance size (major \xCF\x83)", hex("#5ec962"), {}, true});
+  legend.push_back(
+      {LegendEntry::Kind::line, "covariance size (major \xCF\x83)", hex("#5ec962"), {}, true});
   const double left = 46, top = 16, right = 10, gap = 30, below = 30;
   const double aw = width - left - right, ah = 0.42 * aw, ah2 = 0.30 * aw;
   const double height = top + ah + gap + ah2 + below + legend_height(legend.size(), 2) + 4;

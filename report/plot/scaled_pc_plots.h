@@ -14,15 +14,15 @@
 namespace apsis::report {
 
 struct ScaledPcMapData {
-  std::vector<double> kp, ks;  // grid axes, increasing, evenly spaced in their own scale [-]
+  std::vector<double> kp, ks;         // grid axes, increasing, evenly spaced in their own scale [-]
   bool log_kp = true, log_ks = true;  // log10 spacing (else linear)
-  Eigen::MatrixXd pc;          // Pc at (kp[j], ks[i]) in row i, column j [-]
+  Eigen::MatrixXd pc;                 // Pc at (kp[j], ks[i]) in row i, column j [-]
   // g_p + g_s = dln Pc/dln Kp + dln Pc/dln Ks at the nodes: its zero line is the D2 boundary
   // (combined dilution where negative). Empty: not drawn.
   Eigen::MatrixXd dilution_sum;
   // The ridges Ks*(Kp) and Kp*(Ks) (D1 boundaries) as (kp, ks) polylines; empty: not drawn.
   std::vector<Eigen::Vector2d> ridge_ks_of_kp, ridge_kp_of_ks;
-  double yellow = 1e-7, red = 1e-4;  // contour levels [-]
+  double yellow = 1e-7, red = 1e-4;          // contour levels [-]
   std::optional<std::array<double, 4>> box;  // realistic box kp_lo, kp_hi, ks_lo, ks_hi [-]
   std::optional<Eigen::Vector2d> box_max;    // (kp, ks) of the box maximum
   std::optional<double> k_star;              // combined maximiser, drawn at (K*, K*)
@@ -33,7 +33,7 @@ std::unique_ptr<Figure> scaled_pc_map_plot(const ScaledPcMapData& d, double widt
                                            double scale = 4.0);
 
 struct PcCurve {
-  std::string label;     // Pango markup
+  std::string label;  // Pango markup
   std::vector<double> k, pc;
   // The maximum, marked on the curve; a K* outside the curve's K range is noted at the edge it
   // lies beyond ("K* = 0.05" and an arrow).

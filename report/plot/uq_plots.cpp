@@ -1,8 +1,8 @@
 #include "report/plot/uq_plots.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "report/plot/axes.h"
@@ -14,14 +14,15 @@ namespace apsis::report {
 namespace {
 
 const Color kInk{0.13, 0.13, 0.16, 1};
-const Color kBand{0.13, 0.57, 0.55, 0.28};     // viridis #21918c, translucent
+const Color kBand{0.13, 0.57, 0.55, 0.28};      // viridis #21918c, translucent
 const Color kLine = hex("#3b528b");             // viridis blue
 const Color kRequirement{0.84, 0.15, 0.16, 1};  // #d62728, the same red as the realistic box
 const Color kRequirementFill{0.84, 0.15, 0.16, 0.07};
 const Color kMarker{0.40, 0.40, 0.45, 1};
 
 // Range [lo, hi] of a sample widened by 4 % a side (and to a unit when it is a single value).
-std::pair<double, double> padded_range(std::vector<double> v, std::optional<std::pair<double, double>> also = {}) {
+std::pair<double, double> padded_range(std::vector<double> v,
+                                       std::optional<std::pair<double, double>> also = {}) {
   double lo = v.empty() ? 0 : *std::min_element(v.begin(), v.end());
   double hi = v.empty() ? 1 : *std::max_element(v.begin(), v.end());
   if (also) {
@@ -50,13 +51,15 @@ std::vector<Eigen::Vector2d> ecdf_steps(std::vector<double> v, double x0, double
 }
 
 // The axis range: the given one padded by 4 % a side, or the whole sample's.
-std::pair<double, double> axis_range(const std::vector<double>& v, const std::optional<std::pair<double, double>>& given) {
+std::pair<double, double> axis_range(const std::vector<double>& v,
+                                     const std::optional<std::pair<double, double>>& given) {
   if (!given) return padded_range(v);
   return padded_range({given->first, given->second});
 }
 
 // "19 runs off scale (to -812 km)" in the upper left of the axes, when values fall outside.
-void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v, const std::string& unit) {
+void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v,
+                    const std::string& unit) {
   int below = 0, above = 0;
   double lowest = ax.x0(), highest = ax.x1();
   for (double x : v) {
@@ -71,8 +74,12 @@ void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v, c
   if (below + above == 0) return;
   std::string t;
   const std::string u = unit.empty() ? "" : " " + unit;
-  if (below) t += "\xE2\x86\x90 " + std::to_string(below) + (below == 1 ? " run" : " runs") + " below, down to " + format_number(lowest, 3) + u;
-  if (above) t += std::string(below ? "; " : "") + std::to_string(above) + (above == 1 ? " run" : " runs") + " above, up to " + format_number(highest, 3) + u + " \xE2\x86\x92";
+  if (below)
+    t += "\xE2\x86\x90 " + std::to_string(below) + (below == 1 ? " run" : " runs") +
+         " below, down to " + format_number(lowest, 3) + u;
+  if (above)
+    t += std::string(below ? "; " : "") + std::to_string(above) + (above == 1 ? " run" : " runs") +
+         " above, up to " + format_number(highest, 3) + u + " \xE2\x86\x92";
   TextStyle ts = tick_style();
   ts.size_pt = 6.3;
   ts.color = kRequirement;
@@ -85,12 +92,13 @@ void requirement_band(Axes& ax, const std::optional<std::pair<double, double>>& 
   const double a = std::isfinite(req->first) ? req->first : ax.x0();
   const double b = std::isfinite(req->second) ? req->second : ax.x1();
   // Outside the requirement is shaded; its limits are red lines.
-  ax.polyline({{ax.x0(), ax.y0()}, {a, ax.y0()}, {a, ax.y1()}, {ax.x0(), ax.y1()}}, Color{0, 0, 0, 0}, 0.1,
-              false, kRequirementFill, true);
-  ax.polyline({{b, ax.y0()}, {ax.x1(), ax.y0()}, {ax.x1(), ax.y1()}, {b, ax.y1()}}, Color{0, 0, 0, 0}, 0.1,
-              false, kRequirementFill, true);
+  ax.polyline({{ax.x0(), ax.y0()}, {a, ax.y0()}, {a, ax.y1()}, {ax.x0(), ax.y1()}},
+              Color{0, 0, 0, 0}, 0.1, false, kRequirementFill, true);
+  ax.polyline({{b, ax.y0()}, {ax.x1(), ax.y0()}, {ax.x1(), ax.y1()}, {b, ax.y1()}},
+              Color{0, 0, 0, 0}, 0.1, false, kRequirementFill, true);
   if (std::isfinite(req->first)) ax.polyline({{a, ax.y0()}, {a, ax.y1()}}, kRequirement, 0.9, true);
-  if (std::isfinite(req->second)) ax.polyline({{b, ax.y0()}, {b, ax.y1()}}, kRequirement, 0.9, true);
+  if (std::isfinite(req->second))
+    ax.polyline({{b, ax.y0()}, {b, ax.y1()}}, kRequirement, 0.9, true);
 }
 
 void markers(Figure& fig, Axes& ax, const std::vector<std::pair<double, std::string>>& m) {
@@ -111,9 +119,11 @@ void markers(Figure& fig, Axes& ax, const std::vector<std::pair<double, std::str
 
 std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width, double scale) {
   const double left = 40, top = 16, right = 10, below = 30;
-  std::vector<LegendEntry> legend = {{LegendEntry::Kind::line, "CDF of " + std::to_string(d.values.size()) + " runs", kLine}};
+  std::vector<LegendEntry> legend = {
+      {LegendEntry::Kind::line, "CDF of " + std::to_string(d.values.size()) + " runs", kLine}};
   if (!d.grid.empty()) legend.push_back({LegendEntry::Kind::patch, d.band_label, kBand, kBand});
-  if (d.requirement) legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
+  if (d.requirement)
+    legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
@@ -159,7 +169,10 @@ std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width,
   for (int b = 0; b < bins; ++b) {
     if (count[b] == 0) continue;
     const double a = x0 + b * w;
-    ax.polyline({{a, 0}, {a + w, 0}, {a + w, static_cast<double>(count[b])}, {a, static_cast<double>(count[b])}},
+    ax.polyline({{a, 0},
+                 {a + w, 0},
+                 {a + w, static_cast<double>(count[b])},
+                 {a, static_cast<double>(count[b])}},
                 Color{1, 1, 1, 1}, 0.4, false, hex("#31688e", 0.85), true);
   }
   markers(*fig, ax, d.markers);
@@ -172,8 +185,13 @@ std::unique_ptr<Figure> filtering_cdf_plot(const FilteringCdfData& d, double wid
   const double left = 40, top = 16, right = 10, below = 30;
   const Color b_color = hex("#21918c"), nb_color = hex("#440154");
   std::vector<LegendEntry> legend = {
-      {LegendEntry::Kind::line, "behavioural (n = " + std::to_string(d.behavioural.size()) + ")", b_color},
-      {LegendEntry::Kind::line, "non-behavioural (m = " + std::to_string(d.non_behavioural.size()) + ")", nb_color, {}, true}};
+      {LegendEntry::Kind::line, "behavioural (n = " + std::to_string(d.behavioural.size()) + ")",
+       b_color},
+      {LegendEntry::Kind::line,
+       "non-behavioural (m = " + std::to_string(d.non_behavioural.size()) + ")",
+       nb_color,
+       {},
+       true}};
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 1) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
@@ -191,7 +209,8 @@ std::unique_ptr<Figure> filtering_cdf_plot(const FilteringCdfData& d, double wid
   TextStyle ts = tick_style();
   ts.align = Align::left;
   ts.valign = VAlign::top;
-  fig->text(left + 5, top + 4, "D = " + format_number(d.d, 3, false) + ", p = " + format_number(d.p, 2), ts);
+  fig->text(left + 5, top + 4,
+            "D = " + format_number(d.d, 3, false) + ", p = " + format_number(d.p, 2), ts);
   draw_legend(*fig, legend, 8, top + ah + below, width - 12, 1);
   return fig;
 }
@@ -200,7 +219,8 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   const size_t k = d.names.size();
   std::vector<size_t> order(k);
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return d.st[a] > d.st[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return d.st[a] > d.st[b]; });
   const size_t shown = std::min(k, static_cast<size_t>(std::max(1, d.top)));
   const Color s_color = hex("#3b528b"), st_color = hex("#5ec962");
   const bool intervals = !d.s_lo.empty() || !d.st_lo.empty();
@@ -222,14 +242,16 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
   auto fig = std::make_unique<Figure>(width, height, scale);
   double hi = 1.0;
   for (size_t i = 0; i < k; ++i) {
-    hi = std::max({hi, d.st_hi.empty() ? d.st[i] : d.st_hi[i], d.st[i], d.s[i], d.s_hi.empty() ? d.s[i] : d.s_hi[i]});
+    hi = std::max({hi, d.st_hi.empty() ? d.st[i] : d.st_hi[i], d.st[i], d.s[i],
+                   d.s_hi.empty() ? d.s[i] : d.s_hi[i]});
   }
   double lo = 0.0;
   for (size_t i = 0; i < k; ++i) lo = std::min(lo, d.s_lo.empty() ? d.s[i] : d.s_lo[i]);
   lo = std::max(lo, -0.5);
   hi = std::min(hi, d.axis_max);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  ax.set_limits(lo < 0 ? std::floor(lo * 10) / 10 : 0.0, hi > 1 ? std::ceil(hi * 10) / 10 : 1.0, 0, static_cast<double>(shown));
+  ax.set_limits(lo < 0 ? std::floor(lo * 10) / 10 : 0.0, hi > 1 ? std::ceil(hi * 10) / 10 : 1.0, 0,
+                static_cast<double>(shown));
   ax.hide_y_ticks();
   ax.draw_frame("Sobol index [\xE2\x88\x92]", "");
   ax.title(d.title);
@@ -275,8 +297,10 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
     for (size_t r = 0; r < shown; ++r) {
       const size_t i = order[r];
       const double yc = shown - r - 0.5;
-      const auto mark = [&](double v, const std::vector<double>& lo, const std::vector<double>& hi, double y) {
-        const double top = hi.empty() ? v : std::max(v, hi[i]), bottom = lo.empty() ? v : std::min(v, lo[i]);
+      const auto mark = [&](double v, const std::vector<double>& lo, const std::vector<double>& hi,
+                            double y) {
+        const double top = hi.empty() ? v : std::max(v, hi[i]),
+                     bottom = lo.empty() ? v : std::min(v, lo[i]);
         if (top > xb) {
           const std::string t = v > xb ? format_number(v, 3, false) + " \xE2\x96\xB8"
                                        : "to " + format_number(hi[i], 3, false) + " \xE2\x96\xB8";
@@ -285,7 +309,8 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
           fig->text(ax.px(xb) - 1.5, ax.py(y), t, cs);
         }
         if (bottom < xa) {
-          const std::string t = v < xa ? "\xE2\x97\x82 " + format_number(v, 3, false) : "\xE2\x97\x82 to " + format_number(lo[i], 3, false);
+          const std::string t = v < xa ? "\xE2\x97\x82 " + format_number(v, 3, false)
+                                       : "\xE2\x97\x82 to " + format_number(lo[i], 3, false);
           cs.align = Align::left;
           label_box(t, ax.px(xa) + 1.5, ax.py(y), false);
           fig->text(ax.px(xa) + 1.5, ax.py(y), t, cs);
@@ -295,7 +320,8 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
       mark(d.st[i], d.st_lo, d.st_hi, yc - 0.19);
     }
   }
-  for (size_t r = 0; r < shown; ++r) fig->text(left - 4, ax.py(shown - r - 0.5), d.names[order[r]], ts);
+  for (size_t r = 0; r < shown; ++r)
+    fig->text(left - 4, ax.py(shown - r - 0.5), d.names[order[r]], ts);
   double y = top + ah + below;
   if (shown < k) {
     double rest_s = 0, rest_st = 0;
@@ -306,8 +332,11 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
     TextStyle ns = tick_style();
     ns.color = kMarker;
     ns.valign = VAlign::top;
-    fig->text(8, y, std::to_string(k - shown) + " other inputs: \xCE\xA3S = " + format_number(rest_s, 2, false) +
-                        ", \xCE\xA3S_T = " + format_number(rest_st, 2, false), ns);
+    fig->text(8, y,
+              std::to_string(k - shown) +
+                  " other inputs: \xCE\xA3S = " + format_number(rest_s, 2, false) +
+                  ", \xCE\xA3S_T = " + format_number(rest_st, 2, false),
+              ns);
   }
   draw_legend(*fig, legend, 8, y + note_h, width - 12, 3);
   return fig;
@@ -326,7 +355,8 @@ std::unique_ptr<Figure> tree_diagram(const TreeDiagramData& d, double width, dou
     if (n.left < 0 || depth >= d.max_depth) return 1;
     return leaves(n.left, depth + 1) + leaves(n.right, depth + 1);
   };
-  std::function<void(int, int, double, double)> place = [&](int i, int depth, double x0, double x1) {
+  std::function<void(int, int, double, double)> place = [&](int i, int depth, double x0,
+                                                            double x1) {
     placed.push_back({i, depth, x0, x1});
     const TreeDiagramNode& n = d.nodes[i];
     if (n.left < 0 || depth >= d.max_depth) return;
@@ -367,7 +397,8 @@ std::unique_ptr<Figure> tree_diagram(const TreeDiagramData& d, double width, dou
       cairo_move_to(cr, x0, y0 + box_h);
       cairo_line_to(cr, x1, y1);
       cairo_stroke(cr);
-      fig->text((x0 + x1) / 2 + (side == 0 ? -9 : 9), (y0 + box_h + y1) / 2, side == 0 ? "yes" : "no", es);
+      fig->text((x0 + x1) / 2 + (side == 0 ? -9 : 9), (y0 + box_h + y1) / 2,
+                side == 0 ? "yes" : "no", es);
     }
   }
   // Boxes: filled by the share of the class of interest (viridis, so the darkest boxes are
@@ -422,9 +453,11 @@ std::unique_ptr<Figure> trend_plot(const TrendPlotData& d, double width, double 
   const char* colors[] = {"#440154", "#21918c", "#3b528b", "#5ec962", "#fde725"};
   std::vector<LegendEntry> legend;
   for (size_t i = 0; i < d.lines.size(); ++i) {
-    legend.push_back({LegendEntry::Kind::line, d.lines[i].label + " percentile: bins and fit", hex(colors[i % 5])});
+    legend.push_back({LegendEntry::Kind::line, d.lines[i].label + " percentile: bins and fit",
+                      hex(colors[i % 5])});
   }
-  if (d.requirement_lo || d.requirement_hi) legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
+  if (d.requirement_lo || d.requirement_hi)
+    legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
   if (d.solved) legend.push_back({LegendEntry::Kind::patch, d.solved_label, kBand, kBand});
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 1) + 4;
@@ -448,16 +481,19 @@ std::unique_ptr<Figure> trend_plot(const TrendPlotData& d, double width, double 
     ax.polyline({{a, y0}, {b, y0}, {b, y1}, {a, y1}}, Color{0, 0, 0, 0}, 0.1, false, kBand, true);
   }
   for (size_t i = 0; i < d.scatter_x.size() && i < d.scatter_y.size(); ++i) {
-    ax.marker({d.scatter_x[i], d.scatter_y[i]}, 0.45, Color{0.55, 0.56, 0.6, 0.35}, Color{0, 0, 0, 0});
+    ax.marker({d.scatter_x[i], d.scatter_y[i]}, 0.45, Color{0.55, 0.56, 0.6, 0.35},
+              Color{0, 0, 0, 0});
   }
-  for (const double* r : {d.requirement_lo ? &*d.requirement_lo : nullptr, d.requirement_hi ? &*d.requirement_hi : nullptr}) {
+  for (const double* r : {d.requirement_lo ? &*d.requirement_lo : nullptr,
+                          d.requirement_hi ? &*d.requirement_hi : nullptr}) {
     if (r) ax.polyline({{x0, *r}, {x1, *r}}, kRequirement, 0.9, true);
   }
   for (size_t i = 0; i < d.lines.size(); ++i) {
     const TrendPlotLine& l = d.lines[i];
     const Color c = hex(colors[i % 5]);
     if (l.x.empty()) continue;
-    const double a = *std::min_element(l.x.begin(), l.x.end()), b = *std::max_element(l.x.begin(), l.x.end());
+    const double a = *std::min_element(l.x.begin(), l.x.end()),
+                 b = *std::max_element(l.x.begin(), l.x.end());
     ax.polyline({{a, l.intercept + l.slope * a}, {b, l.intercept + l.slope * b}}, c, 1.0);
     for (size_t j = 0; j < l.x.size(); ++j) ax.marker({l.x[j], l.q[j]}, 1.8, c, Color{1, 1, 1, 1});
   }

@@ -18,8 +18,10 @@ struct CdfBandPlotData {
   std::string xlabel;                // with its unit: "periapsis altitude [km]"
   std::vector<double> values;        // the sample (any order)
   std::vector<double> grid, lo, hi;  // bootstrap band on a grid (clipped to [0, 1]); may be empty
-  std::string band_label = "bootstrap \xC2\xB1" "3\xCF\x83";
-  std::vector<std::pair<double, std::string>> markers;  // vertical lines, e.g. (P0.135, "0.135 %")
+  std::string band_label =
+      "bootstrap \xC2\xB1"
+      "3\xCF\x83";
+  std::vector<std::pair<double, std::string>> markers;   // vertical lines, e.g. (P0.135, "0.135 %")
   std::optional<std::pair<double, double>> requirement;  // shaded band [lo, hi]
   // The x range drawn (e.g. that of the nominal runs); values beyond it are counted in a note
   // ("19 runs off scale, down to -812 km") rather than stretching the axis. Empty: all values.
@@ -51,7 +53,7 @@ std::unique_ptr<Figure> filtering_cdf_plot(const FilteringCdfData& d, double wid
 
 struct SobolBarsData {
   std::string title;
-  std::vector<std::string> names;  // inputs
+  std::vector<std::string> names;                       // inputs
   std::vector<double> s, s_lo, s_hi, st, st_lo, st_hi;  // indices and their intervals [-]
   int top = 10;  // the inputs with the largest ST; the rest are summed in one line of text
   // Axis limit [-]: an index lies in [0, 1], so 1.5 leaves room for noise; a chart of sums of
@@ -78,8 +80,8 @@ std::unique_ptr<Figure> tree_diagram(const TreeDiagramData& d, double width_pt =
                                      double scale = 4.0);
 
 struct TrendPlotLine {
-  std::string label;  // "99.865 %"
-  std::vector<double> x, q;  // bin representatives and the bin percentiles
+  std::string label;                // "99.865 %"
+  std::vector<double> x, q;         // bin representatives and the bin percentiles
   double slope = 0, intercept = 0;  // the fitted line q = intercept + slope x
 };
 struct TrendPlotData {

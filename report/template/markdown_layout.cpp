@@ -74,8 +74,8 @@ void add_words(std::vector<Piece>& out, const std::string& text, FontFace face, 
   }
 }
 
-void collect_inline(cmark_node* node, InlineState st, const Color& color,
-                    std::vector<Piece>& out, bool& pending_space) {
+void collect_inline(cmark_node* node, InlineState st, const Color& color, std::vector<Piece>& out,
+                    bool& pending_space) {
   for (cmark_node* n = cmark_node_first_child(node); n; n = cmark_node_next(n)) {
     switch (cmark_node_get_type(n)) {
       case CMARK_NODE_TEXT:
@@ -199,8 +199,8 @@ class Layout {
   }
   void draw_lines(const std::vector<Line>& lines, double x, double size, double width,
                   char align = 'l');
-  std::vector<Line> paragraph_lines(cmark_node* para, double size, double width,
-                                    const Color& color, bool bold = false);
+  std::vector<Line> paragraph_lines(cmark_node* para, double size, double width, const Color& color,
+                                    bool bold = false);
   void heading(cmark_node* n);
   void paragraph(cmark_node* n, double indent);
   bool image_row(cmark_node* para);
@@ -249,8 +249,8 @@ void Layout::heading(cmark_node* n) {
   const double size = (level == 1 ? 15.5 : level == 2 ? 11.0 : 9.6) * st_.scale;
   const double before = level == 1 ? 0 : level == 2 ? 9 : 6;
   space(before);
-  const auto lines = paragraph_lines(n, size, content_width(), level == 1 ? st_.ink : st_.accent,
-                                     true);
+  const auto lines =
+      paragraph_lines(n, size, content_width(), level == 1 ? st_.ink : st_.accent, true);
   ensure(lines.size() * size * st_.leading + 14);
   draw_lines(lines, left(), size, content_width());
   if (level == 1) {
@@ -278,8 +278,8 @@ bool Layout::image_row(cmark_node* para) {
       }
       images.emplace_back(url.substr(7), caption);
     } else if (t == CMARK_NODE_SOFTBREAK || t == CMARK_NODE_LINEBREAK ||
-               (t == CMARK_NODE_TEXT &&
-                std::strspn(cmark_node_get_literal(c), " \t") == std::strlen(cmark_node_get_literal(c)))) {
+               (t == CMARK_NODE_TEXT && std::strspn(cmark_node_get_literal(c), " \t") ==
+                                            std::strlen(cmark_node_get_literal(c)))) {
       continue;
     } else {
       return false;
@@ -293,12 +293,13 @@ bool Layout::image_row(cmark_node* para) {
   for (const auto& [name, caption] : images) {
     auto it = figs_.find(name);
     if (it == figs_.end()) {
-      throw InputError(name_, cmark_node_get_start_line(para), "",
-                       "unknown figure '" + name + "' (this report provides: " + [&] {
-                         std::string s;
-                         for (const auto& [k, v] : figs_) s += (s.empty() ? "" : ", ") + k;
-                         return s;
-                       }() + ")");
+      throw InputError(
+          name_, cmark_node_get_start_line(para),
+          "", "unknown figure '" + name + "' (this report provides: " + [&] {
+            std::string s;
+            for (const auto& [k, v] : figs_) s += (s.empty() ? "" : ", ") + k;
+            return s;
+          }() + ")");
     }
     h = std::max(h, w * it->second.aspect);
   }
@@ -317,12 +318,15 @@ bool Layout::image_row(cmark_node* para) {
       doc_.image(doc_.page(), f.png, x, y_, w, ih);
     }
     if (!caption.empty()) {
-      const auto lines = wrap(doc_, [&] {
-        std::vector<Piece> p;
-        bool pend = false;
-        add_words(p, caption, FontFace::sans_oblique, st_.muted, pend);
-        return p;
-      }(), caption_size, w);
+      const auto lines = wrap(
+          doc_,
+          [&] {
+            std::vector<Piece> p;
+            bool pend = false;
+            add_words(p, caption, FontFace::sans_oblique, st_.muted, pend);
+            return p;
+          }(),
+          caption_size, w);
       double cy = y_ + ih + caption_size * 1.35;
       for (const Line& l : lines) {
         for (size_t i = 0; i < l.pieces.size(); ++i) {
@@ -343,10 +347,11 @@ void Layout::paragraph(cmark_node* n, double indent) {
   if (image_row(n)) return;
   // A paragraph that is all emphasis (*...*) is small print: notes and method descriptions.
   cmark_node* only = cmark_node_first_child(n);
-  const bool small = only && cmark_node_next(only) == nullptr &&
-                     cmark_node_get_type(only) == CMARK_NODE_EMPH;
+  const bool small =
+      only && cmark_node_next(only) == nullptr && cmark_node_get_type(only) == CMARK_NODE_EMPH;
   const double size = small ? st_.body_size * 0.84 : st_.body_size;
-  const auto lines = paragraph_lines(n, size, content_width() - indent, small ? st_.muted : st_.ink);
+  const auto lines =
+      paragraph_lines(n, size, content_width() - indent, small ? st_.muted : st_.ink);
   draw_lines(lines, left() + indent, size, content_width() - indent);
   y_ += size * 0.45;
 }
@@ -454,8 +459,9 @@ void Layout::callout(cmark_node* n) {
           cmark_node_set_literal(t, rest.c_str());
           // The line break after the marker is not content.
           cmark_node* next = cmark_node_next(t);
-          if (rest.empty() && next && (cmark_node_get_type(next) == CMARK_NODE_SOFTBREAK ||
-                                       cmark_node_get_type(next) == CMARK_NODE_LINEBREAK)) {
+          if (rest.empty() && next &&
+              (cmark_node_get_type(next) == CMARK_NODE_SOFTBREAK ||
+               cmark_node_get_type(next) == CMARK_NODE_LINEBREAK)) {
             cmark_node_free(next);
           }
         }
@@ -508,7 +514,8 @@ void Layout::list(cmark_node* n, double indent) {
     bool first = true;
     for (cmark_node* b = cmark_node_first_child(item); b; b = cmark_node_next(b)) {
       if (cmark_node_get_type(b) == CMARK_NODE_PARAGRAPH) {
-        const auto lines = paragraph_lines(b, st_.body_size, content_width() - indent - hang, st_.ink);
+        const auto lines =
+            paragraph_lines(b, st_.body_size, content_width() - indent - hang, st_.ink);
         ensure(st_.body_size * st_.leading);
         if (first) {
           doc_.text(doc_.page(), left() + indent + 2, y_ + st_.body_size * 0.95, FontFace::sans,
@@ -527,10 +534,18 @@ void Layout::list(cmark_node* n, double indent) {
 
 void Layout::block(cmark_node* n, double indent) {
   switch (cmark_node_get_type(n)) {
-    case CMARK_NODE_HEADING: heading(n); break;
-    case CMARK_NODE_PARAGRAPH: paragraph(n, indent); break;
-    case CMARK_NODE_BLOCK_QUOTE: callout(n); break;
-    case CMARK_NODE_LIST: list(n, indent); break;
+    case CMARK_NODE_HEADING:
+      heading(n);
+      break;
+    case CMARK_NODE_PARAGRAPH:
+      paragraph(n, indent);
+      break;
+    case CMARK_NODE_BLOCK_QUOTE:
+      callout(n);
+      break;
+    case CMARK_NODE_LIST:
+      list(n, indent);
+      break;
     case CMARK_NODE_HTML_BLOCK:
       // <!-- page --> starts a new page (a briefing's second page); other HTML is not PDF.
       if (std::strstr(cmark_node_get_literal(n), "<!-- page -->") && !first_on_page_) new_page();
@@ -554,8 +569,8 @@ void Layout::block(cmark_node* n, double indent) {
         if (end == std::string::npos) break;
         start = end + 1;
       }
-      draw_lines(wrap(doc_, pieces, st_.body_size - 1, content_width() - indent),
-                 left() + indent, st_.body_size - 1, content_width() - indent);
+      draw_lines(wrap(doc_, pieces, st_.body_size - 1, content_width() - indent), left() + indent,
+                 st_.body_size - 1, content_width() - indent);
       y_ += 4;
       break;
     }

@@ -5,18 +5,18 @@
 // small print (a paragraph that is all *emphasis*), page breaks (a line <!-- page -->),
 // and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
 #pragma once
-#include "render/image/rgb_image.h"
-#include "report/plot/figure.h"
 #include <map>
 #include <string>
 #include <vector>
 
+#include "render/image/rgb_image.h"
 #include "report/pdf/pdf_document.h"
+#include "report/plot/figure.h"
 
 namespace apsis::report {
 
 struct FigureImage {
-  std::string png;     // PNG bytes (rasterised at 2x or more for print)
+  std::string png;       // PNG bytes (rasterised at 2x or more for print)
   double aspect = 0.75;  // height / width
   // Raw pixels instead of PNG: embedded as they are (the PDF's own deflate is the only
   // compression), which saves a PNG encode and decode per figure (about half a briefing's
@@ -32,8 +32,8 @@ FigureImage figure_image(Figure& figure);
 
 struct LayoutStyle {
   double margin_left = 42, margin_right = 42, margin_top = 40, margin_bottom = 46;  // [pt]
-  double body_size = 9.2;  // [pt]
-  double leading = 1.32;   // line height / font size
+  double body_size = 9.2;                                                           // [pt]
+  double leading = 1.32;  // line height / font size
   Color ink{0.11, 0.12, 0.15, 1};
   Color muted{0.38, 0.40, 0.45, 1};
   Color accent{0.16, 0.25, 0.42, 1};

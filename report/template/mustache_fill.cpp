@@ -25,9 +25,12 @@ mst::data to_data(const nlohmann::json& j) {
     case nlohmann::json::value_t::boolean:
       return j.get<bool>() ? mst::data{mst::data::type::bool_true}
                            : mst::data{mst::data::type::bool_false};
-    case nlohmann::json::value_t::string: return mst::data{j.get<std::string>()};
-    case nlohmann::json::value_t::null: return mst::data{mst::data::type::bool_false};
-    default: return mst::data{j.dump()};
+    case nlohmann::json::value_t::string:
+      return mst::data{j.get<std::string>()};
+    case nlohmann::json::value_t::null:
+      return mst::data{mst::data::type::bool_false};
+    default:
+      return mst::data{j.dump()};
   }
 }
 }  // namespace
@@ -37,8 +40,19 @@ std::string escape_markdown(const std::string& s) {
   out.reserve(s.size());
   for (const char c : s) {
     switch (c) {
-      case '\\': case '`': case '*': case '_': case '[': case ']': case '<': case '>':
-      case '|': case '~': case '#': case '!': case '&':
+      case '\\':
+      case '`':
+      case '*':
+      case '_':
+      case '[':
+      case ']':
+      case '<':
+      case '>':
+      case '|':
+      case '~':
+      case '#':
+      case '!':
+      case '&':
         out += '\\';
         [[fallthrough]];
       default:

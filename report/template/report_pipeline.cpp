@@ -44,8 +44,7 @@ int64_t document_date(int64_t fallback) {
 
 std::string markdown_to_pdf(const std::string& markdown,
                             const std::map<std::string, FigureImage>& figures, const PdfInfo& info,
-                            LayoutStyle style, const std::string& template_name,
-                            bool fit_pages) {
+                            LayoutStyle style, const std::string& template_name, bool fit_pages) {
   int pages = 1;
   for (size_t at = markdown.find("<!-- page -->"); at != std::string::npos;
        at = markdown.find("<!-- page -->", at + 1)) {

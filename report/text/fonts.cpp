@@ -15,10 +15,18 @@ std::string font_file(FontFace face) {
   if (auto it = cache.find(face); it != cache.end()) return it->second;
   const char* pattern = "DejaVu Sans";
   switch (face) {
-    case FontFace::sans: pattern = "DejaVu Sans:style=Book"; break;
-    case FontFace::sans_bold: pattern = "DejaVu Sans:style=Bold"; break;
-    case FontFace::sans_oblique: pattern = "DejaVu Sans:style=Oblique"; break;
-    case FontFace::mono: pattern = "DejaVu Sans Mono:style=Book"; break;
+    case FontFace::sans:
+      pattern = "DejaVu Sans:style=Book";
+      break;
+    case FontFace::sans_bold:
+      pattern = "DejaVu Sans:style=Bold";
+      break;
+    case FontFace::sans_oblique:
+      pattern = "DejaVu Sans:style=Oblique";
+      break;
+    case FontFace::mono:
+      pattern = "DejaVu Sans Mono:style=Book";
+      break;
   }
   FcInit();
   FcPattern* pat = FcNameParse(reinterpret_cast<const FcChar8*>(pattern));

@@ -92,7 +92,8 @@ TEST(Cli, PcAllMethodsJson) {
       run(kApsis + " pc " + event() + " --method mc,hall3d --json --seed 11").out);
   EXPECT_EQ(again["pc"]["mc"], j["pc"]["mc"]);
   // A comma list, and an unknown name is bad input.
-  const auto some = nlohmann::json::parse(run(kApsis + " pc " + event() + " --method elrod,square --json").out);
+  const auto some =
+      nlohmann::json::parse(run(kApsis + " pc " + event() + " --method elrod,square --json").out);
   EXPECT_EQ(some["pc"].size(), 3u);  // foster is always there
   const auto bad = run(kApsis + " pc " + event() + " --method nonsense");
   EXPECT_EQ(bad.code, 2);
@@ -108,14 +109,17 @@ TEST(Cli, PcAllMethodsOnHardSharedCdms) {
     std::string file, extra, flag;
   };
   const Case cases[] = {
-      {"nasa-cara/sample-cdms/OmitronTestCase_Test07_NonPDCovariance.cdm", "", "covariance_remediated"},
+      {"nasa-cara/sample-cdms/OmitronTestCase_Test07_NonPDCovariance.cdm", "",
+       "covariance_remediated"},
       {"orekit/ION_SCV8_vs_STARLINK_1233.txt", "", ""},
       {"orekit/AlfanoTestCase01.cdm", " --hbr 15", "low_relative_velocity"},
       {"nasa-cara/pc-test-cases/000048901_conj_000048903_20211219_182317_20211217_232706.cdm", "",
        "extended"},
-      {"nasa-cara/sample-cdms/OmitronTestCase_Test08_3DNc.cdm", " --hbr 20", "low_relative_velocity"}};
+      {"nasa-cara/sample-cdms/OmitronTestCase_Test08_3DNc.cdm", " --hbr 20",
+       "low_relative_velocity"}};
   for (const Case& c : cases) {
-    const auto r = run(kApsis + " pc " + quote((d / c.file).string()) + " --method all --json --lenient-units" + c.extra);
+    const auto r = run(kApsis + " pc " + quote((d / c.file).string()) +
+                       " --method all --json --lenient-units" + c.extra);
     ASSERT_EQ(r.code, 0) << c.file << ": " << r.out;
     const auto j = nlohmann::json::parse(r.out);
     if (!c.flag.empty()) {
@@ -158,7 +162,8 @@ TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   EXPECT_NE(r.out.find("/dev/zero: is not a regular file"), std::string::npos) << r.out;
   // No hard-body radius.
   std::string nohbr = slurp(source_dir() / "data/events/default.cdm");
-  nohbr.erase(nohbr.find("COMMENT HBR"), nohbr.find('\n', nohbr.find("COMMENT HBR")) - nohbr.find("COMMENT HBR") + 1);
+  nohbr.erase(nohbr.find("COMMENT HBR"),
+              nohbr.find('\n', nohbr.find("COMMENT HBR")) - nohbr.find("COMMENT HBR") + 1);
   const fs::path nh = scratch("no_hbr.cdm");
   std::ofstream(nh) << nohbr;
   r = run(kApsis + " pc " + quote(nh.string()));
@@ -172,7 +177,10 @@ TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   EXPECT_EQ(run(kApsis + " render " + event() + " -o x.png --view globe").code, 2);
   // Binary junk.
   const fs::path junk = scratch("junk.cdm");
-  std::ofstream(junk, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10);
+  std::ofstream(junk, std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\x02\x01\x01\0\0\0",
+      10);
   r = run(kApsis + " pc " + quote(junk.string()));
   EXPECT_EQ(r.code, 2) << r.out;
 }
@@ -271,7 +279,8 @@ TEST(Cli, CasiWritesFamiliesThatPcAndBriefRead) {
   r = run(kApsis + " casi --regime leo --series --k-true-secondary 1.5 -o " + quote(ser.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   int n = 0;
-  for (const auto& f : fs::directory_iterator(ser / "leo000000")) n += f.path().extension() == ".cdm";
+  for (const auto& f : fs::directory_iterator(ser / "leo000000"))
+    n += f.path().extension() == ".cdm";
   EXPECT_EQ(n, 19);
   const fs::path pdf = scratch("casi/series-last.pdf");
   r = run(kApsis + " brief " + quote((ser / "leo000000/leo000000_018.cdm").string()) + " -o " +
@@ -285,15 +294,18 @@ TEST(Cli, CasiBadInputExitsTwo) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path study = dir / "study.toml";
-  std::ofstream(study) << "regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"uniform\", min = 50, max = 10 }\n";
-  auto r = run(kApsis + " casi --study " + quote(study.string()) + " -o " + quote((dir / "out").string()));
+  std::ofstream(study) << "regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"uniform\", "
+                          "min = 50, max = 10 }\n";
+  auto r = run(kApsis + " casi --study " + quote(study.string()) + " -o " +
+               quote((dir / "out").string()));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find(study.string() + ":3: miss_m: needs min < max"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
   r = run(kApsis + " casi --regime leo --miss -5 -o " + quote((dir / "out").string()));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("--miss"), std::string::npos) << r.out;
-  r = run(kApsis + " casi --regime geo --relative-speed 90000 -o " + quote((dir / "out2").string()));
+  r = run(kApsis + " casi --regime geo --relative-speed 90000 -o " +
+          quote((dir / "out2").string()));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("relative speed"), std::string::npos) << r.out;
   r = run(kApsis + " casi --regime lunar -o " + quote((dir / "out3").string()));
@@ -303,8 +315,9 @@ TEST(Cli, CasiBadInputExitsTwo) {
 TEST(Cli, CasiFamilyIsReproduced) {
   const fs::path out = scratch("casi/reproduced");
   fs::remove_all(out);
-  const auto r = run("cd " + quote(source_dir().string()) + " && data/generate/make_casi_family.sh " +
-                     quote(kApsis) + " " + quote(out.string()));
+  const auto r =
+      run("cd " + quote(source_dir().string()) + " && data/generate/make_casi_family.sh " +
+          quote(kApsis) + " " + quote(out.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const fs::path ref = source_dir() / "data/events/casi";
   int compared = 0;
@@ -313,7 +326,8 @@ TEST(Cli, CasiFamilyIsReproduced) {
     const fs::path rel = fs::relative(f.path(), ref);
     ASSERT_TRUE(fs::exists(out / rel)) << rel;
     EXPECT_EQ(slurp(out / rel), slurp(f.path()))
-        << rel << " differs: data/events/casi is generated; rerun data/generate/make_casi_family.sh";
+        << rel
+        << " differs: data/events/casi is generated; rerun data/generate/make_casi_family.sh";
     ++compared;
   }
   for (const auto& f : fs::recursive_directory_iterator(out)) {
@@ -335,10 +349,12 @@ const fs::path kSeries = source_dir() / "data/events/casi/series-leo/leo000000";
 TEST(Cli, DilutionJsonContract) {
   const fs::path png = scratch("dilution/map.png");
   fs::remove(png);
-  auto r = run(kApsis + " dilution " + event() + " --kp 0.1:10:41 --ks 0.2:5:31 --box 0.8:1.5,0.7:2 --json");
+  auto r = run(kApsis + " dilution " + event() +
+               " --kp 0.1:10:41 --ks 0.2:5:31 --box 0.8:1.5,0.7:2 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* k : {"pc_nominal", "kp", "ks", "pc", "combined", "primary", "secondary", "d3", "box", "d4"}) {
+  for (const char* k :
+       {"pc_nominal", "kp", "ks", "pc", "combined", "primary", "secondary", "d3", "box", "d4"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["kp"].size(), 41u);
@@ -347,7 +363,8 @@ TEST(Cli, DilutionJsonContract) {
   EXPECT_EQ(j["pc"][0].size(), 41u);
   EXPECT_TRUE(j["combined"].contains("k_star") && j["combined"].contains("pc_max"));
   EXPECT_TRUE(j["d3"].contains("code") && j["d3"].contains("pc_max") && j["d3"].contains("sf_max"));
-  EXPECT_TRUE(j["box"].contains("pc_max") && j["box"].contains("at") && j["box"].contains("pc_min"));
+  EXPECT_TRUE(j["box"].contains("pc_max") && j["box"].contains("at") &&
+              j["box"].contains("pc_min"));
   EXPECT_GE(j["box"]["pc_max"].get<double>(), j["pc_nominal"].get<double>());
   r = run(kApsis + " dilution " + event() + " --png " + quote(png.string()));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -364,7 +381,8 @@ TEST(Cli, RealismOnTheBundledSeries) {
   auto r = run(kApsis + " realism " + quote(kSeries.string()) + " --object 2 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* k : {"n", "alpha", "d_crit", "k_min", "k_max", "k_hat_ks", "k_hat_mom", "d_at_1", "p_at_1", "consistent"}) {
+  for (const char* k : {"n", "alpha", "d_crit", "k_min", "k_max", "k_hat_ks", "k_hat_mom", "d_at_1",
+                        "p_at_1", "consistent"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["n"], 18);
@@ -396,7 +414,8 @@ TEST(Cli, HistoryAndTheTwoPageBrief) {
           quote(kSeries.string()) + " -o " + quote(pdf.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
-  for (const char* s : {"page 2 of 2", "Covariance realism", "Realistic box", "Threshold dilution"}) {
+  for (const char* s :
+       {"page 2 of 2", "Covariance realism", "Realistic box", "Threshold dilution"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << s;
   }
 }

@@ -3,13 +3,13 @@
 // goldens), the OpenTURNS peer on the same pick-freeze design, and bad input (exit 2, the
 // message names file, line and key, nothing half-written).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "render/image/rgb_image.h"
 #include "report/image/golden.h"
@@ -40,11 +40,12 @@ std::string slurp(const fs::path& p) {
 // A small study (quick in a test, PCE of degree 2 without interactions so 600 runs suffice).
 fs::path small_study() {
   const fs::path p = scratch(std::to_string(getpid()) + "/small_study.toml");
-  std::ofstream(p) << "samples = 600\nseed = 11\nsobol_n = 40\nbootstrap = 200\n"
-                      "[pce]\ndegree = 2\ninteraction = 1\n"
-                      "[[predicate]]\nname = \"orbit\"\ndescription = \"both apsides within 25 km of nominal\"\n"
-                      "periapsis_alt = { within = 25 }\napoapsis_alt = { within = 25 }\n"
-                      "[[requirement]]\ninput = \"att_pitch\"\noutput = \"apoapsis_alt\"\nwithin = 25\n";
+  std::ofstream(p)
+      << "samples = 600\nseed = 11\nsobol_n = 40\nbootstrap = 200\n"
+         "[pce]\ndegree = 2\ninteraction = 1\n"
+         "[[predicate]]\nname = \"orbit\"\ndescription = \"both apsides within 25 km of nominal\"\n"
+         "periapsis_alt = { within = 25 }\napoapsis_alt = { within = 25 }\n"
+         "[[requirement]]\ninput = \"att_pitch\"\noutput = \"apoapsis_alt\"\nwithin = 25\n";
   return p;
 }
 
@@ -52,13 +53,16 @@ fs::path small_study() {
 // test in its own process, two at a time: each gets its own folder, named by its pid, with
 // the same "run" and "sobol" leaves so the report's footer is the same).
 struct SmallStudy {
-  fs::path run_dir = scratch(std::to_string(getpid()) + "/run"), sobol_dir = scratch(std::to_string(getpid()) + "/sobol");
+  fs::path run_dir = scratch(std::to_string(getpid()) + "/run"),
+           sobol_dir = scratch(std::to_string(getpid()) + "/sobol");
   SmallStudy() {
     fs::remove_all(run_dir);
     fs::remove_all(sobol_dir);
-    const auto r = run(kApsis + " mav run --study " + quote(small_study().string()) + " -q -o " + quote(run_dir.string()));
+    const auto r = run(kApsis + " mav run --study " + quote(small_study().string()) + " -q -o " +
+                       quote(run_dir.string()));
     EXPECT_EQ(r.code, 0) << r.out;
-    const auto s = run(kApsis + " mav sobol --study " + quote(small_study().string()) + " -q -o " + quote(sobol_dir.string()));
+    const auto s = run(kApsis + " mav sobol --study " + quote(small_study().string()) + " -q -o " +
+                       quote(sobol_dir.string()));
     EXPECT_EQ(s.code, 0) << s.out;
   }
 };
@@ -74,7 +78,8 @@ TEST(MavCli, RunWritesOneRowARunAndTheSummary) {
   std::string header;
   std::getline(lines, header);
   EXPECT_EQ(header.rfind("run,status,k_T,k_Isp,dm_p,", 0), 0u) << header;
-  for (const char* c : {",att_roll,", ",att_pitch,", ",s_a,", ",periapsis_alt,", ",inclination,", ",litvc_propellant,"}) {
+  for (const char* c : {",att_roll,", ",att_pitch,", ",s_a,", ",periapsis_alt,", ",inclination,",
+                        ",litvc_propellant,"}) {
     EXPECT_NE(header.find(c), std::string::npos) << c;
   }
   int rows = 0;
@@ -102,7 +107,8 @@ TEST(MavCli, RunWritesOneRowARunAndTheSummary) {
   // No Sobol design in a run: nothing is judged (a never-judged criterion used to read "pass").
   for (const auto& c : j["acceptance"]) EXPECT_EQ(c["result"], "not evaluated") << c["id"];
   // 600 runs: 0.81 expected beyond the 0.135 % level, 6 beyond the 1 %: both unresolved.
-  EXPECT_NEAR(a["outputs"]["inclination"]["runs_expected_beyond"]["0.135"].get<double>(), 0.81, 1e-9);
+  EXPECT_NEAR(a["outputs"]["inclination"]["runs_expected_beyond"]["0.135"].get<double>(), 0.81,
+              1e-9);
   EXPECT_EQ(a["outputs"]["inclination"]["unresolved_percentiles"],
             nlohmann::json::parse(R"(["0.135", "1", "99", "99.865"])"));
   EXPECT_TRUE(j["failed_runs"].is_array());
@@ -114,7 +120,8 @@ TEST(MavCli, SobolJsonByOutputAndInputName) {
   const auto j = nlohmann::json::parse(slurp(s.sobol_dir / "sobol.json"));
   EXPECT_EQ(j["design"]["N"], 40);
   EXPECT_EQ(j["design"]["runs"], 40 * 30);
-  for (const char* o : {"periapsis_alt", "apoapsis_alt", "inclination", "litvc_propellant", "propellant_remaining"}) {
+  for (const char* o : {"periapsis_alt", "apoapsis_alt", "inclination", "litvc_propellant",
+                        "propellant_remaining"}) {
     ASSERT_TRUE(j.contains(o)) << o;
     ASSERT_EQ(j[o].size(), 28u) << o;
     for (const char* k : {"S", "ST", "S_lo", "S_hi", "ST_lo", "ST_hi"}) {
@@ -149,8 +156,9 @@ TEST(MavCli, ReportPagesAndGoldens) {
   ASSERT_GT(bytes.size(), 10000u);
   // Same bytes twice.
   const fs::path pdf2 = scratch("report2.pdf");
-  const auto r2 = run("SOURCE_DATE_EPOCH=1797206400 " + kApsis + " mav report " + quote(s.run_dir.string()) +
-                      " --sobol " + quote(s.sobol_dir.string()) + " --fan 24 -o " + quote(pdf2.string()));
+  const auto r2 =
+      run("SOURCE_DATE_EPOCH=1797206400 " + kApsis + " mav report " + quote(s.run_dir.string()) +
+          " --sobol " + quote(s.sobol_dir.string()) + " --fan 24 -o " + quote(pdf2.string()));
   ASSERT_EQ(r2.code, 0) << r2.out;
   EXPECT_EQ(slurp(pdf2), bytes);
   const auto fonts = run("pdffonts " + quote(pdf.string()));
@@ -158,10 +166,26 @@ TEST(MavCli, ReportPagesAndGoldens) {
   EXPECT_EQ(fonts.out.find(" no  "), std::string::npos) << "a font is not embedded:\n" << fonts.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
   ASSERT_EQ(text.code, 0);
-  for (const char* w : {"Mars ascent vehicle", "Table 1", "0.135 %", "99.865 %", "Monte Carlo filtering",
-                        "att_pitch", "att_roll", "Holm", "Classification tree", "Sobol", "Saltelli", "Jansen",
-                        "Polynomial chaos", "LOO", "Requirement solve", "Acceptance criteria", "k_Cm", "dpsi_L",
-                        "600 Latin hypercube runs", "N = 40"}) {
+  for (const char* w : {"Mars ascent vehicle",
+                        "Table 1",
+                        "0.135 %",
+                        "99.865 %",
+                        "Monte Carlo filtering",
+                        "att_pitch",
+                        "att_roll",
+                        "Holm",
+                        "Classification tree",
+                        "Sobol",
+                        "Saltelli",
+                        "Jansen",
+                        "Polynomial chaos",
+                        "LOO",
+                        "Requirement solve",
+                        "Acceptance criteria",
+                        "k_Cm",
+                        "dpsi_L",
+                        "600 Latin hypercube runs",
+                        "N = 40"}) {
     EXPECT_NE(text.out.find(w), std::string::npos) << "missing '" << w << "'";
   }
   const auto info = run("pdfinfo " + quote(pdf.string()));
@@ -171,42 +195,49 @@ TEST(MavCli, ReportPagesAndGoldens) {
   EXPECT_GE(pages, 5);
   for (int p = 1; p <= pages; ++p) {
     const fs::path stem = scratch("report_page" + std::to_string(p));
-    const auto ras = run("pdftoppm -r 50 -png -f " + std::to_string(p) + " -l " + std::to_string(p) + " -singlefile " +
-                         quote(pdf.string()) + " " + quote(stem.string()));
+    const auto ras =
+        run("pdftoppm -r 50 -png -f " + std::to_string(p) + " -l " + std::to_string(p) +
+            " -singlefile " + quote(pdf.string()) + " " + quote(stem.string()));
     ASSERT_EQ(ras.code, 0) << ras.out;
-    expect_golden(render::read_png(stem.string() + ".png"), "pdf", "mav_report_page" + std::to_string(p),
-                  report::scene_tolerance());
+    expect_golden(render::read_png(stem.string() + ".png"), "pdf",
+                  "mav_report_page" + std::to_string(p), report::scene_tolerance());
   }
 }
 
 TEST(MavCli, ReportFromARunAlone) {
   const SmallStudy& s = small();
   const fs::path pdf = scratch("report_alone.pdf");
-  const auto r = run(kApsis + " mav report " + quote(s.run_dir.string()) + " --fan 5 -o " + quote(pdf.string()));
+  const auto r = run(kApsis + " mav report " + quote(s.run_dir.string()) + " --fan 5 -o " +
+                     quote(pdf.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
-  EXPECT_NE(text.out.find("apsis mav sobol"), std::string::npos);  // says how to get the Monte Carlo indices
+  EXPECT_NE(text.out.find("apsis mav sobol"),
+            std::string::npos);  // says how to get the Monte Carlo indices
   EXPECT_NE(text.out.find("Polynomial chaos"), std::string::npos);
 }
 
 TEST(MavCli, OpenTurnsAgreesOnTheSameDesign) {
   if (run("/usr/bin/python3 -c 'import openturns'").code != 0) {
-    GTEST_SKIP() << "python3-openturns is not installed (scripts/setup installs it): OpenTURNS comparison skipped";
+    GTEST_SKIP() << "python3-openturns is not installed (scripts/setup installs it): OpenTURNS "
+                    "comparison skipped";
   }
   const SmallStudy& s = small();
-  const auto r = run("/usr/bin/python3 " + quote((source_dir() / "bench/openturns_sobol.py").string()) + " --mav " +
-                     quote(s.sobol_dir.string()) +
-                     " --outputs periapsis_alt,apoapsis_alt,inclination,litvc_propellant,propellant_remaining");
+  const auto r = run(
+      "/usr/bin/python3 " + quote((source_dir() / "bench/openturns_sobol.py").string()) +
+      " --mav " + quote(s.sobol_dir.string()) +
+      " --outputs periapsis_alt,apoapsis_alt,inclination,litvc_propellant,propellant_remaining");
   EXPECT_EQ(r.code, 0) << r.out;
   std::printf("%s\n", r.out.c_str());
 }
 
 TEST(MavCli, BadInputExitsTwoAndNamesFileLineKey) {
   const fs::path bad = scratch("bad_study.toml");
-  std::ofstream(bad) << "samples = 100\n[inputs]\natt_roll = { distribution = \"normal\", mean = 0, sd = -0.3 }\n";
+  std::ofstream(bad)
+      << "samples = 100\n[inputs]\natt_roll = { distribution = \"normal\", mean = 0, sd = -0.3 }\n";
   const fs::path out = scratch("bad_out");
   fs::remove_all(out);
-  auto r = run(kApsis + " mav run --study " + quote(bad.string()) + " -q -o " + quote(out.string()));
+  auto r =
+      run(kApsis + " mav run --study " + quote(bad.string()) + " -q -o " + quote(out.string()));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find(bad.string() + ":3: inputs.att_roll:"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
@@ -227,7 +258,8 @@ TEST(MavCli, BadInputExitsTwoAndNamesFileLineKey) {
   EXPECT_FALSE(fs::exists(pdf));
   r = run(kApsis + " mav run --samples 3 -q -o " + quote(out.string()));
   EXPECT_EQ(r.code, 2) << r.out;
-  r = run(kApsis + " mav report " + quote(scratch("nowhere").string()) + " -o " + quote(pdf.string()));
+  r = run(kApsis + " mav report " + quote(scratch("nowhere").string()) + " -o " +
+          quote(pdf.string()));
   EXPECT_EQ(r.code, 2) << r.out;
 }
 

@@ -48,7 +48,9 @@ TEST(MavAscentView, FanOverMarsGolden) {
   ASSERT_GT(in.nominal.r.size(), 100u);
   // Every phase is present in the nominal ascent: burn 1, coast, burn 2.
   for (int phase : {0, 1, 2}) {
-    EXPECT_NE(std::find(in.nominal.phase.begin(), in.nominal.phase.end(), phase), in.nominal.phase.end()) << phase;
+    EXPECT_NE(std::find(in.nominal.phase.begin(), in.nominal.phase.end(), phase),
+              in.nominal.phase.end())
+        << phase;
   }
   ViewOptions vo;
   vo.width = 900;
@@ -61,7 +63,8 @@ TEST(MavAscentView, FanOverMarsGolden) {
   EXPECT_LT(a.tca_x, vo.width);
   EXPECT_GT(a.tca_y, 0);
   EXPECT_LT(a.tca_y, vo.height);
-  test::expect_golden(a.image, "render", "mav_ascent_fan", report::scene_tolerance(), a.fingerprint);
+  test::expect_golden(a.image, "render", "mav_ascent_fan", report::scene_tolerance(),
+                      a.fingerprint);
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 #include <fstream>
 
 #include "compute/ccsds/cdm_reader.h"
-#include "compute/core/input_error.h"
 #include "compute/core/atomic_file.h"
+#include "compute/core/input_error.h"
 #include "render/image/rgb_image.h"
 #include "report/template/mustache_fill.h"
 #include "tests/support/golden.h"
@@ -70,11 +70,27 @@ TEST(Brief, DefaultEventPdf) {
   // The words an analyst looks for.
   const auto text = test::run("pdftotext -layout " + test::quote(pdf.string()) + " -");
   ASSERT_EQ(text.code, 0);
-  for (const char* s : {"APSIS DEMO SAT", "DEMO DEBRIS", "2026-12-14T21:35:12.250", "RED",
-                        "plan a manoeuvre", "153.1 m", "7736.8 m/s", "20.0 m",
-                        "CDM comment HBR (line 18)", "3.11", "FOSTER-1992", "page 1 of 2",
-                        "page 2 of 2", "Scaled Pc, dilution", "CARA D3 code", "Threshold dilution (D4)",
-                        "laas2015", "hall3d", "mc_importance", "samples", "Usage checks",
+  for (const char* s : {"APSIS DEMO SAT",
+                        "DEMO DEBRIS",
+                        "2026-12-14T21:35:12.250",
+                        "RED",
+                        "plan a manoeuvre",
+                        "153.1 m",
+                        "7736.8 m/s",
+                        "20.0 m",
+                        "CDM comment HBR (line 18)",
+                        "3.11",
+                        "FOSTER-1992",
+                        "page 1 of 2",
+                        "page 2 of 2",
+                        "Scaled Pc, dilution",
+                        "CARA D3 code",
+                        "Threshold dilution (D4)",
+                        "laas2015",
+                        "hall3d",
+                        "mc_importance",
+                        "samples",
+                        "Usage checks",
                         "Recommended method"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
   }

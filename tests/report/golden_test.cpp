@@ -40,7 +40,8 @@ TEST(Golden, ExactToleratedFailedMissing) {
   Scratch s;
   const render::RgbImage img = gradient();
   // Missing golden: fails and writes the actual picture.
-  GoldenResult r = compare_with_golden(img, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts());
+  GoldenResult r =
+      compare_with_golden(img, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts());
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(r.missing);
   EXPECT_TRUE(fs::exists(fs::path(s.artefacts()) / "suite/g.actual.png"));
@@ -57,9 +58,11 @@ TEST(Golden, ExactToleratedFailedMissing) {
   // Every pixel off by 2: under the 3/255 channel threshold.
   render::RgbImage soft = img;
   for (auto& p : soft.pixels) p = static_cast<uint8_t>(std::min(255, p + 2));
-  EXPECT_TRUE(compare_with_golden(soft, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts()).passed);
+  EXPECT_TRUE(compare_with_golden(soft, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts())
+                  .passed);
   // ... but not under the plots' 1/255.
-  EXPECT_FALSE(compare_with_golden(soft, s.goldens(), "suite", "g", plot_tolerance(), s.artefacts()).passed);
+  EXPECT_FALSE(
+      compare_with_golden(soft, s.goldens(), "suite", "g", plot_tolerance(), s.artefacts()).passed);
   // 10 pixels (0.2 %) off: fails, with actual, expected, diff and metrics written.
   for (int i = 0; i < 10; ++i) near.at(i, 1)[0] = 255;
   r = compare_with_golden(near, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts(), "fp");
@@ -70,10 +73,12 @@ TEST(Golden, ExactToleratedFailedMissing) {
   EXPECT_NE(r.message.find("g.diff.png"), std::string::npos);
   // A sidecar loosens the tolerance for one image.
   std::ofstream(s.goldens() + "/suite/g.json") << R"({"max_fraction": 0.01, "reason": "test"})";
-  EXPECT_TRUE(compare_with_golden(near, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts()).passed);
+  EXPECT_TRUE(compare_with_golden(near, s.goldens(), "suite", "g", scene_tolerance(), s.artefacts())
+                  .passed);
   // A size change always fails.
   EXPECT_FALSE(compare_with_golden(render::RgbImage(10, 10), s.goldens(), "suite", "g",
-                                   scene_tolerance(), s.artefacts()).passed);
+                                   scene_tolerance(), s.artefacts())
+                   .passed);
 }
 
 TEST(Golden, UpdateIsRefusedUnderCi) {

@@ -57,10 +57,12 @@ TEST(MavReport, NoPceIsNotClaimed) {
   const std::string design = r.fields["sensitivity_design"].get<std::string>();
   EXPECT_FALSE(contains(design, "a polynomial chaos metamodel on")) << design;
   EXPECT_TRUE(contains(design, "no polynomial chaos metamodel (disabled in the study)")) << design;
-  EXPECT_FALSE(contains(r.fields["failures_text"].get<std::string>(), "PCE")) << r.fields["failures_text"];
+  EXPECT_FALSE(contains(r.fields["failures_text"].get<std::string>(), "PCE"))
+      << r.fields["failures_text"];
   EXPECT_FALSE(r.fields["has_pce"].get<bool>());
   ASSERT_EQ(r.criteria.size(), 6u);
-  EXPECT_EQ(r.criteria[4].result, compute::AcceptanceCheck::Result::not_evaluated) << r.criteria[4].measured;
+  EXPECT_EQ(r.criteria[4].result, compute::AcceptanceCheck::Result::not_evaluated)
+      << r.criteria[4].measured;
   EXPECT_EQ(r.fields["criteria"][4]["result"], "not evaluated");
 }
 
@@ -85,7 +87,8 @@ TEST(MavReport, SobolOfATinyDesignIsWarnedAndRounded) {
   }
   EXPECT_GE(wide_rows, 3);
   bool any_sentence = false;
-  for (const auto& w : s["warnings"]) any_sentence = any_sentence || contains(w.get<std::string>(), "wider than 0.2");
+  for (const auto& w : s["warnings"])
+    any_sentence = any_sentence || contains(w.get<std::string>(), "wider than 0.2");
   EXPECT_TRUE(any_sentence);
 }
 
@@ -98,7 +101,9 @@ TEST(MavReport, UnresolvedTailsAreMarked) {
   EXPECT_FALSE(contains(r.fields["h2"].get<std::string>(), "\xE2\x80\xA0"));
   EXPECT_TRUE(contains(r.fields["h6"].get<std::string>(), "\xE2\x80\xA0"));
   const std::string note = r.fields["tail_note"].get<std::string>();
-  EXPECT_TRUE(contains(note, "0.41 beyond the 0.135 % and the same above the 99.865 %; 3.0 beyond the 1 %")) << note;
+  EXPECT_TRUE(
+      contains(note, "0.41 beyond the 0.135 % and the same above the 99.865 %; 3.0 beyond the 1 %"))
+      << note;
 }
 
 // The caption's check of the CDF band: read at the grid point nearest F = 1/2 and set beside

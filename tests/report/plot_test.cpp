@@ -19,7 +19,9 @@ TEST(Ticks, NiceNumbers) {
   ASSERT_FALSE(t.empty());
   EXPECT_EQ(tick_labels(t).front(), "0.1");
   EXPECT_EQ(tick_labels(t).size(), 7u);
-  EXPECT_EQ(tick_labels({-0.5, 0.0, 0.5})[0], "\xE2\x88\x92" "0.5");  // a real minus sign
+  EXPECT_EQ(tick_labels({-0.5, 0.0, 0.5})[0],
+            "\xE2\x88\x92"
+            "0.5");  // a real minus sign
   EXPECT_TRUE(nice_ticks(1, 1).empty());
 }
 
@@ -33,7 +35,8 @@ TEST(Ticks, NumberFormats) {
   // Below the double range the value comes from log10: 10^-456.5 = 3.16 x 10^-457.
   EXPECT_EQ(format_probability(0.0, -456.5),
             "3.16 \xC3\x97 10\xE2\x81\xBB\xE2\x81\xB4\xE2\x81\xB5\xE2\x81\xB7");
-  EXPECT_EQ(format_probability(0.0, -3.4e12), "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9");
+  EXPECT_EQ(format_probability(0.0, -3.4e12),
+            "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9");
   EXPECT_EQ(format_number(NAN), "n/a");
 }
 

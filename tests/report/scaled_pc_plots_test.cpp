@@ -92,12 +92,14 @@ TEST(ScaledPcPlots, CurvesCaseAGolden) {
 
 std::vector<compute::Conjunction> bundled_series() {
   std::vector<std::string> files;
-  for (const auto& f : fs::directory_iterator(test::source_dir() / "data/events/casi/series-leo/leo000000")) {
+  for (const auto& f :
+       fs::directory_iterator(test::source_dir() / "data/events/casi/series-leo/leo000000")) {
     files.push_back(f.path().string());
   }
   std::sort(files.begin(), files.end());
   std::vector<compute::Conjunction> out;
-  for (const auto& f : files) out.push_back(compute::conjunction_from_cdm(compute::read_cdm_file(f)));
+  for (const auto& f : files)
+    out.push_back(compute::conjunction_from_cdm(compute::read_cdm_file(f)));
   return out;
 }
 

@@ -31,7 +31,8 @@ TEST(UqPlots, CdfWithBootstrapBandGolden) {
   const Eigen::Map<const Eigen::VectorXd> y(v.data(), static_cast<Eigen::Index>(v.size()));
   compute::BootstrapOptions bo;
   bo.replicates = 300;
-  const compute::BootstrapResult b = compute::bootstrap_bands(y, compute::cdf_grid(y, 200), compute::paper_percentile_levels(), bo);
+  const compute::BootstrapResult b = compute::bootstrap_bands(
+      y, compute::cdf_grid(y, 200), compute::paper_percentile_levels(), bo);
   CdfBandPlotData d;
   d.title = "<b>apoapsis altitude</b>";
   d.xlabel = "apoapsis altitude [km]";
@@ -39,7 +40,8 @@ TEST(UqPlots, CdfWithBootstrapBandGolden) {
   d.grid = b.cdf.at;
   d.lo = b.cdf.lower;
   d.hi = b.cdf.upper;
-  d.markers = {{b.percentiles.estimate.front(), "0.135 %"}, {b.percentiles.estimate.back(), "99.865 %"}};
+  d.markers = {{b.percentiles.estimate.front(), "0.135 %"},
+               {b.percentiles.estimate.back(), "99.865 %"}};
   d.requirement = std::make_pair(460.0, 480.0);
   auto fig = cdf_band_plot(d, 250, 3.0);
   test::expect_golden(fig->image(), "plot", "uq_cdf_band", plot_tolerance());
@@ -141,7 +143,8 @@ TEST(UqPlots, TrendLinesGolden) {
   d.title = "<b>apoapsis altitude</b> against |att_pitch|";
   d.xlabel = "|att_pitch \xE2\x88\x92 median| [\xC2\xB0]";
   d.ylabel = "apoapsis altitude [km]";
-  TrendPlotLine lo{"0.135 %", {}, {}, -40, 474}, mid{"50 %", {}, {}, -8, 475}, hi{"99.865 %", {}, {}, 30, 476};
+  TrendPlotLine lo{"0.135 %", {}, {}, -40, 474}, mid{"50 %", {}, {}, -8, 475},
+      hi{"99.865 %", {}, {}, 30, 476};
   for (int b = 0; b < 10; ++b) {
     const double x = 0.01 + 0.03 * b;
     lo.x.push_back(x);

@@ -10,9 +10,9 @@ namespace apsis::test {
 inline void expect_golden(const render::RgbImage& img, const std::string& suite,
                           const std::string& name, const report::GoldenTolerance& tol,
                           const std::string& fingerprint = "") {
-  const report::GoldenResult r = report::compare_with_golden(
-      img, (source_dir() / "golden").string(), suite, name, tol,
-      (build_dir() / "test-artifacts").string(), fingerprint);
+  const report::GoldenResult r =
+      report::compare_with_golden(img, (source_dir() / "golden").string(), suite, name, tol,
+                                  (build_dir() / "test-artifacts").string(), fingerprint);
   EXPECT_TRUE(r.passed) << "golden " << suite << "/" << name << ": " << r.message;
   if (r.updated) std::printf("%s\n", r.message.c_str());
 }

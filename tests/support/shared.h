@@ -29,10 +29,10 @@ inline nlohmann::json load_json(const std::filesystem::path& p) {
 }  // namespace apsis::test
 
 // Skips the test, saying why, when ../shared is absent.
-#define APSIS_REQUIRE_SHARED()                                                             \
-  do {                                                                                     \
-    if (!apsis::test::have_shared()) {                                                     \
+#define APSIS_REQUIRE_SHARED()                                                               \
+  do {                                                                                       \
+    if (!apsis::test::have_shared()) {                                                       \
       GTEST_SKIP() << "shared reference material not found at " << apsis::test::shared_dir() \
-                   << " (set APSIS_SHARED_DIR); this external-reference test is skipped";  \
-    }                                                                                      \
+                   << " (set APSIS_SHARED_DIR); this external-reference test is skipped";    \
+    }                                                                                        \
   } while (0)

@@ -1,13 +1,12 @@
 // Tests of compute/assessment (usage checks, escalation, JSON) against CARA's PcMultiStep
 // choices on the 53 real CDMs (../shared/reference/pc_cara.json, group cara_pcmethod_53:
 // expected_aux.ViolationsPc2D and expected.PcMultiStep) and on synthetic geometries.
-#include "compute/assessment/assessment.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "compute/assessment/assessment.h"
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/propagate/kepler_elements.h"
 #include "tests/support/cases.h"
@@ -17,7 +16,6 @@ namespace apsis::compute {
 namespace {
 
 using test::rel;
-
 
 TEST(UsageChecks, FastLeoEncounterIsValid) {
   const auto c = conjunction_from_cdm(
@@ -48,7 +46,7 @@ TEST(UsageChecks, SlowEncounterEscalatesTo3d) {
   c.secondary.r_eci = s2.r;
   c.secondary.v_eci = s2.v;
   Matrix6d cov = Matrix6d::Identity();
-  cov.topLeftCorner<3, 3>() *= 40000.0;  // 200 m
+  cov.topLeftCorner<3, 3>() *= 40000.0;   // 200 m
   cov.bottomRightCorner<3, 3>() *= 1e-6;  // 1 mm/s
   c.primary.cov_eci = c.secondary.cov_eci = cov;
   c.hbr_m = 10;
@@ -78,22 +76,28 @@ TEST(UsageChecks, AgreesWithCaraMultiStepOn53Cdms) {
   opt.methods = {"foster", "hall3d"};
   for (const auto& c : cases) {
     if (c["group"] != "cara_pcmethod_53") continue;
-    const auto file = test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases" /
-                      std::filesystem::path(c["source"]["input_path"].get<std::string>()).filename();
+    const auto file =
+        test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases" /
+        std::filesystem::path(c["source"]["input_path"].get<std::string>()).filename();
     const Assessment a = assess(conjunction_from_cdm(read_cdm_file(file.string())), {}, opt);
     const bool cara_violation = c["expected_aux"]["ViolationsPc2D"].get<int>() != 0;
     const double expected = c["expected"]["PcMultiStep"];
     const double ours = a.pc.at(a.decision_method).pc;
     ++n;
-    if (cara_violation == !a.usage.pc2d_valid) ++same_flag;
-    else std::printf("  %s: CARA violation %d, apsis pc2d_valid %d\n", c["name"].get<std::string>().c_str(),
-                     cara_violation, a.usage.pc2d_valid);
-    if (rel(ours, expected) < 2e-3) ++close_value;
-    else std::printf("  %s: PcMultiStep %.6g, apsis %s %.6g\n", c["name"].get<std::string>().c_str(),
-                     expected, a.decision_method.c_str(), ours);
+    if (cara_violation == !a.usage.pc2d_valid)
+      ++same_flag;
+    else
+      std::printf("  %s: CARA violation %d, apsis pc2d_valid %d\n",
+                  c["name"].get<std::string>().c_str(), cara_violation, a.usage.pc2d_valid);
+    if (rel(ours, expected) < 2e-3)
+      ++close_value;
+    else
+      std::printf("  %s: PcMultiStep %.6g, apsis %s %.6g\n", c["name"].get<std::string>().c_str(),
+                  expected, a.decision_method.c_str(), ours);
   }
-  std::printf("usage checks vs CARA: same 2-D validity %d of %d, decision value within 2e-3 %d of %d\n",
-              same_flag, n, close_value, n);
+  std::printf(
+      "usage checks vs CARA: same 2-D validity %d of %d, decision value within 2e-3 %d of %d\n",
+      same_flag, n, close_value, n);
   EXPECT_EQ(n, 53);
   EXPECT_GE(same_flag, 50);
   EXPECT_GE(close_value, 50);

@@ -1,6 +1,8 @@
 // CASI: exact TCA, positive-definite covariances, the CDM writer's round trip (KVN and XML),
 // the written layout against the standard's example, Monte Carlo hit rates against the 2-D Pc
 // in every regime, and CDM series (count, dates, shrinking covariance, k_true).
+#include "compute/casi/casi.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -11,7 +13,6 @@
 #include <regex>
 #include <sstream>
 
-#include "compute/casi/casi.h"
 #include "compute/casi/series.h"
 #include "compute/casi/study.h"
 #include "compute/ccsds/cdm_reader.h"
@@ -169,22 +170,53 @@ TEST(CdmWriter, KvnFollowsTheStandardsExampleOrderAndLayout) {
   const std::vector<std::string> ours = kvn_keywords(ours_text);
   // Every keyword both files have comes in the same order (each object's block in turn).
   std::vector<std::string> a, b;
-  for (const auto& k : ref) if (std::find(ours.begin(), ours.end(), k) != ours.end()) a.push_back(k);
-  for (const auto& k : ours) if (std::find(ref.begin(), ref.end(), k) != ref.end()) b.push_back(k);
+  for (const auto& k : ref)
+    if (std::find(ours.begin(), ours.end(), k) != ours.end()) a.push_back(k);
+  for (const auto& k : ours)
+    if (std::find(ref.begin(), ref.end(), k) != ref.end()) b.push_back(k);
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 60u);
   // Mandatory keywords of CCSDS 508.0-B-1 (header, relative data, per object metadata, state,
   // 6x6 covariance) all present.
-  for (const char* k : {"CCSDS_CDM_VERS", "CREATION_DATE", "ORIGINATOR", "MESSAGE_ID", "TCA",
-                        "MISS_DISTANCE"}) {
+  for (const char* k :
+       {"CCSDS_CDM_VERS", "CREATION_DATE", "ORIGINATOR", "MESSAGE_ID", "TCA", "MISS_DISTANCE"}) {
     EXPECT_EQ(std::count(ours.begin(), ours.end(), k), 1) << k;
   }
-  for (const char* k : {"OBJECT", "OBJECT_DESIGNATOR", "CATALOG_NAME", "OBJECT_NAME",
-                        "INTERNATIONAL_DESIGNATOR", "EPHEMERIS_NAME", "COVARIANCE_METHOD",
-                        "MANEUVERABLE", "REF_FRAME", "X", "Y", "Z", "X_DOT", "Y_DOT", "Z_DOT",
-                        "CR_R", "CT_R", "CT_T", "CN_R", "CN_T", "CN_N", "CRDOT_R", "CRDOT_T",
-                        "CRDOT_N", "CRDOT_RDOT", "CTDOT_R", "CTDOT_T", "CTDOT_N", "CTDOT_RDOT",
-                        "CTDOT_TDOT", "CNDOT_R", "CNDOT_T", "CNDOT_N", "CNDOT_RDOT", "CNDOT_TDOT",
+  for (const char* k : {"OBJECT",
+                        "OBJECT_DESIGNATOR",
+                        "CATALOG_NAME",
+                        "OBJECT_NAME",
+                        "INTERNATIONAL_DESIGNATOR",
+                        "EPHEMERIS_NAME",
+                        "COVARIANCE_METHOD",
+                        "MANEUVERABLE",
+                        "REF_FRAME",
+                        "X",
+                        "Y",
+                        "Z",
+                        "X_DOT",
+                        "Y_DOT",
+                        "Z_DOT",
+                        "CR_R",
+                        "CT_R",
+                        "CT_T",
+                        "CN_R",
+                        "CN_T",
+                        "CN_N",
+                        "CRDOT_R",
+                        "CRDOT_T",
+                        "CRDOT_N",
+                        "CRDOT_RDOT",
+                        "CTDOT_R",
+                        "CTDOT_T",
+                        "CTDOT_N",
+                        "CTDOT_RDOT",
+                        "CTDOT_TDOT",
+                        "CNDOT_R",
+                        "CNDOT_T",
+                        "CNDOT_N",
+                        "CNDOT_RDOT",
+                        "CNDOT_TDOT",
                         "CNDOT_NDOT"}) {
     EXPECT_EQ(std::count(ours.begin(), ours.end(), k), 2) << k;
   }
@@ -245,9 +277,9 @@ TEST(Casi, MonteCarloHitRatesAgreeWithThe2dPcInEveryRegime) {
       const double a = 0.0005;  // 99.9 % two-sided
       const double lo = boost::math::ibeta_inv(double(hits), double(n - hits + 1), a);
       const double hi = boost::math::ibeta_inv(double(hits + 1), double(n - hits), 1 - a);
-      EXPECT_TRUE(pc >= lo && pc <= hi) << regime_name(g) << " event " << i << ": Pc " << pc
-                                        << " outside [" << lo << ", " << hi << "] (" << hits
-                                        << " hits of " << n << ")";
+      EXPECT_TRUE(pc >= lo && pc <= hi)
+          << regime_name(g) << " event " << i << ": Pc " << pc << " outside [" << lo << ", " << hi
+          << "] (" << hits << " hits of " << n << ")";
       ++checked;
     }
     EXPECT_EQ(found, 3) << regime_name(g);
@@ -330,7 +362,8 @@ TEST(CasiStudy, DistributionsAndErrors) {
          "miss_m = { distribution = \"log-uniform\", min = 10, max = 1000 }\n"
          "hbr_m = 12.5\n"
          "miss_angle_deg = { distribution = \"uniform\", min = 0, max = 90 }\n"
-         "relative_speed_mps = { distribution = \"normal\", mean = 200, sd = 30, min = 150, max = 400 }\n"
+         "relative_speed_mps = { distribution = \"normal\", mean = 200, sd = 30, min = 150, max = "
+         "400 }\n"
          "secondary_sigma_t_m = 2000\n"
          "[series]\nk_true_secondary = 1.5\n";
   }
@@ -348,7 +381,8 @@ TEST(CasiStudy, DistributionsAndErrors) {
     ASSERT_GE(e.miss_angle_rad, 0);
     ASSERT_LE(e.miss_angle_rad, kPi / 2);
     ASSERT_EQ(e.secondary_uncertainty.sigma(1), 2000);
-    ASSERT_TRUE(e.relative_speed_mps && *e.relative_speed_mps >= 150 && *e.relative_speed_mps <= 400);
+    ASSERT_TRUE(e.relative_speed_mps && *e.relative_speed_mps >= 150 &&
+                *e.relative_speed_mps <= 400);
     log_sum += std::log(e.miss_m);
     speed_sum += *e.relative_speed_mps;
     if (i < 20) {
@@ -379,16 +413,23 @@ TEST(CasiStudy, DistributionsAndErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error_of("regime = \"leo\"\n[parameters]\nmiss = 5\n").rfind(path + ":3: miss: unknown parameter", 0), 0u);
-  EXPECT_NE(error_of("regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"gamma\", min = 1 }\n")
-                .find(path + ":3: miss_m.distribution"),
-            std::string::npos);
-  EXPECT_NE(error_of("regime = \"leo\"\n\n[parameters]\nhbr_m = { distribution = \"uniform\", min = 5 }\n")
-                .find(path + ":4: hbr_m: distribution \"uniform\" needs max"),
-            std::string::npos);
-  EXPECT_NE(error_of("regime = \"leo\"\n[parameters]\nprimary_sigma_r_m = { distribution = \"normal\", mean = 5, sd = 2 }\n")
-                .find(":3: primary_sigma_r_m: a normal distribution of this parameter needs min and max"),
-            std::string::npos);
+  EXPECT_EQ(error_of("regime = \"leo\"\n[parameters]\nmiss = 5\n")
+                .rfind(path + ":3: miss: unknown parameter", 0),
+            0u);
+  EXPECT_NE(
+      error_of("regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"gamma\", min = 1 }\n")
+          .find(path + ":3: miss_m.distribution"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "regime = \"leo\"\n\n[parameters]\nhbr_m = { distribution = \"uniform\", min = 5 }\n")
+          .find(path + ":4: hbr_m: distribution \"uniform\" needs max"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("regime = \"leo\"\n[parameters]\nprimary_sigma_r_m = { distribution = \"normal\", "
+               "mean = 5, sd = 2 }\n")
+          .find(":3: primary_sigma_r_m: a normal distribution of this parameter needs min and max"),
+      std::string::npos);
   EXPECT_NE(error_of("regime = \"lunar\"\n").find(path + ":1: regime"), std::string::npos);
   EXPECT_NE(error_of("count = 3\nregime = = \"leo\"\n").find(path + ":2:"), std::string::npos);
   EXPECT_NE(error_of("[parameters]\neccentricity = 1.0\n").find(":2: eccentricity: value"),

@@ -97,7 +97,8 @@ TEST(CdmReader, UnitsAreConverted) {
   EXPECT_NEAR(parse_cdm(join(lines), "x").miss_distance, miss, 1e-6);
   // A unit of the wrong dimension.
   lines[n - 1] = "MISS_DISTANCE = 120 [m/s]";
-  expect_error(join(lines), {"test.cdm:" + std::to_string(n) + ": MISS_DISTANCE: unit [m/s] is a velocity"});
+  expect_error(join(lines),
+               {"test.cdm:" + std::to_string(n) + ": MISS_DISTANCE: unit [m/s] is a velocity"});
   lines[n - 1] = "MISS_DISTANCE = 120 [parsec]";
   expect_error(join(lines), {"MISS_DISTANCE", "unknown unit"});
 }
@@ -143,8 +144,9 @@ TEST(CdmReader, ErrorsNameFileLineAndKeyword) {
     auto l = base;
     const int n = line_of(l, "TCA");
     l.insert(l.begin() + n, l[n - 1]);
-    expect_error(join(l), {":" + std::to_string(n + 1) + ": TCA: duplicate keyword (first given at line " +
-                               std::to_string(n) + ")"});
+    expect_error(join(l),
+                 {":" + std::to_string(n + 1) + ": TCA: duplicate keyword (first given at line " +
+                  std::to_string(n) + ")"});
   }
   {  // a missing obligatory keyword
     auto l = base;
@@ -191,7 +193,8 @@ TEST(CdmReader, NothingCrashes) {
   expect_error("\n\n   \n", {"empty file"});
   expect_error(std::string("CCSDS_CDM_VERS = 1.0\n\0\x01\x02", 24), {"binary data"});
   expect_error("\x89PNG\r\n\x1a\n", {"not a CDM"});
-  expect_error("CCSDS_CDM_VERS = 1.0\nTCA = 2020\x1b[0m\n", {"test.cdm:2:", "control character 0x1b"});
+  expect_error("CCSDS_CDM_VERS = 1.0\nTCA = 2020\x1b[0m\n",
+               {"test.cdm:2:", "control character 0x1b"});
   expect_error("CCSDS_CDM_VERS = 1.0\nCOMMENT " + std::string(1 << 20, 'x') + "\n",
                {"test.cdm:2:", "characters long"});
   expect_error("hello world\n", {"not a CDM"});
@@ -213,9 +216,14 @@ TEST(CdmReader, NothingCrashes) {
     for (int k = 0; k < edits; ++k) {
       const size_t at = rng() % t.size();
       switch (rng() % 3) {
-        case 0: t[at] = static_cast<char>(rng() % 256); break;
-        case 1: t.erase(at, 1 + rng() % 20); break;
-        default: t.insert(at, std::string(1 + rng() % 3, "=[]\n 0.-eE"[rng() % 10]));
+        case 0:
+          t[at] = static_cast<char>(rng() % 256);
+          break;
+        case 1:
+          t.erase(at, 1 + rng() % 20);
+          break;
+        default:
+          t.insert(at, std::string(1 + rng() % 3, "=[]\n 0.-eE"[rng() % 10]));
       }
     }
     try {
@@ -237,8 +245,9 @@ TEST(CdmReader, XmlIsToldApartByContentAndSafe) {
     for (int k = 0; k < 10; ++k) bomb += "&lol" + std::to_string(i - 1) + ";";
     bomb += "\">\n";
   }
-  bomb += "]>\n<cdm id=\"CCSDS_CDM_VERS\" version=\"1.0\"><header><ORIGINATOR>&lol9;</ORIGINATOR>"
-          "</header></cdm>\n";
+  bomb +=
+      "]>\n<cdm id=\"CCSDS_CDM_VERS\" version=\"1.0\"><header><ORIGINATOR>&lol9;</ORIGINATOR>"
+      "</header></cdm>\n";
   expect_error(bomb, {"test.cdm"});
   expect_error("<?xml version=\"1.0\"?>\n<cdm version=\"1.0\"><header>\n", {"test.cdm:", "XML"});
   expect_error("<html><body>hi</body></html>", {"not a CDM", "<cdm>"});
@@ -303,7 +312,9 @@ TEST(CdmReaderShared, OrekitExample1Values) {
   EXPECT_DOUBLE_EQ(c.objects[0].cov_rtn(5, 5), 5.529e-5);
   EXPECT_TRUE(std::isnan(c.objects[0].cov_rtn(6, 6)));
   EXPECT_EQ(c.objects[0].cov_dimension, 6);
-  EXPECT_EQ(c.objects[0].international_designator, "1997\xE2\x88\x92" "030E");  // U+2212 kept
+  EXPECT_EQ(c.objects[0].international_designator,
+            "1997\xE2\x88\x92"
+            "030E");  // U+2212 kept
   EXPECT_EQ(c.tca.iso(3), "2010-03-13T22:37:52.618");
   EXPECT_DOUBLE_EQ(c.miss_distance, 715.0);
   // No HBR in this file: the event cannot be built without --hbr.
@@ -320,7 +331,8 @@ TEST(CdmReaderShared, OrekitExample1Values) {
   EXPECT_DOUBLE_EQ(x.relative_position_rtn->z(), 711.8);
   EXPECT_FALSE(x.objects[0].comments.empty());
 
-  const Cdm e2 = read_cdm_file((test::shared_dir() / "cdm-samples/orekit/CDMExample2.txt").string());
+  const Cdm e2 =
+      read_cdm_file((test::shared_dir() / "cdm-samples/orekit/CDMExample2.txt").string());
   EXPECT_EQ(e2.objects[0].cov_dimension, 8);  // CDRG and CSRP rows
   EXPECT_DOUBLE_EQ(*e2.objects[0].weighted_rms, 0.864);
 }
@@ -337,8 +349,9 @@ TEST(CdmReaderShared, OrekitMalformedVariants) {
   expect_error(without(5), {"TCA: missing"});  // CDM-missing-TCA.txt
   expect_error(without(52), {"X: missing"});   // CDM-missing-object2-state-vector.txt
   auto l = base;
-  l[64] = "CRDOT_T                                        = -4.152E-02 this-is-not-a-number "
-          "[m**2/s]";
+  l[64] =
+      "CRDOT_T                                        = -4.152E-02 this-is-not-a-number "
+      "[m**2/s]";
   expect_error(join(l), {"test.cdm:65: CRDOT_T: unable to parse"});
   l = base;
   l[4] = "TCA                                            = 2010-04-31T22:37:52.618";
@@ -364,9 +377,10 @@ TEST(CdmReaderShared, CaraEdgeCases) {
   EXPECT_FALSE(a11.objects[0].weighted_rms);
   EXPECT_DOUBLE_EQ(*a11.hbr_comment_m, 4.0);
   // The real-format CARA CDM with 19-digit mantissas and CARA comment extensions.
-  const Cdm hst = read_cdm_file((test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases/"
-                                 "000020580_conj_000002017_20230613_001923_20230608_063715.cdm")
-                                    .string());
+  const Cdm hst = read_cdm_file(
+      (test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases/"
+                            "000020580_conj_000002017_20230613_001923_20230608_063715.cdm")
+          .string());
   EXPECT_DOUBLE_EQ(*hst.hbr_comment_m, 10.0);
   EXPECT_DOUBLE_EQ(*hst.objects[0].exclusion_volume_radius_m, 10.0);
   EXPECT_DOUBLE_EQ(*hst.objects[0].covariance_scale_factor, 1.0);

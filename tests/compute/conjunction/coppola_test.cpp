@@ -22,7 +22,6 @@ namespace {
 
 using test::vec3;
 
-
 nlohmann::json orekit_case(const std::string& name) {
   const auto all = test::load_json(test::shared_dir() / "reference/pc_orekit.json");
   for (const auto& c : all)

@@ -50,8 +50,8 @@ TEST(Encounter, OrekitSyntheticGeometry) {
   // orekit/state-vectors/equatorial_vs_polar_full_covariance).
   Matrix3d full = Matrix3d::Constant(100);
   full(2, 2) = 200;
-  e = make_encounter(s.r1, s.v1, inertial(full, s.r1, s.v1), s.r2, s.v2,
-                     inertial(full, s.r2, s.v2), 10.0);
+  e = make_encounter(s.r1, s.v1, inertial(full, s.r1, s.v1), s.r2, s.v2, inertial(full, s.r2, s.v2),
+                     10.0);
   es.compute(e.plane.cov);
   EXPECT_NEAR(es.eigenvalues()(0), 100, 1e-9);
   EXPECT_NEAR(es.eigenvalues()(1), 400, 1e-9);
@@ -68,12 +68,12 @@ TEST(Encounter, ArmellinAppendix) {
   const Vector3d r2(2333.465506263321, -1103671.212478364, 7105914.958099038);
   const Vector3d v2(7353.740487126315, -1142.814049765362, -198.2472259113771);
   Matrix3d c1, c2;
-  c1 << 93.1700905887535, -262.339811350055, 23.603821739353, -262.339811350055,
-      17779.6454279511, -93.312253873865, 23.603821739353, -93.312253873865, 19.1737223188004;
+  c1 << 93.1700905887535, -262.339811350055, 23.603821739353, -262.339811350055, 17779.6454279511,
+      -93.312253873865, 23.603821739353, -93.312253873865, 19.1737223188004;
   c2 << 634.6570910720371, -1962.292216245289, 70.7741365522766, -1962.292216245289,
       819989.9363150306, 1139.82381058435, 70.7741365522766, 1139.82381058435, 251.034082907407;
-  const Encounter e = make_encounter(r1, v1, inertial(c1, r1, v1), r2, v2, inertial(c2, r2, v2),
-                                     29.71);
+  const Encounter e =
+      make_encounter(r1, v1, inertial(c1, r1, v1), r2, v2, inertial(c2, r2, v2), 29.71);
   EXPECT_NEAR(e.miss_distance_m, 43.16871865, 1e-8);
   EXPECT_NEAR(e.mahalanobis, 0.933624872, 1e-9);
   Eigen::SelfAdjointEigenSolver<Matrix2d> es(e.plane.cov);
@@ -115,8 +115,8 @@ TEST(Encounter, ItrfCdmMatchesOrekit) {
   // Orekit's real CSpOC CDM in ITRF (ION SCV-008 vs STARLINK-1233), radii 5 m + 5 m:
   // Laas2015 0.0034965176443840897 (pc_orekit.json); cdm-orekit-notes.md 2.4 reproduces it to
   // 2e-8 relative with the omega x r velocity term only.
-  const Cdm cdm =
-      read_cdm_file((test::shared_dir() / "cdm-samples/orekit/ION_SCV8_vs_STARLINK_1233.txt").string());
+  const Cdm cdm = read_cdm_file(
+      (test::shared_dir() / "cdm-samples/orekit/ION_SCV8_vs_STARLINK_1233.txt").string());
   EXPECT_EQ(cdm.objects[0].ref_frame, "ITRF");
   const Conjunction c = conjunction_from_cdm(cdm);
   EXPECT_DOUBLE_EQ(c.hbr_m, 10.0);  // the two exclusion volume radii

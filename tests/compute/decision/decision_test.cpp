@@ -48,7 +48,9 @@ TEST(NumberFormat, ProbabilitiesBelowOneTenthArePowersOfTen) {
   EXPECT_EQ(format_probability(0.0), "0");
   // A value that rounds to zero has no sign; a negative one a real minus.
   EXPECT_EQ(fixed(-0.04, 1), "0.0");
-  EXPECT_EQ(fixed(-1.25, 1), "\xE2\x88\x92" "1.2");
+  EXPECT_EQ(fixed(-1.25, 1),
+            "\xE2\x88\x92"
+            "1.2");
 }
 
 HistoryEntry entry(double days_after_first, double pc) {
@@ -98,7 +100,8 @@ TEST(PcTrend, TwoCdmsAreTooFewAndNoiseIsNoTrend) {
   EXPECT_EQ(pc_trend({entry(0, 1e-5)}).direction, "single CDM");
   EXPECT_EQ(pc_trend({entry(0, 1e-5), entry(0.3, 1e-3)}).direction, "too few CDMs");
   // Up, down, up: the interval holds zero.
-  const PcTrend t = pc_trend({entry(0, 1e-5), entry(0.3, 1e-3), entry(0.6, 1e-5), entry(0.9, 1e-3)});
+  const PcTrend t =
+      pc_trend({entry(0, 1e-5), entry(0.3, 1e-3), entry(0.6, 1e-5), entry(0.9, 1e-3)});
   EXPECT_EQ(t.direction, "no clear trend") << t.text;
   EXPECT_LT(t.slope_lo, 0);
   EXPECT_GT(t.slope_hi, 0);

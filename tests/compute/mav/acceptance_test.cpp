@@ -2,12 +2,13 @@
 // hypercube (UQ, filtering, PCE) and a pick-freeze design with N = 315 (9,450 runs), as the
 // JPL study sized it. This is the integration test of the model and the whole UQ pipeline;
 // it takes about half a minute on two cores (speed itself is measured in bench/, not here).
+#include "compute/mav/acceptance.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "compute/mav/acceptance.h"
 #include "compute/mav/inputs.h"
 #include "compute/mav/mav_uq.h"
 #include "compute/mav/study.h"
@@ -25,7 +26,8 @@ TEST(MavAcceptance, PaperDesignMeetsCriteria1To5) {
   const compute::UqAnalysis a = compute::analyse_sample(model, s.inputs, lhs, s.analysis);
   const compute::SobolSample sobol = compute::run_sobol_sample(model, s.inputs, 315, s.seed);
   ASSERT_EQ(sobol.table.x.rows(), 315 * 30);
-  const std::vector<compute::SobolIndices> idx = compute::sobol_study_indices(sobol, s.analysis.bootstrap, s.seed);
+  const std::vector<compute::SobolIndices> idx =
+      compute::sobol_study_indices(sobol, s.analysis.bootstrap, s.seed);
   const auto checks = compute::mav_acceptance(s, lhs, a, idx);
   ASSERT_EQ(checks.size(), 6u);
   for (const auto& c : checks) {
@@ -63,7 +65,8 @@ TEST(MavAcceptance, PaperDesignMeetsCriteria1To5) {
   ASSERT_TRUE(a.pce.has_value());
   EXPECT_EQ(a.pce->loo_error.size(), static_cast<Eigen::Index>(s.analysis.outputs.size()));
   for (Eigen::Index c = 0; c < a.pce->loo_error.size(); ++c) {
-    std::printf("PCE LOO %s: %.4f\n", model.outputs[s.analysis.outputs[c]].name.c_str(), a.pce->loo_error[c]);
+    std::printf("PCE LOO %s: %.4f\n", model.outputs[s.analysis.outputs[c]].name.c_str(),
+                a.pce->loo_error[c]);
     EXPECT_TRUE(std::isfinite(a.pce->loo_error[c]));
   }
 }
@@ -97,7 +100,8 @@ struct Synthetic {
     analysis.runs = n;
     study.analysis.pce = false;
     // Indices with a narrow interval by default: ST = 0.001 +- 0.0005 everywhere, S = 0.
-    for (int o = 0; o < outs; ++o) sobol.push_back(indices(Eigen::VectorXd::Constant(k, 0.001), 0.0005));
+    for (int o = 0; o < outs; ++o)
+      sobol.push_back(indices(Eigen::VectorXd::Constant(k, 0.001), 0.0005));
   }
   // Indices ST with R = 400 replicates ST_b = ST + h (2 (b + 0.5) / R - 1): uniform over
   // [ST - h, ST + h], so the 95 % interval is about ST +- 0.95 h.
@@ -109,7 +113,8 @@ struct Synthetic {
     s.ST = st;
     s.S_boot = Eigen::MatrixXd::Zero(R, k);
     s.ST_boot.resize(R, k);
-    for (int b = 0; b < R; ++b) s.ST_boot.row(b) = (st.array() + h * (2.0 * (b + 0.5) / R - 1.0)).matrix().transpose();
+    for (int b = 0; b < R; ++b)
+      s.ST_boot.row(b) = (st.array() + h * (2.0 * (b + 0.5) / R - 1.0)).matrix().transpose();
     s.S_lo = s.S_hi = Eigen::VectorXd::Zero(k);
     s.ST_lo = (st.array() - 0.95 * h).matrix();
     s.ST_hi = (st.array() + 0.95 * h).matrix();
@@ -120,14 +125,17 @@ struct Synthetic {
     return s;
   }
   void set_roll_on_inclination(double st, double h) {
-    const int inc = compute::mav_output_index("inclination"), roll = compute::mav_input_index("att_roll");
+    const int inc = compute::mav_output_index("inclination"),
+              roll = compute::mav_input_index("att_roll");
     Eigen::VectorXd v = sobol[inc].ST;
     v[roll] = st;
     sobol[inc] = indices(v, h);
   }
 };
 
-const AcceptanceCheck& criterion(const std::vector<AcceptanceCheck>& c, int id) { return c.at(static_cast<size_t>(id - 1)); }
+const AcceptanceCheck& criterion(const std::vector<AcceptanceCheck>& c, int id) {
+  return c.at(static_cast<size_t>(id - 1));
+}
 
 // Criterion 1's S_T(att_roll) >= 0.75 on 10,000 runs (13.5 beyond each tail: resolved):
 // 0.80 +- 0.02 passes, 0.70 +- 0.02 fails, 0.78 with an interval of [0.69, 0.87] holds 0.75
@@ -135,11 +143,14 @@ const AcceptanceCheck& criterion(const std::vector<AcceptanceCheck>& c, int id) 
 TEST(MavAcceptanceOutcome, ThresholdInsideTheIntervalIsInconclusive) {
   Synthetic s(10000);
   s.set_roll_on_inclination(0.80, 0.02);
-  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1).result, Result::pass);
+  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1).result,
+            Result::pass);
   s.set_roll_on_inclination(0.70, 0.02);
-  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1).result, Result::fail);
+  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1).result,
+            Result::fail);
   s.set_roll_on_inclination(0.78, 0.095);
-  const AcceptanceCheck c = criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1);
+  const AcceptanceCheck c =
+      criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1);
   EXPECT_EQ(c.result, Result::inconclusive) << c.measured;
   EXPECT_STREQ(compute::acceptance_result_name(c.result), "inconclusive");
 }
@@ -149,38 +160,46 @@ TEST(MavAcceptanceOutcome, ThresholdInsideTheIntervalIsInconclusive) {
 TEST(MavAcceptanceOutcome, UnresolvedTailCannotPass) {
   Synthetic s;
   s.set_roll_on_inclination(0.95, 0.02);
-  const AcceptanceCheck c = criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1);
+  const AcceptanceCheck c =
+      criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 1);
   EXPECT_EQ(c.result, Result::inconclusive) << c.measured;
-  EXPECT_NE(c.measured.find("2.7 runs expected beyond each tail: not resolved"), std::string::npos) << c.measured;
+  EXPECT_NE(c.measured.find("2.7 runs expected beyond each tail: not resolved"), std::string::npos)
+      << c.measured;
 }
 
 // Criterion 4 (S_T < 0.02 for the non-influential inputs): 0.001 +- 0.0005 passes; an
 // interval [0.011, 0.029] around 0.02 is inconclusive; [0.031, 0.049] fails.
 TEST(MavAcceptanceOutcome, NonInfluentialThreeWays) {
   Synthetic s;
-  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result, Result::pass);
+  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result,
+            Result::pass);
   const int hp = compute::mav_output_index("periapsis_alt"), bgx = compute::mav_input_index("b_gx");
   Eigen::VectorXd v = s.sobol[hp].ST;
   v[bgx] = 0.02;
   s.sobol[hp] = Synthetic::indices(v, 0.0095);
-  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result, Result::inconclusive);
+  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result,
+            Result::inconclusive);
   v[bgx] = 0.04;
   s.sobol[hp] = Synthetic::indices(v, 0.0095);
-  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result, Result::fail);
+  EXPECT_EQ(criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 4).result,
+            Result::fail);
 }
 
 // Criterion 2's ranking "att_pitch top driver of ha": pitch 0.50 +- 0.2 against yaw 0.45 +- 0.2
 // swaps between resamples (inconclusive); 0.50 +- 0.02 against 0.10 holds (the sums then decide).
 TEST(MavAcceptanceOutcome, RankingThatChangesBetweenResamplesIsInconclusive) {
   Synthetic s;
-  const int hp = compute::mav_output_index("periapsis_alt"), ha = compute::mav_output_index("apoapsis_alt");
-  const int pitch = compute::mav_input_index("att_pitch"), yaw = compute::mav_input_index("att_yaw");
+  const int hp = compute::mav_output_index("periapsis_alt"),
+            ha = compute::mav_output_index("apoapsis_alt");
+  const int pitch = compute::mav_input_index("att_pitch"),
+            yaw = compute::mav_input_index("att_yaw");
   Eigen::VectorXd v = s.sobol[ha].ST;
   v[pitch] = 0.50;
   v[yaw] = 0.45;
   // Replicates of pitch rise with b and those of yaw fall: their order swaps half-way.
   compute::SobolIndices ix = Synthetic::indices(v, 0.2);
-  for (int b = 0; b < ix.ST_boot.rows(); ++b) ix.ST_boot(b, yaw) = 0.45 + 0.2 * (1.0 - 2.0 * (b + 0.5) / ix.ST_boot.rows());
+  for (int b = 0; b < ix.ST_boot.rows(); ++b)
+    ix.ST_boot(b, yaw) = 0.45 + 0.2 * (1.0 - 2.0 * (b + 0.5) / ix.ST_boot.rows());
   s.sobol[ha] = ix;
   s.sobol[hp] = Synthetic::indices(v, 0.02);
   AcceptanceCheck c = criterion(compute::mav_acceptance(s.study, s.sample, s.analysis, s.sobol), 2);

@@ -120,12 +120,13 @@ TEST(MavAero, DragTableAndForces) {
   EXPECT_EQ(a.moment_yaw, 0.0);
   // Multipliers scale each term alone.
   const AeroResult k = mav_aerodynamics(x_b, up, 500.0 * v_hat, 0.01, 250.0, {1.1, 0.8, 1.3});
-  EXPECT_LT((k.force - qs * (-0.45 * 1.1 * v_hat - 0.8 * kMavCNalpha * ang * Vector3d::UnitZ()))
-                .norm(), 1e-9 * qs);
+  EXPECT_LT(
+      (k.force - qs * (-0.45 * 1.1 * v_hat - 0.8 * kMavCNalpha * ang * Vector3d::UnitZ())).norm(),
+      1e-9 * qs);
   EXPECT_NEAR(k.moment_pitch, 1.3 * a.moment_pitch, 1e-9);
   // Sideslip: flow toward +y_b gives beta > 0 and a normal force toward -y.
-  const AeroResult s = mav_aerodynamics(x_b, up, 500.0 * Vector3d(std::cos(ang), std::sin(ang), 0),
-                                        0.01, 250.0, {});
+  const AeroResult s =
+      mav_aerodynamics(x_b, up, 500.0 * Vector3d(std::cos(ang), std::sin(ang), 0), 0.01, 250.0, {});
   EXPECT_NEAR(s.beta, ang, 1e-12);
   EXPECT_NEAR(s.alpha, 0.0, 1e-12);
   EXPECT_LT(s.force.y(), 0.0);

@@ -21,10 +21,9 @@ double energy(const MavTrajectory::Point& p) {
 }
 
 bool all_finite(const MavOutputs& o) {
-  const double v[] = {o.periapsis_alt,    o.apoapsis_alt,         o.inclination,
-                      o.eccentricity,     o.litvc_propellant,     o.propellant_remaining,
-                      o.max_q,            o.burn1_duration,       o.burn1_cutoff_alt,
-                      o.coast_duration,   o.burn2_duration};
+  const double v[] = {o.periapsis_alt,    o.apoapsis_alt,         o.inclination,   o.eccentricity,
+                      o.litvc_propellant, o.propellant_remaining, o.max_q,         o.burn1_duration,
+                      o.burn1_cutoff_alt, o.coast_duration,       o.burn2_duration};
   for (double x : v)
     if (!std::isfinite(x)) return false;
   return true;
@@ -71,12 +70,12 @@ TEST(MavIntegrator, HalvingTheStepChangesLittle) {
   fine.dt_coast = 1.0;
   for (const MavInputs& in : {MavInputs{}, disp}) {
     const MavOutputs a = run_mav(in), b = run_mav(in, fine);
-    EXPECT_NEAR(a.periapsis_alt, b.periapsis_alt, 20.0);  // [m]
-    EXPECT_NEAR(a.apoapsis_alt, b.apoapsis_alt, 20.0);    // [m]
-    EXPECT_NEAR(a.inclination, b.inclination, 1e-6);      // [rad]
-    EXPECT_NEAR(a.litvc_propellant, b.litvc_propellant, 2e-3);  // [kg]
+    EXPECT_NEAR(a.periapsis_alt, b.periapsis_alt, 20.0);                // [m]
+    EXPECT_NEAR(a.apoapsis_alt, b.apoapsis_alt, 20.0);                  // [m]
+    EXPECT_NEAR(a.inclination, b.inclination, 1e-6);                    // [rad]
+    EXPECT_NEAR(a.litvc_propellant, b.litvc_propellant, 2e-3);          // [kg]
     EXPECT_NEAR(a.propellant_remaining, b.propellant_remaining, 2e-3);  // [kg]
-    EXPECT_NEAR(a.burn1_duration, b.burn1_duration, 2e-3);  // [s]
+    EXPECT_NEAR(a.burn1_duration, b.burn1_duration, 2e-3);              // [s]
     EXPECT_NEAR(a.max_q, b.max_q, 2.0);  // [Pa] sampled at step starts
   }
 }
@@ -298,14 +297,20 @@ TEST(MavFailures, NeverNonFiniteForExtremeInputs) {
   add([](MavInputs& i) { i.dm_inert = -200.0; });
   add([](MavInputs& i) { i.k_rho = 50.0; });
   add([](MavInputs& i) { i.dT = -300.0; });
-  add([](MavInputs& i) { i.w_E = 200.0; i.w_N = -200.0; });
+  add([](MavInputs& i) {
+    i.w_E = 200.0;
+    i.w_N = -200.0;
+  });
   add([](MavInputs& i) { i.de0 = -80.0; });
   add([](MavInputs& i) { i.de0 = 10.0; });
   add([](MavInputs& i) { i.att_pitch = 30.0; });
   add([](MavInputs& i) { i.b_gx = 1e4; });
   add([](MavInputs& i) { i.s_a = 1e6; });
   add([](MavInputs& i) { i.b_az = 1e6; });
-  add([](MavInputs& i) { i.eps_p = 20.0; i.k_Cm = 10.0; });
+  add([](MavInputs& i) {
+    i.eps_p = 20.0;
+    i.k_Cm = 10.0;
+  });
   add([](MavInputs& i) { i.k_T = std::numeric_limits<double>::quiet_NaN(); });
   add([](MavInputs& i) { i.att_roll = std::numeric_limits<double>::infinity(); });
   for (size_t k = 0; k < battery.size(); ++k) {
@@ -339,14 +344,13 @@ TEST(MavDeterminism, TwoRunsAreBitIdentical) {
 TEST(MavInputs, NamesOrderAndRoundTrip) {
   const std::vector<UqVariable> v = mav_input_variables();
   ASSERT_EQ(static_cast<int>(v.size()), kMavInputCount);
-  const char* names[] = {"k_T",      "k_Isp",    "dm_p",    "eps_p",     "eps_y",   "K",
-                         "dm_inert", "dx_cg",    "y_cg",    "k_CD",      "k_CN",    "k_Cm",
-                         "k_rho",    "dT",       "w_E",     "w_N",       "dpsi_L",  "de0",
-                         "att_roll", "att_pitch", "att_yaw", "b_gx",     "b_gy",    "b_gz",
-                         "b_ax",     "b_ay",     "b_az",    "s_a"};
-  const char* units[] = {"",    "",    "kg",  "deg", "deg",   "",      "kg",    "m",  "mm",  "",
-                         "",    "",    "",    "K",   "m/s",   "m/s",   "deg",   "deg", "deg",
-                         "deg", "deg", "deg/h", "deg/h", "deg/h", "ug", "ug", "ug", "ppm"};
+  const char* names[] = {"k_T",   "k_Isp", "dm_p",   "eps_p", "eps_y",    "K",         "dm_inert",
+                         "dx_cg", "y_cg",  "k_CD",   "k_CN",  "k_Cm",     "k_rho",     "dT",
+                         "w_E",   "w_N",   "dpsi_L", "de0",   "att_roll", "att_pitch", "att_yaw",
+                         "b_gx",  "b_gy",  "b_gz",   "b_ax",  "b_ay",     "b_az",      "s_a"};
+  const char* units[] = {"",    "",      "kg",    "deg",   "deg", "",    "kg",  "m",   "mm",  "",
+                         "",    "",      "",      "K",     "m/s", "m/s", "deg", "deg", "deg", "deg",
+                         "deg", "deg/h", "deg/h", "deg/h", "ug",  "ug",  "ug",  "ppm"};
   for (int i = 0; i < kMavInputCount; ++i) {
     EXPECT_EQ(v[i].name, names[i]);
     EXPECT_EQ(v[i].unit, units[i]) << names[i];
@@ -367,7 +371,8 @@ TEST(MavInputs, NamesOrderAndRoundTrip) {
   mav_inputs_to(MavInputs{}, back);
   for (int i = 0; i < kMavInputCount; ++i) {
     const double expect = (i == 0 || i == 1 || i == 9 || i == 10 || i == 11 || i == 12) ? 1.0
-                          : i == 5 ? 2.0 : 0.0;
+                          : i == 5                                                      ? 2.0
+                                                                                        : 0.0;
     EXPECT_EQ(back[i], expect) << names[i];
   }
 }
@@ -376,9 +381,10 @@ TEST(MavUq, AdapterConvertsUnits) {
   const UqModel m = mav_uq_model();
   ASSERT_EQ(m.inputs.size(), 28u);
   ASSERT_EQ(m.outputs.size(), 11u);
-  const char* names[] = {"periapsis_alt", "apoapsis_alt",  "inclination",    "eccentricity",
-                         "litvc_propellant", "propellant_remaining", "max_q", "burn1_duration",
-                         "burn1_cutoff_alt", "coast_duration", "burn2_duration"};
+  const char* names[] = {"periapsis_alt",  "apoapsis_alt",     "inclination",
+                         "eccentricity",   "litvc_propellant", "propellant_remaining",
+                         "max_q",          "burn1_duration",   "burn1_cutoff_alt",
+                         "coast_duration", "burn2_duration"};
   const char* units[] = {"km", "km", "deg", "", "kg", "kg", "Pa", "s", "km", "s", "s"};
   for (int j = 0; j < 11; ++j) {
     EXPECT_EQ(m.outputs[j].name, names[j]);

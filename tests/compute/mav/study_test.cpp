@@ -26,7 +26,8 @@ fs::path write_study(const std::string& name, const std::string& text) {
   return d / name;
 }
 
-void expect_same_distribution(const compute::Distribution& a, const compute::Distribution& b, const std::string& what) {
+void expect_same_distribution(const compute::Distribution& a, const compute::Distribution& b,
+                              const std::string& what) {
   EXPECT_EQ(a.describe(), b.describe()) << what;
   EXPECT_EQ(a.mean(), b.mean()) << what;
   EXPECT_EQ(a.sd(), b.sd()) << what;
@@ -34,7 +35,8 @@ void expect_same_distribution(const compute::Distribution& a, const compute::Dis
 
 TEST(MavStudy, BundledFileIsTheDefault) {
   const compute::MavStudy d = compute::default_mav_study();
-  const compute::MavStudy f = compute::read_mav_study((test::source_dir() / "data/mav/study.toml").string());
+  const compute::MavStudy f =
+      compute::read_mav_study((test::source_dir() / "data/mav/study.toml").string());
   EXPECT_EQ(f.samples, d.samples);
   EXPECT_EQ(f.seed, d.seed);
   EXPECT_EQ(f.sobol_n, d.sobol_n);
@@ -42,12 +44,14 @@ TEST(MavStudy, BundledFileIsTheDefault) {
   EXPECT_EQ(f.analysis.outputs, d.analysis.outputs);
   EXPECT_EQ(f.analysis.bootstrap, d.analysis.bootstrap);
   ASSERT_EQ(f.inputs.size(), 28u);
-  for (size_t i = 0; i < d.inputs.size(); ++i) expect_same_distribution(f.inputs[i], d.inputs[i], std::to_string(i));
+  for (size_t i = 0; i < d.inputs.size(); ++i)
+    expect_same_distribution(f.inputs[i], d.inputs[i], std::to_string(i));
   ASSERT_EQ(f.analysis.predicates.size(), 1u);
   ASSERT_EQ(f.analysis.predicates[0].conditions.size(), 2u);
   for (const auto& dc : d.analysis.predicates[0].conditions) {  // TOML orders the keys by name
     const auto& fcs = f.analysis.predicates[0].conditions;
-    const auto fc = std::find_if(fcs.begin(), fcs.end(), [&](const auto& c) { return c.output == dc.output; });
+    const auto fc =
+        std::find_if(fcs.begin(), fcs.end(), [&](const auto& c) { return c.output == dc.output; });
     ASSERT_NE(fc, fcs.end());
     EXPECT_NEAR(fc->min, dc.min, 1e-9);
     EXPECT_NEAR(fc->max, dc.max, 1e-9);
@@ -98,7 +102,8 @@ p_hi = 99
   EXPECT_TRUE(s.centred_lhs);
   EXPECT_EQ(s.analysis.outputs, std::vector<int>{compute::mav_output_index("inclination")});
   EXPECT_DOUBLE_EQ(s.inputs[compute::mav_input_index("att_roll")].sd(), 0.6);
-  EXPECT_NEAR(s.inputs[compute::mav_input_index("w_E")].sd(), 15 / std::sqrt(6.0), 1e-12);  // sym. triangular: w/sqrt(6)
+  EXPECT_NEAR(s.inputs[compute::mav_input_index("w_E")].sd(), 15 / std::sqrt(6.0),
+              1e-12);  // sym. triangular: w/sqrt(6)
   EXPECT_NEAR(s.inputs[compute::mav_input_index("k_rho")].mean(), 1.0, 1e-12);
   EXPECT_NEAR(s.inputs[compute::mav_input_index("k_rho")].sd(), 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(s.inputs[compute::mav_input_index("att_pitch")].sd(), 0.1);  // untouched
@@ -125,17 +130,22 @@ TEST(MavStudy, ErrorsNameFileLineAndKey) {
   expect_error("samples = 5\n", 1, "samples");
   expect_error("samples = 100\nbogus = 1\n", 2, "bogus");
   expect_error("[inputs]\natt_rol = 1\n", 2, "inputs.att_rol");
-  expect_error("[inputs]\natt_roll = { distribution = \"gamma\", mean = 1 }\n", 2, "inputs.att_roll.distribution");
-  expect_error("[inputs]\natt_roll = { distribution = \"normal\", mean = 0 }\n", 2, "inputs.att_roll");
-  expect_error("[inputs]\natt_roll = { distribution = \"normal\", mean = 0, sd = -1 }\n", 2, "inputs.att_roll");
+  expect_error("[inputs]\natt_roll = { distribution = \"gamma\", mean = 1 }\n", 2,
+               "inputs.att_roll.distribution");
+  expect_error("[inputs]\natt_roll = { distribution = \"normal\", mean = 0 }\n", 2,
+               "inputs.att_roll");
+  expect_error("[inputs]\natt_roll = { distribution = \"normal\", mean = 0, sd = -1 }\n", 2,
+               "inputs.att_roll");
   expect_error("[inputs]\nK = { distribution = \"uniform\", min = 2, max = 1 }\n", 2, "inputs.K");
   expect_error("outputs = [\"periapsis\"]\n", 1, "outputs");
-  expect_error("[[predicate]]\nname = \"x\"\nperiapsis_alt = { min = 500, max = 400 }\n", 3, "predicate.periapsis_alt");
+  expect_error("[[predicate]]\nname = \"x\"\nperiapsis_alt = { min = 500, max = 400 }\n", 3,
+               "predicate.periapsis_alt");
   expect_error("[[requirement]]\ninput = \"att_pitch\"\n", 1, "requirement");
   expect_error("[target]\ninclination_deg = 5\n", 2, "target.inclination_deg");
   expect_error("samples = = 3\n", 1, "");  // TOML syntax
   // Not a bool: an error, never read as true.
-  expect_error("[[predicate]]\nname = \"x\"\nrequire_nominal = 0\n", 3, "predicate.require_nominal");
+  expect_error("[[predicate]]\nname = \"x\"\nrequire_nominal = 0\n", 3,
+               "predicate.require_nominal");
   expect_error("[pce]\nenabled = \"no\"\n", 2, "pce.enabled");
 }
 

@@ -15,13 +15,10 @@
 namespace apsis::compute {
 namespace {
 
-using test::vec3;
+using test::cara_as_given;
 using test::mat3;
 using test::rel;
-using test::cara_as_given;
-
-
-
+using test::vec3;
 
 TEST(Foster, ConcentricIsotropicClosedForm) {
   // Zero miss, sigma_x = sigma_y = s: Pc = 1 - exp(-R^2 / (2 s^2)) exactly.
@@ -92,7 +89,8 @@ TEST(Foster, CaraPcMethod53FromCdmFiles) {
     worst_adj = std::max(worst_adj, rel(pc_adj, exp_adj));
     worst_given = std::max(worst_given, rel(pc_given, exp_given));
     EXPECT_LT(rel(pc_adj, exp_adj), 1e-6) << c["name"] << " " << pc_adj << " vs " << exp_adj;
-    EXPECT_LT(rel(pc_given, exp_given), 1e-6) << c["name"] << " " << pc_given << " vs " << exp_given;
+    EXPECT_LT(rel(pc_given, exp_given), 1e-6)
+        << c["name"] << " " << pc_given << " vs " << exp_given;
     ++n;
   }
   EXPECT_EQ(n, 53);
@@ -121,9 +119,9 @@ TEST(Foster, CaraUnitAndAlfanoCasesFromStates) {
     if (!oct.contains("Pc2D_PcCircle_mode1") || oct["Pc2D_PcCircle_mode1"].is_null()) continue;
     const double mode1 = oct["Pc2D_PcCircle_mode1"];
     const std::string name = c["name"];
-    const Encounter e = make_encounter(vec3(c["r1"]), vec3(c["v1"]), mat3(c["C1"]).topLeftCorner<3, 3>(),
-                                       vec3(c["r2"]), vec3(c["v2"]), mat3(c["C2"]).topLeftCorner<3, 3>(),
-                                       c["hbr"]);
+    const Encounter e =
+        make_encounter(vec3(c["r1"]), vec3(c["v1"]), mat3(c["C1"]).topLeftCorner<3, 3>(),
+                       vec3(c["r2"]), vec3(c["v2"]), mat3(c["C2"]).topLeftCorner<3, 3>(), c["hbr"]);
     const PcResult p = pc_foster(cara_as_given(e), c["hbr"]);
     if (mode1 == 0) {
       EXPECT_LT(p.pc, 1e-12) << name;  // remediated NPD cases: CARA gives 0

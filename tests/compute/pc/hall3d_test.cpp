@@ -25,11 +25,9 @@
 namespace apsis::compute {
 namespace {
 
-using test::vec3;
 using test::mat6;
 using test::rel;
-
-
+using test::vec3;
 
 TEST(Hall3dLebedev, ExactToDegree131) {
   // The rule's defining property: every polynomial of degree <= 131 is integrated exactly.

@@ -18,12 +18,9 @@
 namespace apsis::compute {
 namespace {
 
-using test::rel;
-using test::encounter_of;
 using test::cara_as_given;
-
-
-
+using test::encounter_of;
+using test::rel;
 
 TEST(Elrod, ConvergesToFosterWithOrder) {
   // A chord much wider than the minor sigma: the rule needs its nodes.
@@ -47,7 +44,8 @@ TEST(Elrod, CaraPcCircleGc64Values) {
   double worst = 0;
   for (const auto& c : cases) {
     const std::string group = c["group"];
-    if (!c["expected"].contains("Pc2D_PcCircle") || c["expected"]["Pc2D_PcCircle"].is_null()) continue;
+    if (!c["expected"].contains("Pc2D_PcCircle") || c["expected"]["Pc2D_PcCircle"].is_null())
+      continue;
     if (group != "cara_unit_test" && group != "cara_pcmethod_53") continue;
     const double expected = c["expected"]["Pc2D_PcCircle"];
     const Encounter e = encounter_of(c);
@@ -68,7 +66,8 @@ TEST(Elrod, CaraPcCircleGc64Values) {
   for (const auto& c : cases) {
     if (c["name"] != "cara_ut_hbr_sweep_1000") continue;
     const Encounter e = encounter_of(c);
-    const double gc = pc_elrod(cara_as_given(e), 1000, 64).pc, exact = pc_foster(cara_as_given(e), 1000).pc;
+    const double gc = pc_elrod(cara_as_given(e), 1000, 64).pc,
+                 exact = pc_foster(cara_as_given(e), 1000).pc;
     EXPECT_GT(rel(gc, exact), 1e-4);
   }
 }
@@ -121,7 +120,8 @@ TEST(Plausibility, ClosedFormsAndValidity) {
     int low = 0;
     const int n = 20000;
     for (int i = 0; i < n; ++i) {
-      const EncounterPlane est = pc_input_principal(R + sigma * z(rng), sigma * z(rng), sigma, sigma, R).plane;
+      const EncounterPlane est =
+          pc_input_principal(R + sigma * z(rng), sigma * z(rng), sigma, sigma, R).plane;
       if (plausibility_of_collision(est, R).pc <= 0.05) ++low;
     }
     const double frac = static_cast<double>(low) / n;
@@ -133,7 +133,8 @@ TEST(Methods2d, RegisteredAndConsistent) {
   for (const char* name : {"foster", "elrod", "square", "plausibility"}) {
     ASSERT_NE(find_pc_method(name), nullptr) << name;
   }
-  const auto c = conjunction_from_cdm(read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
+  const auto c = conjunction_from_cdm(
+      read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
   const PcInput in = pc_input(c, make_encounter(c));
   const double f = find_pc_method("foster")->compute(in).pc;
   EXPECT_LT(rel(find_pc_method("elrod")->compute(in).pc, f), 1e-9);

@@ -32,8 +32,6 @@ namespace {
 
 using test::pc_input_from_case;
 
-
-
 // The demo event, read as the CLI reads it.
 PcInput default_event(Conjunction* out = nullptr) {
   const Conjunction c = conjunction_from_cdm(

@@ -23,8 +23,9 @@ namespace {
 
 using test::rel;
 
-
-EncounterPlane as_given(const nlohmann::json& c) { return test::cara_as_given(test::encounter_of(c)); }
+EncounterPlane as_given(const nlohmann::json& c) {
+  return test::cara_as_given(test::encounter_of(c));
+}
 
 double tolerance(const nlohmann::json& c, const std::string& key, double floor) {
   double t = 1e-3;
@@ -43,22 +44,28 @@ TEST(ReferenceCases, EveryExpectedValueIsAccountedFor) {
       {"Pc_SDMC", "MonteCarloTwoBody.CaraPcMethod53AgainstSdmc"},
       {"Pc_MC_TwoBody_1e9", "MonteCarloTwoBody.CaraExampleWhere2dPcFails"},
       {"PcMultiStep", "UsageChecks.AgreesWithCaraMultiStepOn53Cdms"},
-      {"Alfano2005", "OrekitMethods.*"}, {"Chan1997", "OrekitMethods.*"},
-      {"Laas2015", "OrekitMethods.*"}, {"Laas2015_lower_bound", "OrekitMethods.*"},
-      {"Laas2015_upper_bound", "OrekitMethods.*"}, {"Patera2005", "OrekitMethods.*"},
+      {"Alfano2005", "OrekitMethods.*"},
+      {"Chan1997", "OrekitMethods.*"},
+      {"Laas2015", "OrekitMethods.*"},
+      {"Laas2015_lower_bound", "OrekitMethods.*"},
+      {"Laas2015_upper_bound", "OrekitMethods.*"},
+      {"Patera2005", "OrekitMethods.*"},
       {"Laas2015_field", "OrekitMethods.RealItrfCdm"},
       {"Patera2005_trapezoid50", "OrekitMethods.RealItrfCdm"},
       {"Patera2005_field_trapezoid55", "OrekitMethods.RealItrfCdm"},
       {"Alfriend1999", "OrekitMethods.ArmellinAppendixAlfriend"},
       {"Alfriend1999Max", "OrekitMethods.ArmellinAppendixAlfriend"},
-      {"mahalanobis_distance", "Encounter.*"}, {"miss_distance", "Encounter.ArmellinAppendix"},
-      {"coppola_duration_s", "Coppola.Orekit*"}, {"projection_row0", "Encounter.OrekitSyntheticGeometry"},
+      {"mahalanobis_distance", "Encounter.*"},
+      {"miss_distance", "Encounter.ArmellinAppendix"},
+      {"coppola_duration_s", "Coppola.Orekit*"},
+      {"projection_row0", "Encounter.OrekitSyntheticGeometry"},
       {"projection_row1", "Encounter.OrekitSyntheticGeometry"},
       {"relative_position", "Encounter.OrekitSyntheticGeometry"},
       {"relative_velocity", "Encounter.OrekitSyntheticGeometry"},
       {"sigmaX_squared", "Encounter.OrekitSyntheticGeometry"},
       {"sigmaY_squared", "Encounter.OrekitSyntheticGeometry"},
-      {"cross_term", "Encounter.OrekitSyntheticGeometry"}, {"xm", "Encounter.OrekitSyntheticGeometry"},
+      {"cross_term", "Encounter.OrekitSyntheticGeometry"},
+      {"xm", "Encounter.OrekitSyntheticGeometry"},
       {"ym", "Encounter.OrekitSyntheticGeometry"},
       {"CARA_Pc3D", "Hall3d.Alfano2009 (same numbers as pc_cara.json Nc3D_Hall)"},
       {"CARA_PcMC", "MonteCarloTwoBody.Alfano2009AgainstCaraMonteCarlo (same numbers)"},
@@ -67,12 +74,14 @@ TEST(ReferenceCases, EveryExpectedValueIsAccountedFor) {
   };
   // Not methods of issue 3: what they are.
   const std::map<std::string, std::string> not_ours = {
-      {"Nc2D_Hall", "CARA's 2-D Nc (Hall et al. 2023): not an apsis method; hall3d is its 3-D parent"},
+      {"Nc2D_Hall",
+       "CARA's 2-D Nc (Hall et al. 2023): not an apsis method; hall3d is its 3-D parent"},
       {"Pc3D_Coppola", "Coppola's 3-D Pc: not an apsis method (Coppola bounds are, see Coppola.*)"},
       {"FrisbeeMaxPc_primary_cov_only", "maximum Pc: the scaled-Pc issue (5)"},
       {"FrisbeeMaxPc_secondary_cov_only", "maximum Pc: the scaled-Pc issue (5)"},
       {"DilutionMaxPc", "maximum Pc over scaling: the scaled-Pc issue (5)"},
-      {"Pc_MC_Alfano_1e8", "Alfano's own Monte Carlo, other dynamics; CARA's 1e8 run is the reference"},
+      {"Pc_MC_Alfano_1e8",
+       "Alfano's own Monte Carlo, other dynamics; CARA's 1e8 run is the reference"},
       {"A09_PcMC1e8", "Alfano's own Monte Carlo (as Pc_MC_Alfano_1e8)"},
       {"Pc_MC_BFMC_1e7", "high-fidelity brute-force MC (not two-body)"},
       {"A09_InstProb", "Alfano's instantaneous probability: not a Pc method"},
@@ -94,8 +103,10 @@ TEST(ReferenceCases, EveryExpectedValueIsAccountedFor) {
       const std::string key = it.key();
       const std::string name = c["name"];
       if (key == "Pc2D_Foster_circle" || key == "Pc2D_Foster_square" ||
-          key == "Pc2D_Foster_squareEquArea" || key == "Pc2D_Elrod" || key == "Pc2D_CARA_computed") {
-        if (it.value().is_null() && c["tags"].dump().find("zero_relative_velocity") != std::string::npos) {
+          key == "Pc2D_Foster_squareEquArea" || key == "Pc2D_Elrod" ||
+          key == "Pc2D_CARA_computed") {
+        if (it.value().is_null() &&
+            c["tags"].dump().find("zero_relative_velocity") != std::string::npos) {
           // CARA gives NaN for identical orbits; apsis refuses the event (no encounter plane).
           EXPECT_THROW(as_given(c), InputError) << name;
           ++checked[key];
@@ -120,7 +131,8 @@ TEST(ReferenceCases, EveryExpectedValueIsAccountedFor) {
           } else {
             // CARA's 2-D values carry their own method's error (5.5, 5.6): 1e-3 as CARA's test.
             const double tol = tolerance(c, key, key == "Pc2D_CARA_computed" ? 1e-8 : 1e-6);
-            EXPECT_LT(rel(ours, expected), tol) << name << " " << key << " " << ours << " vs " << expected;
+            EXPECT_LT(rel(ours, expected), tol)
+                << name << " " << key << " " << ours << " vs " << expected;
           }
         }
         ++checked[key];
@@ -189,8 +201,9 @@ TEST(ReferenceCases, EveryExpectedValueIsAccountedFor) {
   std::printf("reference values checked here:\n");
   for (const auto& [k, n] : checked) std::printf("  %-40s %3d\n", k.c_str(), n);
   std::printf("checked by the method's own tests:\n");
-  for (const auto& [k, n] : deferred) std::printf("  %-40s %3d  %s\n", k.c_str(), n,
-                                                  elsewhere.count(k) ? elsewhere.at(k).c_str() : "");
+  for (const auto& [k, n] : deferred)
+    std::printf("  %-40s %3d  %s\n", k.c_str(), n,
+                elsewhere.count(k) ? elsewhere.at(k).c_str() : "");
   std::printf("not issue-3 methods:\n");
   for (const auto& [k, n] : skipped) {
     std::printf("  %-40s %3d  %s\n", k.c_str(), n, not_ours.count(k) ? not_ours.at(k).c_str() : "");

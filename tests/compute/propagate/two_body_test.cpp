@@ -1,11 +1,12 @@
 // Tests of compute/propagate: a full period returns to the start; energy and angular momentum
 // are conserved; elements give the expected radius and speed (vis-viva).
+#include "compute/propagate/two_body.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "compute/propagate/kepler_elements.h"
-#include "compute/propagate/two_body.h"
 
 namespace apsis::compute {
 namespace {
@@ -33,7 +34,7 @@ TEST(TwoBody, GeoAndHyperbolic) {
   const KeplerElements geo{42164137.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const CartesianState s = cartesian_from_elements(geo);
   const CartesianState q = propagate_two_body(s, orbital_period(s) / 4);
-  EXPECT_NEAR(q.r.y(), geo.a, 1e-3);  // a quarter turn counter-clockwise
+  EXPECT_NEAR(q.r.y(), geo.a, 1e-3);                            // a quarter turn counter-clockwise
   CartesianState h{Vector3d(7e6, 0, 0), Vector3d(0, 12e3, 0)};  // above escape speed
   EXPECT_TRUE(std::isinf(orbital_period(h)));
   const CartesianState h1 = propagate_two_body(h, 3600);

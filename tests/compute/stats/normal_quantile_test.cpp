@@ -13,7 +13,8 @@ namespace apsis::compute {
 namespace {
 
 const nlohmann::json& oracle() {
-  static const nlohmann::json j = test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
+  static const nlohmann::json j =
+      test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
   return j;
 }
 
@@ -34,7 +35,8 @@ TEST(NormalQuantile, MatchesMpmath) {
     const double got = normal_quantile(p);
     const double rel = std::fabs(got - x) / std::max(std::fabs(x), 1e-300);
     worst = std::max(worst, x == 0 ? std::fabs(got) : rel);
-    EXPECT_LE(x == 0 ? std::fabs(got) : rel, 1e-15) << "p = " << p << " got " << got << " want " << x;
+    EXPECT_LE(x == 0 ? std::fabs(got) : rel, 1e-15)
+        << "p = " << p << " got " << got << " want " << x;
   }
   std::printf("normal_quantile: worst relative error %.3g over %zu points\n", worst,
               oracle()["normal_quantile"].size());
@@ -75,7 +77,8 @@ TEST(NormalQuantile, RoundTripThroughCdf) {
   for (double lp = -300; lp <= -0.31; lp += 0.5) {
     const double p = std::pow(10.0, lp);
     const double x = normal_quantile(p);
-    const double cond = std::max(1.0, std::fabs(x) * std::exp(-0.5 * x * x) / std::sqrt(2 * M_PI) / p);
+    const double cond =
+        std::max(1.0, std::fabs(x) * std::exp(-0.5 * x * x) / std::sqrt(2 * M_PI) / p);
     EXPECT_LE(std::fabs(normal_cdf(x) - p), 2e-15 * cond * p) << p;
   }
 }

@@ -31,7 +31,9 @@ UqModel toy() {
   return m;
 }
 
-std::vector<Distribution> unit_cube() { return {Distribution::uniform(0, 1), Distribution::uniform(0, 1), Distribution::uniform(0, 1)}; }
+std::vector<Distribution> unit_cube() {
+  return {Distribution::uniform(0, 1), Distribution::uniform(0, 1), Distribution::uniform(0, 1)};
+}
 
 TEST(UqAnalysis, SobolLeavesOutTheBaseRowsWithAFailedRun) {
   const UqModel m = toy();
@@ -92,8 +94,10 @@ TEST(UqAnalysis, CdfBandIsTheBinomialSdEverywhere) {
     worst = std::max(worst, std::abs(b.cdf.sd[g] / binomial - 1));
     EXPECT_NEAR(b.cdf.sd[g], binomial, 0.10 * binomial) << "F = " << f;
   }
-  std::printf("CDF band: largest F step between grid points %.4f, worst |sd / binomial - 1| %.3f\n", gap, worst);
-  EXPECT_LE(gap, 0.006);  // about 10 runs of 2,000 a step (the failed runs are one point at F = 0.05)
+  std::printf("CDF band: largest F step between grid points %.4f, worst |sd / binomial - 1| %.3f\n",
+              gap, worst);
+  EXPECT_LE(gap,
+            0.006);  // about 10 runs of 2,000 a step (the failed runs are one point at F = 0.05)
   const BandAtMedian med = band_at_median(b);
   ASSERT_TRUE(med.found);
   EXPECT_NEAR(med.f, 0.5, 0.006);

@@ -53,10 +53,10 @@ TEST(Cart, SpecOracleDepth2Rules) {
   EXPECT_EQ(t.nodes[1].input, 1);
   EXPECT_EQ(t.nodes[1].threshold, 2);  // midpoint of x2 = 1 and 3
   EXPECT_NEAR(t.nodes[1].gain, 0.721928, 5e-7);
-  EXPECT_EQ(cart_rules(t, {"x1", "x2"}, {"ok", "bad"}),
-            (std::vector<std::string>{"x1 <= 5.5 and x2 <= 2 -> bad, 1 of 1",
-                                      "x1 <= 5.5 and x2 > 2 -> ok, 4 of 4",
-                                      "x1 > 5.5 -> bad, 5 of 5"}));
+  EXPECT_EQ(
+      cart_rules(t, {"x1", "x2"}, {"ok", "bad"}),
+      (std::vector<std::string>{"x1 <= 5.5 and x2 <= 2 -> bad, 1 of 1",
+                                "x1 <= 5.5 and x2 > 2 -> ok, 4 of 4", "x1 > 5.5 -> bad, 5 of 5"}));
   // Importances: root (10/10)(0.970951 - 0.5 * 0.721928) and node 1 (5/10) 0.721928 (both
   // children pure), normalised: x1 0.609987 / 0.970951, x2 0.360964 / 0.970951.
   EXPECT_NEAR(t.importance[0], 0.609987 / 0.970951, 1e-6);
@@ -91,8 +91,7 @@ TEST(Cart, TieBreakLowestInputThenThreshold) {
 }
 
 TEST(Cart, MatchesScikitLearn) {
-  const nlohmann::json j =
-      test::load_json(test::source_dir() / "tests/fixtures/cart_oracle.json");
+  const nlohmann::json j = test::load_json(test::source_dir() / "tests/fixtures/cart_oracle.json");
   for (const auto& c : j["cases"]) {
     SCOPED_TRACE(c["name"].get<std::string>());
     const auto rows = c["X"].get<std::vector<std::vector<double>>>();

@@ -54,8 +54,8 @@ TEST(DesignIo, SobolJsonKeys) {
   r.variance = 2;
   r.S = Eigen::Vector2d(0.25, 0.5);
   r.ST = Eigen::Vector2d(0.3, 0.7);
-  for (Eigen::VectorXd* v : {&r.S_lo, &r.S_hi, &r.ST_lo, &r.ST_hi, &r.S_sd, &r.ST_sd, &r.S_conf,
-                             &r.ST_conf}) {
+  for (Eigen::VectorXd* v :
+       {&r.S_lo, &r.S_hi, &r.ST_lo, &r.ST_hi, &r.S_sd, &r.ST_sd, &r.S_conf, &r.ST_conf}) {
     *v = Eigen::Vector2d(0, 0);
   }
   r.check = {SobolCheck::ok, SobolCheck::negative_within_noise};

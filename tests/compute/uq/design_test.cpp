@@ -24,7 +24,8 @@ double spearman(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     for (int k = 0; k < n; ++k) r(idx[k]) = k;
     return r;
   };
-  const Eigen::VectorXd ra = ranks(a).array() - (n - 1) / 2.0, rb = ranks(b).array() - (n - 1) / 2.0;
+  const Eigen::VectorXd ra = ranks(a).array() - (n - 1) / 2.0,
+                        rb = ranks(b).array() - (n - 1) / 2.0;
   return ra.dot(rb) / std::sqrt(ra.squaredNorm() * rb.squaredNorm());
 }
 
@@ -41,7 +42,8 @@ TEST(Design, LhsEveryStratumHoldsOnePoint) {
           ASSERT_LT(u(i, j), 1.0);
           ++count[static_cast<int>(std::floor(u(i, j) * n))];
         }
-        for (int s = 0; s < n; ++s) EXPECT_EQ(count[s], 1) << "n " << n << " column " << j << " stratum " << s;
+        for (int s = 0; s < n; ++s)
+          EXPECT_EQ(count[s], 1) << "n " << n << " column " << j << " stratum " << s;
       }
     }
   }
@@ -88,10 +90,12 @@ TEST(Design, ColumnsAreIndependent) {
   // is deterministic, the bound says a correct design passes it).
   const int n = 2000;
   for (const bool lhs : {true, false}) {
-    const Eigen::MatrixXd u = lhs ? latin_hypercube(n, 10, 2026, 0) : monte_carlo_design(n, 10, 2026, 0);
+    const Eigen::MatrixXd u =
+        lhs ? latin_hypercube(n, 10, 2026, 0) : monte_carlo_design(n, 10, 2026, 0);
     const double limit = 4.0 / std::sqrt(n - 1.0);
     for (int i = 0; i < 10; ++i) {
-      for (int j = i + 1; j < 10; ++j) EXPECT_LT(std::fabs(spearman(u.col(i), u.col(j))), limit) << i << "," << j;
+      for (int j = i + 1; j < 10; ++j)
+        EXPECT_LT(std::fabs(spearman(u.col(i), u.col(j))), limit) << i << "," << j;
     }
   }
 }
@@ -111,7 +115,8 @@ TEST(Design, MonteCarloMomentsAndUniformIndex) {
 
 TEST(Design, MapDesignUsesEachQuantile) {
   const Eigen::MatrixXd u = latin_hypercube(10, 2, 1, 0, LhsCentring::Centred);
-  const std::vector<Distribution> d = {Distribution::uniform(-180, 180), Distribution::normal(0, 0.3)};
+  const std::vector<Distribution> d = {Distribution::uniform(-180, 180),
+                                       Distribution::normal(0, 0.3)};
   const Eigen::MatrixXd x = map_design(u, d);
   for (int i = 0; i < 10; ++i) {
     EXPECT_DOUBLE_EQ(x(i, 0), -180 + 360 * u(i, 0));

@@ -15,7 +15,8 @@ namespace apsis::compute {
 namespace {
 
 const nlohmann::json& oracle() {
-  static const nlohmann::json j = test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
+  static const nlohmann::json j =
+      test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
   return j;
 }
 
@@ -27,7 +28,8 @@ Distribution from_json(const nlohmann::json& c) {
   if (kind == "normal") return Distribution::normal(p[0], p[1]);
   if (kind == "uniform") return Distribution::uniform(p[0], p[1]);
   if (kind == "truncated_normal") {
-    return Distribution::truncated_normal(p[0], p[1], bound(p[2], -INFINITY), bound(p[3], INFINITY));
+    return Distribution::truncated_normal(p[0], p[1], bound(p[2], -INFINITY),
+                                          bound(p[3], INFINITY));
   }
   if (kind == "lognormal") return Distribution::lognormal(p[0], p[1]);
   return Distribution::triangular(p[0], p[1], p[2]);
@@ -48,8 +50,7 @@ TEST(Distribution, MatchesScipy) {
       EXPECT_LE(err, 1e-11) << d.describe() << " u = " << u;
       // Round trip through the CDF: F(F^-1(u)) = u, absolute in u (a uniform's x near its lower
       // end carries 1e-14 of its range, so relative accuracy in a tiny u is not available).
-      EXPECT_NEAR(d.cdf(d.quantile(u)), u, 1e-13)
-          << d.describe() << " u = " << u;
+      EXPECT_NEAR(d.cdf(d.quantile(u)), u, 1e-13) << d.describe() << " u = " << u;
     }
     for (const auto& e : c["cdf"]) {
       const double x = e[0], want = e[1];
@@ -57,7 +58,8 @@ TEST(Distribution, MatchesScipy) {
       worst_f = std::max(worst_f, err);
       EXPECT_LE(err, 1e-13) << d.describe() << " x = " << x;
     }
-    const double em = std::fabs(d.mean() - c["mean"].get<double>()) / std::max(1.0, std::fabs(d.mean()));
+    const double em =
+        std::fabs(d.mean() - c["mean"].get<double>()) / std::max(1.0, std::fabs(d.mean()));
     const double es = std::fabs(d.sd() - c["sd"].get<double>()) / d.sd();
     worst_m = std::max({worst_m, em, es});
     EXPECT_LE(em, 1e-11) << d.describe();
@@ -94,12 +96,14 @@ TEST(Distribution, GermMaps) {
   EXPECT_DOUBLE_EQ(u.to_germ(90.0), 0.5);
   EXPECT_DOUBLE_EQ(u.from_germ(-1.0), -180.0);
   const Distribution ds[] = {n, u, Distribution::truncated_normal(0, 1, -1, 2.5),
-                             Distribution::lognormal(0.2, 0.3), Distribution::triangular(-1, 0.5, 2)};
+                             Distribution::lognormal(0.2, 0.3),
+                             Distribution::triangular(-1, 0.5, 2)};
   for (const Distribution& d : ds) {
     for (double v : {0.01, 0.2, 0.5, 0.7, 0.99}) {
       const double x = d.quantile(v);
       const double xi = d.to_germ(x);
-      const double g = d.germ() == Germ::Hermite ? 0.5 * std::erfc(-xi / std::sqrt(2.0)) : 0.5 * (xi + 1);
+      const double g =
+          d.germ() == Germ::Hermite ? 0.5 * std::erfc(-xi / std::sqrt(2.0)) : 0.5 * (xi + 1);
       EXPECT_NEAR(g, v, 1e-13) << d.describe();
       EXPECT_NEAR(d.from_germ(xi), x, 1e-12 * std::max(1.0, std::fabs(x))) << d.describe();
     }

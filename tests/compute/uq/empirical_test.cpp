@@ -16,7 +16,8 @@ namespace apsis::compute {
 namespace {
 
 const nlohmann::json& oracle() {
-  static const nlohmann::json j = test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
+  static const nlohmann::json j =
+      test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
   return j;
 }
 
@@ -66,7 +67,8 @@ TEST(Empirical, MatchesNumpyPercentiles) {
     const EmpiricalSummary s = summarize(x, p);
     for (size_t k = 0; k < p.size(); ++k) {
       const double want = c["q"][k];
-      EXPECT_NEAR(s.q[k], want, 1e-13 * std::max(1.0, std::fabs(want))) << "n " << x.size() << " p " << p[k];
+      EXPECT_NEAR(s.q[k], want, 1e-13 * std::max(1.0, std::fabs(want)))
+          << "n " << x.size() << " p " << p[k];
     }
     EXPECT_NEAR(s.mean, c["mean"].get<double>(), 1e-13 * std::max(1.0, std::fabs(s.mean)));
     EXPECT_NEAR(s.sd, c["sd"].get<double>(), 1e-12 * std::max(1.0, s.sd));

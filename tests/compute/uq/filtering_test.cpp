@@ -64,11 +64,12 @@ void check(int n_runs, Ks2Method expected_method) {
   EXPECT_EQ(j["inputs"][0]["rank"], 1);
   EXPECT_EQ(j["method"], ks2_method_name(expected_method));
   const double nn = r.n_behavioural, mm = r.n_other;
-  EXPECT_NEAR(r.d_critical, std::sqrt(-std::log(0.005) / 2) * std::sqrt((nn + mm) / (nn * mm)), 1e-15);
+  EXPECT_NEAR(r.d_critical, std::sqrt(-std::log(0.005) / 2) * std::sqrt((nn + mm) / (nn * mm)),
+              1e-15);
 }
 
-TEST(Filtering, TwoDrivingInputsExact) { check(1800, Ks2Method::Exact); }        // n m ~ 8e5
-TEST(Filtering, TwoDrivingInputsStephens) { check(20000, Ks2Method::Stephens); } // n m ~ 1e8
+TEST(Filtering, TwoDrivingInputsExact) { check(1800, Ks2Method::Exact); }         // n m ~ 8e5
+TEST(Filtering, TwoDrivingInputsStephens) { check(20000, Ks2Method::Stephens); }  // n m ~ 1e8
 
 TEST(Filtering, PopulationDistanceSanity) {
   // The closed form above, checked at its analytic pieces: at t = 0.3 F_Bbar = 0 and
@@ -90,7 +91,8 @@ TEST(Filtering, DegenerateClasses) {
   EXPECT_THROW(mc_filtering(x, {"a"}, std::vector<bool>(50, true)), std::invalid_argument);
   EXPECT_THROW(mc_filtering(x, {"a", "b"}, std::vector<bool>(49, true)), std::invalid_argument);
   // The mask helper applies the predicate row by row.
-  const std::vector<bool> m = behavioural_mask(x, [](const Eigen::RowVectorXd& y) { return y(0) < 0.5; });
+  const std::vector<bool> m =
+      behavioural_mask(x, [](const Eigen::RowVectorXd& y) { return y(0) < 0.5; });
   for (int i = 0; i < 50; ++i) EXPECT_EQ(m[i], x(i, 0) < 0.5);
 }
 

@@ -14,7 +14,8 @@ namespace apsis::compute {
 namespace {
 
 const nlohmann::json& oracle() {
-  static const nlohmann::json j = test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
+  static const nlohmann::json j =
+      test::load_json(test::source_dir() / "tests/fixtures/uq_oracle.json");
   return j;
 }
 
@@ -63,7 +64,8 @@ TEST(Ks2, ExactMatchesRationalCounts) {
     const double want = c["p"];
     const double got = ks2_pvalue_exact(n, m, d);
     worst = std::max(worst, rel(got, want));
-    EXPECT_LE(rel(got, want), 1e-10) << n << "/" << m << " d " << d << " got " << got << " want " << want;
+    EXPECT_LE(rel(got, want), 1e-10)
+        << n << "/" << m << " d " << d << " got " << got << " want " << want;
   }
   std::printf("ks2 exact vs rational counts: worst relative error %.3g\n", worst);
 }
@@ -76,7 +78,8 @@ TEST(Ks2, EqualSizesClosedForm) {
       if (h < 1 || h > n) continue;
       double s = 0;
       for (int k = 1; n - k * h >= 0; ++k) {
-        const double lr = std::lgamma(n + 1.0) * 2 - std::lgamma(n - k * h + 1.0) - std::lgamma(n + k * h + 1.0);
+        const double lr =
+            std::lgamma(n + 1.0) * 2 - std::lgamma(n - k * h + 1.0) - std::lgamma(n + k * h + 1.0);
         s += (k % 2 ? 2 : -2) * std::exp(lr);
       }
       EXPECT_LE(rel(ks2_pvalue_exact(n, n, double(h) / n), s), 1e-11) << n << " " << h;

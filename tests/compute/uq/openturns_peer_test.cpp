@@ -33,14 +33,15 @@ TEST(OpenTurnsPeer, IshigamiSobolAndPce) {
     GTEST_SKIP() << "/usr/bin/python3 cannot import openturns (Debian package python3-openturns);"
                     " the OpenTURNS peer comparison is skipped";
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("apsis_openturns_peer_" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("apsis_openturns_peer_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const UqModel model = ishigami_model();
   const auto in = variable_names(model.inputs), out = variable_names(model.outputs);
 
   const int n = 4096;
-  const Eigen::MatrixXd A = test_uq::mc_uniform(n, 3, 4242, 0), B = test_uq::mc_uniform(n, 3, 4242, 1);
+  const Eigen::MatrixXd A = test_uq::mc_uniform(n, 3, 4242, 0),
+                        B = test_uq::mc_uniform(n, 3, 4242, 1);
   const Eigen::MatrixXd X = (pick_freeze_design(A, B).array() * 2 * kPi - kPi).matrix();
   const Eigen::MatrixXd Y = test_uq::evaluate(model, X);
   write_design_csv((dir / "design.csv").string(), in, out, X, Y);
@@ -60,9 +61,10 @@ TEST(OpenTurnsPeer, IshigamiSobolAndPce) {
   write_json((dir / "apsis.json").string(), j);
 
   const std::string cmd =
-      "/usr/bin/python3 " + test::quote((test::source_dir() / "bench/openturns_sobol.py").string()) +
-      " --design " + test::quote((dir / "design.csv").string()) + " --n 4096" +
-      " --pce-sample " + test::quote((dir / "sample.csv").string()) +
+      "/usr/bin/python3 " +
+      test::quote((test::source_dir() / "bench/openturns_sobol.py").string()) + " --design " +
+      test::quote((dir / "design.csv").string()) + " --n 4096" + " --pce-sample " +
+      test::quote((dir / "sample.csv").string()) +
       " --pce-degree 10 --marginal uniform:-3.141592653589793:3.141592653589793" +
       " --tol 0.07 --exact-tol 1e-12 --pce-tol 1e-8 --apsis ";
   const test::RunResult r = test::run(cmd + test::quote((dir / "apsis.json").string()));

@@ -21,8 +21,8 @@ TEST(Pce, IndexSetSizes) {
   // C(k + p, p) by lgamma, independent of pce_basis_size's integer product.
   for (int k : {1, 2, 3, 5, 10, 28}) {
     for (int p = 0; p <= (k == 28 ? 3 : 5); ++p) {
-      const double c = std::round(std::exp(std::lgamma(k + p + 1.0) - std::lgamma(k + 1.0) -
-                                           std::lgamma(p + 1.0)));
+      const double c = std::round(
+          std::exp(std::lgamma(k + p + 1.0) - std::lgamma(k + 1.0) - std::lgamma(p + 1.0)));
       const auto set = total_degree_indices(k, p);
       EXPECT_EQ(static_cast<double>(set.size()), c) << k << " " << p;
       EXPECT_EQ(static_cast<double>(pce_basis_size(k, p)), c) << k << " " << p;
@@ -95,8 +95,9 @@ TEST(Pce, ExactOracleDegree2) {
   EXPECT_LT(fit.loo_error[0], 1e-20);
   // The prediction at fresh points equals the function.
   const Eigen::MatrixXd xt = (test_uq::mc_uniform(50, 3, 8, 1).array() * 2 - 1).matrix();
-  EXPECT_LT((pce_predict(fit, xt) - test_uq::evaluate(pce_oracle_model(), xt)).cwiseAbs().maxCoeff(),
-            1e-12);
+  EXPECT_LT(
+      (pce_predict(fit, xt) - test_uq::evaluate(pce_oracle_model(), xt)).cwiseAbs().maxCoeff(),
+      1e-12);
 }
 
 TEST(Pce, HermiteExact) {
@@ -128,9 +129,10 @@ TEST(Pce, IshigamiDegree10) {
     EXPECT_NEAR(fit.S(i, 0), e.S[i], 5e-3) << i;
     EXPECT_NEAR(fit.ST(i, 0), e.ST[i], 5e-3) << i;
   }
-  std::printf("Ishigami PCE p=10 N=%d: mean %.5f V %.5f S %.5f %.5f %.5f ST %.5f %.5f %.5f LOO %.2e\n",
-              n, fit.mean[0], fit.variance[0], fit.S(0, 0), fit.S(1, 0), fit.S(2, 0), fit.ST(0, 0),
-              fit.ST(1, 0), fit.ST(2, 0), fit.loo_error[0]);
+  std::printf(
+      "Ishigami PCE p=10 N=%d: mean %.5f V %.5f S %.5f %.5f %.5f ST %.5f %.5f %.5f LOO %.2e\n", n,
+      fit.mean[0], fit.variance[0], fit.S(0, 0), fit.S(1, 0), fit.S(2, 0), fit.ST(0, 0),
+      fit.ST(1, 0), fit.ST(2, 0), fit.loo_error[0]);
 }
 
 TEST(Pce, LooOfNoiseIsAboutOne) {
@@ -139,7 +141,8 @@ TEST(Pce, LooOfNoiseIsAboutOne) {
   // variance's own relative sd is sqrt(2/N) = 3 %).
   const Eigen::MatrixXd xi = (test_uq::mc_uniform(2000, 3, 4, 0).array() * 2 - 1).matrix();
   const Eigen::MatrixXd y = test_uq::mc_normal(2000, 1, 4, 1);
-  const PceFit fit = fit_pce(xi, std::vector<Germ>(3, Germ::Legendre), y, total_degree_indices(3, 2));
+  const PceFit fit =
+      fit_pce(xi, std::vector<Germ>(3, Germ::Legendre), y, total_degree_indices(3, 2));
   EXPECT_GT(fit.loo_error[0], 0.95);
   EXPECT_LT(fit.loo_error[0], 1.1);
   EXPECT_LT(fit.empirical_error[0], fit.loo_error[0]);  // in-sample error is optimistic

@@ -15,7 +15,8 @@ namespace apsis::compute {
 namespace {
 
 double ishigami_f(const double* x) {
-  return std::sin(x[0]) + 7 * std::sin(x[1]) * std::sin(x[1]) + 0.1 * std::pow(x[2], 4) * std::sin(x[0]);
+  return std::sin(x[0]) + 7 * std::sin(x[1]) * std::sin(x[1]) +
+         0.1 * std::pow(x[2], 4) * std::sin(x[0]);
 }
 
 // Ishigami (a = 7, b = 0.1) plus a row counter; status 1 when x1 > 3 (a "failure").

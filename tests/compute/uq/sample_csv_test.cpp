@@ -76,16 +76,16 @@ void expect_error(const std::string& text, int line, const std::string& key) {
 
 TEST(SampleCsv, ErrorsNameFileLineAndColumn) {
   expect_error("", 1, "");
-  expect_error("run,status,a,b\n0,0,1,2\n", 1, "y");             // missing output column
-  expect_error("run,status,a,c,y\n0,0,1,2,3\n", 1, "c");         // wrong name
-  expect_error("run,status,a,b,y,z\n0,0,1,2,3,4\n", 1, "z");     // extra column
-  expect_error("run,status,a,b,y\n0,0,1,2,3\n1,0,1,x,3\n", 3, "b");  // not a number
-  expect_error("run,status,a,b,y\n0,0,1,2\n", 2, "");            // short row
-  expect_error("run,status,a,b,y\n0,0.5,1,2,3\n", 2, "status");  // non-integer status
-  expect_error("run,status,a,b,y\n", 1, "");                     // no runs
+  expect_error("run,status,a,b\n0,0,1,2\n", 1, "y");                   // missing output column
+  expect_error("run,status,a,c,y\n0,0,1,2,3\n", 1, "c");               // wrong name
+  expect_error("run,status,a,b,y,z\n0,0,1,2,3,4\n", 1, "z");           // extra column
+  expect_error("run,status,a,b,y\n0,0,1,2,3\n1,0,1,x,3\n", 3, "b");    // not a number
+  expect_error("run,status,a,b,y\n0,0,1,2\n", 2, "");                  // short row
+  expect_error("run,status,a,b,y\n0,0.5,1,2,3\n", 2, "status");        // non-integer status
+  expect_error("run,status,a,b,y\n", 1, "");                           // no runs
   expect_error("run,status,a,b,y\n0,0,1,2,3\n1,0,nan,2,3\n", 3, "a");  // not finite
   expect_error("run,status,a,b,y\n0,0,1,2,inf\n", 2, "y");
-  expect_error("run,status,a,b,y\n0,0,1,2,1e999\n", 2, "y");   // overflow
+  expect_error("run,status,a,b,y\n0,0,1,2,1e999\n", 2, "y");           // overflow
   expect_error("run,status,a,b,y\n0,0,1,2,3\n2,0,1,2,3\n", 3, "run");  // row order broken
   expect_error("run,status,a,b,y\n1,0,1,2,3\n0,0,1,2,3\n", 2, "run");
 }

@@ -34,8 +34,8 @@ void expect_close(const SobolIndices& r, const ExactIndices& e, double atol, con
     worst = std::max({worst, std::fabs(r.S[i] - e.S[i]), std::fabs(r.ST[i] - e.ST[i])});
     worst_sd = std::max({worst_sd, r.S_sd[i], r.ST_sd[i]});
   }
-  std::printf("%s: worst |error| %.4f (atol %.3f), largest bootstrap sd %.4f\n", what, worst,
-              atol, worst_sd);
+  std::printf("%s: worst |error| %.4f (atol %.3f), largest bootstrap sd %.4f\n", what, worst, atol,
+              worst_sd);
   for (Eigen::Index i = 0; i < r.S.size(); ++i) {
     EXPECT_NEAR(r.S[i], e.S[i], atol) << what << " S" << i + 1;
     EXPECT_NEAR(r.ST[i], e.ST[i], atol) << what << " ST" << i + 1;
@@ -54,11 +54,11 @@ TEST(Sobol, PickFreezeLayout) {
   B << 10, 20, 30, 40, 50, 60;
   const Eigen::MatrixXd X = pick_freeze_design(A, B);
   Eigen::MatrixXd expected(10, 3);
-  expected << 1, 2, 3, 4, 5, 6,        // A
-      10, 20, 30, 40, 50, 60,          // B
-      10, 2, 3, 40, 5, 6,              // AB_1: column 1 from B
-      1, 20, 3, 4, 50, 6,              // AB_2
-      1, 2, 30, 4, 5, 60;              // AB_3
+  expected << 1, 2, 3, 4, 5, 6,  // A
+      10, 20, 30, 40, 50, 60,    // B
+      10, 2, 3, 40, 5, 6,        // AB_1: column 1 from B
+      1, 20, 3, 4, 50, 6,        // AB_2
+      1, 2, 30, 4, 5, 60;        // AB_3
   EXPECT_EQ(X, expected);
   EXPECT_THROW(pick_freeze_design(A, B.leftCols(2)), std::invalid_argument);
   EXPECT_THROW(sobol_indices_single(Eigen::VectorXd::Zero(11), 3), std::invalid_argument);
@@ -67,7 +67,8 @@ TEST(Sobol, PickFreezeLayout) {
 TEST(Sobol, IshigamiN8192) {
   const int n = 8192;
   const Eigen::MatrixXd X = uniform_pick_freeze(n, 3, 2024, -kPi, kPi);
-  const SobolIndices r = sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(ishigami_model(), X)), 3);
+  const SobolIndices r =
+      sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(ishigami_model(), X)), 3);
   const ExactIndices e = ishigami_indices();
   expect_close(r, e, 0.05, "ishigami");
   EXPECT_EQ(r.n, n);
@@ -87,7 +88,8 @@ TEST(Sobol, IshigamiN8192) {
 TEST(Sobol, SobolGSalibDefault) {
   const std::vector<double> a = sobol_g_salib_default_a();
   const Eigen::MatrixXd X = uniform_pick_freeze(8192, 8, 7, 0, 1);
-  const SobolIndices r = sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(sobol_g_model(a), X)), 8);
+  const SobolIndices r =
+      sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(sobol_g_model(a), X)), 8);
   expect_close(r, sobol_g_indices(a), 0.05, "G");
 }
 
@@ -124,7 +126,8 @@ TEST(Sobol, NonZeroMeanProductNeedsCentring) {
     EXPECT_NEAR(s.ST[i], r.ST[i], 1e-9) << i;
     EXPECT_NEAR(s.S_sd[i], r.S_sd[i], 1e-9) << i;
   }
-  const Eigen::ArrayXd fa = shifted.head(n), fb = shifted.segment(n, n), fab1 = shifted.segment(2 * n, n);
+  const Eigen::ArrayXd fa = shifted.head(n), fb = shifted.segment(n, n),
+                       fab1 = shifted.segment(2 * n, n);
   const double uncentred_s1 = (fb * (fab1 - fa)).mean() / r.variance;
   EXPECT_GT(std::fabs(uncentred_s1 - e.S[0]), 0.5) << "the uncentred estimator should fail here";
 }
@@ -171,8 +174,10 @@ TEST(Sobol, OutputsShareTheBootstrapDraws) {
 // indices are wider than 0.2 and some reach past [0, 1]; every such index is flagged, and the
 // digits quoted follow the interval (one decimal at +-0.1 or more). At N = 8192 nothing is wide.
 TEST(Sobol, SmallDesignIsFlaggedAndQuotedToItsInterval) {
-  const SobolIndices r = sobol_indices_single(
-      Eigen::VectorXd(test_uq::evaluate(ishigami_model(), uniform_pick_freeze(64, 3, 5, -kPi, kPi))), 3, {500, 9});
+  const SobolIndices r =
+      sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(
+                               ishigami_model(), uniform_pick_freeze(64, 3, 5, -kPi, kPi))),
+                           3, {500, 9});
   const std::vector<SobolWarning> w = sobol_warnings(r);
   int wide = 0, outside = 0;
   for (const SobolWarning& x : w) {
@@ -182,14 +187,17 @@ TEST(Sobol, SmallDesignIsFlaggedAndQuotedToItsInterval) {
   }
   EXPECT_GE(wide, 2);
   for (int i = 0; i < 3; ++i) {
-    for (const auto& [lo, hi, name] : {std::tuple{r.S_lo[i], r.S_hi[i], "S"}, std::tuple{r.ST_lo[i], r.ST_hi[i], "ST"}}) {
-      const bool flagged_wide = std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
-        return x.input == i && x.index == nm && x.kind == "wide_interval";
-      });
+    for (const auto& [lo, hi, name] :
+         {std::tuple{r.S_lo[i], r.S_hi[i], "S"}, std::tuple{r.ST_lo[i], r.ST_hi[i], "ST"}}) {
+      const bool flagged_wide =
+          std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
+            return x.input == i && x.index == nm && x.kind == "wide_interval";
+          });
       EXPECT_EQ(flagged_wide, hi - lo > 0.2) << name << i + 1;
-      const bool flagged_out = std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
-        return x.input == i && x.index == nm && x.kind == "interval_outside_unit";
-      });
+      const bool flagged_out =
+          std::any_of(w.begin(), w.end(), [&, nm = std::string(name)](const SobolWarning& x) {
+            return x.input == i && x.index == nm && x.kind == "interval_outside_unit";
+          });
       EXPECT_EQ(flagged_out, lo < 0 || hi > 1) << name << i + 1;
       if (hi - lo > 0.2) {
         EXPECT_EQ(sobol_decimals(lo, hi), 1) << name << i + 1;
@@ -206,11 +214,16 @@ TEST(Sobol, SmallDesignIsFlaggedAndQuotedToItsInterval) {
   SobolIndices fake = r;
   fake.check[0] = SobolCheck::above_total_beyond_noise;
   const std::vector<SobolWarning> w2 = sobol_warnings(fake);
-  EXPECT_TRUE(std::any_of(w2.begin(), w2.end(), [](const SobolWarning& x) { return x.input == 0 && x.kind == "above_total_beyond_noise"; }));
+  EXPECT_TRUE(std::any_of(w2.begin(), w2.end(), [](const SobolWarning& x) {
+    return x.input == 0 && x.kind == "above_total_beyond_noise";
+  }));
   // A large design: narrow intervals, no wide flag; the sums' intervals bracket the sums.
-  const SobolIndices big = sobol_indices_single(
-      Eigen::VectorXd(test_uq::evaluate(ishigami_model(), uniform_pick_freeze(8192, 3, 6, -kPi, kPi))), 3, {200, 9});
-  for (const SobolWarning& x : sobol_warnings(big)) EXPECT_NE(x.kind, "wide_interval") << x.index << x.input + 1;
+  const SobolIndices big =
+      sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(
+                               ishigami_model(), uniform_pick_freeze(8192, 3, 6, -kPi, kPi))),
+                           3, {200, 9});
+  for (const SobolWarning& x : sobol_warnings(big))
+    EXPECT_NE(x.kind, "wide_interval") << x.index << x.input + 1;
   EXPECT_LE(big.sum_ST_lo, big.sum_ST);
   EXPECT_GE(big.sum_ST_hi, big.sum_ST);
   EXPECT_EQ(big.ST_boot.rows(), 200);
@@ -226,8 +239,8 @@ TEST(Sobol, BootstrapSdMatchesSpreadOverSeeds) {
   Eigen::MatrixXd S(seeds, 3), ST(seeds, 3), boot_S(seeds, 3), boot_ST(seeds, 3);
   for (int s = 0; s < seeds; ++s) {
     const Eigen::MatrixXd X = uniform_pick_freeze(n, 3, 1000 + s, -kPi, kPi);
-    const SobolIndices r =
-        sobol_indices_single(Eigen::VectorXd(test_uq::evaluate(ishigami_model(), X)), 3, {300, 77u + s});
+    const SobolIndices r = sobol_indices_single(
+        Eigen::VectorXd(test_uq::evaluate(ishigami_model(), X)), 3, {300, 77u + s});
     S.row(s) = r.S.transpose();
     ST.row(s) = r.ST.transpose();
     boot_S.row(s) = r.S_sd.transpose();

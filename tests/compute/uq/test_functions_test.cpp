@@ -27,8 +27,7 @@ void expect_indices(const ExactIndices& e, double v, const std::vector<double>& 
 TEST(UqTestFunctions, IshigamiClosedFormsMatchSpecTable) {
   // Spec 3.1 table: the (7, 0.1) row has 7 decimals (tolerance 1e-7), the others 6 (1e-6).
   const ExactIndices a = ishigami_indices(7, 0.1);
-  expect_indices(a, 13.8445879, {0.3139052, 0.4424111, 0}, {0.5575889, 0.4424111, 0.2436837},
-                 1e-7);
+  expect_indices(a, 13.8445879, {0.3139052, 0.4424111, 0}, {0.5575889, 0.4424111, 0.2436837}, 1e-7);
   EXPECT_DOUBLE_EQ(a.mean, 3.5);
   expect_indices(ishigami_indices(7, 0.05), 8.916942, {0.218519, 0.686895, 0},
                  {0.313105, 0.686895, 0.094587}, 1e-6);
@@ -104,14 +103,18 @@ TEST(UqTestFunctions, ModelMomentsMatchClosedFormsByMonteCarlo) {
   Eigen::MatrixXd u = test_uq::mc_uniform(n, 8, 11, 0);
   expect_moments(ishigami_model(), (u.leftCols(3).array() * 2 * kPi - kPi).matrix(),
                  ishigami_indices());
-  expect_moments(sobol_g_model(sobol_g_salib_default_a()), u, sobol_g_indices(sobol_g_salib_default_a()));
-  expect_moments(pce_oracle_model(), (u.leftCols(3).array() * 2 - 1).matrix(), pce_oracle_indices());
+  expect_moments(sobol_g_model(sobol_g_salib_default_a()), u,
+                 sobol_g_indices(sobol_g_salib_default_a()));
+  expect_moments(pce_oracle_model(), (u.leftCols(3).array() * 2 - 1).matrix(),
+                 pce_oracle_indices());
   Eigen::MatrixXd z = test_uq::mc_normal(n, 2, 11, 1);
   z.col(0).array() += 1;
   z.col(1).array() += 2;
   expect_moments(product_model(), z, product_indices(1, 1, 2, 1));
-  expect_moments(linear_model({1, 2, 3}), u.leftCols(3), linear_indices({1, 2, 3},
-                 {std::sqrt(1.0 / 12), std::sqrt(1.0 / 12), std::sqrt(1.0 / 12)}, {0.5, 0.5, 0.5}));
+  expect_moments(
+      linear_model({1, 2, 3}), u.leftCols(3),
+      linear_indices({1, 2, 3}, {std::sqrt(1.0 / 12), std::sqrt(1.0 / 12), std::sqrt(1.0 / 12)},
+                     {0.5, 0.5, 0.5}));
 }
 
 }  // namespace

@@ -89,8 +89,8 @@ TEST(Trend, VShapeIsFlaggedNonlinear) {
   o.levels = {0.5};
   o.replicates = 100;
   const std::vector<InputTrend> t = percentile_trends(u.leftCols(2), {"x1", "x2"}, y, o);
-  EXPECT_TRUE(t[0].lines[0].nonlinear) << "R2 " << t[0].lines[0].fit.r2 << " range " << t[0].lines[0].range
-                                       << " noise " << t[0].lines[0].noise;
+  EXPECT_TRUE(t[0].lines[0].nonlinear) << "R2 " << t[0].lines[0].fit.r2 << " range "
+                                       << t[0].lines[0].range << " noise " << t[0].lines[0].noise;
   EXPECT_LT(t[0].lines[0].fit.r2, 0.5);
   EXPECT_FALSE(t[1].lines[0].nonlinear);
 }
@@ -139,8 +139,10 @@ TEST(Trend, RequirementSolveClosedForm) {
   const double w = 1.0 / o.bins;
   const double s_tail = tail_offset(0.00135, a * w, sigma);
   const double expected = R / a - w / 2 - s_tail * sigma / a;
-  std::printf("requirement: s = %.4f, expected d_max %.5f, got abs %.5f (R2 %.4f) signed %.5f (R2 %.4f)\n",
-              s_tail, expected, s.abs_fit.d_max, s.abs_fit.high.r2, s.signed_fit.d_max, s.signed_fit.high.r2);
+  std::printf(
+      "requirement: s = %.4f, expected d_max %.5f, got abs %.5f (R2 %.4f) signed %.5f (R2 %.4f)\n",
+      s_tail, expected, s.abs_fit.d_max, s.abs_fit.high.r2, s.signed_fit.d_max,
+      s.signed_fit.high.r2);
   EXPECT_TRUE(s.used_abs);
   EXPECT_EQ(s.chosen().status, RequirementStatus::Bounded);
   EXPECT_NEAR(s.chosen().d_max, expected, 2e-3);

@@ -414,8 +414,10 @@ TEST(Cli, HistoryAndTheTwoPageBrief) {
           quote(kSeries.string()) + " -o " + quote(pdf.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
-  for (const char* s :
-       {"page 2 of 2", "Covariance realism", "Realistic box", "Threshold dilution"}) {
+  // Three pages: the decision, every method and the scaled Pc, then realism and the history
+  // with its trend (never "falling" from two points: the fit's measure is on the page).
+  for (const char* s : {"page 3 of 3", "Covariance realism", "Realistic box", "Threshold dilution",
+                        "Trend:", "95 % interval", "Miss at the refined TCA"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << s;
   }
 }

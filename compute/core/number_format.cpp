@@ -5,6 +5,13 @@
 
 namespace apsis::compute {
 
+namespace {
+// " × 10" with no-break spaces (U+00A0): a number never breaks across lines in a table cell.
+constexpr const char* kTimesTen =
+    "\xC2\xA0\xC3\x97\xC2\xA0"
+    "10";
+}  // namespace
+
 std::string with_minus_signs(std::string s) {
   // U+2212 MINUS SIGN reads better than a hyphen in figures.
   std::string out;
@@ -67,7 +74,7 @@ std::string format_probability(double p, double log10_p, int sig) {
     const size_t at = t.find('e');
     std::string sup;
     for (char c : std::to_string(std::stoi(t.substr(at + 1)))) sup += superscript(c);
-    return t.substr(0, at) + " \xC3\x97 10" + sup;
+    return t.substr(0, at) + kTimesTen + sup;
   }
   // Beyond a thousand orders of magnitude a number says nothing more than "less than".
   if (log10_p < -999) return "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9";
@@ -76,7 +83,7 @@ std::string format_probability(double p, double log10_p, int sig) {
   std::string s = format_number(mant, sig, true);
   std::string sup;
   for (char c : std::to_string(static_cast<long long>(e))) sup += superscript(c);
-  return s + " \xC3\x97 10" + sup;
+  return s + kTimesTen + sup;
 }
 
 std::string format_number(double x, int sig, bool pretty) {
@@ -100,7 +107,7 @@ std::string format_number(double x, int sig, bool pretty) {
   int exponent = std::stoi(ex);
   std::string sup;
   for (char c : std::to_string(exponent)) sup += superscript(c);
-  return with_minus_signs(mant) + " \xC3\x97 10" + sup;
+  return with_minus_signs(mant) + kTimesTen + sup;
 }
 
 std::string format_probability(double p, int sig) {

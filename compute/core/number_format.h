@@ -24,7 +24,7 @@ const char* superscript(char c);
 std::string fixed(double x, int decimals);
 
 // A number for tables: `sig` significant digits, scientific below 1e-3 or at 1e6 and above
-// (as "2.38 × 10⁻⁴" when pretty, else "2.38e-04").
+// (as "2.38 × 10⁻⁴" when pretty, the spaces no-break U+00A0, else "2.38e-04").
 std::string format_number(double x, int sig = 3, bool pretty = true);
 
 // A probability for people: "2.38 × 10⁻⁴" (every value below 0.1), "0.147", "0" for an exact zero,

@@ -26,7 +26,9 @@ TEST(Ticks, NiceNumbers) {
 }
 
 TEST(Ticks, NumberFormats) {
-  EXPECT_EQ(format_number(2.3811e-4, 3), "2.38 \xC3\x97 10\xE2\x81\xBB\xE2\x81\xB4");
+  EXPECT_EQ(format_number(2.3811e-4, 3),
+            "2.38\xC2\xA0\xC3\x97\xC2\xA0"
+            "10\xE2\x81\xBB\xE2\x81\xB4");
   EXPECT_EQ(format_number(2.3811e-4, 3, false), "2.38e-04");
   EXPECT_EQ(format_number(153.08, 4), "153.1");
   EXPECT_EQ(format_number(0.0, 3), "0");
@@ -34,7 +36,8 @@ TEST(Ticks, NumberFormats) {
   EXPECT_EQ(format_probability(0.147, std::log10(0.147)), "0.147");
   // Below the double range the value comes from log10: 10^-456.5 = 3.16 x 10^-457.
   EXPECT_EQ(format_probability(0.0, -456.5),
-            "3.16 \xC3\x97 10\xE2\x81\xBB\xE2\x81\xB4\xE2\x81\xB5\xE2\x81\xB7");
+            "3.16\xC2\xA0\xC3\x97\xC2\xA0"
+            "10\xE2\x81\xBB\xE2\x81\xB4\xE2\x81\xB5\xE2\x81\xB7");
   EXPECT_EQ(format_probability(0.0, -3.4e12),
             "< 10\xE2\x81\xBB\xE2\x81\xB9\xE2\x81\xB9\xE2\x81\xB9");
   EXPECT_EQ(format_number(NAN), "n/a");

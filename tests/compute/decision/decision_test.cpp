@@ -40,9 +40,15 @@ std::vector<Conjunction> series() {
 
 TEST(NumberFormat, ProbabilitiesBelowOneTenthArePowersOfTen) {
   // One form in a column: 0.00149 would sit beside 2.38 x 10^-4.
-  EXPECT_EQ(format_probability(0.00149), "1.49 \xC3\x97 10\xE2\x81\xBB\xC2\xB3");
-  EXPECT_EQ(format_probability(2.381e-4), "2.38 \xC3\x97 10\xE2\x81\xBB\xE2\x81\xB4");
-  EXPECT_EQ(format_probability(0.0524), "5.24 \xC3\x97 10\xE2\x81\xBB\xC2\xB2");
+  EXPECT_EQ(format_probability(0.00149),
+            "1.49\xC2\xA0\xC3\x97\xC2\xA0"
+            "10\xE2\x81\xBB\xC2\xB3");
+  EXPECT_EQ(format_probability(2.381e-4),
+            "2.38\xC2\xA0\xC3\x97\xC2\xA0"
+            "10\xE2\x81\xBB\xE2\x81\xB4");
+  EXPECT_EQ(format_probability(0.0524),
+            "5.24\xC2\xA0\xC3\x97\xC2\xA0"
+            "10\xE2\x81\xBB\xC2\xB2");
   EXPECT_EQ(format_probability(0.147), "0.147");
   EXPECT_EQ(format_probability(1.0), "1.00");
   EXPECT_EQ(format_probability(0.0), "0");

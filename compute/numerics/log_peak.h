@@ -92,4 +92,16 @@ LogPeak locate_log_peak(F&& log_f, double lo, double hi, const std::vector<doubl
   return out;
 }
 
+// The quadrature's breakpoints: `pts` with the peak's added, clamped to [lo, hi], sorted, with
+// points closer than 1e-13 merged (both adaptive 2-D Pc paths use it).
+inline void add_peak_breakpoints(std::vector<double>& pts, const LogPeak& peak, double lo,
+                                 double hi) {
+  pts.insert(pts.end(), peak.breakpoints.begin(), peak.breakpoints.end());
+  for (double& t : pts) t = std::clamp(t, lo, hi);
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end(),
+                        [](double a, double b) { return std::fabs(a - b) < 1e-13; }),
+            pts.end());
+}
+
 }  // namespace apsis::compute

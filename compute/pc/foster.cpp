@@ -175,12 +175,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
     res.warnings.push_back("foster: the integrand is nowhere finite (invalid input): no Pc");
     return res;
   }
-  pts.insert(pts.end(), peak.breakpoints.begin(), peak.breakpoints.end());
-  for (double& t : pts) t = std::clamp(t, lo, hi);
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end(),
-                        [](double a, double b) { return std::fabs(a - b) < 1e-13; }),
-            pts.end());
+  add_peak_breakpoints(pts, peak, lo, hi);
   const int n = static_cast<int>(pts.size());
 
   // Plain arithmetic when nothing can underflow (the mean within 25 sigma of the disk on both

@@ -306,12 +306,7 @@ Moments moments_adaptive(double zc, double xc, double sz, double sx, double r, d
   // both axes puts it on the edge between the points above, as narrow as sigma / sqrt(R |b|)
   // [rad], where a scale taken at fixed points can be thousands of nats low.
   const LogPeak peak = locate_log_peak([&](double t) { return g.log_p(t); }, lo, hi, pts);
-  pts.insert(pts.end(), peak.breakpoints.begin(), peak.breakpoints.end());
-  for (double& t : pts) t = std::clamp(t, lo, hi);
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end(),
-                        [](double a, double b) { return std::fabs(a - b) < 1e-13; }),
-            pts.end());
+  add_peak_breakpoints(pts, peak, lo, hi);
   const int n = static_cast<int>(pts.size());
   const double best = peak.log_max;
   shift = best;

@@ -121,7 +121,11 @@ void PdfDocument::image(HPDF_Page p, const std::string& png, double x, double y,
   HPDF_Image img = HPDF_LoadPngImageFromMem(doc_, reinterpret_cast<const HPDF_BYTE*>(png.data()),
                                             static_cast<HPDF_UINT>(png.size()));
   check("PNG image");
-  const double h = HPDF_Page_GetHeight(p);
+  place(p, img, x, y, w, hh);
+}
+
+void PdfDocument::place(HPDF_Page p, HPDF_Image img, double x, double y, double w, double hh) {
+  const double h = HPDF_Page_GetHeight(p);  // libharu's origin is the bottom left
   HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
 }
 
@@ -131,8 +135,7 @@ void PdfDocument::image(HPDF_Page p, const render::RgbImage& rgb, double x, doub
       HPDF_LoadRawImageFromMem(doc_, rgb.pixels.data(), static_cast<HPDF_UINT>(rgb.width),
                                static_cast<HPDF_UINT>(rgb.height), HPDF_CS_DEVICE_RGB, 8);
   check("raw image");
-  const double h = HPDF_Page_GetHeight(p);
-  HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
+  place(p, img, x, y, w, hh);
 }
 
 void PdfDocument::image_jpeg(HPDF_Page p, const std::string& jpeg, double x, double y, double w,
@@ -140,8 +143,7 @@ void PdfDocument::image_jpeg(HPDF_Page p, const std::string& jpeg, double x, dou
   HPDF_Image img = HPDF_LoadJpegImageFromMem(doc_, reinterpret_cast<const HPDF_BYTE*>(jpeg.data()),
                                              static_cast<HPDF_UINT>(jpeg.size()));
   check("JPEG image");
-  const double h = HPDF_Page_GetHeight(p);
-  HPDF_Page_DrawImage(p, img, x, h - y - hh, w, hh);
+  place(p, img, x, y, w, hh);
 }
 
 std::string PdfDocument::bytes() {

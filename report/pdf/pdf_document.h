@@ -55,6 +55,8 @@ class PdfDocument {
   std::string bytes();
 
  private:
+  // Draws a loaded image with its top left at (x, y) from the page's top left [pt].
+  void place(HPDF_Page p, HPDF_Image img, double x, double y, double w, double h);
   void check(const char* what);
   HPDF_Doc doc_ = nullptr;
   HPDF_Page page_ = nullptr;

@@ -289,6 +289,40 @@ TEST(Cli, CasiWritesFamiliesThatPcAndBriefRead) {
   EXPECT_EQ(slurp(pdf).rfind("%PDF-", 0), 0u);
 }
 
+// Issue 15, item 1: on a full file system an output is an error naming the path and the OS's
+// reason, and nothing half-written is left under a final name or as a temporary. A 16 kB tmpfs
+// (mounted by the test as root; skipped with a message where it cannot be).
+TEST(Cli, FullDiskIsAnErrorAndLeavesNothingHalfWritten) {
+  const fs::path mnt = scratch("full-disk");
+  run("umount " + quote(mnt.string()) + " 2>/dev/null");
+  fs::create_directories(mnt);
+  if (run("mount -t tmpfs -o size=16k tmpfs " + quote(mnt.string())).code != 0) {
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root): full-disk test not run";
+  }
+  struct Unmount {
+    fs::path p;
+    ~Unmount() { run("umount " + quote(p.string())); }
+  } unmount{mnt};
+  const auto r =
+      run(kApsis + " casi --regime leo --count 40 --seed 7 -o " + quote((mnt / "out").string()));
+  EXPECT_NE(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find((mnt / "out").string()), std::string::npos) << r.out;
+  for (const auto& f : fs::recursive_directory_iterator(mnt)) {
+    const std::string name = f.path().filename().string();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "temporary left: " << f.path();
+    if (f.is_regular_file()) {
+      // Whatever was written completely is whole: a CDM ends with its last covariance line.
+      EXPECT_GT(fs::file_size(f.path()), 0u) << f.path();
+    }
+  }
+  EXPECT_FALSE(fs::exists(mnt / "out/casi.json")) << "an index of a run that failed";
+  // -o onto an existing folder says so (it said "cannot write ...: Success").
+  const auto b = run(kApsis + " brief " + event() + " -o " + quote(build_dir().string()));
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find("is a folder"), std::string::npos) << b.out;
+}
+
 TEST(Cli, CasiBadInputExitsTwo) {
   const fs::path dir = scratch("casi/bad");
   fs::remove_all(dir);

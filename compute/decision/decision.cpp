@@ -146,7 +146,13 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
 
   if (history.size() >= 2) {
     HistoryOptions ho;
-    ho.box = mo.box;
+    // Each CDM's box maximum from the CDMs created up to it (the box the analyst had then),
+    // never from later ones; with too few CDMs for a realism test, the event's own box.
+    if (d.realism) {
+      ho.box_from_series = true;
+    } else {
+      ho.box = mo.box;
+    }
     for (auto& g : group_into_events(history, ho)) {
       if (g.primary == event.primary.designator && g.secondary == event.secondary.designator &&
           std::fabs(g.tca.seconds_since(event.tca)) < ho.tca_window_s) {

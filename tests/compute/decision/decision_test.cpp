@@ -185,6 +185,11 @@ TEST(Decision, TheBoxRaisesButNeverLowers) {
     EXPECT_EQ(d.verdict, std::max(d.nominal_verdict, verdict_for(d.map.box->max.pc, o.thresholds)));
     ASSERT_TRUE(d.history.has_value());
     EXPECT_EQ(d.history->entries.size(), 19u);
+    // The history's box maxima come from the CDMs up to each one: none for the first two (too
+    // few for a realism test), and for the latest the decision's own box.
+    EXPECT_FALSE(d.history->entries[1].pc_box_max.has_value());
+    ASSERT_TRUE(d.history->entries.back().pc_box_max.has_value());
+    EXPECT_DOUBLE_EQ(*d.history->entries.back().pc_box_max, d.map.box->max.pc);
     ASSERT_TRUE(d.realism && d.realism->secondary);
   }
 }

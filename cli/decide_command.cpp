@@ -36,7 +36,9 @@ std::function<int()> add_decide_command(CLI::App& app) {
       "         apsis brief --decision out/default.json -o out/brief.pdf");
   return [a]() {
     const compute::Decision d = decide_event(a->event, a->methods, a->history);
-    const std::string text = compute::to_json(d).dump(1) + "\n";
+    // Bytes of the CDM's text that are not UTF-8 become U+FFFD: the JSON is always valid UTF-8.
+    const std::string text =
+        compute::to_json(d).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     if (!a->out.empty()) {
       write_file_atomically(a->out, text);
       std::printf("%s\n", a->out.c_str());

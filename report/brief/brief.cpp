@@ -424,7 +424,10 @@ json brief_fields(const json& d) {
 }
 
 json decision_json(const compute::Decision& decision) {
-  return json::parse(compute::to_json(decision).dump());
+  // Text from the CDM that is not UTF-8 (an OBJECT_NAME in Latin-1) is written with U+FFFD in
+  // its place, as `apsis decide --json` writes it, instead of failing the briefing.
+  return json::parse(
+      compute::to_json(decision).dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
 Brief make_brief(const compute::Decision& decision, const BriefOptions& opt) {

@@ -66,6 +66,28 @@ for name, args in cases.items():
         failures += 1
     print(f"{name}: checked")
 
+# An OBJECT_NAME that is not UTF-8 (Latin-1 bytes) neither fails the decision nor the brief:
+# the JSON is valid UTF-8 with U+FFFD in place of the bytes, and both briefs are the same.
+with open(os.path.join(src, "data/events/default.cdm"), "rb") as f:
+    text = f.read()
+latin = os.path.join(work, "latin1.cdm")
+with open(latin, "wb") as f:
+    at = text.index(b"OBJECT_NAME")
+    f.write(text[:at] + text[at:].replace(b"APSIS DEMO SAT", b"SAT\xe9LITE", 1))
+out = subprocess.run([apsis, "decide", latin, "--json"], capture_output=True)
+try:
+    name = json.loads(out.stdout.decode("utf-8"))["assessment"]["primary"]["name"]
+    if out.returncode != 0 or name != "SAT\ufffdLITE":
+        raise ValueError(name)
+except Exception as e:  # noqa: BLE001 - any failure here is the test's failure
+    print(f"FAIL latin-1 name: exit {out.returncode}: {e} {out.stderr[:300]}")
+    failures += 1
+r = subprocess.run([apsis, "brief", latin, "-o", os.path.join(work, "latin1.pdf")],
+                   capture_output=True, text=True)
+if r.returncode != 0:
+    print(f"FAIL latin-1 name: brief exit {r.returncode}: {r.stderr}")
+    failures += 1
+
 # A decision of another schema version is refused with exit 2, naming the file and key.
 bad = os.path.join(work, "old.json")
 with open(os.path.join(work, "default.json")) as f:

@@ -22,3 +22,5 @@ add_executable(apsis_bench_brief brief_bench.cpp)
 target_link_libraries(apsis_bench_brief PRIVATE apsis_report apsis_render apsis_compute
   benchmark::benchmark)
 target_compile_definitions(apsis_bench_brief PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(apsis_bench_propagate propagate_bench.cpp)
+target_link_libraries(apsis_bench_propagate PRIVATE apsis_compute benchmark::benchmark)

@@ -43,6 +43,8 @@ add_library(apsis_compute STATIC
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
   propagate/equinoctial.cpp
+  propagate/numerical.cpp
+  propagate/clohessy_wiltshire.cpp
   casi/casi.cpp
   casi/series.cpp
   casi/study.cpp

@@ -22,69 +22,71 @@
 #include "compute/core/read_file.h"                 // read an input file whole, regular files only
 #include "compute/core/toml_fields.h"               // TOML field readers with FILE:LINE errors
 #include "compute/core/types.h"                     // Eigen typedefs
-#include "compute/decision/decision.h"          // the decision: verdict, reasons, scaled Pc, JSON
-#include "compute/frames/earth_rotation.h"      // ITRF -> inertial
-#include "compute/frames/rtn.h"                 // RTN frame, covariance rotation
-#include "compute/frames/sun.h"                 // Sun direction (lighting)
-#include "compute/history/event_history.h"      // CDMs grouped by event, the Pc trend
-#include "compute/mav/acceptance.h"             // MAV study acceptance criteria (uq-mav 4.11)
-#include "compute/mav/aero.h"                   // MAV-lite aerodynamics (spec 4.3)
-#include "compute/mav/atmosphere.h"             // Mars atmosphere and wind (MAV-lite)
-#include "compute/mav/constants.h"              // Mars and launch-site constants
-#include "compute/mav/gravity.h"                // Mars point mass + J2 gravity
-#include "compute/mav/guidance.h"               // MAV-lite guidance and cutoffs
-#include "compute/mav/inputs.h"                 // the 28 uncertain inputs of MAV-lite
-#include "compute/mav/mav_uq.h"                 // MAV-lite as a UQ model
-#include "compute/mav/model.h"                  // the MAV-lite Mars ascent model
-#include "compute/mav/study.h"                  // a MAV-lite study file (TOML)
-#include "compute/mav/vehicle.h"                // the MAV-lite vehicle: stages, thrust, LITVC
-#include "compute/numerics/log_peak.h"          // the peak of a log-integrand and its widths
-#include "compute/numerics/quadrature.h"        // adaptive Gauss-Kronrod quadrature
-#include "compute/pc/alfano2005.h"              // 2-D Pc, Alfano's series (Orekit)
-#include "compute/pc/alfriend1999.h"            // 2-D Pc, Alfriend's small-disk approximation
-#include "compute/pc/chan1997.h"                // 2-D Pc, Chan's series (Orekit)
-#include "compute/pc/elrod.h"                   // 2-D Pc, Gauss-Chebyshev (CARA's PcCircle)
-#include "compute/pc/foster.h"                  // 2-D Pc, adaptive reference
-#include "compute/pc/hall3d.h"                  // 3-D Nc, Hall 2021 (CARA's Pc3D_Hall)
-#include "compute/pc/hall3d_elements.h"         // equinoctial elements of the 3-D Nc
-#include "compute/pc/laas2015.h"                // 2-D Pc, Serra et al. positive series with bounds
-#include "compute/pc/lebedev.h"                 // the 5810-point Lebedev rule on the sphere
-#include "compute/pc/monte_carlo.h"             // Monte Carlo Pc: linear, two-body, importance
-#include "compute/pc/patera2005.h"              // 2-D Pc, Patera's contour integral (Orekit)
-#include "compute/pc/pc_method.h"               // the one interface of every Pc method
-#include "compute/pc/pc_methods.h"              // the factories of the Pc methods
-#include "compute/pc/pc_result.h"               // what every Pc method returns
-#include "compute/pc/plausibility.h"            // plausibility of collision exp(-m^2/2)
-#include "compute/pc/principal_plane.h"         // encounter plane in principal axes
-#include "compute/pc/square.h"                  // 2-D Pc over the equal-area square
-#include "compute/propagate/equinoctial.h"      // equinoctial elements <-> Cartesian
-#include "compute/propagate/kepler_elements.h"  // orbital elements -> Cartesian
-#include "compute/propagate/two_body.h"         // Kepler propagation
-#include "compute/realism/mahalanobis_samples.h"  // M^2 from CDM series or residual CSV
-#include "compute/realism/realistic_box.h"        // the realistic Kp-Ks box from realism
-#include "compute/realism/scale_interval.h"       // KS/CvM/AD interval [k_min, k_max]
-#include "compute/scaling/dilution.h"             // CARA dilution flag (PcDilution, D3)
-#include "compute/scaling/kp_ks_map.h"            // scaled-Pc Kp-Ks map, D1/D2/D4, box
-#include "compute/scaling/pc_gradient.h"          // 2-D Pc and its gradient in Kp, Ks
-#include "compute/scaling/scaled_encounter.h"     // Pc(Kp, Ks) with separate covariances
-#include "compute/stats/goodness_of_fit.h"        // KS, CvM, AD statistics; chi-square
-#include "compute/stats/kolmogorov.h"             // exact Kolmogorov distribution
-#include "compute/stats/normal.h"                 // normal tails in log form
-#include "compute/stats/random.h"                 // seeded random streams of the Monte Carlo
-#include "compute/time/epoch.h"                   // UTC epochs
-#include "compute/uq/analysis.h"                  // the study analysis of one Monte Carlo sample
-#include "compute/uq/cart.h"                      // CART classification tree (entropy)
-#include "compute/uq/design.h"                    // sampling designs: LHS, Monte Carlo, pick-freeze
-#include "compute/uq/design_io.h"                 // UQ designs and outputs as CSV / JSON
-#include "compute/uq/distribution.h"              // marginal distributions of uncertain inputs
-#include "compute/uq/empirical.h"                 // CDFs, percentiles, bootstrap bands
-#include "compute/uq/filtering.h"                 // Monte Carlo filtering with KS tests
-#include "compute/uq/germ.h"                      // the germ of an input in a polynomial chaos
-#include "compute/uq/ks2.h"                       // two-sample Kolmogorov-Smirnov test
-#include "compute/uq/model.h"                     // what the UQ methods need of a model
-#include "compute/uq/pce.h"                       // polynomial chaos by least squares, LOO, Sobol
-#include "compute/uq/runner.h"                    // evaluates a model on every design row
-#include "compute/uq/sample_csv.h"                // a Monte Carlo sample as CSV (runs.csv)
-#include "compute/uq/sobol.h"                     // pick-freeze Sobol indices with bootstrap
-#include "compute/uq/test_functions.h"            // analytic UQ test functions (Ishigami, ...)
-#include "compute/uq/trend.h"                     // linear trends and requirement solves
+#include "compute/decision/decision.h"      // the decision: verdict, reasons, scaled Pc, JSON
+#include "compute/frames/earth_rotation.h"  // ITRF -> inertial
+#include "compute/frames/rtn.h"             // RTN frame, covariance rotation
+#include "compute/frames/sun.h"             // Sun direction (lighting)
+#include "compute/history/event_history.h"  // CDMs grouped by event, the Pc trend
+#include "compute/mav/acceptance.h"         // MAV study acceptance criteria (uq-mav 4.11)
+#include "compute/mav/aero.h"               // MAV-lite aerodynamics (spec 4.3)
+#include "compute/mav/atmosphere.h"         // Mars atmosphere and wind (MAV-lite)
+#include "compute/mav/constants.h"          // Mars and launch-site constants
+#include "compute/mav/gravity.h"            // Mars point mass + J2 gravity
+#include "compute/mav/guidance.h"           // MAV-lite guidance and cutoffs
+#include "compute/mav/inputs.h"             // the 28 uncertain inputs of MAV-lite
+#include "compute/mav/mav_uq.h"             // MAV-lite as a UQ model
+#include "compute/mav/model.h"              // the MAV-lite Mars ascent model
+#include "compute/mav/study.h"              // a MAV-lite study file (TOML)
+#include "compute/mav/vehicle.h"            // the MAV-lite vehicle: stages, thrust, LITVC
+#include "compute/numerics/log_peak.h"      // the peak of a log-integrand and its widths
+#include "compute/numerics/quadrature.h"    // adaptive Gauss-Kronrod quadrature
+#include "compute/pc/alfano2005.h"          // 2-D Pc, Alfano's series (Orekit)
+#include "compute/pc/alfriend1999.h"        // 2-D Pc, Alfriend's small-disk approximation
+#include "compute/pc/chan1997.h"            // 2-D Pc, Chan's series (Orekit)
+#include "compute/pc/elrod.h"               // 2-D Pc, Gauss-Chebyshev (CARA's PcCircle)
+#include "compute/pc/foster.h"              // 2-D Pc, adaptive reference
+#include "compute/pc/hall3d.h"              // 3-D Nc, Hall 2021 (CARA's Pc3D_Hall)
+#include "compute/pc/hall3d_elements.h"     // equinoctial elements of the 3-D Nc
+#include "compute/pc/laas2015.h"            // 2-D Pc, Serra et al. positive series with bounds
+#include "compute/pc/lebedev.h"             // the 5810-point Lebedev rule on the sphere
+#include "compute/pc/monte_carlo.h"         // Monte Carlo Pc: linear, two-body, importance
+#include "compute/pc/patera2005.h"          // 2-D Pc, Patera's contour integral (Orekit)
+#include "compute/pc/pc_method.h"           // the one interface of every Pc method
+#include "compute/pc/pc_methods.h"          // the factories of the Pc methods
+#include "compute/pc/pc_result.h"           // what every Pc method returns
+#include "compute/pc/plausibility.h"        // plausibility of collision exp(-m^2/2)
+#include "compute/pc/principal_plane.h"     // encounter plane in principal axes
+#include "compute/pc/square.h"              // 2-D Pc over the equal-area square
+#include "compute/propagate/clohessy_wiltshire.h"  // Clohessy-Wiltshire closed form, RTN
+#include "compute/propagate/equinoctial.h"         // equinoctial elements <-> Cartesian
+#include "compute/propagate/kepler_elements.h"     // orbital elements -> Cartesian
+#include "compute/propagate/numerical.h"           // two-body + J2 propagator, STM, burn points
+#include "compute/propagate/two_body.h"            // Kepler propagation
+#include "compute/realism/mahalanobis_samples.h"   // M^2 from CDM series or residual CSV
+#include "compute/realism/realistic_box.h"         // the realistic Kp-Ks box from realism
+#include "compute/realism/scale_interval.h"        // KS/CvM/AD interval [k_min, k_max]
+#include "compute/scaling/dilution.h"              // CARA dilution flag (PcDilution, D3)
+#include "compute/scaling/kp_ks_map.h"             // scaled-Pc Kp-Ks map, D1/D2/D4, box
+#include "compute/scaling/pc_gradient.h"           // 2-D Pc and its gradient in Kp, Ks
+#include "compute/scaling/scaled_encounter.h"      // Pc(Kp, Ks) with separate covariances
+#include "compute/stats/goodness_of_fit.h"         // KS, CvM, AD statistics; chi-square
+#include "compute/stats/kolmogorov.h"              // exact Kolmogorov distribution
+#include "compute/stats/normal.h"                  // normal tails in log form
+#include "compute/stats/random.h"                  // seeded random streams of the Monte Carlo
+#include "compute/time/epoch.h"                    // UTC epochs
+#include "compute/uq/analysis.h"                   // the study analysis of one Monte Carlo sample
+#include "compute/uq/cart.h"                       // CART classification tree (entropy)
+#include "compute/uq/design.h"          // sampling designs: LHS, Monte Carlo, pick-freeze
+#include "compute/uq/design_io.h"       // UQ designs and outputs as CSV / JSON
+#include "compute/uq/distribution.h"    // marginal distributions of uncertain inputs
+#include "compute/uq/empirical.h"       // CDFs, percentiles, bootstrap bands
+#include "compute/uq/filtering.h"       // Monte Carlo filtering with KS tests
+#include "compute/uq/germ.h"            // the germ of an input in a polynomial chaos
+#include "compute/uq/ks2.h"             // two-sample Kolmogorov-Smirnov test
+#include "compute/uq/model.h"           // what the UQ methods need of a model
+#include "compute/uq/pce.h"             // polynomial chaos by least squares, LOO, Sobol
+#include "compute/uq/runner.h"          // evaluates a model on every design row
+#include "compute/uq/sample_csv.h"      // a Monte Carlo sample as CSV (runs.csv)
+#include "compute/uq/sobol.h"           // pick-freeze Sobol indices with bootstrap
+#include "compute/uq/test_functions.h"  // analytic UQ test functions (Ishigami, ...)
+#include "compute/uq/trend.h"           // linear trends and requirement solves

@@ -20,6 +20,7 @@ apsis_test_suite(apsis_compute_tests
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp
     propagate/equinoctial_test.cpp
+    propagate/numerical_test.cpp
     casi/casi_test.cpp
     scaling/scaled_encounter_test.cpp
     scaling/kp_ks_map_test.cpp

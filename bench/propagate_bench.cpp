@@ -1,7 +1,7 @@
-// bench/propagate_bench.cpp: speed of compute/propagate/numerical: burn_points for a trade space (LEO 700 km, J2, 200 lead
-// times over 5 orbits, one backward sweep), against its baselines in the same process: one
-// propagate_with_stm over the 5 orbits (the sweep's floor) and 200 separate
-// propagate_with_stm calls (what the sweep replaces).
+// bench/propagate_bench.cpp: speed of compute/propagate/numerical. burn_points for a trade
+// space (LEO 700 km, J2, 200 lead times over 5 orbits, one backward sweep), against baselines
+// in the same process: one propagate_with_stm over the 5 orbits (the sweep's floor) and 200
+// separate propagate_with_stm calls (what the sweep replaces).
 // Run: build/bench/apsis_bench_propagate [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 

@@ -21,8 +21,7 @@ DynamicsModel parse_dynamics_model(std::string_view name) {
   if (name == "cw") return DynamicsModel::cw;
   if (name == "two-body") return DynamicsModel::two_body;
   if (name == "j2") return DynamicsModel::j2;
-  throw InputError("dynamics model '" + std::string(name) +
-                   "' is not one of cw, two-body, j2");
+  throw InputError("dynamics model '" + std::string(name) + "' is not one of cw, two-body, j2");
 }
 
 std::string_view dynamics_model_name(DynamicsModel m) {
@@ -69,15 +68,15 @@ struct AtmosphereBand {
   double h0_km, rho0, scale_km;
 };
 constexpr std::array<AtmosphereBand, 28> kAtmosphere{{
-    {0, 1.225, 7.249},         {25, 3.899e-2, 6.349},     {30, 1.774e-2, 6.682},
-    {40, 3.972e-3, 7.554},     {50, 1.057e-3, 8.382},     {60, 3.206e-4, 7.714},
-    {70, 8.770e-5, 6.549},     {80, 1.905e-5, 5.799},     {90, 3.396e-6, 5.382},
-    {100, 5.297e-7, 5.877},    {110, 9.661e-8, 7.263},    {120, 2.438e-8, 9.473},
-    {130, 8.484e-9, 12.636},   {140, 3.845e-9, 16.149},   {150, 2.070e-9, 22.523},
-    {180, 5.464e-10, 29.740},  {200, 2.789e-10, 37.105},  {250, 7.248e-11, 45.546},
-    {300, 2.418e-11, 53.628},  {350, 9.518e-12, 53.298},  {400, 3.725e-12, 58.515},
-    {450, 1.585e-12, 60.828},  {500, 6.967e-13, 63.822},  {600, 1.454e-13, 71.835},
-    {700, 3.614e-14, 88.667},  {800, 1.170e-14, 124.64},  {900, 5.245e-15, 181.05},
+    {0, 1.225, 7.249},         {25, 3.899e-2, 6.349},    {30, 1.774e-2, 6.682},
+    {40, 3.972e-3, 7.554},     {50, 1.057e-3, 8.382},    {60, 3.206e-4, 7.714},
+    {70, 8.770e-5, 6.549},     {80, 1.905e-5, 5.799},    {90, 3.396e-6, 5.382},
+    {100, 5.297e-7, 5.877},    {110, 9.661e-8, 7.263},   {120, 2.438e-8, 9.473},
+    {130, 8.484e-9, 12.636},   {140, 3.845e-9, 16.149},  {150, 2.070e-9, 22.523},
+    {180, 5.464e-10, 29.740},  {200, 2.789e-10, 37.105}, {250, 7.248e-11, 45.546},
+    {300, 2.418e-11, 53.628},  {350, 9.518e-12, 53.298}, {400, 3.725e-12, 58.515},
+    {450, 1.585e-12, 60.828},  {500, 6.967e-13, 63.822}, {600, 1.454e-13, 71.835},
+    {700, 3.614e-14, 88.667},  {800, 1.170e-14, 124.64}, {900, 5.245e-15, 181.05},
     {1000, 3.019e-15, 268.00},
 }};
 
@@ -147,8 +146,7 @@ struct ForceModel {
         // da/dr = q |vr| vr (d rho/dh) r^T/|r| + da/dv d vr/dr.
         Matrix3d dadv = q * rho * (vrn * Matrix3d::Identity() + vr * vr.transpose() / vrn);
         Matrix3d omega_cross;
-        omega_cross << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(),
-            0;
+        omega_cross << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(), 0;
         if (H) *H += dadv;
         if (G) *G += q * vrn * drho_dh / rn * vr * r.transpose() - dadv * omega_cross;
       }
@@ -271,9 +269,9 @@ struct CwReference {
   explicit CwReference(const CartesianState& s0) {
     const double e = eccentricity(s0);
     if (e > kCwMaxEccentricity)
-      throw InputError("dynamics model cw: the orbit is too eccentric for Clohessy-Wiltshire (e = " +
-                       decimals(e, 4) + " > " + decimals(kCwMaxEccentricity, 2) +
-                       "): use two-body or j2");
+      throw InputError(
+          "dynamics model cw: the orbit is too eccentric for Clohessy-Wiltshire (e = " +
+          decimals(e, 4) + " > " + decimals(kCwMaxEccentricity, 2) + "): use two-body or j2");
     radius = s0.r.norm();
     n = std::sqrt(kMuEarth / (radius * radius * radius));
     rtn0 = rtn_to_inertial(s0.r, s0.v);
@@ -327,8 +325,7 @@ CartesianState propagate(const CartesianState& s0, double dt, const PropagationO
   return state_of(x, u);
 }
 
-StateWithStm propagate_with_stm(const CartesianState& s0, double dt,
-                                const PropagationOptions& o) {
+StateWithStm propagate_with_stm(const CartesianState& s0, double dt, const PropagationOptions& o) {
   check_options(s0, o);
   if (o.model == DynamicsModel::cw) return cw_propagate(s0, dt);
   if (dt == 0) return {s0, Matrix6d::Identity()};

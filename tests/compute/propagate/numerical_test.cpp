@@ -29,9 +29,12 @@ struct TableRow {
   double orbits, t_radial, t_along, r_radial, r_along;
 };
 constexpr TableRow kLeoTable[] = {
-    {0.1, 3.603, 4.397, 5.544, -3.603},   {0.25, 18.864, -6.719, 9.432, -18.864},
-    {0.5, 37.729, -88.896, 0, -37.729},   {1, 0, -177.791, 0, 0},
-    {2, 0, -355.583, 0, 0},               {5, 0, -888.957, 0, 0},
+    {0.1, 3.603, 4.397, 5.544, -3.603},
+    {0.25, 18.864, -6.719, 9.432, -18.864},
+    {0.5, 37.729, -88.896, 0, -37.729},
+    {1, 0, -177.791, 0, 0},
+    {2, 0, -355.583, 0, 0},
+    {5, 0, -888.957, 0, 0},
 };
 // The table gives three decimals: the value must round to them (half a unit, plus 1e-6 m of
 // slack for the integrator in the numerical variant).
@@ -72,8 +75,7 @@ TEST(ClohessyWiltshire, StmIsAGroupAndSolvesTheEquations) {
   const double n = 1.1e-3;
   // Phi(a + b) = Phi(a) Phi(b), Phi(-t) = Phi(t)^-1.
   EXPECT_LT((cw_stm(n, 700) * cw_stm(n, 1300) - cw_stm(n, 2000)).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((cw_stm(n, -900) * cw_stm(n, 900) - Matrix6d::Identity()).cwiseAbs().maxCoeff(),
-            1e-10);
+  EXPECT_LT((cw_stm(n, -900) * cw_stm(n, 900) - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 1e-10);
   // d/dt Phi = A Phi with the CW equations x'' = 3n^2 x + 2n y', y'' = -2n x', z'' = -n^2 z,
   // checked by central differences of the closed form.
   Matrix6d A = Matrix6d::Zero();
@@ -198,9 +200,8 @@ TEST(NumericalStm, MatchesFiniteDifferencesOfPropagate) {
         const Matrix6d fd = central_differences(
             s0, [&](const CartesianState& s) { return propagate(s, dt, tight); });
         const double err = relative_error(stm, fd, s0);
-        SCOPED_TRACE(std::string(orbit.name) + " " + std::string(dynamics_model_name(model)) +
-                     " " + std::to_string(orbits) + " orbits: relative error " +
-                     std::to_string(err));
+        SCOPED_TRACE(std::string(orbit.name) + " " + std::string(dynamics_model_name(model)) + " " +
+                     std::to_string(orbits) + " orbits: relative error " + std::to_string(err));
         RecordProperty(std::string(orbit.name) + "_" + std::string(dynamics_model_name(model)) +
                            "_" + std::to_string(int(orbits)),
                        std::to_string(err));
@@ -232,8 +233,7 @@ TEST(NumericalStm, TwoBodyAgainstClosedFormKepler) {
           s0, [&](const CartesianState& s) { return propagate_two_body(s, dt); });
       EXPECT_LT(relative_error(stm, fd, s0), 1e-7);
       // Symplectic: Phi^-1 from the transpose blocks is the inverse.
-      EXPECT_LT((symplectic_inverse(canonical(stm, s0)) * canonical(stm, s0) -
-                 Matrix6d::Identity())
+      EXPECT_LT((symplectic_inverse(canonical(stm, s0)) * canonical(stm, s0) - Matrix6d::Identity())
                     .cwiseAbs()
                     .maxCoeff(),
                 1e-7 * canonical(stm, s0).squaredNorm());
@@ -322,8 +322,7 @@ TEST(J2, SecularNodeDriftOverTenDays) {
   drift = std::remainder(drift, 2 * kPi);
   const double n = std::sqrt(kMuEarth / std::pow(k.a, 3));
   const double p = k.a * (1 - k.e * k.e);
-  const double predicted =
-      -1.5 * n * kEarthJ2 * std::pow(kEarthRadius / p, 2) * std::cos(k.i) * dt;
+  const double predicted = -1.5 * n * kEarthJ2 * std::pow(kEarthRadius / p, 2) * std::cos(k.i) * dt;
   EXPECT_NEAR(drift / std::remainder(predicted, 2 * kPi), 1.0, 5e-3)
       << "drift " << drift << " rad, predicted " << predicted << " rad";
   // Two-body keeps the node.
@@ -372,9 +371,9 @@ TEST(Drag, StmAndEnergyLoss) {
   const std::vector<BurnPoint> p = burn_points(s0, std::vector{2.5 * dt}, o);
   const Matrix6d forward = propagate_with_stm(p[0].state_at_burn, 2.5 * dt, o).stm;
   EXPECT_LT(relative_error(p[0].stm_to_epoch, forward, s0), 1e-8);
-  EXPECT_GT(relative_error(symplectic_inverse(propagate_with_stm(s0, -2.5 * dt, o).stm),
-                           forward, s0),
-            1e-8);  // drag is not Hamiltonian: the symplectic shortcut would be wrong
+  EXPECT_GT(
+      relative_error(symplectic_inverse(propagate_with_stm(s0, -2.5 * dt, o).stm), forward, s0),
+      1e-8);  // drag is not Hamiltonian: the symplectic shortcut would be wrong
 }
 
 }  // namespace

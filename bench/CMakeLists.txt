@@ -24,3 +24,6 @@ target_link_libraries(apsis_bench_brief PRIVATE apsis_report apsis_render apsis_
 target_compile_definitions(apsis_bench_brief PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(apsis_bench_propagate propagate_bench.cpp)
 target_link_libraries(apsis_bench_propagate PRIVATE apsis_compute benchmark::benchmark)
+add_executable(apsis_bench_manoeuvre manoeuvre_bench.cpp)
+target_link_libraries(apsis_bench_manoeuvre PRIVATE apsis_compute benchmark::benchmark)
+target_compile_definitions(apsis_bench_manoeuvre PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

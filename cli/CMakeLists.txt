@@ -1,7 +1,7 @@
 # The `apsis` command.
 find_package(CLI11 QUIET)
 add_executable(apsis main.cpp event_options.cpp pc_command.cpp render_command.cpp brief_command.cpp decide_command.cpp casi_command.cpp
-  scaled_pc_commands.cpp mav_command.cpp)
+  scaled_pc_commands.cpp mav_command.cpp manoeuvre_command.cpp)
 target_include_directories(apsis PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis PRIVATE APSIS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(apsis PRIVATE apsis_report apsis_render apsis_compute)

@@ -19,7 +19,8 @@ struct EventOptions {
   std::string path;
   std::optional<double> hbr_m;
   bool lenient_units = false;
-  double yellow = 1e-7, red = 1e-4;
+  double yellow = 1e-7, red = 1e-4, post = 1e-5;
+  std::optional<double> screen;  // defaults to post
 
   // event_required false: EVENT may be left out (brief --decision FILE needs none).
   void add_to(CLI::App& app, bool thresholds, bool event_required = true);
@@ -37,6 +38,13 @@ struct MethodOptions {
   void add_to(CLI::App& app, const std::string& default_methods);
   compute::AssessOptions assess_options() const;
 };
+
+// A number given to an option, or an InputError naming the option.
+double parse_number(const std::string& s, const std::string& option);
+// s cut at every sep.
+std::vector<std::string> split(const std::string& s, char sep);
+// "KPLO:KPHI,KSLO:KSHI" (the --box of dilution and manoeuvre).
+compute::RealisticBox parse_box(const std::string& s);
 
 // Reads CDM files (a folder stands for the CDMs in it, in name order) as events. need_hbr: a
 // CDM without a hard-body radius is an error (else it is read with HBR 0, for realism).
@@ -59,5 +67,6 @@ std::function<int()> add_dilution_command(CLI::App& app);
 std::function<int()> add_realism_command(CLI::App& app);
 std::function<int()> add_history_command(CLI::App& app);
 std::function<int()> add_mav_command(CLI::App& app);
+std::function<int()> add_manoeuvre_command(CLI::App& app);
 
 }  // namespace apsis::cli

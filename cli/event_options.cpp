@@ -21,6 +21,14 @@ void EventOptions::add_to(CLI::App& app, bool with_thresholds, bool event_requir
     app.add_option("--red", red, "Pc from which the verdict is red [-]")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--post", post,
+                   "post-manoeuvre threshold: the Pc a burn is sized to (CARA's post-remediation "
+                   "threshold) [-]")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--screen", screen,
+                   "re-screen threshold for the manoeuvred orbit [-] (default: --post)")
+        ->check(CLI::Range(0.0, 1.0));
   }
 }
 
@@ -38,7 +46,8 @@ compute::Thresholds EventOptions::thresholds() const {
     throw InputError("--yellow must be below --red (got " + std::to_string(yellow) + " and " +
                      std::to_string(red) + ")");
   }
-  return {yellow, red};
+  if (!(post > 0 && post < 1)) throw InputError("", 0, "--post", "must lie in (0, 1)");
+  return {yellow, red, post, screen.value_or(post)};
 }
 
 void MethodOptions::add_to(CLI::App& app, const std::string& default_methods) {

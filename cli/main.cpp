@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   const auto run_realism = apsis::cli::add_realism_command(app);
   const auto run_history = apsis::cli::add_history_command(app);
   const auto run_mav = apsis::cli::add_mav_command(app);
+  const auto run_manoeuvre = apsis::cli::add_manoeuvre_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (name == "realism") return run_realism();
     if (name == "history") return run_history();
     if (name == "mav") return run_mav();
+    if (name == "manoeuvre") return run_manoeuvre();
     return 1;
   } catch (const apsis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

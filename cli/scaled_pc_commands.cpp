@@ -17,8 +17,6 @@
 
 namespace apsis::cli {
 
-namespace {
-
 double parse_number(const std::string& s, const std::string& option) {
   try {
     size_t used = 0;
@@ -41,6 +39,23 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+compute::RealisticBox parse_box(const std::string& s) {
+  const std::vector<std::string> halves = split(s, ',');
+  if (halves.size() != 2)
+    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
+  const auto kp = split(halves[0], ':'), ks = split(halves[1], ':');
+  if (kp.size() != 2 || ks.size() != 2)
+    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
+  compute::RealisticBox b{parse_number(kp[0], "--box"), parse_number(kp[1], "--box"),
+                          parse_number(ks[0], "--box"), parse_number(ks[1], "--box")};
+  if (!(b.kp_lo > 0 && b.kp_lo <= b.kp_hi && b.ks_lo > 0 && b.ks_lo <= b.ks_hi)) {
+    throw InputError("", 0, "--box", "needs 0 < lo <= hi for both factors");
+  }
+  return b;
+}
+
+namespace {
+
 // "LO:HI:N" (or "LO:HI" with 81 nodes, or "lin:LO:HI:N" for linear spacing).
 compute::ScaleAxis parse_axis(const std::string& s, const std::string& option) {
   std::vector<std::string> p = split(s, ':');
@@ -61,21 +76,6 @@ compute::ScaleAxis parse_axis(const std::string& s, const std::string& option) {
   }
   compute::scale_axis_values(a);  // checks the range (InputError)
   return a;
-}
-
-compute::RealisticBox parse_box(const std::string& s) {
-  const std::vector<std::string> halves = split(s, ',');
-  if (halves.size() != 2)
-    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
-  const auto kp = split(halves[0], ':'), ks = split(halves[1], ':');
-  if (kp.size() != 2 || ks.size() != 2)
-    throw InputError("", 0, "--box", "expected KPLO:KPHI,KSLO:KSHI, got '" + s + "'");
-  compute::RealisticBox b{parse_number(kp[0], "--box"), parse_number(kp[1], "--box"),
-                          parse_number(ks[0], "--box"), parse_number(ks[1], "--box")};
-  if (!(b.kp_lo > 0 && b.kp_lo <= b.kp_hi && b.ks_lo > 0 && b.ks_lo <= b.ks_hi)) {
-    throw InputError("", 0, "--box", "needs 0 < lo <= hi for both factors");
-  }
-  return b;
 }
 
 void write_png(const std::string& path, report::Figure& fig) {

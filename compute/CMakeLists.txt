@@ -55,6 +55,7 @@ add_library(apsis_compute STATIC
   scaling/scaled_encounter.cpp
   scaling/dilution.cpp
   scaling/kp_ks_map.cpp
+  manoeuvre/trade_space.cpp
   history/event_history.cpp
   uq/sample_csv.cpp
   uq/analysis.cpp

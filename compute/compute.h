@@ -27,6 +27,7 @@
 #include "compute/frames/rtn.h"             // RTN frame, covariance rotation
 #include "compute/frames/sun.h"             // Sun direction (lighting)
 #include "compute/history/event_history.h"  // CDMs grouped by event, the Pc trend
+#include "compute/manoeuvre/trade_space.h"  // burn trade space, recommended burn, re-screen
 #include "compute/mav/acceptance.h"         // MAV study acceptance criteria (uq-mav 4.11)
 #include "compute/mav/aero.h"               // MAV-lite aerodynamics (spec 4.3)
 #include "compute/mav/atmosphere.h"         // Mars atmosphere and wind (MAV-lite)

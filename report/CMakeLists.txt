@@ -13,7 +13,9 @@ add_library(apsis_report STATIC
   plot/encounter_plane_plot.cpp
   plot/colormap.cpp
   plot/contour.cpp
+  plot/heat_map.cpp
   plot/scaled_pc_plots.cpp
+  plot/manoeuvre_plots.cpp
   plot/uq_plots.cpp
   pdf/pdf_document.cpp
   template/mustache_fill.cpp
@@ -21,6 +23,7 @@ add_library(apsis_report STATIC
   brief/brief.cpp
   template/report_pipeline.cpp
   brief/scaled_pc_figures.cpp
+  brief/manoeuvre_figures.cpp
   mav_report/mav_report.cpp
   image/golden.cpp
 )

@@ -3,6 +3,7 @@
 #pragma once
 #include "report/brief/brief.h"                // the per-event decision briefing
 #include "report/brief/json_read.h"            // reading numbers back from the results' JSON forms
+#include "report/brief/manoeuvre_figures.h"    // the trade-space figure from its JSON
 #include "report/brief/scaled_pc_figures.h"    // scaled-Pc and realism figures from results
 #include "report/image/golden.h"               // golden-image comparison
 #include "report/mav_report/mav_report.h"      // the MAV uncertainty study as a PDF report
@@ -12,6 +13,8 @@
 #include "report/plot/contour.h"               // iso-lines of a gridded field by marching squares
 #include "report/plot/encounter_plane_plot.h"  // the encounter-plane plot
 #include "report/plot/figure.h"                // Cairo canvas with Pango text
+#include "report/plot/heat_map.h"              // grids as viridis images, colour bars
+#include "report/plot/manoeuvre_plots.h"       // the manoeuvre trade-space maps and curve
 #include "report/plot/scaled_pc_plots.h"       // the figures of scaled Pc and covariance realism
 #include "report/plot/ticks.h"                 // nice ticks, number formatting
 #include "report/plot/uq_plots.h"              // the figures of a Monte Carlo uncertainty study

@@ -16,9 +16,15 @@ namespace apsis::compute {
 
 // Decision thresholds on Pc [-]: below `yellow` green (no action), from `yellow` to `red`
 // yellow (watch, refine), at or above `red` red (plan a manoeuvre).
+// CARA's four thresholds (spec 6.1, ICATAC 2016), all overridable per mission [-]: yellow (the
+// analysis threshold, "merits operational attention"), red (remediation), post (the Pc a
+// manoeuvre is sized to; T/10 as policy, not sourced) and screen (the manoeuvred orbit's
+// re-screen; CARA makes it stricter than red, its value not retrieved: T_post here).
 struct Thresholds {
   double yellow = 1e-7;
   double red = 1e-4;
+  double post = 1e-5;
+  double screen = 1e-5;
 };
 
 enum class Verdict { green, yellow, red };

@@ -84,6 +84,38 @@ void add_reasons(Decision& d) {
   }
 }
 
+// The trade space of a yellow or red event on the decision's own box and thresholds, and the
+// reason that names the recommended burn (or says there is none).
+void add_mitigation(Decision& d, const Conjunction& event, const DecisionOptions& opt) {
+  TradeSpaceOptions to;
+  to.lead_s = default_lead_grid(event, opt.mitigation_lead_nodes);
+  to.dv_mps = default_dv_grid(opt.mitigation_max_dv_mps, opt.mitigation_dv_nodes_per_sign);
+  to.max_dv_mps = opt.mitigation_max_dv_mps;
+  to.t_post = opt.thresholds.post;
+  to.box = d.map.box ? std::optional<RealisticBox>(d.map.box->box) : std::nullopt;
+  to.box_source = d.box_source;
+  try {
+    d.mitigation = manoeuvre_trade_space(event, to);
+  } catch (const InputError& e) {
+    d.warnings.push_back(std::string("no manoeuvre trade space: ") + e.what());
+    return;
+  }
+  TradeSpace& t = *d.mitigation;
+  if (!d.scaled_decides) {
+    t.warnings.push_back(
+        "The trade space is of the 2-D Pc (foster), which does not decide this "
+        "event (" +
+        d.assessment.decision_method +
+        "): its burns show the direction and size that clear the 2-D Pc, not a "
+        "cleared " +
+        d.assessment.decision_method + ".");
+  }
+  const double value = t.recommended ? t.recommended->pc_box : kNaN;
+  // A yellow event is watched, not manoeuvred: its trade space is what a red one would need.
+  d.reasons.push_back({"mitigation", value, t.t_post, "informs",
+                       d.verdict == Verdict::red ? t.summary : "Should it turn red: " + t.summary});
+}
+
 nlohmann::json realism_json(const RealisticBoxResult& r) {
   nlohmann::json j = {{"source", r.source}, {"notes", r.notes}};
   j["primary"] = r.primary ? to_json(*r.primary) : nlohmann::json();
@@ -122,24 +154,11 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
   KpKsMapOptions mo;
   mo.threshold = opt.thresholds.red;
   const std::vector<Conjunction>& history = opt.history;
-  if (history.size() >= 3) {
-    try {
-      d.realism = realistic_box_from_series(history);
-      mo.box = d.realism->box;
-      d.box_source = "each object's 95 % KS interval from the event's " +
-                     std::to_string(history.size()) + " CDMs";
-      for (const auto& n : d.realism->notes) d.warnings.push_back(n);
-    } catch (const InputError& e) {
-      d.warnings.push_back(std::string("no realism test on the history: ") + e.what());
-      d.realism.reset();
-    }
-  }
-  if (!mo.box) {
-    if (const auto cb = realistic_box_from_cdm(event)) {
-      mo.box = cb;
-      d.box_source = "the CDM's CSCALE_FACTOR_MIN/MAX";
-    }
-  }
+  EventBox eb = event_box(event, history);
+  mo.box = eb.box;
+  d.box_source = eb.source;
+  d.realism = std::move(eb.realism);
+  for (auto& n : eb.notes) d.warnings.push_back(std::move(n));
   const ScaledEncounter enc = make_scaled_encounter(event);
   d.map = kp_ks_map(enc, mo);
   d.curves = scale_curves(enc);
@@ -167,6 +186,7 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
   }
 
   d.scaled_decides = a.decision_method == "foster";
+
   if (!d.scaled_decides) {
     d.scaled_note =
         "The scaled Pc is of the 2-D Pc (foster), which does not decide this event: "
@@ -175,6 +195,7 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
         ", so the map and the realistic box are shown but not used for the verdict.";
   }
   add_reasons(d);
+  if (opt.mitigation && d.verdict != Verdict::green) add_mitigation(d, event, opt);
   return d;
 }
 
@@ -203,13 +224,17 @@ nlohmann::json to_json(const Decision& d) {
             {"map", to_json(d.map)},
             {"curves", curves}}},
           {"realism", d.realism ? realism_json(*d.realism) : nlohmann::json()},
+          {"mitigation", d.mitigation ? to_json(*d.mitigation) : nlohmann::json()},
           {"history", d.history ? to_json(*d.history) : nlohmann::json()},
           {"verdict",
            {{"level", verdict_name(d.verdict)},
             {"nominal", verdict_name(d.nominal_verdict)},
             {"method", d.assessment.decision_method},
             {"thresholds",
-             {{"yellow", d.assessment.thresholds.yellow}, {"red", d.assessment.thresholds.red}}},
+             {{"yellow", d.assessment.thresholds.yellow},
+              {"red", d.assessment.thresholds.red},
+              {"post", d.assessment.thresholds.post},
+              {"screen", d.assessment.thresholds.screen}}},
             {"reasons", reasons}}},
           {"warnings", d.warnings}};
 }

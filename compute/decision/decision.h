@@ -11,6 +11,7 @@
 
 #include "compute/assessment/assessment.h"
 #include "compute/history/event_history.h"
+#include "compute/manoeuvre/trade_space.h"
 #include "compute/realism/realistic_box.h"
 #include "compute/scaling/kp_ks_map.h"
 
@@ -42,6 +43,11 @@ struct DecisionOptions {
   // The event's CDM history (the decided CDM may be among them): with 3 or more, both objects'
   // KS realism intervals give the realistic box; with 2 or more, the history and its trend.
   std::vector<Conjunction> history;
+  // The mitigation trade space (spec 5.4) of a yellow or red event: on by default, on a grid
+  // sized for a briefing (lead_nodes x 2 dv_nodes_per_sign), with the j2 STM.
+  bool mitigation = true;
+  int mitigation_lead_nodes = 40, mitigation_dv_nodes_per_sign = 24;
+  double mitigation_max_dv_mps = 1.0;
 };
 
 struct Decision {
@@ -61,6 +67,9 @@ struct Decision {
   Verdict verdict =
       Verdict::green;  // the final verdict: nominal, raised (never lowered) by the box
   std::vector<DecisionReason> reasons;
+  // The burn trade space of a yellow or red event, judged on the 2-D Pc over the same box; absent
+  // for green events, when turned off, or when it cannot be computed (a warning says why).
+  std::optional<TradeSpace> mitigation;
   std::vector<std::string> warnings;  // the assessment's and the scaled / realism stages'
 };
 
@@ -73,8 +82,8 @@ ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo = 0.1, double k
 
 // The JSON form: schema_version, assessment (as `apsis pc --json`, plus `methods` in order),
 // scaled (decides, note, map, curves, box_source), realism, history, verdict (level, nominal,
-// reasons), warnings. Non-finite numbers are null. Described by
-// compute/decision/decision.schema.json.
+// reasons), mitigation (compute::to_json(TradeSpace) or null), warnings. Non-finite numbers are
+// null. Described by compute/decision/decision.schema.json.
 nlohmann::json to_json(const Decision& d);
 
 }  // namespace apsis::compute

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "compute/core/input_error.h"
+
 namespace apsis::compute {
 
 RealisticBoxResult realistic_box_from_series(const std::vector<Conjunction>& series,
@@ -44,6 +46,29 @@ std::optional<RealisticBox> realistic_box_from_cdm(const Conjunction& c) {
     return std::nullopt;
   return RealisticBox{*c.cscale_factor_min, *c.cscale_factor_max, *c.cscale_factor_min,
                       *c.cscale_factor_max};
+}
+
+EventBox event_box(const Conjunction& event, const std::vector<Conjunction>& history) {
+  EventBox b;
+  if (history.size() >= 3) {
+    try {
+      b.realism = realistic_box_from_series(history);
+      b.box = b.realism->box;
+      b.source = "each object's 95 % KS interval from the event's " +
+                 std::to_string(history.size()) + " CDMs";
+      for (const auto& n : b.realism->notes) b.notes.push_back(n);
+    } catch (const InputError& e) {
+      b.notes.push_back(std::string("no realism test on the history: ") + e.what());
+      b.realism.reset();
+    }
+  }
+  if (!b.box) {
+    if (const auto cb = realistic_box_from_cdm(event)) {
+      b.box = cb;
+      b.source = "the CDM's CSCALE_FACTOR_MIN/MAX";
+    }
+  }
+  return b;
 }
 
 }  // namespace apsis::compute

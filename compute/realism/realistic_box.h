@@ -29,4 +29,16 @@ RealisticBoxResult realistic_box_from_series(const std::vector<Conjunction>& ser
 // From CSCALE_FACTOR_MIN/MAX of the event itself (applied to both objects), when present.
 std::optional<RealisticBox> realistic_box_from_cdm(const Conjunction& c);
 
+// The box an event is judged on (the decision's and the manoeuvre trade space's): both objects'
+// 95 % KS intervals from the event's CDM history when it has 3 or more CDMs, else the CDM's
+// CSCALE_FACTOR_MIN/MAX, else none. A history the realism test cannot use falls back to the CDM's
+// factors with a note.
+struct EventBox {
+  std::optional<RealisticBox> box;
+  std::string source;                         // "" when none is known
+  std::optional<RealisticBoxResult> realism;  // the history's realism result, when tested
+  std::vector<std::string> notes;
+};
+EventBox event_box(const Conjunction& event, const std::vector<Conjunction>& history);
+
 }  // namespace apsis::compute

@@ -17,6 +17,7 @@
 #include "compute/time/epoch.h"
 #include "render/views/orbits_view.h"
 #include "report/brief/json_read.h"
+#include "report/brief/manoeuvre_figures.h"
 #include "report/brief/scaled_pc_figures.h"
 #include "report/pdf/pdf_document.h"
 #include "report/plot/encounter_plane_plot.h"
@@ -244,6 +245,87 @@ json scaled_fields(const json& d) {
     j["pc_trend"] = h.at("trend").at("direction");
     j["trend_text"] = h.at("trend").at("text");
   }
+  return j;
+}
+
+// The mitigation page's fields from the decision's trade space (null for green events).
+json mitigation_fields(const json& d, double screen) {
+  json j = {{"has", false}};
+  const auto it = d.find("mitigation");
+  if (it == d.end() || it->is_null()) return j;
+  const json& t = *it;
+  j["has"] = true;
+  j["summary"] = t.at("summary");
+  j["model"] = t.at("model");
+  const std::string direction = t.at("direction").get<std::string>();
+  j["direction"] = direction == "best" ? std::string("the best direction at each node")
+                                       : "along " + direction + " (RTN at the burn)";
+  const std::vector<double> lead = numbers(t.at("lead_s")), dv = numbers(t.at("dv_mps"));
+  const double period = number_at(t, "period_s");
+  double dv_lo = 1e300, dv_hi = 0;
+  for (double v : dv) dv_lo = std::min(dv_lo, std::fabs(v)), dv_hi = std::max(dv_hi, std::fabs(v));
+  j["grid"] = std::to_string(lead.size()) + " lead times from " + fixed(lead.front() / 3600, 2) +
+              " to " + fixed(lead.back() / 3600, 2) + " h (" + fixed(lead.front() / period, 2) +
+              "\xE2\x80\x93" + fixed(lead.back() / period, 2) + " orbits) \xC3\x97 " +
+              std::to_string(dv.size()) + " \xCE\x94v from " + num(dv_lo * 1e3, 2) + " to " +
+              num(dv_hi * 1e3, 2) + " mm/s" + (direction == "best" ? "" : ", both signs");
+  const json& box = t.at("box");
+  j["box"] =
+      box.is_null()
+          ? std::string("none known: Pc\xE2\x80\xB2 box = Pc\xE2\x80\xB2 at nominal covariances")
+          : "Kp " + num(number_at(box, "kp_lo"), 3) + "\xE2\x80\x93" +
+                num(number_at(box, "kp_hi"), 3) + ", Ks " + num(number_at(box, "ks_lo"), 3) +
+                "\xE2\x80\x93" + num(number_at(box, "ks_hi"), 3) + " (" + text_at(box, "source") +
+                ")";
+  j["post"] = num(number_at(t.at("thresholds"), "post"), 2);
+  j["max_dv"] = num(number_at(t.at("thresholds"), "max_dv_mps") * 1e3, 3);
+  j["nominal_pc"] = probability(number_at(t.at("nominal"), "pc"));
+  j["nominal_pc_box"] = probability(number_at(t.at("nominal"), "pc_box"));
+  auto burn = [&](const json& b) {
+    const std::vector<double> v = numbers(b.at("dv_rtn_mps"));
+    const double mag = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double lead_s = number_at(b, "lead_s");
+    json r = {
+        {"dv", num(mag * 1e3, 3)},
+        {"dv_rtn", num(v[0] * 1e3, 3) + " / " + num(v[1] * 1e3, 3) + " / " + num(v[2] * 1e3, 3)},
+        {"epoch", text_at(b, "burn_epoch").substr(0, 19)},
+        {"lead", fixed(lead_s / 3600, 2) + " h (" + fixed(lead_s / period, 2) + " orbits)"},
+        {"pc", probability(number_at(b, "pc"))},
+        {"pc_box", probability(number_at(b, "pc_box"))},
+        {"pc_combined", probability(number_at(b, "pc_combined"))},
+        {"miss", fixed(number_at(b, "miss_m"), 1)},
+        {"tca_shift", fixed(number_at(b, "tca_shift_s"), 3)}};
+    json rs = json::array();
+    if (b.at("rescreen").is_array()) {
+      for (const json& c : b.at("rescreen")) {
+        const double pc = number_at(c, "pc");
+        std::string note = c.at("is_event").get<bool>() ? "this event, after the burn" : "";
+        if (pc > screen) {
+          note += std::string(note.empty() ? "" : "; ") + "**above the screening threshold " +
+                  num(screen, 2) + "**";
+        }
+        rs.push_back({{"tca", text_at(c, "tca").substr(0, 19)},
+                      {"secondary", text_at(c, "secondary")},
+                      {"miss", fixed(number_at(c, "miss_m"), 1)},
+                      {"pc", probability(pc)},
+                      {"note", note.empty() ? compute::kEmDash : note}});
+      }
+    }
+    r["rescreen"] = rs;
+    r["has_rescreen"] = !rs.empty();
+    return r;
+  };
+  const json& rec = t.at("recommended");
+  j["has_recommended"] = rec.is_object();
+  if (rec.is_object()) {
+    j["recommended"] = burn(rec);
+    j["rescreened"] = rec.at("rescreen").is_array();
+  }
+  const json& dead = t.at("deadline");
+  j["has_deadline"] = dead.is_object();
+  if (dead.is_object()) j["deadline"] = burn(dead);
+  j["warnings"] = t.at("warnings");
+  j["has_warnings"] = !t.at("warnings").empty();
   return j;
 }
 
@@ -478,6 +560,11 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     }
     b.fields = brief_fields(with_render);
     b.fields["scaled"] = scaled_fields(d);
+    b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
+    if (d.contains("mitigation") && d.at("mitigation").is_object()) {
+      auto f = manoeuvre_figure(d.at("mitigation"), yellow, red, 500, kPlotScale);
+      b.figures["manoeuvre"] = figure_image(*f);
+    }
 
     EncounterPlaneData ep;
     const json& plane = a.at("encounter_plane");

@@ -113,6 +113,10 @@ std::vector<double> Axes::y_ticks(std::vector<std::string>* labels_out) const {
     if (labels_out) labels_out->clear();
     return {};
   }
+  if (!custom_y_ticks_.empty()) {
+    if (labels_out) *labels_out = custom_y_labels_;
+    return custom_y_ticks_;
+  }
   const auto candidates = tick_candidates(y0_, y1_, log_y_);
   const TextStyle ts = tick_style();
   std::vector<double> chosen;

@@ -40,6 +40,12 @@ class Axes {
   }
   // Categorical y axes (bar charts) label their rows themselves: no y ticks, labels or grid.
   void hide_y_ticks() { y_ticks_ = false; }
+  // Ticks of the caller's choosing on y (a warped axis: grid rows standing for their values),
+  // at data coordinates `at` with their labels.
+  void set_y_ticks(std::vector<double> at, std::vector<std::string> labels) {
+    custom_y_ticks_ = std::move(at);
+    custom_y_labels_ = std::move(labels);
+  }
   // x grows to the left (e.g. days before an event, the event on the right).
   void set_reversed_x(bool reversed) { reversed_x_ = reversed; }
   // Widens one range so that a metre is as long on both axes (for geometry).
@@ -93,6 +99,8 @@ class Axes {
   double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
   bool log_x_ = false, log_y_ = false;
   bool y_ticks_ = true;
+  std::vector<double> custom_y_ticks_;
+  std::vector<std::string> custom_y_labels_;
   bool reversed_x_ = false;
 };
 

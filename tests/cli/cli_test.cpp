@@ -410,6 +410,45 @@ TEST(Cli, DilutionJsonContract) {
   EXPECT_NE(r.out.find("--box"), std::string::npos) << r.out;
 }
 
+TEST(Cli, ManoeuvreJsonContractAndRefusals) {
+  const fs::path png = scratch("manoeuvre/trade.png");
+  fs::remove(png);
+  auto r = run(kApsis + " manoeuvre " + event() +
+               " --lead 0.5:3:11 --dv 1e-4:0.5:12 --box 0.8:1.5,0.7:2 --json --png " +
+               quote(png.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  for (const char* k : {"lead_s", "dv_mps", "pc", "pc_box", "miss_m", "recommended", "deadline",
+                        "model", "thresholds", "warnings"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["lead_s"].size(), 11u);
+  EXPECT_EQ(j["dv_mps"].size(), 24u);  // both signs
+  ASSERT_EQ(j["pc_box"].size(), 11u);  // rows over lead
+  EXPECT_EQ(j["pc_box"][0].size(), 24u);
+  EXPECT_EQ(j["model"], "j2");
+  ASSERT_TRUE(j["recommended"].is_object()) << j["summary"];
+  for (const char* k : {"burn_epoch", "lead_s", "dv_rtn_mps", "pc", "pc_box", "miss_m",
+                        "tca_shift_s", "rescreen"}) {
+    EXPECT_TRUE(j["recommended"].contains(k)) << k;
+  }
+  EXPECT_LE(j["recommended"]["pc_box"].get<double>(), j["thresholds"]["post"].get<double>());
+  EXPECT_TRUE(j["recommended"]["rescreen"].is_array());
+  EXPECT_GT(fs::file_size(png), 20000u);
+  // What cannot be computed: exit 2, the reason named.
+  r = run(kApsis + " manoeuvre " + event() + " --lead 30 --lead-unit hours");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("CREATION_DATE"), std::string::npos) << r.out;
+  r = run(kApsis + " manoeuvre " + event() + " --direction sideways");
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run(kApsis + " manoeuvre " + event() + " --dv 0,0.1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run(kApsis + " manoeuvre " +
+          quote((source_dir() / "data/events/casi/heo/heo000000.cdm").string()) + " --model cw");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("Clohessy-Wiltshire"), std::string::npos) << r.out;
+}
+
 TEST(Cli, RealismOnTheBundledSeries) {
   // The bundled series was drawn with k_true 1.3 for the secondary and 1.0 for the primary.
   auto r = run(kApsis + " realism " + quote(kSeries.string()) + " --object 2 --json");

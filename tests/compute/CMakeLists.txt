@@ -31,6 +31,7 @@ apsis_test_suite(apsis_compute_tests
     mav/acceptance_test.cpp
     stats/normal_quantile_test.cpp
     decision/decision_test.cpp
+    manoeuvre/trade_space_test.cpp
     uq/distribution_test.cpp
     uq/design_test.cpp
     uq/runner_test.cpp

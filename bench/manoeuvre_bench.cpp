@@ -56,8 +56,9 @@ void grid_200x200(benchmark::State& state) {
   }
   state.SetLabel(std::string(dynamics_model_name(model)) + ", " + std::to_string(nodes) +
                  " nodes, box 10 x 31");
-  state.counters["us_per_node"] = benchmark::Counter(
-      double(nodes) * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_node"] =
+      benchmark::Counter(double(nodes) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void rescreen(benchmark::State& state) {
@@ -100,7 +101,8 @@ void compare_with_scipy() {
   }
   for (int a = 0; a < 10; ++a) {
     for (int b = 0; b < 31; ++b) {
-      in["box"].push_back({0.7 * std::pow(1.4 / 0.7, a / 9.0), 0.8 * std::pow(1.9 / 0.8, b / 30.0)});
+      in["box"].push_back(
+          {0.7 * std::pow(1.4 / 0.7, a / 9.0), 0.8 * std::pow(1.9 / 0.8, b / 30.0)});
     }
   }
   const fs::path dir = fs::temp_directory_path() / "apsis-bench";
@@ -117,7 +119,8 @@ void compare_with_scipy() {
   const double scipy_node_s = out["seconds_per_node"];
   double worst = 0;
   for (size_t i = 0; i < ours.pc_box.size(); ++i) {
-    for (const auto& [key, mine] : {std::pair{"pc", ours.pc[i]}, std::pair{"pc_box", ours.pc_box[i]}}) {
+    for (const auto& [key, mine] :
+         {std::pair{"pc", ours.pc[i]}, std::pair{"pc_box", ours.pc_box[i]}}) {
       const double s = out[key][i];
       if (s > 1e-250) worst = std::max(worst, std::fabs(mine - s) / s);
     }
@@ -125,13 +128,14 @@ void compare_with_scipy() {
   // apsis on the whole 200 x 200 grid, timed here.
   const auto t0 = std::chrono::steady_clock::now();
   const TradeSpace t = manoeuvre_trade_space(c, full);
-  const double ours_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double ours_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double scipy_grid_s = scipy_node_s * t.pc_box.size();
   std::printf("\ntrade space 200 x 200, box 10 x 31 (cw), same run:\n");
   std::printf("  apsis          %10.3f s for the grid (%.2f us a node, one core)\n", ours_s,
               1e6 * ours_s / t.pc_box.size());
-  std::printf("  numpy + scipy  %10.3f s a node on %zu nodes: %.0f s for the grid\n",
-              scipy_node_s, ours.pc_box.size(), scipy_grid_s);
+  std::printf("  numpy + scipy  %10.3f s a node on %zu nodes: %.0f s for the grid\n", scipy_node_s,
+              ours.pc_box.size(), scipy_grid_s);
   std::printf("  ratio          %10.0f x faster; worst relative difference %.2e\n",
               scipy_grid_s / ours_s, worst);
 }

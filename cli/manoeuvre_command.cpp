@@ -54,7 +54,8 @@ std::vector<double> parse_values(const std::string& s, const std::string& option
     }
     return out;
   }
-  if (range.size() != 1) throw InputError("", 0, option, "expected A:B:N or V1,V2,..., got '" + s + "'");
+  if (range.size() != 1)
+    throw InputError("", 0, option, "expected A:B:N or V1,V2,..., got '" + s + "'");
   for (const std::string& v : split(s, ',')) out.push_back(parse_number(v, option));
   return out;
 }
@@ -125,9 +126,8 @@ std::function<int()> add_manoeuvre_command(CLI::App& app) {
       o.box_source = "--box";
     } else {
       const std::vector<compute::Conjunction> history =
-          a->history.empty()
-              ? std::vector<compute::Conjunction>{}
-              : load_cdms(a->history, a->event.hbr_m, a->event.lenient_units, false);
+          a->history.empty() ? std::vector<compute::Conjunction>{}
+                             : load_cdms(a->history, a->event.hbr_m, a->event.lenient_units, false);
       compute::EventBox eb = compute::event_box(c, history);
       o.box = eb.box;
       o.box_source = eb.source;

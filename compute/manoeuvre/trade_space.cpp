@@ -155,7 +155,7 @@ Vector3d best_direction(const Matrix3d& h, const Vector3d& g, double s) {
 
 // The event's geometry held for the grid.
 struct EventGeometry {
-  CartesianState primary, secondary;  // at the CDM's TCA
+  CartesianState primary, secondary;                            // at the CDM's TCA
   Matrix3d cov_p = Matrix3d::Zero(), cov_s = Matrix3d::Zero();  // inertial position [m^2]
   ScaledEncounter enc;
   Vector3d r_rel = Vector3d::Zero(), v_rel = Vector3d::Zero();  // secondary minus primary
@@ -257,7 +257,8 @@ std::string format_dv(const Vector3d& dv_rtn) {
   const Vector3d u = mag > 0 ? Vector3d(dv_rtn / mag) : Vector3d::Zero();
   const char* names[3] = {"R", "T", "N"};
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(std::abs(u(i)) - 1) < 1e-9) dir = std::string(u(i) > 0 ? "+" : kMinusSign) + names[i];
+    if (std::abs(std::abs(u(i)) - 1) < 1e-9)
+      dir = std::string(u(i) > 0 ? "+" : kMinusSign) + names[i];
   }
   if (dir.empty()) {
     dir = "RTN (" + fixed(u(0), 2) + ", " + fixed(u(1), 2) + ", " + fixed(u(2), 2) + ")";
@@ -353,8 +354,8 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
     throw InputError("", 0, "--post", "the post-burn threshold must lie in (0, 1)");
   }
   if (!(opt.max_dv_mps > 0)) throw InputError("", 0, "--max-dv", "must be > 0 m/s");
-  if (opt.box && !(opt.box->kp_lo > 0 && opt.box->kp_hi >= opt.box->kp_lo &&
-                   opt.box->ks_lo > 0 && opt.box->ks_hi >= opt.box->ks_lo)) {
+  if (opt.box && !(opt.box->kp_lo > 0 && opt.box->kp_hi >= opt.box->kp_lo && opt.box->ks_lo > 0 &&
+                   opt.box->ks_hi >= opt.box->ks_lo)) {
     throw InputError("", 0, "--box", "a box needs 0 < lo <= hi on both axes");
   }
   if (opt.box_nodes_kp < 2 || opt.box_nodes_kp > 64 || opt.box_nodes_ks < 2 ||
@@ -395,7 +396,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
   if (!opt.box) {
     t.warnings.push_back(
         "no realistic box of covariance scale factors (no CDM history, no CSCALE_FACTOR_MIN/MAX, "
-        "no --box): Pc'_box is the post-burn Pc at nominal covariances");
+        "no --box): Pc′ box is the post-burn Pc at nominal covariances");
   }
 
   const PropagationOptions absolute = absolute_model(opt.propagation);
@@ -405,8 +406,8 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
   const Matrix2d w = a_nominal.inverse();
   const double n_mean = 2 * M_PI / t.period_s;
 
-  BoxMaximiser box_nominal(enc.cov_primary, enc.cov_secondary, enc.hbr, opt.box,
-                           opt.box_nodes_kp, opt.box_nodes_ks);
+  BoxMaximiser box_nominal(enc.cov_primary, enc.cov_secondary, enc.hbr, opt.box, opt.box_nodes_kp,
+                           opt.box_nodes_ks);
   t.nominal_pc = scaled_pc(enc, 1, 1).pc;
   t.nominal_pc_box = box_nominal.maximum(enc.miss);
 
@@ -434,9 +435,9 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
       if (lj > 0) leads.push_back(lj);
     }
     if (!leads.empty()) a.maps = lead_maps(a.geo, leads, absolute);
-    a.box = std::make_unique<BoxMaximiser>(a.geo.enc.cov_primary, a.geo.enc.cov_secondary,
-                                           a.geo.enc.hbr, opt.box, opt.box_nodes_kp,
-                                           opt.box_nodes_ks);
+    a.box =
+        std::make_unique<BoxMaximiser>(a.geo.enc.cov_primary, a.geo.enc.cov_secondary,
+                                       a.geo.enc.hbr, opt.box, opt.box_nodes_kp, opt.box_nodes_ks);
     a.nominal_box = a.box->maximum(a.geo.enc.miss);
     t.also_events.push_back(other.secondary.name);
     also.push_back(std::move(a));
@@ -491,8 +492,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
         tca_shift = ra.t;
         const StateWithStm sp = propagate_with_stm(geo.primary, ra.t, absolute);
         const StateWithStm ss = propagate_with_stm(geo.secondary, ra.t, absolute);
-        const Matrix3d cp =
-            (sp.stm * cov6_p * sp.stm.transpose()).topLeftCorner<3, 3>() + exec_cov;
+        const Matrix3d cp = (sp.stm * cov6_p * sp.stm.transpose()).topLeftCorner<3, 3>() + exec_cov;
         const Matrix3d cs = (ss.stm * cov6_s * ss.stm.transpose()).topLeftCorner<3, 3>();
         try {
           e = make_scaled_encounter(ra.primary.r, ra.primary.v, cp, ra.secondary.r, ra.secondary.v,
@@ -557,8 +557,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
     if (!rec || better(i, *rec)) rec = i;
     // The deadline: the shortest lead with a feasible burn, the smallest |dv| there.
     const double li = t.lead_s[i / nd];
-    if (!dead || li < t.lead_s[*dead / nd] ||
-        (li == t.lead_s[*dead / nd] && better(i, *dead))) {
+    if (!dead || li < t.lead_s[*dead / nd] || (li == t.lead_s[*dead / nd] && better(i, *dead))) {
       dead = i;
     }
   }
@@ -615,8 +614,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
     const double t_lo = -opt.rescreen_window_s, t_hi = opt.rescreen_window_s;
     const double t_burn = -s.lead_s;
     auto primary_at = [&](double tt) {
-      return tt < t_burn ? propagate(p0, tt, absolute)
-                         : propagate(after, tt - t_burn, absolute);
+      return tt < t_burn ? propagate(p0, tt, absolute) : propagate(after, tt - t_burn, absolute);
     };
     for (const Target& tg : targets) {
       auto secondary_at = [&](double tt) {
@@ -629,8 +627,8 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
       while (ta < t_hi) {
         const double tb = std::min(t_hi, ta + step);
         // Across the burn the primary restarts from its manoeuvred state.
-        const CartesianState pb = ta < t_burn && tb >= t_burn ? primary_at(tb)
-                                                              : propagate(pa, tb - ta, absolute);
+        const CartesianState pb =
+            ta < t_burn && tb >= t_burn ? primary_at(tb) : propagate(pa, tb - ta, absolute);
         const CartesianState sb = propagate(sa, tb - ta, absolute);
         const double fb = (sb.r - pb.r).dot(sb.v - pb.v);
         if (fa < 0 && fb >= 0) {
@@ -638,7 +636,8 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
           // their states at ta (the primary's segment is the one it is on at tb).
           const bool burn_inside = ta < t_burn && tb >= t_burn;
           auto states_at = [&](double tt) {
-            const CartesianState a = burn_inside ? primary_at(tt) : propagate(pa, tt - ta, absolute);
+            const CartesianState a =
+                burn_inside ? primary_at(tt) : propagate(pa, tt - ta, absolute);
             const CartesianState b = propagate(sa, tt - ta, absolute);
             return std::pair{a, b};
           };
@@ -667,15 +666,14 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
               extra = prv * exec_cov * prv.transpose();
             }
             const StateWithStm sp = propagate_with_stm(geo.primary, tc, absolute);
-            const StateWithStm ss = propagate_with_stm(tg.geo->secondary, tc - tg.tca_offset,
-                                                       absolute);
+            const StateWithStm ss =
+                propagate_with_stm(tg.geo->secondary, tc - tg.tca_offset, absolute);
             const Matrix3d cp =
                 (sp.stm * cov6_p * sp.stm.transpose()).topLeftCorner<3, 3>() + extra;
             const Matrix3d cs = (ss.stm * *tg.cov6 * ss.stm.transpose()).topLeftCorner<3, 3>();
             try {
-              const ScaledEncounter e = make_scaled_encounter(pc_state.r, pc_state.v, cp,
-                                                              sc_state.r, sc_state.v, cs,
-                                                              tg.geo->enc.hbr);
+              const ScaledEncounter e = make_scaled_encounter(
+                  pc_state.r, pc_state.v, cp, sc_state.r, sc_state.v, cs, tg.geo->enc.hbr);
               ca.pc = scaled_pc(e, 1, 1).pc;
             } catch (const InputError&) {
               ca.pc = kNaN;
@@ -694,34 +692,36 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
   }
 
   // One sentence for the verdict line and the briefing.
-  const std::string metric = also.empty() ? "Pc'_box" : "the combined risk";
+  const std::string metric = also.empty() ? "Pc′ box" : "the combined risk";
   if (nominal_metric <= t.t_post) {
     t.summary = "No burn needed: " + metric + " is already " + format_probability(nominal_metric) +
                 ", at or below the post-manoeuvre threshold " + format_probability(t.t_post) + ".";
   } else if (t.recommended) {
     const BurnSolution& s = *t.recommended;
     t.summary = "Burn " + format_dv(s.dv_rtn) + " at " + s.burn_epoch.iso(0) + " UTC (" +
-                fixed(s.lead_s / 3600, 1) + " h before TCA): " + metric + " " +
-                format_probability(s.pc_combined) + " \u2264 " + format_probability(t.t_post) +
-                ", miss " + fixed(s.miss_m, 0) + " m.";
+                fixed(s.lead_s / 3600, 1) + " h before TCA): Pc′ " + format_probability(s.pc) +
+                ", " + metric + " " + format_probability(s.pc_combined) + " \u2264 " +
+                format_probability(t.t_post) + ", miss " + fixed(s.miss_m, 0) + " m.";
     const double lead_max = *std::max_element(t.lead_s.begin(), t.lead_s.end());
     const double lead_min = *std::min_element(t.lead_s.begin(), t.lead_s.end());
     if (s.lead_s == lead_max && t.lead_s.size() > 1) {
       t.summary += " It is the grid's earliest burn: an earlier one may need less \u0394v.";
     }
     if (t.deadline) {
-      t.summary += " Decide by " + t.deadline->burn_epoch.iso(0) + " UTC (the last burn that "
-                   "reaches it with at most " + fixed(t.max_dv_mps * 1e3, 0) + " mm/s" +
+      t.summary += " Decide by " + t.deadline->burn_epoch.iso(0) +
+                   " UTC (the last burn that "
+                   "reaches it with at most " +
+                   fixed(t.max_dv_mps * 1e3, 0) + " mm/s" +
                    (t.deadline->lead_s == lead_min && t.lead_s.size() > 1
                         ? "; the grid's latest burn, so a later one may still do"
                         : "") +
                    ").";
     }
   } else {
-    t.summary = "No feasible burn: no burn of the grid (leads " + fixed(t.lead_s.front() / 3600, 1) +
-                "\u2013" + fixed(t.lead_s.back() / 3600, 1) + " h, |dv| up to " +
-                fixed(t.max_dv_mps * 1e3, 0) + " mm/s) brings " + metric + " to " +
-                format_probability(t.t_post) + ".";
+    t.summary = "No feasible burn: no burn of the grid (leads " +
+                fixed(t.lead_s.front() / 3600, 1) + "\u2013" + fixed(t.lead_s.back() / 3600, 1) +
+                " h, |dv| up to " + fixed(t.max_dv_mps * 1e3, 0) + " mm/s) brings " + metric +
+                " to " + format_probability(t.t_post) + ".";
   }
   return t;
 }
@@ -767,24 +767,25 @@ nlohmann::json to_json(const TradeSpace& t) {
            {"ks_hi", t.box->ks_hi},
            {"source", t.box_source}};
   }
-  nlohmann::json j = {{"lead_s", t.lead_s},
-                      {"dv_mps", t.dv_mps},
-                      {"direction", t.direction},
-                      {"model", t.model},
-                      {"period_s", t.period_s},
-                      {"box", box},
-                      {"nominal", {{"pc", number(t.nominal_pc)}, {"pc_box", number(t.nominal_pc_box)}}},
-                      {"pc", rows(t.pc)},
-                      {"pc_box", rows(t.pc_box)},
-                      {"miss_m", rows(t.miss_m)},
-                      {"mahalanobis", rows(t.mahalanobis)},
-                      {"plausibility", rows(t.plausibility)},
-                      {"tca_shift_s", rows(t.tca_shift_s)},
-                      {"recommended", solution(t.recommended)},
-                      {"deadline", solution(t.deadline)},
-                      {"thresholds", {{"post", t.t_post}, {"max_dv_mps", t.max_dv_mps}}},
-                      {"summary", t.summary},
-                      {"warnings", t.warnings}};
+  nlohmann::json j = {
+      {"lead_s", t.lead_s},
+      {"dv_mps", t.dv_mps},
+      {"direction", t.direction},
+      {"model", t.model},
+      {"period_s", t.period_s},
+      {"box", box},
+      {"nominal", {{"pc", number(t.nominal_pc)}, {"pc_box", number(t.nominal_pc_box)}}},
+      {"pc", rows(t.pc)},
+      {"pc_box", rows(t.pc_box)},
+      {"miss_m", rows(t.miss_m)},
+      {"mahalanobis", rows(t.mahalanobis)},
+      {"plausibility", rows(t.plausibility)},
+      {"tca_shift_s", rows(t.tca_shift_s)},
+      {"recommended", solution(t.recommended)},
+      {"deadline", solution(t.deadline)},
+      {"thresholds", {{"post", t.t_post}, {"max_dv_mps", t.max_dv_mps}}},
+      {"summary", t.summary},
+      {"warnings", t.warnings}};
   if (!t.pc_combined.empty()) {
     j["pc_combined"] = rows(t.pc_combined);
     j["also"] = t.also_events;

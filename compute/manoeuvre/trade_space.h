@@ -69,20 +69,20 @@ struct TradeSpaceOptions {
 struct CloseApproach {
   std::string secondary;  // the secondary's name
   Epoch tca;
-  double miss_m = 0;  // [m]
-  double pc = 0;      // foster, covariances propagated with the STM [-]
+  double miss_m = 0;      // [m]
+  double pc = 0;          // foster, covariances propagated with the STM [-]
   bool is_event = false;  // the approach of the event itself (or of an --also event)
 };
 
 struct BurnSolution {
   size_t i_lead = 0, i_dv = 0;  // grid node
   Epoch burn_epoch;
-  double lead_s = 0;                  // [s]
+  double lead_s = 0;                   // [s]
   Vector3d dv_rtn = Vector3d::Zero();  // [m/s], the primary's RTN at the burn epoch
-  double pc = 0, pc_box = 0;          // post-burn Pc'(1, 1) and its box maximum [-]
-  double pc_combined = 0;             // with --also: 1 - prod(1 - Pc'_box,i) [-]
-  double miss_m = 0;                  // post-burn miss [m]
-  double tca_shift_s = 0;             // new TCA minus the CDM's [s]
+  double pc = 0, pc_box = 0;           // post-burn Pc'(1, 1) and its box maximum [-]
+  double pc_combined = 0;              // with --also: 1 - prod(1 - Pc'_box,i) [-]
+  double miss_m = 0;                   // post-burn miss [m]
+  double tca_shift_s = 0;              // new TCA minus the CDM's [s]
   std::vector<CloseApproach> rescreen;
   bool rescreened = false;
 };

@@ -248,6 +248,12 @@ json scaled_fields(const json& d) {
   return j;
 }
 
+// An ISO epoch rounded to whole seconds, as compute's sentences write it.
+std::string whole_seconds(const std::string& iso) {
+  const auto e = compute::parse_epoch(iso);
+  return e ? e->iso(0) : iso;
+}
+
 // The mitigation page's fields from the decision's trade space (null for green events).
 json mitigation_fields(const json& d, double screen) {
   json j = {{"has", false}};
@@ -285,16 +291,27 @@ json mitigation_fields(const json& d, double screen) {
     const std::vector<double> v = numbers(b.at("dv_rtn_mps"));
     const double mag = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     const double lead_s = number_at(b, "lead_s");
-    json r = {
-        {"dv", num(mag * 1e3, 3)},
-        {"dv_rtn", num(v[0] * 1e3, 3) + " / " + num(v[1] * 1e3, 3) + " / " + num(v[2] * 1e3, 3)},
-        {"epoch", text_at(b, "burn_epoch").substr(0, 19)},
-        {"lead", fixed(lead_s / 3600, 2) + " h (" + fixed(lead_s / period, 2) + " orbits)"},
-        {"pc", probability(number_at(b, "pc"))},
-        {"pc_box", probability(number_at(b, "pc_box"))},
-        {"pc_combined", probability(number_at(b, "pc_combined"))},
-        {"miss", fixed(number_at(b, "miss_m"), 1)},
-        {"tca_shift", fixed(number_at(b, "tca_shift_s"), 3)}};
+    // The direction as its RTN axis when the burn lies along one, else its unit vector.
+    std::string dir;
+    const char* axes[3] = {"R", "T", "N"};
+    for (int i = 0; i < 3; ++i) {
+      if (mag > 0 && std::fabs(std::fabs(v[i]) / mag - 1) < 1e-9) {
+        dir = std::string(v[i] < 0 ? compute::kMinusSign : "+") + axes[i];
+      }
+    }
+    if (dir.empty() && mag > 0) {
+      dir = "(" + fixed(v[0] / mag, 2) + ", " + fixed(v[1] / mag, 2) + ", " + fixed(v[2] / mag, 2) +
+            ")";
+    }
+    json r = {{"dv", num(mag * 1e3, 3) + " " + dir},
+              {"epoch", whole_seconds(text_at(b, "burn_epoch"))},
+              {"lead", fixed(lead_s / 3600, 2)},
+              {"orbits", fixed(lead_s / period, 2)},
+              {"pc", probability(number_at(b, "pc"))},
+              {"pc_box", probability(number_at(b, "pc_box"))},
+              {"pc_combined", probability(number_at(b, "pc_combined"))},
+              {"miss", fixed(number_at(b, "miss_m"), 1)},
+              {"tca_shift", fixed(number_at(b, "tca_shift_s"), 3)}};
     json rs = json::array();
     if (b.at("rescreen").is_array()) {
       for (const json& c : b.at("rescreen")) {
@@ -304,7 +321,7 @@ json mitigation_fields(const json& d, double screen) {
           note += std::string(note.empty() ? "" : "; ") + "**above the screening threshold " +
                   num(screen, 2) + "**";
         }
-        rs.push_back({{"tca", text_at(c, "tca").substr(0, 19)},
+        rs.push_back({{"tca", whole_seconds(text_at(c, "tca"))},
                       {"secondary", text_at(c, "secondary")},
                       {"miss", fixed(number_at(c, "miss_m"), 1)},
                       {"pc", probability(pc)},

@@ -149,9 +149,8 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
   dv_ticks(d.dv_mps, tick_at, tick_labels);
   const std::vector<double> levels = miss_levels(d.miss_m);
 
-  const std::string dv_axis =
-      d.direction == "best" ? "|\xCE\x94v|, best direction [mm/s]"
-                            : "\xCE\x94v along " + d.direction + " [mm/s]";
+  const std::string dv_axis = d.direction == "best" ? "|\xCE\x94v|, best direction [mm/s]"
+                                                    : "\xCE\x94v along " + d.direction + " [mm/s]";
   const std::vector<double> kPostDash{1.2, 1.6};
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line,
@@ -184,21 +183,28 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
   }
   // The lower plot's lines.
   legend.push_back({LegendEntry::Kind::line, "Pc\xE2\x80\xB2 (1, 1) against lead", hex("#0072b2")});
-  legend.push_back({LegendEntry::Kind::line, "Pc\xE2\x80\xB2 box maximum against lead",
-                    hex("#cc79a7"), {}, false, {5.0, 2.6}});
+  legend.push_back({LegendEntry::Kind::line,
+                    "Pc\xE2\x80\xB2 box maximum against lead",
+                    hex("#cc79a7"),
+                    {},
+                    false,
+                    {5.0, 2.6}});
   legend.push_back({LegendEntry::Kind::line, "red " + format_number(d.red, 2), kRed});
   legend.push_back({LegendEntry::Kind::line, "post " + format_number(d.post, 2), kInk, {}, true});
-  legend.push_back({LegendEntry::Kind::line, "yellow " + format_number(d.yellow, 2), kYellow, {},
-                    false, {4.0, 2.5}});
+  legend.push_back({LegendEntry::Kind::line,
+                    "yellow " + format_number(d.yellow, 2),
+                    kYellow,
+                    {},
+                    false,
+                    {4.0, 2.5}});
 
   const double left = 44, top = 28, gap = 12, bar_gap = 8, bar_w = 9, right = 34;
   const double aw = (width - left - gap - bar_gap - bar_w - right) / 2;
-  const double ah = 0.95 * aw;
-  const double curve_top = top + ah + 52, curve_h = 0.36 * width * 0.5;
+  const double ah = 0.8 * aw;
+  const double curve_top = top + ah + 52, curve_h = 0.26 * width * 0.5;
   const double below = 30;
   const int columns = legend_columns(legend, width - 12, 3);
-  const double height =
-      curve_top + curve_h + below + legend_height(legend.size(), columns) + 6;
+  const double height = curve_top + curve_h + below + legend_height(legend.size(), columns) + 6;
   auto fig = std::make_unique<Figure>(width, height, scale);
   {
     // Keep tick labels at least 9 pt apart, dropping the one nearer zero of a crowded pair (the
@@ -222,19 +228,13 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
   }
 
   {
-    TextStyle ts = title_style();
-    ts.valign = VAlign::top;
-    fig->text(8, 4, "Collision-avoidance trade space", ts);
+    // The grid's context in one line above the maps (the page's heading names the figure).
     TextStyle sub = tick_style();
     sub.valign = VAlign::top;
-    std::string note = "lead time before TCA";
+    std::string note = "Lead time before TCA";
     if (d.period_h > 0) note += " (one orbit = " + format_number(d.period_h, 3) + " h)";
-    note += "; " + d.box_label;
-    fig->text(width - 8 - 0, 6, note, [&] {
-      TextStyle s = sub;
-      s.align = Align::right;
-      return s;
-    }());
+    note += "; " + d.box_label + ".";
+    fig->text(8, 4, note, sub);
   }
 
   const double x0 = d.lead_h.front(), x1 = d.lead_h.back();

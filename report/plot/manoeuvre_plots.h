@@ -20,7 +20,7 @@ struct ManoeuvrePlotData {
   Eigen::MatrixXd pc, pc_box, miss_m;
   std::string direction = "T";  // "T", "R", "N", "best" (then dv is |dv|), "x,y,z"
   double period_h = 0;          // the primary's orbital period, for the subtitle [h]
-  double yellow = 1e-7, red = 1e-4, post = 1e-5;  // contour levels [-]
+  double yellow = 1e-7, red = 1e-4, post = 1e-5;           // contour levels [-]
   std::optional<size_t> recommended_lead, recommended_dv;  // grid node of the recommended burn
   std::optional<double> deadline_lead_h;                   // the latest feasible burn [h]
   std::string box_label;  // "box Kp 0.7-1.4, Ks 0.8-1.9" or "no box: nominal covariances"

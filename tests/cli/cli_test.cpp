@@ -436,7 +436,7 @@ TEST(Cli, ManoeuvreJsonContractAndRefusals) {
   EXPECT_TRUE(j["recommended"]["rescreen"].is_array());
   EXPECT_GT(fs::file_size(png), 20000u);
   // What cannot be computed: exit 2, the reason named.
-  r = run(kApsis + " manoeuvre " + event() + " --lead 30 --lead-unit hours");
+  r = run(kApsis + " manoeuvre " + event() + " --lead 48 --lead-unit hours");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("CREATION_DATE"), std::string::npos) << r.out;
   r = run(kApsis + " manoeuvre " + event() + " --direction sideways");
@@ -487,10 +487,12 @@ TEST(Cli, HistoryAndTheTwoPageBrief) {
           quote(kSeries.string()) + " -o " + quote(pdf.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
-  // Three pages: the decision, every method and the scaled Pc, then realism and the history
-  // with its trend (never "falling" from two points: the fit's measure is on the page).
-  for (const char* s : {"page 3 of 3", "Covariance realism", "Realistic box", "Threshold dilution",
-                        "Trend:", "95 % interval", "Miss at the refined TCA"}) {
+  // Four pages: the decision, every method and the scaled Pc, then realism and the history
+  // with its trend (never "falling" from two points: the fit's measure is on the page), then
+  // the mitigation trade space of this red event.
+  for (const char* s :
+       {"page 4 of 4", "Mitigation: the burn trade space", "Covariance realism", "Realistic box",
+        "Threshold dilution", "Trend:", "95 % interval", "Miss at the refined TCA"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << s;
   }
 }

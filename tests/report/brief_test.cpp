@@ -57,10 +57,10 @@ TEST(Brief, DefaultEventPdf) {
   const fs::path pdf = artefacts() / "brief_default.pdf";
   write_file_atomically(pdf.string(), b.pdf);
 
-  // Two pages (the decision, then scaled Pc), A4.
+  // Three pages (the decision, then scaled Pc, then the mitigation of this red event), A4.
   const auto info = test::run("pdfinfo " + test::quote(pdf.string()));
   ASSERT_EQ(info.code, 0) << info.out;
-  EXPECT_NE(info.out.find("Pages:           2\n"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("Pages:           3\n"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("(A4)"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("CreationDate:"), std::string::npos) << info.out;
   // DejaVu embedded.
@@ -81,8 +81,14 @@ TEST(Brief, DefaultEventPdf) {
                         "CDM comment HBR (line 18)",
                         "3.11",
                         "FOSTER-1992",
-                        "page 1 of 2",
-                        "page 2 of 2",
+                        "page 1 of 3",
+                        "page 2 of 3",
+                        "page 3 of 3",
+                        "Mitigation: the burn trade space",
+                        "Recommended",
+                        "Deadline",
+                        "Re-screen",
+                        "this event, after the burn",
                         "Scaled Pc, dilution",
                         "CARA D3 code",
                         "Threshold dilution (D4)",
@@ -106,6 +112,12 @@ TEST(Brief, DefaultEventPdf) {
                               test::quote(pdf.string()) + " " + test::quote(stem2.string()));
   ASSERT_EQ(ras2.code, 0) << ras2.out;
   test::expect_golden(render::read_png(stem2.string() + ".png"), "pdf", "brief_default_page2",
+                      scene_tolerance());
+  const fs::path stem3 = artefacts() / "brief_default_page3";
+  const auto ras3 = test::run("pdftoppm -r 50 -png -f 3 -l 3 -singlefile " +
+                              test::quote(pdf.string()) + " " + test::quote(stem3.string()));
+  ASSERT_EQ(ras3.code, 0) << ras3.out;
+  test::expect_golden(render::read_png(stem3.string() + ".png"), "pdf", "brief_default_page3",
                       scene_tolerance());
 }
 

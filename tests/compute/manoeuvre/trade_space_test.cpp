@@ -2,6 +2,8 @@
 // and the cos(phi/2) geometry of 5.3, a brute-force maximum over the box, a Monte Carlo of the
 // execution error with burns propagated by the closed-form Kepler solution, the refined TCA
 // against a fine scan of the range, the combined risk, and the selection rule.
+#include "compute/manoeuvre/trade_space.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "compute/conjunction/conjunction.h"
 #include "compute/core/input_error.h"
 #include "compute/frames/rtn.h"
-#include "compute/manoeuvre/trade_space.h"
 #include "compute/propagate/two_body.h"
 #include "compute/scaling/scaled_encounter.h"
 #include "tests/support/shared.h"
@@ -70,12 +71,12 @@ TEST(TradeSpace, PlaneDisplacementFollowsTheSpecTableAndTheCrossingAngle) {
   struct Row {
     double orbits, radial, along;  // spec 5.2 table, 1 cm/s along T [m]
   };
-  const Row rows[] = {{0.25, 18.864, -6.719}, {0.5, 37.729, -88.896}, {1, 0, -177.791},
-                      {2, 0, -355.583}};
+  const Row rows[] = {
+      {0.25, 18.864, -6.719}, {0.5, 37.729, -88.896}, {1, 0, -177.791}, {2, 0, -355.583}};
   for (const double phi : {90.0, 150.0, 180.0}) {
     for (const DynamicsModel model : {DynamicsModel::cw, DynamicsModel::two_body}) {
-      const Conjunction c =
-          synthetic(700e3, phi, Vector3d(1e-6, 0, 0), Vector3d(50, 200, 50), Vector3d(50, 200, 50), 10);
+      const Conjunction c = synthetic(700e3, phi, Vector3d(1e-6, 0, 0), Vector3d(50, 200, 50),
+                                      Vector3d(50, 200, 50), 10);
       for (const Row& r : rows) {
         const TradeSpace t =
             manoeuvre_trade_space(c, one_node(r.orbits * period_of(c), 0.01, model));
@@ -95,8 +96,10 @@ TEST(TradeSpace, HeadOnIsClearedOnlyByTheRadialResponse) {
   const Conjunction c =
       synthetic(700e3, 180, Vector3d(5, 0, 0), Vector3d(20, 100, 20), Vector3d(20, 100, 20), 10);
   const double p = period_of(c);
-  const TradeSpace whole = manoeuvre_trade_space(c, one_node(1.0 * p, 0.05, DynamicsModel::two_body));
-  const TradeSpace half = manoeuvre_trade_space(c, one_node(0.5 * p, 0.05, DynamicsModel::two_body));
+  const TradeSpace whole =
+      manoeuvre_trade_space(c, one_node(1.0 * p, 0.05, DynamicsModel::two_body));
+  const TradeSpace half =
+      manoeuvre_trade_space(c, one_node(0.5 * p, 0.05, DynamicsModel::two_body));
   EXPECT_NEAR(whole.miss_m[0], 5.0, 0.05);
   // The primary rises by 5 x 37.729 m towards the secondary 5 m above it.
   EXPECT_NEAR(half.miss_m[0], 5 * 37.729 - 5, 0.5);
@@ -109,9 +112,9 @@ TEST(TradeSpace, HeadOnIsClearedOnlyByTheRadialResponse) {
 TEST(TradeSpace, BoxMaximumEqualsBruteForceOverTheBoxNodes) {
   for (const double sigma : {0.01, 1.0, 30.0, 2000.0}) {
     for (const double hbr : {0.5, 20.0, 500.0}) {
-      const Conjunction c = synthetic(700e3, 150, Vector3d(3 * sigma, 0, sigma),
-                                      Vector3d(sigma, 4 * sigma, sigma),
-                                      Vector3d(2 * sigma, 3 * sigma, 0.5 * sigma), hbr);
+      const Conjunction c =
+          synthetic(700e3, 150, Vector3d(3 * sigma, 0, sigma), Vector3d(sigma, 4 * sigma, sigma),
+                    Vector3d(2 * sigma, 3 * sigma, 0.5 * sigma), hbr);
       TradeSpaceOptions o = one_node(0.5 * period_of(c), 1e-4, DynamicsModel::two_body);
       o.lead_s = {0.3 * period_of(c), 0.5 * period_of(c)};
       o.dv_mps = {-1e-3, 1e-4, 1e-2};
@@ -208,7 +211,8 @@ TEST(TradeSpace, RefinedTcaOnSlowEncounterMatchesRangeMinimum) {
   double best = 1e300, best_t = 0, prev2 = range(-30001), prev = range(-30000);
   for (double dt = -29999; dt <= 30000; dt += 1.0) {
     const double d = range(dt);
-    if (prev < prev2 && prev <= d && std::abs(dt - 1 - t.tca_shift_s[0]) < std::abs(best_t - t.tca_shift_s[0])) {
+    if (prev < prev2 && prev <= d &&
+        std::abs(dt - 1 - t.tca_shift_s[0]) < std::abs(best_t - t.tca_shift_s[0])) {
       best = prev, best_t = dt - 1;
     }
     prev2 = prev;

@@ -98,6 +98,129 @@ bool foster_fast(double xm_minor, double ym_major, double sx, double sy, double 
   return true;
 }
 
+// The hard geometry (the disk large against one sigma, or the mean many sigmas away) by fixed
+// Gauss-Kronrod rules along the axis A whose Gaussian is the narrow or the steep factor, the
+// chord across the other axis B in closed form (an erf difference). Along A, a = R sin(phi)
+// (removing the chord's square-root ends); the Gaussian is scaled by its value at a*, the
+// point of [-R, R] nearest the mean, in closed form, so nothing underflows however far the mean
+// is: Pc = exp(-e0) * sum. The rule covers only the a where the Gaussian is within kDrop nats of
+// its value at a*; the chord factor, ignored in that choice, may vary by at most kChordNats
+// across the disk (R (|mB| + R) / sB^2, the bound of its log slope times R), which also keeps it
+// smooth on the scale of R (no erf step: sB >= 0.3 R). So the part left out is below
+// exp(kChordNats - kDrop) = 4e-18 of Pc. The interval is split into pieces (then twice as many),
+// each a 31-point Kronrod rule with its embedded 15-point Gauss rule; the case is accepted when the
+// summed |K31 - G15| is at most 1e-7 of the value: for an analytic integrand the Kronrod
+// error is about the Gauss one to the power 1.5 (~3e-11 at worst; measured against the
+// 40-digit oracle: worst 1e-14). false sends the case to the adaptive path.
+// erf(m + h) - erf(m - h), h >= 0 [-]: the chord's erf difference, with no digits lost when the
+// chord is narrow against sigma (h (|m| + 1) < 0.01, where erf_difference would cancel to a
+// relative 1e-16 / h): (4 / sqrt(pi)) e^(-m^2) int_0^h e^(-s^2) cosh(2 m s) ds by its Taylor
+// series to h^5, the first term left out ~(h (|m| + 1))^6 / 7 < 2e-13 relative.
+double chord_erf_difference(double m, double h) {
+  const double am = std::fabs(m);
+  if (h * (am + 1) < 0.01) {
+    const double m2 = m * m, h2 = h * h;
+    const double series =
+        h * (1 + h2 * ((2 * m2 - 1) / 3 + h2 * ((2 * m2 * m2 / 3 - 2 * m2 + 0.5) / 5)));
+    return 2.25675833419102514553 * std::exp(-m2) * series;  // 4 / sqrt(pi)
+  }
+  return erf_difference(am + h, am - h);
+}
+
+constexpr double kDrop = 50.0;       // nats kept below the Gaussian's peak on the disk
+constexpr double kChordNats = 10.0;  // largest log variation of the chord factor allowed
+
+struct AxisRule {
+  double mA, sA, mB, sB;  // mean and sigma along the integration axis A and the chord axis B [m]
+};
+
+bool foster_hard_axis(const AxisRule& ax, double r, PcResult& out) {
+  using Kronrod = boost::math::quadrature::gauss_kronrod<double, 31>;
+  using Gauss = boost::math::quadrature::gauss<double, 15>;
+  const double mA = ax.mA, sA = ax.sA, mB = std::fabs(ax.mB), sB = ax.sB;
+  if (!(r * (mB + r) <= kChordNats * sB * sB)) return false;
+  // The chord's erfc (argument (mB - R) / (sqrt 2 sB) < 24.8) stays above 1e-270.
+  if (!((mB - r) < 35 * sB)) return false;
+  const double a_star = std::clamp(mA, -r, r);
+  const double q = mA - a_star;  // beyond the disk's end along A [m], 0 inside
+  const double e0 = 0.5 * (q / sA) * (q / sA);
+  const double D = std::sqrt(q * q + 2 * kDrop * sA * sA);
+  // Extents of the kept interval below and above a*, without cancelling for a far mean.
+  const double toward = 2 * kDrop * sA * sA / (D + std::fabs(q));  // away from the mean side
+  const double below = q > 0 ? toward : D + std::fabs(q);
+  const double above = q < 0 ? toward : D + std::fabs(q);
+  // phi of a = a* - below and a* + above, through R - a and R + a kept exact.
+  auto phi_of = [r](double a, double r_minus_a, double r_plus_a) {
+    return std::atan2(a, std::sqrt(std::max(0.0, r_minus_a) * std::max(0.0, r_plus_a)));
+  };
+  const double lo_a = std::max(-r, a_star - below), hi_a = std::min(r, a_star + above);
+  const double phi_lo =
+      lo_a <= -r ? -0.5 * kPi : phi_of(lo_a, (r - a_star) + below, (r + a_star) - below);
+  const double phi_hi =
+      hi_a >= r ? 0.5 * kPi : phi_of(hi_a, (r - a_star) - above, (r + a_star) + above);
+  if (!(phi_hi > phi_lo)) return false;
+  const double inv_2sa2 = 0.5 / (sA * sA), inv_db = 0.70710678118654752440 / sB;
+  const double shift = a_star - mA;  // -q
+  // Integrand in phi: c * exp(-((a - mA)^2 - (a* - mA)^2) / (2 sA^2)) * erf difference.
+  auto f = [&](double phi) {
+    const double s = std::sin(phi), co = std::cos(phi);
+    const double a = r * s, c = r * co;
+    // a - a*, exact near the end a* = +-R: R - a = c^2 / (R + a).
+    const double delta = a_star == r    ? -c * c / (r + a)
+                         : a_star == -r ? c * c / (r - a)
+                                        : a - a_star;
+    const double expo = -delta * (delta + 2 * shift) * inv_2sa2;
+    return c * std::exp(expo) * chord_erf_difference(mB * inv_db, c * inv_db);
+  };
+  const auto& xk = Kronrod::abscissa();
+  const auto& wk = Kronrod::weights();
+  const auto& wg = Gauss::weights();
+  // Pieces of about 10 widths (sigmas) of the Gaussian in phi each (da = c dphi, and near an end of
+  // the disk the width is sqrt(sA / R)): 2 for a disk far larger than sigma, more when the kept
+  // interval spans the disk.
+  const double c_star = std::sqrt(std::max(0.0, (r - a_star) * (r + a_star)));
+  const double width_phi = sA / std::sqrt(c_star * c_star + sA * r);
+  const int first =
+      std::clamp(static_cast<int>(std::ceil((phi_hi - phi_lo) / (10 * width_phi))), 2, 6);
+  for (const int pieces : {first, 2 * first}) {
+    double sum_k = 0, sum_diff = 0;
+    const double h = 0.5 * (phi_hi - phi_lo) / pieces;
+    for (int p = 0; p < pieces; ++p) {
+      const double mid = phi_lo + (2 * p + 1) * h;
+      const double fc = f(mid);
+      // Boost's 31-point table: index 0 the centre, odd indices the 15-point Gauss nodes.
+      double k = wk[0] * fc, g = wg[0] * fc;
+      for (size_t j = 1; j < xk.size(); ++j) {
+        const double sum = f(mid - h * xk[j]) + f(mid + h * xk[j]);
+        k += wk[j] * sum;
+        if (j % 2 == 0) g += wg[j / 2] * sum;
+      }
+      sum_k += k * h;
+      sum_diff += std::fabs(k - g) * h;
+    }
+    if (!(sum_k > 1e-290) || !std::isfinite(sum_k)) return false;
+    if (!(sum_diff <= 1e-7 * sum_k)) continue;
+    // 1 / (sA sqrt(2 pi)) of the Gaussian, 1/2 of the erf difference.
+    const double log_pc = std::log(sum_k * 0.5 / (sA * 2.50662827463100050242)) - e0;
+    out.pc = std::min(1.0, std::exp(log_pc));
+    out.log10_pc = std::min(0.0, log_pc / kLn10);
+    const double d = sum_diff / sum_k;
+    // The Kronrod error ~ the Gauss one ^ 1.5; floor: the erf differences' rounding (1e-13) and
+    // the rounding of e0 (ulp |e0|) far out.
+    out.abs_error = out.pc * (std::max(std::pow(d, 1.5), 1e-13) + 4e-16 * e0);
+    out.terms = pieces * 31;  // evaluations of the accepted rule
+    return true;
+  }
+  return false;
+}
+
+// Along the minor axis (the narrow Gaussian of a disk large against sigma_x, the chord across
+// the major axis smooth), else along the major axis (a mean far along it, the chord across the
+// minor axis smooth).
+bool foster_hard(double xm, double ym, double sx, double sy, double r, PcResult& out) {
+  return foster_hard_axis({xm, sx, ym, sy}, r, out) || foster_hard_axis({ym, sy, xm, sx}, r, out);
+}
+
 PcResult finish(PcResult r, double log_pc, double abs_err) {
   r.log10_pc = log_pc / kLn10;
   r.pc = std::exp(log_pc);
@@ -121,6 +244,7 @@ PcResult pc_foster_principal(double xm, double ym, double sx, double sy, double 
   }
   // The nested rules cannot resolve a chord whose erf is a near step (minor sigma far below R).
   if (sx > 0.1 * hbr && foster_fast(xm, ym, sx, sy, hbr, res)) return res;
+  if (foster_hard(xm, ym, sx, sy, hbr, res)) return res;
   // The adaptive path integrates along the MAJOR axis, where the Gaussian is widest, with the
   // chord across the minor axis in closed form. Every feature of that integrand is known in
   // advance, so breakpoints go straight there instead of being searched for:

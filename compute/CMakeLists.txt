@@ -26,6 +26,8 @@ add_library(apsis_compute STATIC
   pc/pc_method.cpp
   pc/principal_plane.cpp
   pc/foster.cpp
+  pc/foster_batch.cpp
+  numerics/vector_math.cpp
   pc/elrod.cpp
   pc/alfano2005.cpp
   pc/chan1997.cpp

@@ -10,6 +10,7 @@
 #include "compute/core/constants.h"
 #include "compute/numerics/log_peak.h"
 #include "compute/numerics/quadrature.h"
+#include "compute/pc/foster_rules.h"
 #include "compute/pc/principal_plane.h"
 #include "compute/stats/normal.h"
 
@@ -33,192 +34,79 @@ struct LogIntegrand {
   }
 };
 
-// The common case by nested Gauss-Chebyshev rules of the second kind in plain arithmetic, along
-// the major axis (x = xm + R t, the sqrt(1 - t^2) of the chord in the weights; the chord across
-// the minor axis by an erf difference): 7, then 15, then 31 nodes, each rule reusing the nodes
-// of the one before (cos(k pi / 32)). The integrand left is analytic, so the rules converge
-// geometrically and the error of the 2n+1-node rule is about the square of the n-node one's:
-// accepting when two successive rules agree to 1e-7 leaves the finer one ~1e-13 off. Trusted
-// only where no feature can hide between the nodes: the major-axis sigma at least a quarter of
-// the radius, the disk within 4 sigma of the major axis (CARA's test for its GC-64), no
-// underflow. About 15 evaluations in the common case; false sends the case to the adaptive path.
+// The common case by nested Gauss-Chebyshev rules (foster_rules.h): 7, then 15, then 31 nodes.
 bool foster_fast(double xm_minor, double ym_major, double sx, double sy, double r, PcResult& out) {
-  const double X = std::fabs(ym_major), sX = sy;  // integration axis: the major one
-  const double Z = std::fabs(xm_minor), sZ = sx;  // across the chord: the minor one
-  if (sX < 0.25 * r) return false;
-  const double xlo = X - r, xhi = X + r;
-  if (!(xlo > -4 * sX && xhi < std::max(xlo, 0.0) + 4 * sX)) return false;
-  // Underflow: the Gaussian factor at the disk's nearest point must stay representable.
-  const double nearest = std::max(0.0, X - r) / sX;
-  if (nearest > 30) return false;
-
-  constexpr int kNodes = 31;  // cos(k pi / 32), k = 1..31
-  static const auto nodes = [] {
-    std::array<std::pair<double, double>, kNodes + 1> t{};  // (x, y = sqrt(1 - x^2))
-    for (int k = 1; k <= kNodes; ++k) {
-      t[k] = {std::cos(k * kPi / (kNodes + 1)), std::sin(k * kPi / (kNodes + 1))};
-    }
-    return t;
-  }();
-  const double inv_dx = 0.70710678118654752440 / sX, inv_dz = 0.70710678118654752440 / sZ;
-  std::array<double, kNodes + 1> f{};  // integrand / y at node k, times y (the weight's y)
-  auto eval = [&](int k) {
-    const double x = (X + r * nodes[k].first) * inv_dx;
-    const double h = r * nodes[k].second;
-    f[k] = nodes[k].second * std::exp(-x * x) * erf_difference((Z + h) * inv_dz, (Z - h) * inv_dz);
+  using namespace foster_rules;
+  if (!common_rule_applies(xm_minor, ym_major, sx, sy, r)) return false;
+  const CommonRule rule(xm_minor, ym_major, sx, sy, r);
+  std::array<double, kCommonNodes + 1> f{};  // integrand / y at node k, times y (the weight's y)
+  // The nodes of one step at once (vectorised over them).
+  auto eval = [&](int first, int step) {
+    int ks[kCommonNodes], count = 0;
+    double v[kCommonNodes];
+    for (int k = first; k <= kCommonNodes; k += step) ks[count++] = k;
+    common_rule_values(rule, ks, count, v);
+    for (int j = 0; j < count; ++j) f[ks[j]] = v[j];
   };
-  // Rule with n = 2^m - 1 nodes uses k multiple of 32 / (n + 1); its weight is pi / (n + 1).
-  auto rule = [&](int stride) {
+  // Rule with n = 2^m - 1 nodes uses k multiple of 32 / (n + 1).
+  auto rule_sum = [&](int stride) {
     double sum = 0;
-    for (int k = stride; k <= kNodes; k += stride) sum += f[k];
-    return sum * kPi / (kNodes + 1) * stride;
+    for (int k = stride; k <= kCommonNodes; k += stride) sum += f[k];
+    return sum * stride;
   };
-  const double scale = r / sX / std::sqrt(8.0 * kPi);
-  for (int k = 4; k <= kNodes; k += 4) eval(k);
-  double coarse = rule(4) * scale;
-  for (int k = 2; k <= kNodes; k += 4) eval(k);
-  double fine = rule(2) * scale;
+  eval(4, 4);
+  double coarse = rule_sum(4) * rule.scale;
+  eval(2, 4);
+  double fine = rule_sum(2) * rule.scale;
   int used = 15;
-  if (!(std::fabs(fine - coarse) <= 1e-7 * fine)) {
-    for (int k = 1; k <= kNodes; k += 2) eval(k);
+  if (!common_rules_agree(coarse, fine)) {
+    eval(1, 2);
     coarse = fine;
-    fine = rule(1) * scale;
+    fine = rule_sum(1) * rule.scale;
     used = 31;
-    if (!(std::fabs(fine - coarse) <= 1e-7 * fine)) return false;
+    if (!common_rules_agree(coarse, fine)) return false;
   }
-  if (!(fine > 1e-280) || !std::isfinite(fine)) return false;
-  out.pc = std::min(fine, 1.0);
-  out.log10_pc = std::log10(out.pc);
-  // The finer rule's error is about the square of the coarser one's (relative).
-  const double d = std::fabs(fine - coarse) / fine;
-  // Floor: the rounding of the erf differences in the tails, ~1e-13 relative (measured against
-  // the 40-digit oracle: worst 2.5e-13).
-  out.abs_error = fine * std::max(d * d, 1e-13);
-  out.terms = used;
-  return true;
+  return common_rule_finish(coarse, fine, used, out);
 }
 
-// The hard geometry (the disk large against one sigma, or the mean many sigmas away) by fixed
-// Gauss-Kronrod rules along the axis A whose Gaussian is the narrow or the steep factor, the
-// chord across the other axis B in closed form (an erf difference). Along A, a = R sin(phi)
-// (removing the chord's square-root ends); the Gaussian is scaled by its value at a*, the
-// point of [-R, R] nearest the mean, in closed form, so nothing underflows however far the mean
-// is: Pc = exp(-e0) * sum. The rule covers only the a where the Gaussian is within kDrop nats of
-// its value at a*; the chord factor, ignored in that choice, may vary by at most kChordNats
-// across the disk (R (|mB| + R) / sB^2, the bound of its log slope times R), which also keeps it
-// smooth on the scale of R (no erf step: sB >= 0.3 R). So the part left out is below
-// exp(kChordNats - kDrop) = 4e-18 of Pc. The interval is split into pieces (then twice as many),
-// each a 31-point Kronrod rule with its embedded 15-point Gauss rule; the case is accepted when the
-// summed |K31 - G15| is at most 1e-7 of the value: for an analytic integrand the Kronrod
-// error is about the Gauss one to the power 1.5 (~3e-11 at worst; measured against the
-// 40-digit oracle: worst 1e-14). false sends the case to the adaptive path.
-// erf(m + h) - erf(m - h), h >= 0 [-]: the chord's erf difference, with no digits lost when the
-// chord is narrow against sigma (h (|m| + 1) < 0.01, where erf_difference would cancel to a
-// relative 1e-16 / h): (4 / sqrt(pi)) e^(-m^2) int_0^h e^(-s^2) cosh(2 m s) ds by its Taylor
-// series to h^5, the first term left out ~(h (|m| + 1))^6 / 7 < 2e-13 relative.
-double chord_erf_difference(double m, double h) {
-  const double am = std::fabs(m);
-  if (h * (am + 1) < 0.01) {
-    const double m2 = m * m, h2 = h * h;
-    const double series =
-        h * (1 + h2 * ((2 * m2 - 1) / 3 + h2 * ((2 * m2 * m2 / 3 - 2 * m2 + 0.5) / 5)));
-    return 2.25675833419102514553 * std::exp(-m2) * series;  // 4 / sqrt(pi)
-  }
-  return erf_difference(am + h, am - h);
-}
-
-constexpr double kDrop = 50.0;       // nats kept below the Gaussian's peak on the disk
-constexpr double kChordNats = 10.0;  // largest log variation of the chord factor allowed
-
-struct AxisRule {
-  double mA, sA, mB, sB;  // mean and sigma along the integration axis A and the chord axis B [m]
-};
-
-bool foster_hard_axis(const AxisRule& ax, double r, PcResult& out) {
-  using Kronrod = boost::math::quadrature::gauss_kronrod<double, 31>;
-  using Gauss = boost::math::quadrature::gauss<double, 15>;
-  const double mA = ax.mA, sA = ax.sA, mB = std::fabs(ax.mB), sB = ax.sB;
-  if (!(r * (mB + r) <= kChordNats * sB * sB)) return false;
-  // The chord's erfc (argument (mB - R) / (sqrt 2 sB) < 24.8) stays above 1e-270.
-  if (!((mB - r) < 35 * sB)) return false;
-  const double a_star = std::clamp(mA, -r, r);
-  const double q = mA - a_star;  // beyond the disk's end along A [m], 0 inside
-  const double e0 = 0.5 * (q / sA) * (q / sA);
-  const double D = std::sqrt(q * q + 2 * kDrop * sA * sA);
-  // Extents of the kept interval below and above a*, without cancelling for a far mean.
-  const double toward = 2 * kDrop * sA * sA / (D + std::fabs(q));  // away from the mean side
-  const double below = q > 0 ? toward : D + std::fabs(q);
-  const double above = q < 0 ? toward : D + std::fabs(q);
-  // phi of a = a* - below and a* + above, through R - a and R + a kept exact.
-  auto phi_of = [r](double a, double r_minus_a, double r_plus_a) {
-    return std::atan2(a, std::sqrt(std::max(0.0, r_minus_a) * std::max(0.0, r_plus_a)));
-  };
-  const double lo_a = std::max(-r, a_star - below), hi_a = std::min(r, a_star + above);
-  const double phi_lo =
-      lo_a <= -r ? -0.5 * kPi : phi_of(lo_a, (r - a_star) + below, (r + a_star) - below);
-  const double phi_hi =
-      hi_a >= r ? 0.5 * kPi : phi_of(hi_a, (r - a_star) - above, (r + a_star) + above);
-  if (!(phi_hi > phi_lo)) return false;
-  const double inv_2sa2 = 0.5 / (sA * sA), inv_db = 0.70710678118654752440 / sB;
-  const double shift = a_star - mA;  // -q
-  // Integrand in phi: c * exp(-((a - mA)^2 - (a* - mA)^2) / (2 sA^2)) * erf difference.
-  auto f = [&](double phi) {
-    const double s = std::sin(phi), co = std::cos(phi);
-    const double a = r * s, c = r * co;
-    // a - a*, exact near the end a* = +-R: R - a = c^2 / (R + a).
-    const double delta = a_star == r    ? -c * c / (r + a)
-                         : a_star == -r ? c * c / (r - a)
-                                        : a - a_star;
-    const double expo = -delta * (delta + 2 * shift) * inv_2sa2;
-    return c * std::exp(expo) * chord_erf_difference(mB * inv_db, c * inv_db);
-  };
-  const auto& xk = Kronrod::abscissa();
-  const auto& wk = Kronrod::weights();
-  const auto& wg = Gauss::weights();
-  // Pieces of about 10 widths (sigmas) of the Gaussian in phi each (da = c dphi, and near an end of
-  // the disk the width is sqrt(sA / R)): 2 for a disk far larger than sigma, more when the kept
-  // interval spans the disk.
-  const double c_star = std::sqrt(std::max(0.0, (r - a_star) * (r + a_star)));
-  const double width_phi = sA / std::sqrt(c_star * c_star + sA * r);
-  const int first =
-      std::clamp(static_cast<int>(std::ceil((phi_hi - phi_lo) / (10 * width_phi))), 2, 6);
-  for (const int pieces : {first, 2 * first}) {
+// The hard geometry by fixed Gauss-Kronrod pieces (foster_rules.h), along the minor axis (the
+// narrow Gaussian of a disk large against sigma_x, the chord across the major axis smooth), else
+// along the major axis (a mean far along it, the chord across the minor axis smooth).
+bool foster_hard_axis(double mA, double sA, double mB, double sB, double r, PcResult& out) {
+  using namespace foster_rules;
+  HardRule rule;
+  if (!hard_rule_setup(mA, sA, mB, sB, r, rule)) return false;
+  for (const int pieces : {rule.pieces, 2 * rule.pieces}) {
     double sum_k = 0, sum_diff = 0;
-    const double h = 0.5 * (phi_hi - phi_lo) / pieces;
+    const double h = 0.5 * (rule.phi_hi - rule.phi_lo) / pieces;
     for (int p = 0; p < pieces; ++p) {
-      const double mid = phi_lo + (2 * p + 1) * h;
-      const double fc = f(mid);
-      // Boost's 31-point table: index 0 the centre, odd indices the 15-point Gauss nodes.
-      double k = wk[0] * fc, g = wg[0] * fc;
-      for (size_t j = 1; j < xk.size(); ++j) {
-        const double sum = f(mid - h * xk[j]) + f(mid + h * xk[j]);
-        k += wk[j] * sum;
-        if (j % 2 == 0) g += wg[j / 2] * sum;
+      const double mid = rule.phi_lo + (2 * p + 1) * h;
+      // The piece's 31 nodes at once (vectorised over them): the centre, then -x_j, +x_j.
+      double phi[2 * kKronrodHalf - 1], f[2 * kKronrodHalf - 1];
+      phi[0] = mid;
+      for (int j = 1; j < kKronrodHalf; ++j) {
+        phi[2 * j - 1] = mid - h * kKronrodX[j];
+        phi[2 * j] = mid + h * kKronrodX[j];
+      }
+      hard_rule_values(rule, phi, 2 * kKronrodHalf - 1, f);
+      double k = kKronrodW[0] * f[0], g = kGaussW[0] * f[0];
+      for (int j = 1; j < kKronrodHalf; ++j) {
+        const double sum = f[2 * j - 1] + f[2 * j];
+        k += kKronrodW[j] * sum;
+        if (j % 2 == 0) g += kGaussW[j / 2] * sum;
       }
       sum_k += k * h;
       sum_diff += std::fabs(k - g) * h;
     }
-    if (!(sum_k > 1e-290) || !std::isfinite(sum_k)) return false;
-    if (!(sum_diff <= 1e-7 * sum_k)) continue;
-    // 1 / (sA sqrt(2 pi)) of the Gaussian, 1/2 of the erf difference.
-    const double log_pc = std::log(sum_k * 0.5 / (sA * 2.50662827463100050242)) - e0;
-    out.pc = std::min(1.0, std::exp(log_pc));
-    out.log10_pc = std::min(0.0, log_pc / kLn10);
-    const double d = sum_diff / sum_k;
-    // The Kronrod error ~ the Gauss one ^ 1.5; floor: the erf differences' rounding (1e-13) and
-    // the rounding of e0 (ulp |e0|) far out.
-    out.abs_error = out.pc * (std::max(std::pow(d, 1.5), 1e-13) + 4e-16 * e0);
-    out.terms = pieces * 31;  // evaluations of the accepted rule
-    return true;
+    const HardOutcome o = hard_rule_finish(rule, sum_k, sum_diff, pieces, out);
+    if (o == HardOutcome::accepted) return true;
+    if (o == HardOutcome::failed) return false;
   }
   return false;
 }
 
-// Along the minor axis (the narrow Gaussian of a disk large against sigma_x, the chord across
-// the major axis smooth), else along the major axis (a mean far along it, the chord across the
-// minor axis smooth).
 bool foster_hard(double xm, double ym, double sx, double sy, double r, PcResult& out) {
-  return foster_hard_axis({xm, sx, ym, sy}, r, out) || foster_hard_axis({ym, sy, xm, sx}, r, out);
+  return foster_hard_axis(xm, sx, ym, sy, r, out) || foster_hard_axis(ym, sy, xm, sx, r, out);
 }
 
 PcResult finish(PcResult r, double log_pc, double abs_err) {
@@ -379,6 +267,19 @@ class FosterMethod : public PcMethod {
   }
   PcResult compute(const PcInput& in, const PcOptions&) const override {
     return pc_foster(in.plane, in.hbr);
+  }
+  // Vectorised across the encounters (pc_foster_batch), not a loop of compute().
+  std::vector<PcResult> compute_batch(std::span<const PcInput> in,
+                                      const PcOptions&) const override {
+    std::vector<EncounterPlane> planes(in.size());
+    std::vector<double> hbr(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+      planes[i] = in[i].plane;
+      hbr[i] = in[i].hbr;
+    }
+    std::vector<PcResult> out(in.size());
+    pc_foster_batch(planes, hbr, out);
+    return out;
   }
 };
 }  // namespace

@@ -16,6 +16,7 @@ apsis_test_suite(apsis_compute_tests
     pc/monte_carlo_test.cpp
     pc/reference_cases_test.cpp
     pc/edge_cases_test.cpp
+    pc/foster_batch_test.cpp
     conjunction/coppola_test.cpp
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp

@@ -86,15 +86,18 @@ TEST(FosterBatch, MatchesOneAtATimeAndTheOraclesOnEveryCase) {
     std::vector<PcResult> batch(cases.size());
     pc_foster_batch(planes, hbr, batch);
     double worst_one = 0, worst_oracle = 0;
+    int common = 0, hard = 0;  // cases each fixed rule accepted (the rest: the adaptive path)
     for (size_t i = 0; i < cases.size(); ++i) {
       const auto& c = cases[i];
       const PcResult one = pc_foster(planes[i], hbr[i]);
+      common += batch[i].terms == 15 || batch[i].terms == 31;
+      hard += batch[i].terms >= 62 && batch[i].terms % 31 == 0;
       const std::string what = c.text + " angle " + std::to_string(angle);
       ASSERT_TRUE(std::isfinite(batch[i].log10_pc) || batch[i].pc == 0) << what;
       EXPECT_EQ(batch[i].method, "foster");
       const double e1 = rel_error(batch[i].log10_pc, one.log10_pc);
-      EXPECT_LT(e1, batch_tolerance(c.log10_pc)) << what << " batch " << batch[i].log10_pc
-                                                 << " one " << one.log10_pc;
+      EXPECT_LT(e1, batch_tolerance(c.log10_pc))
+          << what << " batch " << batch[i].log10_pc << " one " << one.log10_pc;
       if (one.pc > 1e-300) {
         EXPECT_LT(test::rel(batch[i].pc, one.pc), batch_tolerance(c.log10_pc)) << what;
       }
@@ -107,8 +110,14 @@ TEST(FosterBatch, MatchesOneAtATimeAndTheOraclesOnEveryCase) {
       EXPECT_LT(eo, foster_tolerance(c.log10_pc)) << what << " batch " << batch[i].log10_pc;
       worst_oracle = std::max(worst_oracle, eo / foster_tolerance(c.log10_pc));
     }
-    std::printf("batch, axes turned %.1f rad: worst / tolerance %.3g vs one at a time", angle,
-                worst_one);
+    // Both rules and the adaptive path are exercised (the oracles' cases span all three).
+    EXPECT_GT(common, 50);
+    EXPECT_GT(hard, 30);
+    EXPECT_GT(static_cast<int>(cases.size()) - common - hard, 5);
+    std::printf(
+        "batch, axes turned %.1f rad: %d common rule, %d hard rule, %zu adaptive; worst / "
+        "tolerance %.3g vs one at a time",
+        angle, common, hard, cases.size() - common - hard, worst_one);
     if (angle == 0) std::printf(", %.3g vs the oracle", worst_oracle);
     std::printf("\n");
   }
@@ -167,27 +176,27 @@ TEST(FosterBatch, ManyMissesAgainstOneAtATimeAndTheOracles) {
   // it and turned by 1 and 2.5 rad (held to pc_foster on the same input).
   int n = 0;
   for (const auto& c : oracle_cases()) {
-   for (const double angle : {0.0, 0.4}) {
-    const EncounterPlane p = plane_of(c, angle);
-    std::vector<Vector2d> misses = {p.miss};
-    for (const double k : {0.0, 0.25, 0.5, 2.0, 4.0}) misses.push_back(k * p.miss);
-    for (const double a : {1.0, 2.5}) misses.push_back(Eigen::Rotation2Dd(a) * p.miss);
-    std::vector<double> pc(misses.size()), log10_pc(misses.size());
-    pc_foster_many_misses(p.cov, c.r, misses, pc, log10_pc);
-    if (angle == 0) {
-      EXPECT_LT(rel_error(log10_pc[0], c.log10_pc), foster_tolerance(c.log10_pc)) << c.text;
+    for (const double angle : {0.0, 0.4}) {
+      const EncounterPlane p = plane_of(c, angle);
+      std::vector<Vector2d> misses = {p.miss};
+      for (const double k : {0.0, 0.25, 0.5, 2.0, 4.0}) misses.push_back(k * p.miss);
+      for (const double a : {1.0, 2.5}) misses.push_back(Eigen::Rotation2Dd(a) * p.miss);
+      std::vector<double> pc(misses.size()), log10_pc(misses.size());
+      pc_foster_many_misses(p.cov, c.r, misses, pc, log10_pc);
+      if (angle == 0) {
+        EXPECT_LT(rel_error(log10_pc[0], c.log10_pc), foster_tolerance(c.log10_pc)) << c.text;
+      }
+      for (size_t i = 0; i < misses.size(); ++i) {
+        EncounterPlane q = p;
+        q.miss = misses[i];
+        const PcResult one = pc_foster(q, c.r);
+        EXPECT_LT(rel_error(log10_pc[i], one.log10_pc), batch_tolerance(one.log10_pc))
+            << c.text << " miss " << i << ": " << log10_pc[i] << " vs " << one.log10_pc;
+        EXPECT_TRUE(pc[i] == one.pc || test::rel(pc[i], one.pc) < batch_tolerance(one.log10_pc))
+            << c.text << " miss " << i;
+        ++n;
+      }
     }
-    for (size_t i = 0; i < misses.size(); ++i) {
-      EncounterPlane q = p;
-      q.miss = misses[i];
-      const PcResult one = pc_foster(q, c.r);
-      EXPECT_LT(rel_error(log10_pc[i], one.log10_pc), batch_tolerance(one.log10_pc))
-          << c.text << " miss " << i << ": " << log10_pc[i] << " vs " << one.log10_pc;
-      EXPECT_TRUE(pc[i] == one.pc || test::rel(pc[i], one.pc) < batch_tolerance(one.log10_pc))
-          << c.text << " miss " << i;
-      ++n;
-    }
-   }
   }
   EXPECT_GT(n, 3000);
   // Without log10_pc_out, and a covariance with no positive eigenvalue: NaN.

@@ -1,6 +1,7 @@
 // compute/propagate/numerical.h: numerical propagation of an Earth orbit (two-body + J2, drag
 // optional) with its 6x6 state transition matrix from the variational equations, on
-// Boost.Odeint; and the Clohessy-Wiltshire linear model as one of the dynamics (spec 5.1-5.2).
+// Boost.Odeint (Runge-Kutta-Fehlberg 7(8)); and the Clohessy-Wiltshire linear model as one of the
+// dynamics (spec 5.1-5.2).
 #pragma once
 #include <span>
 #include <string_view>
@@ -54,7 +55,7 @@ StateWithStm propagate_with_stm(const CartesianState& s0, double dt,
                                 const PropagationOptions& o = {});
 
 // For a trade space: from the state at an epoch (TCA) and many lead times tau_i > 0 [s], in ONE
-// backward integration with dense output: the state at epoch - tau_i and the STM
+// backward integration whose steps end on the leads: the state at epoch - tau_i and the STM
 // Phi(epoch, epoch - tau_i) that maps a perturbation at the burn time to the epoch (the inverse
 // of the backward STM: the symplectic inverse for the conservative models, an LU inverse with
 // drag or cw). Results are in the order of lead_s; a lead <= 0 or not finite is an InputError.

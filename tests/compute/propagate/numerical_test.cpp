@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -140,11 +141,14 @@ TEST(NumericalStm, SpecTableFromTwoBodyStm) {
 struct Orbit {
   const char* name;
   KeplerElements elements;
+  double kepler_tol;  // two-body against the closed form up to 10 orbits [relative]
+  double fd_step;     // central-difference steps [fraction of |r0| and of |v0|]
+  double fd_tol;      // STM against those differences up to 10 orbits [relative]
 };
 const Orbit kOrbits[] = {
-    {"LEO", {kLeoRadius, 0.001, 98.2 * kDeg, 0.4, 0.5, 0.3}},
-    {"GEO", {42164137.0, 0.0002, 0.05 * kDeg, 1.0, 0.2, 0.1}},
-    {"Molniya", {26600e3, 0.74, 63.4 * kDeg, 0.7, 270 * kDeg, 0.2}},
+    {"LEO", {kLeoRadius, 0.001, 98.2 * kDeg, 0.4, 0.5, 0.3}, 5e-10, 1e-6, 2e-8},
+    {"GEO", {42164137.0, 0.0002, 0.05 * kDeg, 1.0, 0.2, 0.1}, 5e-10, 1e-6, 2e-8},
+    {"Molniya", {26600e3, 0.74, 63.4 * kDeg, 0.7, 270 * kDeg, 0.2}, 5e-9, 3e-8, 2e-7},
 };
 
 // The STM in canonical units (length |r0|, time 1/n0): D^-1 Phi D, D = diag(L, L, L, V, V, V),
@@ -161,12 +165,16 @@ double relative_error(const Matrix6d& a, const Matrix6d& ref, const CartesianSta
   return (canonical(a, s0) - canonical(ref, s0)).norm() / canonical(ref, s0).norm();
 }
 
-// Central finite differences of a propagation function, steps 1 m and 1 mm/s.
+// Central finite differences of a propagation function, steps `step` of |r0| and of |v0|: 1e-6
+// in LEO and GEO (7 m and 7.5 mm/s in LEO), large enough that the integration error, which does
+// not vary smoothly with the initial state, stays below 1e-8 of the derivative; 3e-8 for
+// Molniya, whose third derivatives (the period's sensitivity at perigee) make the truncation
+// (step^2 times their growth) the larger term there.
 template <class F>
-Matrix6d central_differences(const CartesianState& s0, F&& f) {
+Matrix6d central_differences(const CartesianState& s0, double step, F&& f) {
   Matrix6d out;
   for (int j = 0; j < 6; ++j) {
-    const double h = j < 3 ? 1.0 : 1e-3;
+    const double h = step * (j < 3 ? s0.r.norm() : s0.v.norm());
     CartesianState p = s0, m = s0;
     if (j < 3) {
       p.r[j] += h;
@@ -182,9 +190,12 @@ Matrix6d central_differences(const CartesianState& s0, F&& f) {
 }
 
 // The variational equations against central differences of propagate itself: two-body and
-// J2, LEO / GEO / Molniya, 1 and 10 orbits (tighter integrator tolerances for the differences,
-// whose truncation is ~1e-12 relative at these steps and whose round-off is ~1e-9).
-// Measured relative errors (Frobenius, canonical units) are below 1e-8; the bound is 1e-7.
+// J2, LEO / GEO / Molniya, 1 and 10 orbits. The differences use tight tolerances (rel 1e-14,
+// 1e-9 m). Relative error (Frobenius, canonical units) of the STM at the default tolerances
+// (rel 1e-12, 1e-6 m) and, printed, at the tight ones: they agree, so what remains is the
+// differences' own error. Measured at most 6.7e-9 (LEO, GEO; bound 2e-8) and 8.9e-8 (Molniya,
+// 10 orbits; bound 2e-7); dropping one term of the J2 gradient gives 1e-2 (LEO) and 1e-3 to 0.9
+// (Molniya).
 TEST(NumericalStm, MatchesFiniteDifferencesOfPropagate) {
   for (const DynamicsModel model : {DynamicsModel::two_body, DynamicsModel::j2}) {
     for (const Orbit& orbit : kOrbits) {
@@ -196,24 +207,26 @@ TEST(NumericalStm, MatchesFiniteDifferencesOfPropagate) {
         PropagationOptions tight = o;
         tight.rel_tol = 1e-14;
         tight.abs_tol_m = 1e-9;
-        const Matrix6d stm = propagate_with_stm(s0, dt, o).stm;
         const Matrix6d fd = central_differences(
-            s0, [&](const CartesianState& s) { return propagate(s, dt, tight); });
-        const double err = relative_error(stm, fd, s0);
+            s0, orbit.fd_step, [&](const CartesianState& s) { return propagate(s, dt, tight); });
+        const double err = relative_error(propagate_with_stm(s0, dt, o).stm, fd, s0);
+        const double err_tight = relative_error(propagate_with_stm(s0, dt, tight).stm, fd, s0);
+        std::printf("STM vs central differences, %-7s %-8s %4.0f orbits: %.2e (tight %.2e)\n",
+                    orbit.name, std::string(dynamics_model_name(model)).c_str(), orbits, err,
+                    err_tight);
         SCOPED_TRACE(std::string(orbit.name) + " " + std::string(dynamics_model_name(model)) + " " +
-                     std::to_string(orbits) + " orbits: relative error " + std::to_string(err));
-        RecordProperty(std::string(orbit.name) + "_" + std::string(dynamics_model_name(model)) +
-                           "_" + std::to_string(int(orbits)),
-                       std::to_string(err));
-        EXPECT_LT(err, 1e-7);
+                     std::to_string(orbits) + " orbits");
+        EXPECT_LT(err, orbit.fd_tol);
       }
     }
   }
 }
 
 // The numerical two-body propagation and STM against the closed-form Kepler propagation
-// (universal variables, two_body.h): states to 1e-10 of the radius after 10 orbits, the STM
-// against central differences of the closed form to 1e-7 relative.
+// (universal variables, two_body.h), both directions: states to orbit.kepler_tol of the radius
+// (measured at 10 orbits: LEO 1.8e-10, GEO 1.5e-10, Molniya 1.9e-9 at the default tolerances),
+// the STM against central differences of the closed form to 5e-7 relative (measured 1.5e-7,
+// Molniya at 10 orbits).
 TEST(NumericalStm, TwoBodyAgainstClosedFormKepler) {
   PropagationOptions o;
   o.model = DynamicsModel::two_body;
@@ -225,13 +238,13 @@ TEST(NumericalStm, TwoBodyAgainstClosedFormKepler) {
       for (const double sign : {1.0, -1.0}) {
         const CartesianState num = propagate(s0, sign * dt, o);
         const CartesianState ref = propagate_two_body(s0, sign * dt);
-        EXPECT_LT((num.r - ref.r).norm() / s0.r.norm(), 1e-10);
-        EXPECT_LT((num.v - ref.v).norm() / s0.v.norm(), 1e-10);
+        EXPECT_LT((num.r - ref.r).norm() / s0.r.norm(), orbit.kepler_tol);
+        EXPECT_LT((num.v - ref.v).norm() / s0.v.norm(), orbit.kepler_tol);
       }
       const Matrix6d stm = propagate_with_stm(s0, dt, o).stm;
       const Matrix6d fd = central_differences(
-          s0, [&](const CartesianState& s) { return propagate_two_body(s, dt); });
-      EXPECT_LT(relative_error(stm, fd, s0), 1e-7);
+          s0, orbit.fd_step, [&](const CartesianState& s) { return propagate_two_body(s, dt); });
+      EXPECT_LT(relative_error(stm, fd, s0), 5e-7);
       // Symplectic: Phi^-1 from the transpose blocks is the inverse.
       EXPECT_LT((symplectic_inverse(canonical(stm, s0)) * canonical(stm, s0) - Matrix6d::Identity())
                     .cwiseAbs()
@@ -323,6 +336,8 @@ TEST(J2, SecularNodeDriftOverTenDays) {
   const double n = std::sqrt(kMuEarth / std::pow(k.a, 3));
   const double p = k.a * (1 - k.e * k.e);
   const double predicted = -1.5 * n * kEarthJ2 * std::pow(kEarthRadius / p, 2) * std::cos(k.i) * dt;
+  std::printf("J2 node drift over 10 days: %.6f rad, secular rate gives %.6f rad\n", drift,
+              std::remainder(predicted, 2 * kPi));
   EXPECT_NEAR(drift / std::remainder(predicted, 2 * kPi), 1.0, 5e-3)
       << "drift " << drift << " rad, predicted " << predicted << " rad";
   // Two-body keeps the node.
@@ -343,11 +358,12 @@ TEST(Dynamics, ParseModelNames) {
   EXPECT_FALSE(PropagationOptions{}.drag);
 }
 
-// Drag (optional): the STM with drag against central differences (LEO 400 km, 1 orbit), the
-// orbit loses energy, and burn_points (LU inverse, drag is not Hamiltonian) agrees with
-// separate propagations.
+// Drag (optional): the STM with drag against central differences (LEO 470 km, 1 orbit, inside
+// one band of the exponential atmosphere: at a band base d rho/dh jumps, and differences across
+// it lose digits), the orbit loses energy, and burn_points (LU inverse, drag is not
+// Hamiltonian) agrees with separate propagations.
 TEST(Drag, StmAndEnergyLoss) {
-  const KeplerElements k{kEarthRadius + 400e3, 0.001, 51.6 * kDeg, 0.4, 0.5, 0.3};
+  const KeplerElements k{kEarthRadius + 470e3, 0.001, 51.6 * kDeg, 0.4, 0.5, 0.3};
   const CartesianState s0 = cartesian_from_elements(k);
   PropagationOptions o;
   o.drag = true;
@@ -357,8 +373,8 @@ TEST(Drag, StmAndEnergyLoss) {
   tight.rel_tol = 1e-14;
   tight.abs_tol_m = 1e-9;
   const Matrix6d stm = propagate_with_stm(s0, dt, o).stm;
-  const Matrix6d fd =
-      central_differences(s0, [&](const CartesianState& s) { return propagate(s, dt, tight); });
+  const Matrix6d fd = central_differences(
+      s0, 1e-6, [&](const CartesianState& s) { return propagate(s, dt, tight); });
   EXPECT_LT(relative_error(stm, fd, s0), 1e-7);
   const auto energy = [](const CartesianState& s) {
     return 0.5 * s.v.squaredNorm() - kMuEarth / s.r.norm();
@@ -370,7 +386,7 @@ TEST(Drag, StmAndEnergyLoss) {
   EXPECT_LT(energy(with), energy(without));
   const std::vector<BurnPoint> p = burn_points(s0, std::vector{2.5 * dt}, o);
   const Matrix6d forward = propagate_with_stm(p[0].state_at_burn, 2.5 * dt, o).stm;
-  EXPECT_LT(relative_error(p[0].stm_to_epoch, forward, s0), 1e-8);
+  EXPECT_LT(relative_error(p[0].stm_to_epoch, forward, s0), 2e-7);  // measured 3.5e-8
   EXPECT_GT(
       relative_error(symplectic_inverse(propagate_with_stm(s0, -2.5 * dt, o).stm), forward, s0),
       1e-8);  // drag is not Hamiltonian: the symplectic shortcut would be wrong

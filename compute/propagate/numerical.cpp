@@ -222,6 +222,11 @@ class Sweep {
 
   const State& at(double sigma) {
     while (t_ < sigma) {
+      // A guard, not a limit met in use (LEO takes ~60 steps an orbit): a state that falls
+      // through the Earth's centre would otherwise shrink the step forever.
+      if (++steps_ > kMaxSteps)
+        throw InputError("propagation: no convergence after " + std::to_string(kMaxSteps) +
+                         " integration steps (does the orbit pass through the Earth?)");
       const double remaining = sigma - t_;
       const bool cut = remaining <= dt_;
       double h = cut ? remaining : dt_;
@@ -245,6 +250,8 @@ class Sweep {
   odeint::controlled_runge_kutta<Stepper> stepper_;
   State x_;
   double t_ = 0;
+  static constexpr long kMaxSteps = 2'000'000;
+  long steps_ = 0;
   double dt_ = 1e-2;  // first step [canonical time, 1/n0], adapted from there
 };
 
@@ -286,7 +293,8 @@ Matrix6d stm_of(const State42& x, const Canonical& u) {
   return m;
 }
 
-void check_options(const CartesianState& s0, const PropagationOptions& o) {
+void check_options(const CartesianState& s0, double dt, const PropagationOptions& o) {
+  if (!std::isfinite(dt)) throw InputError("propagation: the time step is not a finite number");
   if (!(s0.r.norm() > 0) || !s0.r.allFinite() || !s0.v.allFinite())
     throw InputError("propagation: the initial state is not a finite state off the origin");
   if (!(o.rel_tol > 0) || !(o.abs_tol_m > 0))
@@ -352,7 +360,7 @@ StateWithStm cw_propagate(const CartesianState& s0, double dt) {
 }  // namespace
 
 CartesianState propagate(const CartesianState& s0, double dt, const PropagationOptions& o) {
-  check_options(s0, o);
+  check_options(s0, dt, o);
   if (o.model == DynamicsModel::cw) return cw_propagate(s0, dt).state;
   if (dt == 0) return s0;
   const Canonical u(s0);
@@ -362,7 +370,7 @@ CartesianState propagate(const CartesianState& s0, double dt, const PropagationO
 }
 
 StateWithStm propagate_with_stm(const CartesianState& s0, double dt, const PropagationOptions& o) {
-  check_options(s0, o);
+  check_options(s0, dt, o);
   if (o.model == DynamicsModel::cw) return cw_propagate(s0, dt);
   if (dt == 0) return {s0, Matrix6d::Identity()};
   const Canonical u(s0);
@@ -374,7 +382,7 @@ StateWithStm propagate_with_stm(const CartesianState& s0, double dt, const Propa
 
 std::vector<BurnPoint> burn_points(const CartesianState& at_epoch, std::span<const double> lead_s,
                                    const PropagationOptions& o) {
-  check_options(at_epoch, o);
+  check_options(at_epoch, 0.0, o);
   for (double lead : lead_s)
     if (!(lead > 0) || !std::isfinite(lead))
       throw InputError("burn points: every lead time must be a positive number of seconds, not " +
@@ -403,6 +411,11 @@ std::vector<BurnPoint> burn_points(const CartesianState& at_epoch, std::span<con
               o.drag ? Matrix6d(back.inverse()) : symplectic_inverse(back)};
   }
   return out;
+}
+
+Vector3d epoch_displacement(const BurnPoint& p, const Vector3d& dv_rtn) {
+  return p.stm_to_epoch.topRightCorner<3, 3>() *
+         (rtn_to_inertial(p.state_at_burn.r, p.state_at_burn.v) * dv_rtn);
 }
 
 }  // namespace apsis::compute

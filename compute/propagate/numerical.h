@@ -67,6 +67,10 @@ struct BurnPoint {
 std::vector<BurnPoint> burn_points(const CartesianState& at_epoch, std::span<const double> lead_s,
                                    const PropagationOptions& o = {});
 
+// Spec 5.1's displacement at the epoch [m, inertial] of an impulsive dv_rtn [m/s] given in the
+// RTN frame of the state at the burn: Phi_rv(epoch, burn) R_burn dv_rtn.
+Vector3d epoch_displacement(const BurnPoint& p, const Vector3d& dv_rtn);
+
 // The symplectic inverse of a 6x6 STM [[A, B], [C, D]] of Hamiltonian dynamics in (r, v):
 // [[D^T, -B^T], [-C^T, A^T]] (exact for two-body and J2, not with drag).
 Matrix6d symplectic_inverse(const Matrix6d& stm);

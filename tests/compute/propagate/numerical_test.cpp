@@ -110,7 +110,13 @@ TEST(NumericalStm, SpecTableFromTwoBodyStm) {
     const BurnPoint& p = points[i];
     const Matrix3d rtn_burn = rtn_to_inertial(p.state_at_burn.r, p.state_at_burn.v);
     const auto displacement = [&](const Vector3d& dv_rtn) -> Vector3d {
-      return rtn_tca.transpose() * p.stm_to_epoch.topRightCorner<3, 3>() * rtn_burn * dv_rtn;
+      const Vector3d d = rtn_tca.transpose() * epoch_displacement(p, dv_rtn);
+      // epoch_displacement against the product written out.
+      EXPECT_LT(
+          (d - rtn_tca.transpose() * p.stm_to_epoch.topRightCorner<3, 3>() * rtn_burn * dv_rtn)
+              .norm(),
+          1e-12);
+      return d;
     };
     const Vector3d t = displacement(Vector3d(0, 0.01, 0));
     const Vector3d r = displacement(Vector3d(0.01, 0, 0));

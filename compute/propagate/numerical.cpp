@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <array>
+// GCC 12 warns (-Wmaybe-uninitialized) when odeint copies a stepper's scratch std::arrays, which
+// are written before they are read; the warning is located in the header, so silence it there.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/numeric/odeint.hpp>
+#pragma GCC diagnostic pop
 #include <cmath>
 #include <cstdio>
 #include <numeric>

@@ -328,7 +328,7 @@ TEST(CwModel, RefusedWhenEccentricAndLinearisedTwoBodyWhenCircular) {
 // Fundamentals of Astrodynamics, eq. 9-41) over 10 days, LEO 700 km at 51.6 deg. The
 // osculating node also carries short-period terms of order J2 (Re/a)^2 ~ 1e-3 rad and the
 // rate uses mean elements: measured agreement 0.1 %; the bound is 0.5 % of the drift.
-TEST(J2, SecularNodeDriftOverTenDays) {
+TEST(PropagateJ2, SecularNodeDriftOverTenDays) {
   const KeplerElements k{kLeoRadius, 0.001, 51.6 * kDeg, 0.4, 0.5, 0.3};
   const CartesianState s0 = cartesian_from_elements(k);
   const double dt = 10 * kSecondsPerDay;
@@ -352,7 +352,7 @@ TEST(J2, SecularNodeDriftOverTenDays) {
   EXPECT_NEAR(std::remainder(node(propagate(s0, dt, tb)) - node(s0), 2 * kPi), 0, 1e-9);
 }
 
-TEST(Dynamics, ParseModelNames) {
+TEST(PropagateModel, ParseModelNames) {
   EXPECT_EQ(parse_dynamics_model("cw"), DynamicsModel::cw);
   EXPECT_EQ(parse_dynamics_model("two-body"), DynamicsModel::two_body);
   EXPECT_EQ(parse_dynamics_model("j2"), DynamicsModel::j2);
@@ -368,7 +368,7 @@ TEST(Dynamics, ParseModelNames) {
 // one band of the exponential atmosphere: at a band base d rho/dh jumps, and differences across
 // it lose digits), the orbit loses energy, and burn_points (LU inverse, drag is not
 // Hamiltonian) agrees with separate propagations.
-TEST(Drag, StmAndEnergyLoss) {
+TEST(PropagateDrag, StmAndEnergyLoss) {
   const KeplerElements k{kEarthRadius + 470e3, 0.001, 51.6 * kDeg, 0.4, 0.5, 0.3};
   const CartesianState s0 = cartesian_from_elements(k);
   PropagationOptions o;

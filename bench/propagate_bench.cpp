@@ -2,6 +2,9 @@
 // space (LEO 700 km, J2, 200 lead times over 5 orbits, one backward sweep), against baselines
 // in the same process: one propagate_with_stm over the 5 orbits (the sweep's floor) and 200
 // separate propagate_with_stm calls (what the sweep replaces).
+// Measured 2026-12-17 (2 shared cores, load ~9, CPU time, median of 3): burn_points J2 0.85 ms,
+// 1.2 x one propagate_with_stm over the 5 orbits (0.70 ms), 86 x faster than 200 separate
+// propagate_with_stm calls (73 ms); two-body 0.79 ms; cw 0.39 ms.
 // Run: build/bench/apsis_bench_propagate [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 

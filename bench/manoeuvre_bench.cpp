@@ -123,6 +123,9 @@ void compare_with_scipy() {
          {std::pair{"pc", ours.pc[i]}, std::pair{"pc_box", ours.pc_box[i]}}) {
       const double s = out[key][i];
       if (s > 1e-250) worst = std::max(worst, std::fabs(mine - s) / s);
+      if (s > 1e-250 && std::fabs(mine - s) > 1e-6 * s) {
+        std::printf("  node %zu %s: apsis %.6e scipy %.6e\n", i, key, mine, s);
+      }
     }
   }
   // apsis on the whole 200 x 200 grid, timed here.

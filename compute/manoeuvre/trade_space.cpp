@@ -4,6 +4,7 @@
 #include "compute/manoeuvre/trade_space.h"
 
 #include <algorithm>
+#include <boost/math/special_functions/bessel.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
@@ -25,24 +26,61 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
-// The box of sigma factors sampled on a log grid, each node's combined covariance prepared for
-// the bound below: Pc(b, A, R) <= R^2 / (2 sqrt(det A)) exp(-max(0, m - R/sigma_min)^2 / 2), with
-// m the Mahalanobis length of b (the density's maximum over the disk times the disk's area: the
-// disk lies within Mahalanobis distance R/sigma_min of its centre). The maximum over the nodes
-// is then exact (foster) at the few nodes whose bound beats the best value found so far.
+// log F(rho) for F(rho) = 2 I1(rho) / rho, the mean of exp(g.x) over a disk of radius R with
+// rho = R |g| (exact for the uniform disk), tabulated on [0, 64] in steps of 1/64 from
+// Boost.Math's Bessel function: bounds from below and above by the neighbouring nodes (F rises
+// with rho); beyond the table I1 < e^rho / sqrt(2 pi rho) and, there, > (1 - 1/rho) of it.
+class LogDiskMean {
+ public:
+  static const LogDiskMean& get() {
+    static const LogDiskMean t;
+    return t;
+  }
+  void bounds(double rho, double& lo, double& hi) const {
+    if (rho < kMax) {
+      const double x = rho * kPerUnit;
+      const size_t i = static_cast<size_t>(x);
+      lo = table_[i];
+      hi = table_[std::min(i + 1, table_.size() - 1)];
+      return;
+    }
+    const double asym = rho - 0.5 * std::log(2 * M_PI * rho) + std::log(2 / rho);
+    hi = asym;
+    lo = asym + std::log1p(-1 / rho);
+  }
+
+ private:
+  static constexpr double kMax = 64, kPerUnit = 64;
+  LogDiskMean() {
+    for (int i = 0; i <= static_cast<int>(kMax * kPerUnit); ++i) {
+      const double rho = i / kPerUnit;
+      table_.push_back(rho == 0 ? 0.0
+                                : std::log(2 * boost::math::cyl_bessel_i(1, rho) / rho));
+    }
+  }
+  std::vector<double> table_;
+};
+
+// The box of sigma factors sampled on a log grid, and the maximum of Pc(b, A, R) over its nodes.
+// Each node is bounded without integrating: with W = A^-1 and N0 the density at the disk's
+// centre, the density over the disk is N0 exp(x'W b - x'Wx / 2), so
+//   pi R^2 N0 F(R |W b|) exp(-R^2 lambda_max(W) / 2) <= Pc <= pi R^2 N0 F(R |W b|),
+// bounds a factor exp(R^2 / (2 sigma_min^2)) apart. The maximum is then exact (foster) at the
+// nodes whose upper bound reaches the best lower bound, usually one to a few of the 310.
 struct BoxNode {
   double kp = 1, ks = 1;
   Matrix2d cov = Matrix2d::Zero();
   Matrix2d inverse = Matrix2d::Zero();
-  double bound_scale = 0;  // R^2 / (2 sqrt(det A)) [-]
-  double r_over_sigma_min = 0;
+  double log_scale = 0;    // log(R^2 / (2 sqrt(det A))) [-]
+  double penalty = 0;      // R^2 lambda_max(W) / 2 [-]
+  bool bounded = false;    // a positive-definite covariance (else always integrated)
 };
 
 class BoxMaximiser {
  public:
   BoxMaximiser(const Matrix2d& ap, const Matrix2d& as, double hbr,
                const std::optional<RealisticBox>& box, int n_kp, int n_ks)
-      : hbr_(hbr) {
+      : hbr_(hbr), disk_(LogDiskMean::get()) {
     std::vector<double> kp{1}, ks{1};
     if (box) {
       kp = log_grid(box->kp_lo, box->kp_hi, n_kp);
@@ -51,29 +89,46 @@ class BoxMaximiser {
     for (double p : kp) {
       for (double s : ks) nodes_.push_back(prepare(p, s, ap, as));
     }
-    bounds_.resize(nodes_.size());
+    upper_.resize(nodes_.size());
+    order_.resize(nodes_.size());
   }
 
-  // Max over the nodes of Pc(b, A_node, R), and that node.
-  double maximum(const Vector2d& b, double* kp_at = nullptr, double* ks_at = nullptr) {
-    size_t best_bound = 0;
+  // Max over the nodes of Pc(b, A_node, R).
+  double maximum(const Vector2d& b) {
+    const double inf = std::numeric_limits<double>::infinity();
+    double best_lower = -inf;
     for (size_t q = 0; q < nodes_.size(); ++q) {
       const BoxNode& n = nodes_[q];
-      const double m = std::sqrt(std::max(0.0, b.dot(n.inverse * b)));
-      const double gap = std::max(0.0, m - n.r_over_sigma_min);
-      bounds_[q] = std::min(1.0, n.bound_scale * std::exp(-0.5 * gap * gap));
-      if (bounds_[q] > bounds_[best_bound]) best_bound = q;
+      if (!n.bounded || !(hbr_ > 0)) {
+        upper_[q] = inf;
+        continue;
+      }
+      const Vector2d g = n.inverse * b;
+      const double m2 = std::max(0.0, b.dot(g));
+      double lo = 0, hi = 0;
+      disk_.bounds(hbr_ * g.norm(), lo, hi);
+      const double base = n.log_scale - 0.5 * m2;
+      upper_[q] = base + hi;
+      best_lower = std::max(best_lower, base + lo - n.penalty);
     }
-    double best = exact(b, best_bound);
-    size_t at = best_bound;
+    // Integrate the candidates, highest bound first, until no bound can beat the best value.
+    size_t count = 0;
     for (size_t q = 0; q < nodes_.size(); ++q) {
-      if (q == best_bound || !(bounds_[q] > best)) continue;
-      const double v = exact(b, q);
-      if (v > best) best = v, at = q;
+      if (upper_[q] >= best_lower) order_[count++] = q;
     }
-    if (kp_at) *kp_at = nodes_[at].kp;
-    if (ks_at) *ks_at = nodes_[at].ks;
-    return best;
+    std::sort(order_.begin(), order_.begin() + count,
+              [&](size_t x, size_t y) { return upper_[x] > upper_[y]; });
+    double best = -1, log_best = -inf;
+    for (size_t k = 0; k < count; ++k) {
+      const size_t q = order_[k];
+      if (upper_[q] < log_best) break;
+      const PcResult r = exact(b, q);
+      if (r.pc > best || (best == 0 && r.log10_pc * M_LN10 > log_best)) {
+        best = r.pc;
+        log_best = r.log10_pc * M_LN10;
+      }
+    }
+    return std::max(best, 0.0);
   }
 
   size_t size() const { return nodes_.size(); }
@@ -91,27 +146,28 @@ class BoxMaximiser {
     n.ks = ks;
     n.cov = kp * kp * ap + ks * ks * as;
     const Eigen::SelfAdjointEigenSolver<Matrix2d> es(n.cov);
-    // Eigenvalues clipped as foster clips them (CARA: 1e-4 of the larger, at least 1e-12 m^2) so
-    // the bound holds for the covariance foster integrates; a conservative floor here only
-    // loosens the bound.
-    const double lmax = std::max(es.eigenvalues()(1), 1e-300);
-    const double lmin = std::max(es.eigenvalues()(0), std::max(1e-30 * lmax, 1e-300));
+    const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(1);
+    // Foster repairs a covariance that is not positive definite; such a node is integrated.
+    n.bounded = lmin > 1e-12 * lmax && lmin > 0;
+    if (!n.bounded) return n;
     const Matrix2d v = es.eigenvectors();
     n.inverse = v * Eigen::Vector2d(1 / lmin, 1 / lmax).asDiagonal() * v.transpose();
-    n.bound_scale = hbr_ * hbr_ / (2 * std::sqrt(lmin * lmax));
-    n.r_over_sigma_min = hbr_ / std::sqrt(lmin);
+    n.log_scale = std::log(hbr_ * hbr_ / 2) - 0.5 * std::log(lmin * lmax);
+    n.penalty = hbr_ * hbr_ / (2 * lmin);
     return n;
   }
-  double exact(const Vector2d& b, size_t q) const {
+  PcResult exact(const Vector2d& b, size_t q) const {
     EncounterPlane p;
     p.miss = b;
     p.cov = nodes_[q].cov;
-    return pc_foster(p, hbr_).pc;
+    return pc_foster(p, hbr_);
   }
 
   double hbr_;
+  const LogDiskMean& disk_;
   std::vector<BoxNode> nodes_;
-  std::vector<double> bounds_;
+  std::vector<double> upper_;
+  std::vector<size_t> order_;
 };
 
 // For the best direction: the unit u maximising (b - s G u)' W (b - s G u), s = |dv| > 0. With

@@ -38,12 +38,16 @@ add_library(apsis_compute STATIC
   pc/hall3d.cpp
   pc/hall3d_elements.cpp
   pc/lebedev.cpp
-  pc/monte_carlo.cpp
+  pc/monte_carlo_shared.cpp
+  pc/monte_carlo_linear.cpp
+  pc/monte_carlo_twobody.cpp
+  pc/monte_carlo_importance.cpp
   pc/plausibility.cpp
   assessment/assessment.cpp
   assessment/usage_checks.cpp
   propagate/two_body.cpp
   propagate/kepler_elements.cpp
+  propagate/kepler_orbit.cpp
   propagate/equinoctial.cpp
   propagate/numerical.cpp
   propagate/clohessy_wiltshire.cpp

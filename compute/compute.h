@@ -61,6 +61,7 @@
 #include "compute/propagate/clohessy_wiltshire.h"  // Clohessy-Wiltshire closed form, RTN
 #include "compute/propagate/equinoctial.h"         // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"     // orbital elements -> Cartesian
+#include "compute/propagate/kepler_orbit.h"        // fast Kepler motion for Monte Carlo trials
 #include "compute/propagate/numerical.h"           // two-body + J2 propagator, STM, burn points
 #include "compute/propagate/two_body.h"            // Kepler propagation
 #include "compute/realism/mahalanobis_samples.h"   // M^2 from CDM series or residual CSV

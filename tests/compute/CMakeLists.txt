@@ -20,6 +20,7 @@ apsis_test_suite(apsis_compute_tests
     conjunction/coppola_test.cpp
     assessment/usage_checks_test.cpp
     propagate/two_body_test.cpp
+    propagate/kepler_orbit_test.cpp
     propagate/equinoctial_test.cpp
     propagate/numerical_test.cpp
     casi/casi_test.cpp

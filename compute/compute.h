@@ -17,6 +17,7 @@
 #include "compute/conjunction/encounter.h"          // encounter-plane geometry
 #include "compute/core/atomic_file.h"               // write outputs through a rename
 #include "compute/core/constants.h"                 // physical constants
+#include "compute/core/covariance_bounds.h"         // the largest sigmas a covariance may have
 #include "compute/core/input_error.h"               // apsis::InputError
 #include "compute/core/number_format.h"             // numbers as people read them (one formatter)
 #include "compute/core/read_file.h"                 // read an input file whole, regular files only

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "compute/ccsds/cdm_fields.h"
 #include "compute/ccsds/units.h"
+#include "compute/core/covariance_bounds.h"
 #include "compute/core/input_error.h"
 #include "compute/core/read_file.h"
 
@@ -95,6 +97,11 @@ const char* cov_unit(int row, int col) {
        "m**3/(kg*s**2)", "m**3/(kg*s**2)", "m**2/s**4"}};
   return table[row][col];
 }
+
+// The largest standard deviation of each of the six position-velocity axes [m, m/s]
+// (compute/core/covariance_bounds.h says why).
+constexpr double kCovSigmaBound[6] = {kMaxPositionSigma, kMaxPositionSigma, kMaxPositionSigma,
+                                      kMaxVelocitySigma, kMaxVelocitySigma, kMaxVelocitySigma};
 
 class Builder {
  public:
@@ -431,6 +438,17 @@ class Builder {
           throw InputError(file_, find(s, key)->line, key,
                            "negative variance " + find(s, key)->value +
                                ": a covariance diagonal cannot be negative");
+        }
+        if (row < 6 && x && !(std::fabs(*x) <= kCovSigmaBound[row] * kCovSigmaBound[col])) {
+          // |C_ij| <= sigma_i sigma_j for any covariance, so an off-diagonal term beyond the
+          // product of the bounds is as impossible as a variance beyond its bound's square.
+          char buf[200];
+          std::snprintf(buf, sizeof buf,
+                        "covariance term %s exceeds what a tracked object's error can be "
+                        "(sigmas up to %.3g m in position, %.3g m/s in velocity)",
+                        find(s, key)->value.substr(0, 40).c_str(), kCovSigmaBound[0],
+                        kCovSigmaBound[3]);
+          throw InputError(file_, find(s, key)->line, key, buf);
         }
       }
       if (row >= 6) {

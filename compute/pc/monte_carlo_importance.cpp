@@ -18,6 +18,7 @@ using namespace mc_detail;
 constexpr double kLn10 = 2.30258509299404568402;
 
 constexpr int64_t kImportanceBlock = 4096;
+constexpr int64_t kNoPilotTrials = 1000000;  // when the pilot cannot size the run
 constexpr double kShareUniform = 0.45, kShareShifted = 0.45, kShareDefensive = 0.10;
 
 // A 2-D normal: mean, factor and the pieces of its log density.
@@ -219,9 +220,18 @@ PcResult pc_mc_importance(const PcInput& in, const PcOptions& opt) {
       const double mean = p.sum / kPilot;
       const double var = std::max(p.sum2 / kPilot - mean * mean, 0.0) * kPilot / (kPilot - 1);
       const double need = 1.96 * 1.96 * var / (mean * mean) / (0.08 * 0.08);
-      n = static_cast<int64_t>(std::ceil(std::clamp(need, double(kPilot), 1e8)));
+      if (const auto count = trial_count(need, double(kPilot), 1e8)) {
+        n = *count;
+      } else {
+        // The pilot's weights left the double range (a covariance far from positive definite
+        // makes the plane nearly degenerate: weights of 1e-288 whose squares are 0, and 0 / 0).
+        n = kNoPilotTrials;
+        r.warnings.push_back(
+            "importance sampling: the pilot's weights under- or overflowed (a covariance far from "
+            "positive definite?); 1e6 trials drawn, the interval may not be reliable");
+      }
     } else {
-      n = 1000000;  // no hit in the pilot: Pc far below the proposal's reach, say so with 1e6
+      n = kNoPilotTrials;  // no hit in the pilot: Pc far below the proposal's reach, say so
     }
   }
   const WeightSums t = importance_run(s, n, opt.seed, kTagImportance, opt.threads);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "compute/core/covariance_bounds.h"
 #include "compute/pc/foster.h"
 
 namespace apsis::compute::mc_detail {
@@ -36,6 +37,22 @@ PcResult binomial_result(std::string method, int64_t hits, int64_t n) {
   return r;
 }
 
+std::optional<std::string> beyond_physical_sense(const PcInput& in) {
+  for (const Matrix6d* c : {&in.c1, &in.c2}) {
+    const double pos = c->topLeftCorner<3, 3>().trace(), vel = c->bottomRightCorner<3, 3>().trace();
+    if (!c->allFinite() || !(pos <= 3 * kMaxPositionSigma * kMaxPositionSigma) ||
+        !(vel <= 3 * kMaxVelocitySigma * kMaxVelocitySigma)) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "a covariance beyond physical sense (rms sigmas %.3g m, %.3g m/s; at most "
+                    "%.3g m and %.3g m/s): no Monte Carlo drawn",
+                    std::sqrt(pos / 3), std::sqrt(vel / 3), kMaxPositionSigma, kMaxVelocitySigma);
+      return std::string(buf);
+    }
+  }
+  return std::nullopt;
+}
+
 PcResult no_states(std::string method) {
   PcResult r;
   r.method = std::move(method);
@@ -46,9 +63,8 @@ PcResult no_states(std::string method) {
 
 int64_t default_trials(const PcInput& in, const PcOptions& opt, double lo, double hi) {
   const double p = opt.pc_hint > 0 ? opt.pc_hint : pc_foster(in.plane, in.hbr).pc;
-  if (!(p > 0) || !(p < 1)) return static_cast<int64_t>(p >= 1 ? lo : hi);
-  const double n = 1.96 * 1.96 * (1.0 - p) / (0.01 * p);
-  return static_cast<int64_t>(std::ceil(std::clamp(n, lo, hi)));
+  if (!(p > 0) || !(p < 1)) return *trial_count(p >= 1 ? lo : hi, lo, hi);
+  return trial_count(1.96 * 1.96 * (1.0 - p) / (0.01 * p), lo, hi).value_or(hi);
 }
 
 Matrix3d encounter_frame(const Vector3d& v_rel) {

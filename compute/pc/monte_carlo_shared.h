@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -32,6 +33,16 @@ inline uint64_t stream_id(uint64_t tag, int64_t block) {
 // The trials are cut into fixed blocks; block b of a method draws from stream b of the seed,
 // so the result does not depend on how many threads share the blocks out.
 inline int64_t block_count(int64_t trials, int64_t block) { return (trials + block - 1) / block; }
+
+// A number of trials from a real-valued estimate [-]: rounded up and clamped to [lo, hi], or
+// nullopt when the estimate is not a finite number. Every float-to-integer conversion of a
+// sample count goes through here: std::clamp passes NaN through, and casting NaN (or a value
+// beyond int64) to an integer is undefined behaviour (issue 15, item 4: an indefinite
+// covariance made mc_importance's pilot NaN, and the cast gave a negative count).
+inline std::optional<int64_t> trial_count(double estimate, double lo, double hi) {
+  if (!std::isfinite(estimate)) return std::nullopt;
+  return static_cast<int64_t>(std::ceil(std::clamp(estimate, lo, hi)));
+}
 
 inline int worker_count(int requested, int64_t n_blocks) {
   int t = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
@@ -102,6 +113,12 @@ Eigen::Matrix<double, N, N> psd_factor(const Eigen::Matrix<double, N, N>& c_in, 
   M r = qr.matrixQR().template triangularView<Eigen::Upper>();
   return scale.asDiagonal() * r.transpose();
 }
+
+// Why the objects' covariances are beyond physical sense (compute/core/covariance_bounds.h: a
+// position sigma above 10 Earth radii or a velocity sigma above 100 km/s, or not finite), or
+// nullopt. The trace of each 3x3 block is compared with 3 sigma_max^2, so that no covariance the
+// CDM reader accepts (each RTN variance within its bound) is refused after its rotation.
+std::optional<std::string> beyond_physical_sense(const PcInput& in);
 
 // Clopper-Pearson interval of k successes in n trials at confidence conf [-].
 PcInterval clopper_pearson(int64_t k, int64_t n, double conf = 0.95);

@@ -2,6 +2,7 @@
 // (CARA's SDMC). The Kepler motion of a trial is compute/propagate/kepler_orbit.h.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -30,8 +31,17 @@ struct RelState {
   Vector3d r1, r2;
 };
 
+// The most full Kepler solves (up to 40 Newton steps, then universal variables) one trial may
+// take: the work bound of a trial (issue 15, item 3). A trial near the nominal orbits takes
+// none but at a span's first node and a few in refinements (the 53 CARA CDMs: at most 10); one
+// drawn from a covariance of the size of the orbit takes hundreds, 5 us each. A trial that
+// reaches the bound is left unresolved and counted as a possible hit in the interval.
+constexpr int kMaxSlowSolvesPerTrial = 64;
+
 struct TrialPair {
   KeplerOrbit o1, o2;
+  mutable int slow_solves = 0;  // full solves so far (the work bound above)
+  bool over_budget() const { return slow_solves > kMaxSlowSolvesPerTrial; }
   // Both objects at t. From a trial's guess (within ~1e-5 rad at the nodes) one Halley step
   // settles Kepler's equation: its error is of the order of the cube of the step (below 1e-14
   // rad for a step under 2e-5). The steps of both objects are taken side by side (two
@@ -47,14 +57,17 @@ struct TrialPair {
       if (std::fabs(d1) < 2e-5) {
         o1.state(t, k1, s.r1, v1, s.rn1);
       } else {
+        ++slow_solves;
         o1.at(t, k1, s.r1, v1, s.rn1);
       }
       if (std::fabs(d2) < 2e-5) {
         o2.state(t, k2, s.r2, v2, s.rn2);
       } else {
+        ++slow_solves;
         o2.at(t, k2, s.r2, v2, s.rn2);
       }
     } else {
+      slow_solves += 2;
       o1.at(t, k1, s.r1, v1, s.rn1);
       o2.at(t, k2, s.r2, v2, s.rn2);
     }
@@ -98,7 +111,7 @@ double refine_minimum(const TrialPair& p, double lo, double hi, double f_lo, dou
     Anomaly k1 = guess(k1_lo, k1_hi, t), k2 = guess(k2_lo, k2_hi, t);
     const RelState s = p.at(t, k1, k2);
     best = std::min(best, s.d2);
-    if (best < hbr2) return best;
+    if (best < hbr2 || p.over_budget()) return best;
     (s.rdot < 0 ? lo : hi) = t;
     const double fp = TrialPair::rdot_dt(s);
     double tn = fp > 0 ? t - s.rdot / fp : 0.5 * (lo + hi);
@@ -122,12 +135,14 @@ double refine_minimum(const TrialPair& p, double lo, double hi, double f_lo, dou
 // other object before it and is not counted, even if it leaves and comes back (a collision
 // is destructive). Outside the window's core (see find_core) no trial of the core set is
 // within the HBR, so starting a span at the core's edge is sound.
-bool trial_enters(const TrialPair& p, const std::vector<NodeSpan>& spans, double hbr2) {
+enum class Trial { miss, hit, unresolved };
+
+Trial trial_outcome(const TrialPair& p, const std::vector<NodeSpan>& spans, double hbr2) {
   for (const NodeSpan& span : spans) {
     const size_t m = span.t.size();
     Anomaly k1p = span.k1[0], k2p = span.k2[0];
     RelState prev = p.at(span.t[0], k1p, k2p);
-    if (span.opens_window && prev.d2 < hbr2) return false;
+    if (span.opens_window && prev.d2 < hbr2) return Trial::miss;
     for (size_t j = 1; j < m; ++j) {
       // Newton starts from the nominal anomaly plus this trial's offset at the previous node:
       // the offset drifts slowly, so one Halley step settles it.
@@ -135,19 +150,20 @@ bool trial_enters(const TrialPair& p, const std::vector<NodeSpan>& spans, double
       Anomaly k2 = shifted(span.k2[j], k2p.x - span.k2[j - 1].x);
       const RelState cur = p.at(span.t[j], k1, k2);
       if (prev.d2 >= hbr2) {
-        if (cur.d2 < hbr2) return true;
+        if (cur.d2 < hbr2) return Trial::hit;
         if (prev.rdot < 0 && cur.rdot >= 0 &&
             refine_minimum(p, span.t[j - 1], span.t[j], prev.rdot, cur.rdot, k1p, k1, k2p, k2,
                            hbr2) < hbr2) {
-          return true;
+          return Trial::hit;
         }
       }
+      if (p.over_budget()) return Trial::unresolved;
       prev = cur;
       k1p = k1;
       k2p = k2;
     }
   }
-  return false;
+  return Trial::miss;
 }
 
 // ---- "mc_twobody" setup: the core of the window ---------------------------------------------
@@ -381,8 +397,13 @@ TwoBodySetup twobody_setup(const PcInput& in, const EncounterWindow& w, bool* cl
 
 constexpr int64_t kTwoBodyBlock = 4096;
 
-int64_t twobody_hits(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTables& t, int64_t n) {
-  int64_t hits = 0;
+struct TrialCounts {
+  int64_t hits = 0, unresolved = 0;
+};
+
+TrialCounts twobody_counts(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTables& t,
+                           int64_t n) {
+  TrialCounts c;
   for (int64_t i = 0; i < n; ++i) {
     double z[12];
     for (int k = 0; k < 12; k += 2) standard_normal_pair(g, t, z[k], z[k + 1]);
@@ -391,9 +412,11 @@ int64_t twobody_hits(const TwoBodySetup& s, Xoshiro256pp& g, const ZigguratTable
     const Vector6d x1 = s.s1.state(z), x2 = s.s2.state(z + 6);
     TrialPair p{KeplerOrbit(x1.head<3>(), x1.tail<3>()), KeplerOrbit(x2.head<3>(), x2.tail<3>())};
     const bool in_core = norm2 <= kCoreNorm * kCoreNorm;
-    hits += trial_enters(p, in_core ? s.core : s.full, s.hbr2) ? 1 : 0;
+    const Trial outcome = trial_outcome(p, in_core ? s.core : s.full, s.hbr2);
+    c.hits += outcome == Trial::hit;
+    c.unresolved += outcome == Trial::unresolved;
   }
-  return hits;
+  return c;
 }
 
 }  // namespace
@@ -409,20 +432,40 @@ EncounterWindow mc_twobody_default_window(const PcInput& in) {
 PcResult pc_mc_twobody(const PcInput& in, const PcOptions& opt,
                        std::optional<EncounterWindow> window) {
   if (!in.has_states) return no_states("mc_twobody");
+  if (const auto why = beyond_physical_sense(in)) {
+    PcResult r = no_states("mc_twobody");
+    r.warnings = {*why};
+    return r;
+  }
   const EncounterWindow w = window ? *window : mc_twobody_default_window(in);
   bool clipped = false;
   const TwoBodySetup s = twobody_setup(in, w, &clipped);
   const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, opt, 1e5, 4e6);
   const int64_t n_blocks = block_count(n, kTwoBodyBlock);
   const ZigguratTables& tables = ziggurat_tables();
-  std::vector<int64_t> hits(n_blocks, 0);
+  std::vector<TrialCounts> counts(n_blocks);
   for_each_block(n_blocks, opt.threads, [&](int64_t b) {
     Xoshiro256pp g(opt.seed, stream_id(kTagTwoBody, b));
-    hits[b] = twobody_hits(s, g, tables, std::min(kTwoBodyBlock, n - b * kTwoBodyBlock));
+    counts[b] = twobody_counts(s, g, tables, std::min(kTwoBodyBlock, n - b * kTwoBodyBlock));
   });
-  int64_t total = 0;
-  for (const int64_t h : hits) total += h;
-  PcResult r = binomial_result("mc_twobody", total, n);
+  TrialCounts total;
+  for (const TrialCounts& c : counts) {
+    total.hits += c.hits;
+    total.unresolved += c.unresolved;
+  }
+  PcResult r = binomial_result("mc_twobody", total.hits, n);
+  if (total.unresolved > 0) {
+    // Each unresolved trial may have been a hit: the interval's upper end counts them so.
+    r.interval->hi = clopper_pearson(total.hits + total.unresolved, n).hi;
+    r.abs_error = std::max(r.interval->hi - r.pc, r.pc - r.interval->lo);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%lld of %lld trials reached the work bound of a trial (%d full Kepler solves) "
+                  "and count as possible hits in the interval",
+                  static_cast<long long>(total.unresolved), static_cast<long long>(n),
+                  kMaxSlowSolvesPerTrial);
+    r.warnings.push_back(buf);
+  }
   if (clipped) r.warnings.push_back(kClipWarning);
   return r;
 }

@@ -170,6 +170,16 @@ TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("HBR: no hard-body radius"), std::string::npos) << r.out;
   EXPECT_EQ(run(kApsis + " pc " + quote(nh.string()) + " --hbr 12").code, 0);
+  // A covariance term of 1e300 (issue 15, item 3): refused at once, naming the keyword, where
+  // mc_twobody used to run for minutes.
+  std::string huge = slurp(source_dir() / "data/events/default.cdm");
+  const size_t ct = huge.find("CT_T ");
+  huge.replace(huge.find('=', ct) + 1, huge.find('[', ct) - huge.find('=', ct) - 1, " 1.0e+300 ");
+  const fs::path hc = scratch("huge_covariance.cdm");
+  std::ofstream(hc) << huge;
+  r = run("timeout 60 " + kApsis + " pc " + quote(hc.string()) + " --method mc_twobody");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(": CT_T: covariance term 1.0e+300 exceeds"), std::string::npos) << r.out;
   // Bad options.
   EXPECT_EQ(run(kApsis + " pc " + event() + " --hbr -3").code, 2);
   EXPECT_EQ(run(kApsis + " pc " + event() + " --yellow 1e-3 --red 1e-4").code, 2);

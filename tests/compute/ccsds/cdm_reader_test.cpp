@@ -120,6 +120,17 @@ TEST(CdmReader, ErrorsNameFileLineAndKeyword) {
     auto [t, n] = edit("CR_R", "CR_R = -4.0 [m**2]");
     expect_error(t, {":" + std::to_string(n) + ": CR_R: negative variance"});
   }
+  {  // a covariance far beyond any orbit determination (issue 15, item 3: mc_twobody hung)
+    auto [t, n] = edit("CT_T", "CT_T = 1.0e+300 [m**2]");
+    expect_error(t, {":" + std::to_string(n) + ": CT_T: covariance term 1.0e+300 exceeds"});
+    auto [t2, n2] = edit("CN_R", "CN_R = -1.0e+300 [m**2]");
+    expect_error(t2, {":" + std::to_string(n2) + ": CN_R: covariance term -1.0e+300 exceeds"});
+    auto [t3, n3] = edit("CRDOT_RDOT", "CRDOT_RDOT = 1.0e+11 [m**2/s**2]");
+    expect_error(t3, {":" + std::to_string(n3) + ": CRDOT_RDOT: covariance term"});
+    // Just inside the bounds: read (a position sigma of 9.9 Earth radii).
+    auto [t4, n4] = edit("CT_T", "CT_T = 3.98e+15 [m**2]");
+    EXPECT_NO_THROW(parse_cdm(t4, "test.cdm"));
+  }
   {
     auto [t, n] = edit("X", "X = NaN [km]");
     expect_error(t, {":" + std::to_string(n) + ": X: 'NaN' is not a finite number"});

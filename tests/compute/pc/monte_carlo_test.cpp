@@ -14,6 +14,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@
 #include "compute/conjunction/conjunction.h"
 #include "compute/conjunction/encounter.h"
 #include "compute/pc/foster.h"
+#include "compute/pc/monte_carlo_shared.h"
 #include "compute/pc/pc_methods.h"
 #include "compute/propagate/two_body.h"
 #include "compute/stats/random.h"
@@ -488,6 +491,72 @@ TEST(MonteCarloImportance, MatchesPlainSamplingAndFarTails) {
   EXPECT_GE(r.interval->hi, pf);
   EXPECT_LT(0.5 * (r.interval->hi - r.interval->lo) / r.pc, 0.10);
   EXPECT_NEAR(r.log10_pc, std::log10(r.pc), 1e-12);
+}
+
+// ---- hardening (issue 15, items 3 and 4) ------------------------------------------------------
+
+// The demo event with one covariance term of the primary replaced (the CDM text edited).
+PcInput default_event_with(const std::string& key, const std::string& value) {
+  std::ifstream f(test::source_dir() / "data/events/default.cdm");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string t = ss.str();
+  const size_t at = t.find("\n" + key + " ");
+  const size_t eq = t.find('=', at), unit = t.find('[', eq);
+  t.replace(eq + 1, unit - eq - 1, " " + value + " ");
+  const Conjunction c = conjunction_from_cdm(parse_cdm(t, "edited.cdm"));
+  return pc_input(c, make_encounter(c));
+}
+
+TEST(MonteCarloImportance, IndefiniteCovarianceSizesItsRunWithoutUndefinedBehaviour) {
+  // CT_R = -1e9 m^2 against CR_R = 36, CT_T = 2304: a correlation of -3e6. The clipped plane is
+  // nearly degenerate, the pilot's weights are ~1e-288 and their squares 0, so the variance
+  // estimate was 0 / 0; std::clamp let the NaN through and its cast to int64 gave INT64_MIN
+  // ("cannot create std::vector larger than max_size()"). Now the count is checked first.
+  const PcInput in = default_event_with("CT_R", "-1.0e+09");
+  PcOptions opt;
+  PcResult r;
+  ASSERT_NO_THROW(r = pc_mc_importance(in, opt));
+  EXPECT_GE(r.samples, 1 << 14);
+  EXPECT_LE(r.samples, 100000000);
+  EXPECT_FALSE(std::isnan(r.pc));
+  // The same input by plain sampling: no hit in 1e6 trials either, so both say Pc ~ 0.
+  opt.samples = 1000000;
+  EXPECT_EQ(pc_mc(in, opt).hits, 0);
+  EXPECT_LT(r.pc, 1e-5);
+  // The conversion itself: NaN and infinity give no count; finite values are clamped.
+  EXPECT_FALSE(mc_detail::trial_count(std::nan(""), 1, 10));
+  EXPECT_FALSE(mc_detail::trial_count(INFINITY, 1, 10));
+  EXPECT_EQ(*mc_detail::trial_count(1e300, 1, 10), 10);
+  EXPECT_EQ(*mc_detail::trial_count(2.5, 1, 10), 3);
+}
+
+TEST(MonteCarloTwoBody, CovarianceBeyondPhysicalSenseIsRefusedAndTrialsAreBounded) {
+  // A position sigma of 1e150 m (a 1e300 term through the API, past the CDM reader's bound):
+  // no sampling at all, a NaN with the reason, at once.
+  PcInput in = default_event();
+  in.c1(0, 0) = 1e300;
+  const auto t0 = std::chrono::steady_clock::now();
+  PcResult r = pc_mc_twobody(in);
+  EXPECT_LT(seconds_since(t0), 1.0);
+  EXPECT_TRUE(std::isnan(r.pc));
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("beyond physical sense"), std::string::npos) << r.warnings[0];
+  // At the bound (sigmas of 9.9 Earth radii): every trial's work is bounded, so 2000 trials
+  // take well under a second a thread (they took 0.6 ms each, 40 minutes for the default
+  // 4e6, before the bound); unresolved trials widen the interval's upper end.
+  const PcInput wide = default_event_with("CT_T", "3.9e+15");
+  PcOptions opt;
+  opt.samples = 2000;
+  opt.threads = 1;
+  const auto t1 = std::chrono::steady_clock::now();
+  r = pc_mc_twobody(wide, opt);
+  const double secs = seconds_since(t1);
+  std::printf("mc_twobody at the covariance bound: %lld trials in %.2f s, %lld hits, hi %.3g\n",
+              static_cast<long long>(r.samples), secs, static_cast<long long>(r.hits),
+              r.interval->hi);
+  EXPECT_EQ(r.samples, 2000);
+  EXPECT_GE(r.interval->hi, double(r.hits) / r.samples);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "compute/conjunction/encounter.h"          // encounter-plane geometry
 #include "compute/core/atomic_file.h"               // write outputs through a rename
 #include "compute/core/constants.h"                 // physical constants
+#include "compute/core/covariance_bounds.h"         // the largest sigmas a covariance may have
 #include "compute/core/input_error.h"               // apsis::InputError
 #include "compute/core/number_format.h"             // numbers as people read them (one formatter)
 #include "compute/core/read_file.h"                 // read an input file whole, regular files only
@@ -61,6 +62,7 @@
 #include "compute/propagate/clohessy_wiltshire.h"  // Clohessy-Wiltshire closed form, RTN
 #include "compute/propagate/equinoctial.h"         // equinoctial elements <-> Cartesian
 #include "compute/propagate/kepler_elements.h"     // orbital elements -> Cartesian
+#include "compute/propagate/kepler_orbit.h"        // fast Kepler motion for Monte Carlo trials
 #include "compute/propagate/numerical.h"           // two-body + J2 propagator, STM, burn points
 #include "compute/propagate/two_body.h"            // Kepler propagation
 #include "compute/realism/mahalanobis_samples.h"   // M^2 from CDM series or residual CSV

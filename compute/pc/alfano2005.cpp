@@ -108,20 +108,12 @@ PcResult pc_alfano2005(const EncounterPlane& plane, double hbr) {
   return pc_in_principal_axes(plane, hbr, "alfano2005", pc_alfano2005_principal);
 }
 
-namespace {
-class Alfano2005Method : public PcMethod {
- public:
-  std::string name() const override { return "alfano2005"; }
-  std::string description() const override {
-    return "2-D Pc, Alfano's (2005) Simpson series with Orekit's term count "
-           "M = clamp(5R/min(sx, sy, miss), 10, 1e5) (carries the series' error)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_alfano2005(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_alfano2005_method() { return std::make_unique<Alfano2005Method>(); }
+std::unique_ptr<PcMethod> make_alfano2005_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "alfano2005",
+      "2-D Pc, Alfano's (2005) Simpson series with Orekit's term count "
+      "M = clamp(5R/min(sx, sy, miss), 10, 1e5) (carries the series' error)",
+      pc_alfano2005);
+}
 
 }  // namespace apsis::compute

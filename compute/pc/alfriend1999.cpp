@@ -51,39 +51,19 @@ PcResult pc_alfriend1999max(const EncounterPlane& plane, double hbr) {
   return pc_in_principal_axes(plane, hbr, "alfriend1999max", pc_alfriend1999max_principal);
 }
 
-namespace {
-
-class Alfriend1999Method : public PcMethod {
- public:
-  std::string name() const override { return "alfriend1999"; }
-  std::string description() const override {
-    return "2-D Pc, Alfriend et al. (1999) constant density over the disk, "
-           "R^2/(2 sx sy) exp(-dm^2/2) (Orekit Alfriend1999; approximate)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_alfriend1999(in.plane, in.hbr);
-  }
-};
-
-class Alfriend1999MaxMethod : public PcMethod {
- public:
-  std::string name() const override { return "alfriend1999max"; }
-  std::string description() const override {
-    return "2-D maximum Pc over covariance scaling, Alfriend et al. (1999), "
-           "R^2/(e dm^2 sx sy) (Orekit Alfriend1999Max; an upper estimate)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_alfriend1999max(in.plane, in.hbr);
-  }
-};
-
-}  // namespace
-
 std::unique_ptr<PcMethod> make_alfriend1999_method() {
-  return std::make_unique<Alfriend1999Method>();
+  return std::make_unique<FunctionPcMethod>(
+      "alfriend1999",
+      "2-D Pc, Alfriend et al. (1999) constant density over the disk, "
+      "R^2/(2 sx sy) exp(-dm^2/2) (Orekit Alfriend1999; approximate)",
+      pc_alfriend1999);
 }
 std::unique_ptr<PcMethod> make_alfriend1999max_method() {
-  return std::make_unique<Alfriend1999MaxMethod>();
+  return std::make_unique<FunctionPcMethod>(
+      "alfriend1999max",
+      "2-D maximum Pc over covariance scaling, Alfriend et al. (1999), "
+      "R^2/(e dm^2 sx sy) (Orekit Alfriend1999Max; an upper estimate)",
+      pc_alfriend1999max);
 }
 
 }  // namespace apsis::compute

@@ -67,20 +67,12 @@ PcResult pc_chan1997(const EncounterPlane& plane, double hbr) {
   return pc_in_principal_axes(plane, hbr, "chan1997", pc_chan1997_principal);
 }
 
-namespace {
-class Chan1997Method : public PcMethod {
- public:
-  std::string name() const override { return "chan1997"; }
-  std::string description() const override {
-    return "2-D Pc, Chan's (1997) equal-area series with Orekit's 3/10/20/60-term rule "
-           "(approximate)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_chan1997(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_chan1997_method() { return std::make_unique<Chan1997Method>(); }
+std::unique_ptr<PcMethod> make_chan1997_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "chan1997",
+      "2-D Pc, Chan's (1997) equal-area series with Orekit's 3/10/20/60-term rule "
+      "(approximate)",
+      pc_chan1997);
+}
 
 }  // namespace apsis::compute

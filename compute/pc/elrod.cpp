@@ -121,20 +121,15 @@ PcResult pc_elrod(const EncounterPlane& plane, double hbr, int order) {
   return r;
 }
 
-namespace {
-class ElrodMethod : public PcMethod {
- public:
-  std::string name() const override { return "elrod"; }
-  std::string description() const override {
-    return "2-D Pc by Gauss-Chebyshev quadrature (Elrod 2019; CARA PcCircle, 64 points by "
-           "default)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions& opt) const override {
-    return pc_elrod(in.plane, in.hbr, opt.order > 1 ? opt.order : 64);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_elrod_method() { return std::make_unique<ElrodMethod>(); }
+std::unique_ptr<PcMethod> make_elrod_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "elrod",
+      "2-D Pc by Gauss-Chebyshev quadrature (Elrod 2019; CARA PcCircle, 64 points by "
+      "default)",
+      [](const PcInput& in, const PcOptions& opt) {
+        return pc_elrod(in.plane, in.hbr, opt.order > 1 ? opt.order : 64);
+      },
+      /*needs_states=*/false);
+}
 
 }  // namespace apsis::compute

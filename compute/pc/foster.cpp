@@ -245,20 +245,13 @@ PcResult pc_foster(const EncounterPlane& plane, double hbr) {
 #include "compute/pc/pc_methods.h"
 
 namespace apsis::compute {
-namespace {
-class FosterMethod : public PcMethod {
- public:
-  std::string name() const override { return "foster"; }
-  std::string description() const override {
-    return "2-D Pc, Foster's integral by adaptive quadrature in principal axes (reference, "
-           "1e-10 relative)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_foster(in.plane, in.hbr);
-  }
-};
-}  // namespace
 
-std::unique_ptr<PcMethod> make_foster_method() { return std::make_unique<FosterMethod>(); }
+std::unique_ptr<PcMethod> make_foster_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "foster",
+      "2-D Pc, Foster's integral by adaptive quadrature in principal axes (reference, "
+      "1e-10 relative)",
+      pc_foster);
+}
 
 }  // namespace apsis::compute

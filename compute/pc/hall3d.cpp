@@ -1026,56 +1026,55 @@ Hall3dResult nc_hall3d(const PcInput& in, const Hall3dOptions& options) {
 
 namespace apsis::compute {
 namespace {
-class Hall3dMethod : public PcMethod {
- public:
-  std::string name() const override { return "hall3d"; }
-  std::string description() const override {
-    return "3-D Nc (Hall 2021, as CARA's Pc3D_Hall): two-body motion in equinoctial elements, "
-           "collision rate through the hard-body sphere summed over the encounter";
+// The method's compute: CARA's window, and the whole encounter segment where the window misses
+// part of the encounter.
+PcResult hall3d_of_event(const PcInput& in, const PcOptions&) {
+  if (!in.has_states) {
+    PcResult r;
+    r.method = "hall3d";
+    r.pc = r.log10_pc = std::numeric_limits<double>::quiet_NaN();
+    r.warnings.push_back("3-D Nc needs both objects' states and 6x6 covariances");
+    return r;
   }
-  bool needs_states() const override { return true; }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    if (!in.has_states) {
-      PcResult r;
-      r.method = "hall3d";
-      r.pc = r.log10_pc = std::numeric_limits<double>::quiet_NaN();
-      r.warnings.push_back("3-D Nc needs both objects' states and 6x6 covariances");
-      return r;
-    }
-    // CARA's default window starts on the Coppola bounds of the linear motion. In slow,
-    // curved encounters (GEO co-location, leader-follower) the collision rate stays high well
-    // outside them: Alfano 2009 case 1 gives 0.150 in that window against 0.218 over the whole
-    // encounter segment (CARA's own test widens it by hand to +-6 h for 0.2168; its Monte Carlo
-    // finds 0.2169). So the whole segment is summed too, and when the two differ by more than
-    // 1 % the whole segment's value is the one reported. The segment's grid starts from the
-    // window's final grid, so it keeps the peak the window resolved (a uniform grid over a
-    // whole HEO segment has steps of minutes against a peak of a second), and shares its
-    // evaluations, so only the times outside the window cost anything.
-    NcdotMemo memo;
-    std::vector<double> window;
-    const Hall3dResult cara =
-        run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, {}, &memo, {}, &window);
-    Hall3dOptions whole;
-    whole.tmin_initial = -std::numeric_limits<double>::infinity();
-    whole.tmax_initial = std::numeric_limits<double>::infinity();
-    const Hall3dResult all =
-        run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, whole, &memo, window, nullptr);
-    if (std::isfinite(all.nc) && std::isfinite(cara.nc) &&
-        std::fabs(all.nc - cara.nc) > 0.01 * std::max(all.nc, cara.nc)) {
-      PcResult r = all.pc;
-      char buf[240];
-      std::snprintf(buf, sizeof buf,
-                    "the Coppola window [%.0f, %.0f] s misses part of the encounter: Nc over the "
-                    "whole segment [%.0f, %.0f] s reported (CARA's default window gives %.4g)",
-                    cara.tmin, cara.tmax, all.tmin, all.tmax, cara.nc);
-      r.warnings.push_back(buf);
-      return r;
-    }
-    return cara.pc;
+  // CARA's default window starts on the Coppola bounds of the linear motion. In slow,
+  // curved encounters (GEO co-location, leader-follower) the collision rate stays high well
+  // outside them: Alfano 2009 case 1 gives 0.150 in that window against 0.218 over the whole
+  // encounter segment (CARA's own test widens it by hand to +-6 h for 0.2168; its Monte Carlo
+  // finds 0.2169). So the whole segment is summed too, and when the two differ by more than
+  // 1 % the whole segment's value is the one reported. The segment's grid starts from the
+  // window's final grid, so it keeps the peak the window resolved (a uniform grid over a
+  // whole HEO segment has steps of minutes against a peak of a second), and shares its
+  // evaluations, so only the times outside the window cost anything.
+  NcdotMemo memo;
+  std::vector<double> window;
+  const Hall3dResult cara =
+      run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, {}, &memo, {}, &window);
+  Hall3dOptions whole;
+  whole.tmin_initial = -std::numeric_limits<double>::infinity();
+  whole.tmax_initial = std::numeric_limits<double>::infinity();
+  const Hall3dResult all =
+      run_hall3d(in.r1, in.v1, in.c1, in.r2, in.v2, in.c2, in.hbr, whole, &memo, window, nullptr);
+  if (std::isfinite(all.nc) && std::isfinite(cara.nc) &&
+      std::fabs(all.nc - cara.nc) > 0.01 * std::max(all.nc, cara.nc)) {
+    PcResult r = all.pc;
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "the Coppola window [%.0f, %.0f] s misses part of the encounter: Nc over the "
+                  "whole segment [%.0f, %.0f] s reported (CARA's default window gives %.4g)",
+                  cara.tmin, cara.tmax, all.tmin, all.tmax, cara.nc);
+    r.warnings.push_back(buf);
+    return r;
   }
-};
+  return cara.pc;
+}
 }  // namespace
 
-std::unique_ptr<PcMethod> make_hall3d_method() { return std::make_unique<Hall3dMethod>(); }
+std::unique_ptr<PcMethod> make_hall3d_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "hall3d",
+      "3-D Nc (Hall 2021, as CARA's Pc3D_Hall): two-body motion in equinoctial elements, "
+      "collision rate through the hard-body sphere summed over the encounter",
+      hall3d_of_event, /*needs_states=*/true);
+}
 
 }  // namespace apsis::compute

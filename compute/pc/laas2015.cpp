@@ -245,20 +245,12 @@ PcResult pc_laas2015(const EncounterPlane& plane, double hbr, const Laas2015Opti
                               });
 }
 
-namespace {
-class Laas2015Method : public PcMethod {
- public:
-  std::string name() const override { return "laas2015"; }
-  std::string description() const override {
-    return "2-D Pc, Serra et al. (LAAS 2015) positive series with guaranteed bounds, Orekit's "
-           "defaults (1e-30 absolute, at most 37000 terms)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_laas2015(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_laas2015_method() { return std::make_unique<Laas2015Method>(); }
+std::unique_ptr<PcMethod> make_laas2015_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "laas2015",
+      "2-D Pc, Serra et al. (LAAS 2015) positive series with guaranteed bounds, Orekit's "
+      "defaults (1e-30 absolute, at most 37000 terms)",
+      [](const EncounterPlane& plane, double hbr) { return pc_laas2015(plane, hbr); });
+}
 
 }  // namespace apsis::compute

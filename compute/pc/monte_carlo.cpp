@@ -1052,53 +1052,27 @@ PcResult pc_mc_importance(const PcInput& in, const PcOptions& opt) {
 
 // ---- the method interface -----------------------------------------------------------------
 
-namespace {
-
-class McMethod : public PcMethod {
- public:
-  std::string name() const override { return "mc"; }
-  std::string description() const override {
-    return "Monte Carlo, linear relative motion: 6-D Gaussian relative state at TCA, hit when "
-           "the straight-line closest approach is inside the HBR (Clopper-Pearson 95 %)";
-  }
-  bool needs_states() const override { return true; }
-  PcResult compute(const PcInput& in, const PcOptions& opt) const override {
-    return pc_mc(in, opt);
-  }
-};
-
-class McTwoBodyMethod : public PcMethod {
- public:
-  std::string name() const override { return "mc_twobody"; }
-  std::string description() const override {
-    return "Monte Carlo, two-body motion (CARA SDMC): both TCA states sampled and propagated by "
-           "Kepler over +-P/4, minimum distance by range-rate roots (Clopper-Pearson 95 %)";
-  }
-  bool needs_states() const override { return true; }
-  PcResult compute(const PcInput& in, const PcOptions& opt) const override {
-    return pc_mc_twobody(in, opt);
-  }
-};
-
-class McImportanceMethod : public PcMethod {
- public:
-  std::string name() const override { return "mc_importance"; }
-  std::string description() const override {
-    return "Monte Carlo, linear motion, importance sampling: defensive mixture on the hard-body "
-           "disk, likelihood-ratio weights (unbiased; 95 % normal interval)";
-  }
-  bool needs_states() const override { return true; }
-  PcResult compute(const PcInput& in, const PcOptions& opt) const override {
-    return pc_mc_importance(in, opt);
-  }
-};
-
-}  // namespace
-
-std::unique_ptr<PcMethod> make_mc_method() { return std::make_unique<McMethod>(); }
-std::unique_ptr<PcMethod> make_mc_twobody_method() { return std::make_unique<McTwoBodyMethod>(); }
+std::unique_ptr<PcMethod> make_mc_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "mc",
+      "Monte Carlo, linear relative motion: 6-D Gaussian relative state at TCA, hit when "
+      "the straight-line closest approach is inside the HBR (Clopper-Pearson 95 %)",
+      pc_mc, /*needs_states=*/true);
+}
+std::unique_ptr<PcMethod> make_mc_twobody_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "mc_twobody",
+      "Monte Carlo, two-body motion (CARA SDMC): both TCA states sampled and propagated by "
+      "Kepler over +-P/4, minimum distance by range-rate roots (Clopper-Pearson 95 %)",
+      [](const PcInput& in, const PcOptions& opt) { return pc_mc_twobody(in, opt); },
+      /*needs_states=*/true);
+}
 std::unique_ptr<PcMethod> make_mc_importance_method() {
-  return std::make_unique<McImportanceMethod>();
+  return std::make_unique<FunctionPcMethod>(
+      "mc_importance",
+      "Monte Carlo, linear motion, importance sampling: defensive mixture on the hard-body "
+      "disk, likelihood-ratio weights (unbiased; 95 % normal interval)",
+      pc_mc_importance, /*needs_states=*/true);
 }
 
 }  // namespace apsis::compute

@@ -251,20 +251,12 @@ PcResult pc_patera2005(const EncounterPlane& plane, double hbr, const Patera2005
                               });
 }
 
-namespace {
-class Patera2005Method : public PcMethod {
- public:
-  std::string name() const override { return "patera2005"; }
-  std::string description() const override {
-    return "2-D Pc, Patera's (2005) contour integral by Orekit's trapezoid rule (5 to 15 "
-           "stages, 1e-6 relative), three branches";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_patera2005(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_patera2005_method() { return std::make_unique<Patera2005Method>(); }
+std::unique_ptr<PcMethod> make_patera2005_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "patera2005",
+      "2-D Pc, Patera's (2005) contour integral by Orekit's trapezoid rule (5 to 15 "
+      "stages, 1e-6 relative), three branches",
+      [](const EncounterPlane& plane, double hbr) { return pc_patera2005(plane, hbr); });
+}
 
 }  // namespace apsis::compute

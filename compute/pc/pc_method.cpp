@@ -1,5 +1,7 @@
 #include "compute/pc/pc_method.h"
 
+#include <utility>
+
 #include "compute/pc/pc_methods.h"
 
 namespace apsis::compute {
@@ -28,6 +30,21 @@ PcInput pc_input_principal(double xm, double ym, double sx, double sy, double hb
   in.hbr = hbr;
   return in;
 }
+
+FunctionPcMethod::FunctionPcMethod(std::string name, std::string description,
+                                   PlaneFunction plane_pc)
+    : name_(std::move(name)),
+      description_(std::move(description)),
+      compute_([f = std::move(plane_pc)](const PcInput& in, const PcOptions&) {
+        return f(in.plane, in.hbr);
+      }) {}
+
+FunctionPcMethod::FunctionPcMethod(std::string name, std::string description,
+                                   EventFunction event_pc, bool needs_states)
+    : name_(std::move(name)),
+      description_(std::move(description)),
+      compute_(std::move(event_pc)),
+      needs_states_(needs_states) {}
 
 std::vector<PcResult> PcMethod::compute_batch(std::span<const PcInput> in,
                                               const PcOptions& opt) const {

@@ -2,6 +2,7 @@
 // with its error bound, bounds or confidence interval out; one at a time or many at once.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -55,6 +56,36 @@ class PcMethod {
   // Many encounters at once; the default loops, methods that vectorise override it.
   virtual std::vector<PcResult> compute_batch(std::span<const PcInput> in,
                                               const PcOptions& opt = {}) const;
+};
+
+// A method that is one function of the encounter (Orekit's AbstractShortTermEncounter2DPOCMethod):
+// the name, the description and the function are all a method is, so the 2-D methods (and the
+// 3-D and Monte Carlo ones, which take the whole event) are instances of this one class rather
+// than one adapter class each. A method with its own batch path derives from it and overrides
+// compute_batch.
+class FunctionPcMethod : public PcMethod {
+ public:
+  using EventFunction = std::function<PcResult(const PcInput& in, const PcOptions& opt)>;
+  // The 2-D methods: the encounter plane [m, m^2] and the hard-body radius [m].
+  using PlaneFunction = std::function<PcResult(const EncounterPlane& plane, double hbr_m)>;
+
+  // A 2-D method: compute() calls plane_pc(in.plane, in.hbr); PcOptions are not used.
+  FunctionPcMethod(std::string name, std::string description, PlaneFunction plane_pc);
+  // A method of the whole event (needs_states() is true): compute() calls event_pc(in, opt).
+  FunctionPcMethod(std::string name, std::string description, EventFunction event_pc,
+                   bool needs_states);
+
+  std::string name() const override { return name_; }
+  std::string description() const override { return description_; }
+  bool needs_states() const override { return needs_states_; }
+  PcResult compute(const PcInput& in, const PcOptions& opt = {}) const override {
+    return compute_(in, opt);
+  }
+
+ private:
+  std::string name_, description_;
+  EventFunction compute_;
+  bool needs_states_ = false;
 };
 
 // Every method, in the order apsis reports them (foster first).

@@ -82,22 +82,12 @@ PcResult plausibility_of_collision(const EncounterPlane& plane, double hbr) {
   return r;
 }
 
-namespace {
-class PlausibilityMethod : public PcMethod {
- public:
-  std::string name() const override { return "plausibility"; }
-  std::string description() const override {
-    return "plausibility of collision exp(-m_min^2/2), m_min the Mahalanobis distance to the "
-           "disk (Balch, Martin, Ferson 2019); not a probability";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return plausibility_of_collision(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
 std::unique_ptr<PcMethod> make_plausibility_method() {
-  return std::make_unique<PlausibilityMethod>();
+  return std::make_unique<FunctionPcMethod>(
+      "plausibility",
+      "plausibility of collision exp(-m_min^2/2), m_min the Mahalanobis distance to the "
+      "disk (Balch, Martin, Ferson 2019); not a probability",
+      plausibility_of_collision);
 }
 
 }  // namespace apsis::compute

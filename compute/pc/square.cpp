@@ -48,20 +48,12 @@ PcResult pc_square(const EncounterPlane& plane, double hbr) {
   return r;
 }
 
-namespace {
-class SquareMethod : public PcMethod {
- public:
-  std::string name() const override { return "square"; }
-  std::string description() const override {
-    return "2-D Pc over the equal-area square (CARA mode 0), with the circumscribing square as "
-           "upper bound (mode -1)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_square(in.plane, in.hbr);
-  }
-};
-}  // namespace
-
-std::unique_ptr<PcMethod> make_square_method() { return std::make_unique<SquareMethod>(); }
+std::unique_ptr<PcMethod> make_square_method() {
+  return std::make_unique<FunctionPcMethod>(
+      "square",
+      "2-D Pc over the equal-area square (CARA mode 0), with the circumscribing square as "
+      "upper bound (mode -1)",
+      pc_square);
+}
 
 }  // namespace apsis::compute

@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <random>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
@@ -145,6 +149,53 @@ TEST(Methods2d, RegisteredAndConsistent) {
   for (const PcResult& r : find_pc_method("elrod")->compute_batch(many)) {
     EXPECT_EQ(r.pc, find_pc_method("elrod")->compute(in).pc);
   }
+}
+
+// The one adapter of every method (FunctionPcMethod): a 2-D method sees the plane and the HBR
+// of its input and no states; an event method its whole input and options; and a method with a
+// batch path of its own can still override compute_batch.
+TEST(FunctionPcMethod, ForwardsAndAllowsABatchOverride) {
+  const PcInput in = pc_input_principal(30, 40, 100, 50, 12);
+  const FunctionPcMethod plane("p", "a plane method", [](const EncounterPlane& pl, double hbr) {
+    PcResult r;
+    r.pc = pl.miss.norm() + hbr;  // 50 m + 12 m
+    return r;
+  });
+  EXPECT_EQ(plane.name(), "p");
+  EXPECT_EQ(plane.description(), "a plane method");
+  EXPECT_FALSE(plane.needs_states());
+  EXPECT_EQ(plane.compute(in).pc, 62);
+  const FunctionPcMethod event(
+      "e", "an event method",
+      [](const PcInput& i, const PcOptions& o) {
+        PcResult r;
+        r.pc = static_cast<double>(o.samples) + (i.has_states ? 1 : 0);
+        return r;
+      },
+      true);
+  EXPECT_TRUE(event.needs_states());
+  PcOptions opt;
+  opt.samples = 7;
+  EXPECT_EQ(event.compute(in, opt).pc, 7);
+  struct Batched : FunctionPcMethod {
+    using FunctionPcMethod::FunctionPcMethod;
+    std::vector<PcResult> compute_batch(std::span<const PcInput> many,
+                                        const PcOptions&) const override {
+      return std::vector<PcResult>(many.size() + 1);
+    }
+  };
+  const Batched batched("b", "batched", pc_foster);
+  const PcMethod& base = batched;
+  const std::vector<PcInput> two(2, in);
+  EXPECT_EQ(base.compute_batch(two).size(), 3u);
+  EXPECT_EQ(base.compute(in).pc, pc_foster(in.plane, in.hbr).pc);
+  // Every registered method has a name, a description and a unique name.
+  std::set<std::string> names;
+  for (const PcMethod* m : pc_methods()) {
+    EXPECT_FALSE(m->description().empty()) << m->name();
+    EXPECT_TRUE(names.insert(m->name()).second) << m->name();
+  }
+  EXPECT_EQ(names.size(), 14u);
 }
 
 }  // namespace

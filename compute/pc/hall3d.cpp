@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -741,7 +743,7 @@ double period_of(const Vector3d& r, const Vector3d& v, double mu) {
 
 // The encounter segment: the maxima of the two-body mean distance that bracket TCA (or the
 // Coppola midpoint, whichever is further out), found on a 51-point scan of +-1.1 periods and
-// refined by golden-section search. Falls back to +-half the shorter period.
+// refined by Brent's method (Boost.Math). Falls back to +-half the shorter period.
 std::pair<double, double> encounter_segment(const Equinoctial& e1, const Equinoctial& e2, double p1,
                                             double p2, double taum, double mu) {
   const double p0 = std::min(p1, p2);
@@ -766,27 +768,15 @@ std::pair<double, double> encounter_segment(const Equinoctial& e1, const Equinoc
     if (t[i] > std::max(0.0, taum) && ib < 0) ib = i;  // the first one after
   }
   if (ia < 0 || ib < 0) return fallback;
+  // Brent on -d2 between the scan neighbours, to half the mantissa's bits (3e-8 relative: 3 ms
+  // for an end a day from TCA, where the golden section stopped at 1 ms; the ends are maxima of
+  // the distance, where the collision rate is nil, so neither moves Nc).
   const auto refine = [&](int i) {
-    double a = t[i - 1], b = t[i + 1];
-    const double g = 0.61803398874989484820;
-    double c = b - g * (b - a), d = a + g * (b - a);
-    double fc = d2(c), fd = d2(d);
-    while (b - a > 1e-3) {
-      if (fc > fd) {
-        b = d;
-        d = c;
-        fd = fc;
-        c = b - g * (b - a);
-        fc = d2(c);
-      } else {
-        a = c;
-        c = d;
-        fc = fd;
-        d = a + g * (b - a);
-        fd = d2(d);
-      }
-    }
-    return 0.5 * (a + b);
+    std::uintmax_t iterations = 100;
+    return boost::math::tools::brent_find_minima([&](double tt) { return -d2(tt); }, t[i - 1],
+                                                 t[i + 1], std::numeric_limits<double>::digits / 2,
+                                                 iterations)
+        .first;
   };
   return {refine(ia), refine(ib)};
 }

@@ -1,7 +1,9 @@
 #include "compute/pc/patera2005.h"
 
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -60,8 +62,9 @@ struct Contour {
 // The distance from the origin to the stretched contour (k (xm + R cos t), ym + R sin t) [m]:
 // the scale of the normal branches' integrand and of its narrowest feature. A rigorous lower
 // bound first (stretching by k >= 1 does not shorten distances, so r >= |miss - R|; and
-// r >= |stretched centre| - k R), then the minimum of r^2 over a 128-node grid refined by golden
-// section around the two best nodes (r^2(t) has at most two local minima), never below the bound.
+// r >= |stretched centre| - k R), then the minimum of r^2 over a 128-node grid refined by Brent
+// (Boost.Math) around the two best nodes (r^2(t) has at most two local minima), never below the
+// bound.
 double contour_min_distance(double xm, double ym, double k, double r, double miss) {
   const double bound = std::max({std::fabs(miss - r), std::hypot(k * xm, ym) - k * r, 0.0});
   auto r2 = [&](double t) {
@@ -89,25 +92,11 @@ double contour_min_distance(double xm, double ym, double k, double r, double mis
   double found = std::min(val[0], val[1]);
   for (int j = 0; j < 2; ++j) {
     if (!std::isfinite(val[j])) continue;
-    const double gr = 0.61803398874989484820;
-    double a = (best[j] - 1) * h, b = (best[j] + 1) * h;
-    double c = b - gr * (b - a), d = a + gr * (b - a), fc = r2(c), fd = r2(d);
-    for (int it = 0; it < 60; ++it) {
-      if (fc < fd) {
-        b = d;
-        d = c;
-        fd = fc;
-        c = b - gr * (b - a);
-        fc = r2(c);
-      } else {
-        a = c;
-        c = d;
-        fc = fd;
-        d = a + gr * (b - a);
-        fd = r2(d);
-      }
-    }
-    found = std::min({found, fc, fd});
+    std::uintmax_t iterations = 60;
+    const auto m =
+        boost::math::tools::brent_find_minima(r2, (best[j] - 1) * h, (best[j] + 1) * h,
+                                              std::numeric_limits<double>::digits / 2, iterations);
+    found = std::min(found, m.second);
   }
   return std::max(bound, std::sqrt(found));
 }

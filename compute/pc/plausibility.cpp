@@ -1,6 +1,8 @@
 #include "compute/pc/plausibility.h"
 
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "compute/conjunction/covariance_repair.h"
@@ -23,7 +25,7 @@ double boundary_m2(const PrincipalPlane& p, double r, double phi) {
 double min_m2(const PrincipalPlane& p, double r) {
   if (std::hypot(p.xm, p.ym) <= r) return 0.0;  // the mean is inside the disk
   // The distance along the circle has at most two local minima (an ellipse and a circle meet
-  // in at most four points); a 90-point scan brackets the global one, golden section refines.
+  // in at most four points); a 90-point scan brackets the global one, Brent (Boost.Math) refines.
   constexpr int kScan = 90;
   int best = 0;
   double best_v = std::numeric_limits<double>::infinity();
@@ -34,26 +36,13 @@ double min_m2(const PrincipalPlane& p, double r) {
       best = k;
     }
   }
-  double a = 2 * kPi * (best - 1) / kScan, b = 2 * kPi * (best + 1) / kScan;
-  const double g = 0.61803398874989484820;
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = boundary_m2(p, r, c), fd = boundary_m2(p, r, d);
-  for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - g * (b - a);
-      fc = boundary_m2(p, r, c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + g * (b - a);
-      fd = boundary_m2(p, r, d);
-    }
-  }
-  return std::min({best_v, fc, fd});
+  // Brent between the scan neighbours of the best node; half the mantissa's bits is all a
+  // minimiser can resolve in the angle, and the squared distance is then exact to ~1e-16.
+  std::uintmax_t iterations = 100;
+  const auto m = boost::math::tools::brent_find_minima(
+      [&](double phi) { return boundary_m2(p, r, phi); }, 2 * kPi * (best - 1) / kScan,
+      2 * kPi * (best + 1) / kScan, std::numeric_limits<double>::digits / 2, iterations);
+  return std::min(best_v, m.second);
 }
 }  // namespace
 

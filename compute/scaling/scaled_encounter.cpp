@@ -1,7 +1,9 @@
 #include "compute/scaling/scaled_encounter.h"
 
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -223,27 +225,17 @@ ScaleMaximum optimize_scale(const Vector2d& miss, const Matrix2d& a_scaled, cons
     if (vr >= best_v) best_v = vr, best_u = root;
     return finish();
   }
-  // No sign change (a flat or noisy slope): golden section on the objective itself.
-  double lo = u[std::max(ib - 1, 0)], hi = u[std::min(ib + 1, n - 1)];
-  const double gr = 0.61803398874989484820;
-  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), f1, f2, dummy;
-  line(x1, f1, dummy);
-  line(x2, f2, dummy);
-  f1 *= sign;
-  f2 *= sign;
-  for (int it = 0; it < 80 && hi - lo > 1e-9; ++it) {
-    if (f1 > f2) {
-      hi = x2, x2 = x1, f2 = f1, x1 = hi - gr * (hi - lo);
-      line(x1, f1, dummy);
-      f1 *= sign;
-    } else {
-      lo = x1, x1 = x2, f1 = f2, x2 = lo + gr * (hi - lo);
-      line(x2, f2, dummy);
-      f2 *= sign;
-    }
-  }
-  if (f1 > best_v) best_v = f1, best_u = x1;
-  if (f2 > best_v) best_v = f2, best_u = x2;
+  // No sign change (a flat or noisy slope): Brent (Boost.Math) on the objective itself.
+  std::uintmax_t iterations = 80;
+  const auto m = boost::math::tools::brent_find_minima(
+      [&](double uu) {
+        double vv, dummy;
+        line(uu, vv, dummy);
+        return -sign * vv;
+      },
+      u[std::max(ib - 1, 0)], u[std::min(ib + 1, n - 1)], std::numeric_limits<double>::digits / 2,
+      iterations);
+  if (-m.second > best_v) best_v = -m.second, best_u = m.first;
   return finish();
 }
 

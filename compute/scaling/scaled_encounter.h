@@ -62,7 +62,7 @@ ScaledPcPoint scaled_pc_point(const ScaledEncounter& enc, double kp, double ks);
 // Maximum of Pc(b, K^2 A_scaled + A_fixed, R) over K in [k_lo, k_hi] (K a sigma factor): a scan
 // of ln Pc on a log grid (at most 0.05 decade apart, at least `scan_points`), then the root of
 // d ln Pc / d ln K (exact, from pc_gradient) bracketed around the best node, by safeguarded
-// secant to |d ln K| < 1e-10; golden section on ln Pc where the derivative does not bracket.
+// secant to |d ln K| < 1e-10; Brent (Boost.Math) on ln Pc where the derivative does not bracket.
 // combined scaling: A_scaled = Ap + As, A_fixed = 0; primary only: Ap, As; secondary: As, Ap.
 struct ScaleMaximum {
   double k_star = 1;                                               // argmax [-]

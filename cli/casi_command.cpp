@@ -123,7 +123,8 @@ std::function<int()> add_casi_command(CLI::App& app) {
     if (a->lead_days) s.lead_days = *a->lead_days;
     auto fix = [&](const char* option, const char* name, const std::optional<double>& v) {
       if (!v) return;
-      s.parameters[name] = ParameterDistribution::fixed_value(*v);
+      if (!std::isfinite(*v)) throw InputError("", 0, option, "values must be finite numbers");
+      s.parameters[name] = {compute::Distribution::fixed(*v), 0};
       validate_parameter(name, s.parameters[name], option);
     };
     fix("--miss", "miss_m", a->miss);

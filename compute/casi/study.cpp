@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <stdexcept>
 
 #include "compute/core/constants.h"
 #include "compute/core/input_error.h"
@@ -61,63 +63,70 @@ const std::vector<std::string>& casi_parameter_names() {
   return names;
 }
 
-double ParameterDistribution::draw(Xoshiro256pp& rng) const {
-  switch (kind) {
-    case Kind::fixed:
+double draw_parameter(const StudyParameter& p, Xoshiro256pp& rng) {
+  const Distribution& d = p.distribution;
+  const double a = d.parameter(0), b = d.parameter(1);
+  switch (d.kind()) {
+    case Distribution::Kind::Fixed:
       return a;
-    case Kind::uniform:
+    case Distribution::Kind::Uniform:
       return a + (b - a) * rng.uniform_open();
-    case Kind::log_uniform:
+    case Distribution::Kind::LogUniform:
       return std::exp(std::log(a) + (std::log(b) - std::log(a)) * rng.uniform_open());
-    case Kind::normal: {
-      const double lo = min.value_or(-kInf), hi = max.value_or(kInf);
+    case Distribution::Kind::Normal:
+    case Distribution::Kind::TruncatedNormal: {
+      const bool truncated = d.kind() == Distribution::Kind::TruncatedNormal;
+      const double lo = truncated ? d.parameter(2) : -kInf, hi = truncated ? d.parameter(3) : kInf;
       const ZigguratTables& zt = ziggurat_tables();
       for (int k = 0; k < 10000; ++k) {
         const double v = a + b * standard_normal(rng, zt);
         if (v >= lo && v <= hi) return v;
       }
-      throw InputError("", line, "",
+      throw InputError("", p.line, "",
                        "a normal distribution truncated to [" + std::to_string(lo) + ", " +
                            std::to_string(hi) + "] almost never lands inside; widen it");
     }
+    default:  // the other kinds of the vocabulary: by their quantile
+      return d.quantile(rng.uniform_open());
   }
-  return a;
 }
 
-void validate_parameter(const std::string& name, const ParameterDistribution& d,
+void validate_parameter(const std::string& name, const StudyParameter& p,
                         const std::string& source) {
   const auto& names = casi_parameter_names();
   if (std::find(names.begin(), names.end(), name) == names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(source, d.line, name, "unknown parameter (known: " + list + ")");
+    throw InputError(source, p.line, name, "unknown parameter (known: " + list + ")");
   }
   const ValidRange r = valid_range(name);
-  auto bad = [&](const std::string& m) { throw InputError(source, d.line, name, m); };
-  using K = ParameterDistribution::Kind;
-  if (!std::isfinite(d.a) || !std::isfinite(d.b)) bad("values must be finite numbers");
-  switch (d.kind) {
-    case K::fixed:
-      if (!inside(r, d.a)) bad("value " + std::to_string(d.a) + " is outside its valid range");
+  auto bad = [&](const std::string& m) { throw InputError(source, p.line, name, m); };
+  const Distribution& d = p.distribution;
+  switch (d.kind()) {
+    case Distribution::Kind::Fixed:
+      if (!inside(r, d.parameter(0)))
+        bad("value " + std::to_string(d.parameter(0)) + " is outside its valid range");
       break;
-    case K::uniform:
-    case K::log_uniform:
-      if (!(d.a < d.b)) bad("needs min < max");
-      if (!inside(r, d.a) || !inside(r, d.b)) bad("[min, max] is outside its valid range");
-      if (d.kind == K::log_uniform && !(d.a > 0)) bad("log-uniform needs min > 0");
+    case Distribution::Kind::Uniform:
+    case Distribution::Kind::LogUniform:
+      if (!inside(r, d.parameter(0)) || !inside(r, d.parameter(1)))
+        bad("[min, max] is outside its valid range");
       break;
-    case K::normal: {
-      if (!(d.b > 0)) bad("normal needs sd > 0");
-      const double lo = d.min.value_or(-kInf), hi = d.max.value_or(kInf);
-      if (!(lo < hi)) bad("needs min < max");
+    case Distribution::Kind::Normal:
+    case Distribution::Kind::TruncatedNormal: {
       // A normal must be truncated into the valid range explicitly: a silent clip would make
       // a distribution other than the one written.
-      if ((std::isfinite(r.lo) && !(d.min && inside(r, *d.min))) ||
-          (std::isfinite(r.hi) && !(d.max && inside(r, *d.max)))) {
+      const bool truncated = d.kind() == Distribution::Kind::TruncatedNormal;
+      const double lo = truncated ? d.parameter(2) : -kInf, hi = truncated ? d.parameter(3) : kInf;
+      if ((std::isfinite(r.lo) && !(std::isfinite(lo) && inside(r, lo))) ||
+          (std::isfinite(r.hi) && !(std::isfinite(hi) && inside(r, hi)))) {
         bad("a normal distribution of this parameter needs min and max inside its valid range");
       }
       break;
     }
+    default:
+      bad("a study takes fixed, uniform, log-uniform and normal distributions (got " +
+          d.kind_name() + ")");
   }
 }
 
@@ -126,21 +135,26 @@ namespace {
 using toml_fields::line_of;
 using toml_fields::number;
 
-ParameterDistribution read_distribution(const toml::node& n, const std::string& src,
-                                        const std::string& key) {
-  ParameterDistribution d;
-  if (n.is_number()) d = ParameterDistribution::fixed_value(number(n, src, key));
-  d.line = line_of(n);
-  if (n.is_number()) return d;
+StudyParameter read_distribution(const toml::node& n, const std::string& src,
+                                 const std::string& key) {
+  StudyParameter p;
+  p.line = line_of(n);
+  auto bad = [&](const std::string& m) { throw InputError(src, p.line, key, m); };
+  auto finite = [&](double v) {
+    if (!std::isfinite(v)) bad("values must be finite numbers");
+    return v;
+  };
+  if (n.is_number()) {
+    p.distribution = Distribution::fixed(finite(number(n, src, key)));
+    return p;
+  }
   const toml::table* t = n.as_table();
-  if (!t) throw InputError(src, d.line, key, "must be a number or a distribution table");
+  if (!t) bad("must be a number or a distribution table");
   const auto* kind_node = t->get("distribution");
   const std::string kind = kind_node ? kind_node->value<std::string>().value_or("") : "";
   auto need = [&](const char* field) -> double {
     const toml::node* f = t->get(field);
-    if (!f)
-      throw InputError(src, d.line, key,
-                       std::string("distribution \"") + kind + "\" needs " + field);
+    if (!f) bad(std::string("distribution \"") + kind + "\" needs " + field);
     return number(*f, src, key + "." + field);
   };
   auto opt = [&](const char* field) -> std::optional<double> {
@@ -148,22 +162,32 @@ ParameterDistribution read_distribution(const toml::node& n, const std::string& 
     if (!f) return std::nullopt;
     return number(*f, src, key + "." + field);
   };
-  using K = ParameterDistribution::Kind;
+  // The study's own checks first (their messages name the study's fields), then the
+  // vocabulary's factory, whose own checks (a truncation with no probability) remain.
+  std::function<Distribution()> make;
   if (kind == "fixed") {
-    d.kind = K::fixed;
-    d.a = d.b = need("value");
+    const double v = finite(need("value"));
+    make = [v] { return Distribution::fixed(v); };
   } else if (kind == "uniform" || kind == "log-uniform" || kind == "log_uniform") {
-    d.kind = kind == "uniform" ? K::uniform : K::log_uniform;
-    d.a = need("min");
-    d.b = need("max");
+    const double a = finite(need("min")), b = finite(need("max"));
+    if (!(a < b)) bad("needs min < max");
+    const bool log = kind != "uniform";
+    if (log && !(a > 0)) bad("log-uniform needs min > 0");
+    make = [a, b, log] {
+      return log ? Distribution::log_uniform(a, b) : Distribution::uniform(a, b);
+    };
   } else if (kind == "normal") {
-    d.kind = K::normal;
-    d.a = need("mean");
-    d.b = need("sd");
-    d.min = opt("min");
-    d.max = opt("max");
+    const double mean = finite(need("mean")), sd = finite(need("sd"));
+    const std::optional<double> lo = opt("min"), hi = opt("max");
+    if (!(sd > 0)) bad("normal needs sd > 0");
+    if (!(lo.value_or(-kInf) < hi.value_or(kInf))) bad("needs min < max");
+    make = [=] {
+      return lo || hi
+                 ? Distribution::truncated_normal(mean, sd, lo.value_or(-kInf), hi.value_or(kInf))
+                 : Distribution::normal(mean, sd);
+    };
   } else {
-    throw InputError(src, d.line, key + ".distribution",
+    throw InputError(src, p.line, key + ".distribution",
                      "must be one of fixed, uniform, normal, log-uniform (got \"" + kind + "\")");
   }
   for (const auto& [k, v] : *t) {
@@ -174,7 +198,12 @@ ParameterDistribution read_distribution(const toml::node& n, const std::string& 
       throw InputError(src, line_of(v), key + "." + f, "unknown field of a distribution");
     }
   }
-  return d;
+  try {
+    p.distribution = make();
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
+  return p;
 }
 
 }  // namespace
@@ -228,9 +257,9 @@ CasiStudy read_casi_study(const std::string& path) {
       if (!t) throw InputError(path, line, key, "must be a table ([parameters])");
       for (const auto& [pk, pv] : *t) {
         const std::string name(pk.str());
-        ParameterDistribution d = read_distribution(pv, path, name);
-        validate_parameter(name, d, path);
-        s.parameters[name] = d;
+        StudyParameter p = read_distribution(pv, path, name);
+        validate_parameter(name, p, path);
+        s.parameters[name] = p;
       }
     } else if (key == "series") {
       const toml::table* t = v.as_table();
@@ -290,7 +319,7 @@ CasiEventSpec draw_study_event(const CasiStudy& study, uint64_t index) {
   for (const std::string& name : casi_parameter_names()) {
     const auto it = study.parameters.find(name);
     if (it == study.parameters.end()) continue;
-    const double v = it->second.draw(rng);
+    const double v = draw_parameter(it->second, rng);
     if (name == "altitude_km")
       e.primary.a = kEarthRadius + v * 1e3;
     else if (name == "eccentricity")

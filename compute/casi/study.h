@@ -1,7 +1,7 @@
 // compute/casi/study.h: a CASI study: a family of events whose parameters follow given
-// distributions (fixed, uniform, normal, log-uniform), read from a TOML file or built from the
-// command line. Every parameter a study leaves out is drawn as the regime preset draws it
-// (compute/casi/casi.h).
+// distributions (fixed, uniform, normal, log-uniform: compute/uq/distribution.h, the vocabulary
+// UQ uses too), read from a TOML file or built from the command line. Every parameter a study
+// leaves out is drawn as the regime preset draws it (compute/casi/casi.h).
 //
 // Study file (TOML; every key optional except where said):
 //
@@ -43,18 +43,22 @@
 #include "compute/casi/series.h"
 #include "compute/ccsds/cdm.h"
 #include "compute/stats/random.h"
+#include "compute/uq/distribution.h"
 
 namespace apsis::compute {
 
-struct ParameterDistribution {
-  enum class Kind { fixed, uniform, normal, log_uniform } kind = Kind::fixed;
-  double a = 0, b = 0;  // fixed: value a; uniform, log-uniform: [a, b]; normal: mean a, sd b
-  std::optional<double> min, max;  // truncation of a normal
-  int line = 0;                    // where the study file gave it (0: command line)
-
-  static ParameterDistribution fixed_value(double v) { return {Kind::fixed, v, v, {}, {}, 0}; }
-  double draw(Xoshiro256pp& rng) const;  // needs a valid range for normal truncation
+// One parameter of a study: a Distribution of kind Fixed, Uniform, LogUniform, Normal or
+// TruncatedNormal (a normal with min or max; an absent bound is infinite).
+struct StudyParameter {
+  Distribution distribution = Distribution::fixed(0);
+  int line = 0;  // where the study file gave it (0: command line)
 };
+
+// One draw of a parameter, as CASI has always drawn them (so that a study's events stay the
+// same bytes): a + (b - a) u for a uniform, exp of that in logs for a log-uniform, mu + sd z
+// (ziggurat) for a normal, by rejection into [lo, hi] for a truncated one. Throws InputError
+// (with the parameter's line) when a truncation almost never accepts (1e4 tries).
+double draw_parameter(const StudyParameter& p, Xoshiro256pp& rng);
 
 struct CasiStudy {
   Regime regime = Regime::leo;
@@ -63,7 +67,7 @@ struct CasiStudy {
   Cdm::Format format = Cdm::Format::kvn;
   std::optional<Epoch> tca;
   double lead_days = 2.0;  // [d]
-  std::map<std::string, ParameterDistribution> parameters;
+  std::map<std::string, StudyParameter> parameters;
   std::optional<SeriesSpec> series;
   std::string source;  // the study file, for messages ("" when from the command line)
 };
@@ -73,7 +77,7 @@ const std::vector<std::string>& casi_parameter_names();
 
 // Checks a distribution against the parameter's valid range (positive sigmas, 0 <= e < 1, ...);
 // throws InputError naming `source`, the line and the parameter.
-void validate_parameter(const std::string& name, const ParameterDistribution& d,
+void validate_parameter(const std::string& name, const StudyParameter& p,
                         const std::string& source);
 
 // Reads a study file; errors are InputError "FILE:LINE: KEY: message".

@@ -96,6 +96,17 @@ Distribution Distribution::triangular(double a, double mode, double b) {
   return Distribution(Kind::Triangular, a, mode, b, 0);
 }
 
+Distribution Distribution::fixed(double value) {
+  require(finite(value), "fixed: the value must be finite (got " + fmt(value) + ")");
+  return Distribution(Kind::Fixed, value, 0, 0, 0);
+}
+
+Distribution Distribution::log_uniform(double a, double b) {
+  require(finite(a) && finite(b) && 0 < a && a < b,
+          "log-uniform: needs finite 0 < a < b (got a = " + fmt(a) + ", b = " + fmt(b) + ")");
+  return Distribution(Kind::LogUniform, a, b, 0, 0);
+}
+
 std::string Distribution::kind_name() const {
   switch (kind_) {
     case Kind::Normal:
@@ -108,6 +119,10 @@ std::string Distribution::kind_name() const {
       return "lognormal";
     case Kind::Triangular:
       return "triangular";
+    case Kind::Fixed:
+      return "fixed";
+    case Kind::LogUniform:
+      return "log_uniform";
   }
   return "?";
 }
@@ -124,6 +139,10 @@ std::string Distribution::describe() const {
       return "LN(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
     case Kind::Triangular:
       return "Tri(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ", " + fmt(p_[2]) + ")";
+    case Kind::Fixed:
+      return fmt(p_[0]);
+    case Kind::LogUniform:
+      return "LU(" + fmt(p_[0]) + ", " + fmt(p_[1]) + ")";
   }
   return "?";
 }
@@ -159,6 +178,13 @@ double Distribution::quantile(double u) const {
       if (u <= fc) return a + std::sqrt(u * (b - a) * (c - a));
       return b - std::sqrt((1.0 - u) * (b - a) * (b - c));
     }
+    case Kind::Fixed:
+      return p_[0];
+    case Kind::LogUniform: {
+      if (u == 1.0) return p_[1];
+      const double la = std::log(p_[0]);
+      return std::exp(la + u * (std::log(p_[1]) - la));
+    }
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -189,6 +215,12 @@ double Distribution::cdf(double x) const {
       if (x <= c) return (x - a) * (x - a) / ((b - a) * (c - a));
       return 1.0 - (b - x) * (b - x) / ((b - a) * (b - c));
     }
+    case Kind::Fixed:
+      return x < p_[0] ? 0.0 : 1.0;
+    case Kind::LogUniform:
+      if (x <= p_[0]) return 0.0;
+      if (x >= p_[1]) return 1.0;
+      return std::log(x / p_[0]) / std::log(p_[1] / p_[0]);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -208,6 +240,10 @@ double Distribution::mean() const {
       return std::exp(p_[0] + 0.5 * p_[1] * p_[1]);
     case Kind::Triangular:
       return (p_[0] + p_[1] + p_[2]) / 3.0;
+    case Kind::Fixed:
+      return p_[0];
+    case Kind::LogUniform:  // (b - a) / log(b / a)
+      return (p_[1] - p_[0]) / std::log(p_[1] / p_[0]);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -236,6 +272,14 @@ double Distribution::sd() const {
       const double a = p_[0], c = p_[1], b = p_[2];
       return std::sqrt((a * a + b * b + c * c - a * b - a * c - b * c) / 18.0);
     }
+    case Kind::Fixed:
+      return 0.0;
+    case Kind::LogUniform: {
+      // E[x^2] = (b^2 - a^2) / (2 log(b / a)); the difference with mean^2 loses the digits of
+      // (b/a - 1)^2 for a narrow range (b/a = 1.2 keeps ~13).
+      const double a = p_[0], b = p_[1], l = std::log(b / a), m = (b - a) / l;
+      return std::sqrt(std::fmax(0.0, (b - a) * (b + a) / (2.0 * l) - m * m));
+    }
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -244,6 +288,8 @@ Germ Distribution::germ() const {
   switch (kind_) {
     case Kind::Uniform:
     case Kind::Triangular:
+    case Kind::LogUniform:
+    case Kind::Fixed:
       return Germ::Legendre;
     default:
       return Germ::Hermite;
@@ -262,6 +308,10 @@ double Distribution::to_germ(double x) const {
       return normal_quantile(cdf(x));
     case Kind::Triangular:
       return 2.0 * cdf(x) - 1.0;
+    case Kind::Fixed:
+      return 0.0;
+    case Kind::LogUniform:
+      return (2.0 * std::log(x) - std::log(p_[0]) - std::log(p_[1])) / std::log(p_[1] / p_[0]);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -278,13 +328,19 @@ double Distribution::from_germ(double xi) const {
       return quantile(normal_cdf(xi));
     case Kind::Triangular:
       return quantile(std::fmin(std::fmax(0.5 * (xi + 1.0), 0.0), 1.0));
+    case Kind::Fixed:
+      return p_[0];
+    case Kind::LogUniform: {
+      const double la = std::log(p_[0]), lb = std::log(p_[1]);
+      return std::exp(0.5 * (la + lb) + 0.5 * (lb - la) * xi);
+    }
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 nlohmann::json to_json(const Distribution& d) {
   const auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
-  const int np[] = {2, 2, 4, 2, 3};
+  const int np[] = {2, 2, 4, 2, 3, 1, 2};  // parameters of each Kind, in its order
   nlohmann::json p = nlohmann::json::array();
   for (int i = 0; i < np[static_cast<int>(d.kind())]; ++i) p.push_back(num(d.parameter(i)));
   return {{"kind", d.kind_name()}, {"describe", d.describe()},

@@ -1,7 +1,9 @@
-// compute/uq/distribution.h: the marginal distributions of a model's uncertain inputs
-// (../shared/specs/uq-mav.md 2.2): quantile and CDF for sampling and for the isoprobabilistic map
-// to the polynomial-chaos germ, mean and standard deviation for tables. Inputs are independent
-// (the Sobol decomposition assumes it), so a vector of these describes an input space.
+// compute/uq/distribution.h: the one vocabulary of distributions in apsis: the marginal
+// distributions of a model's uncertain inputs (../shared/specs/uq-mav.md 2.2) and of a CASI
+// study's parameters (compute/casi/study.h, which adds the fixed value and the log-uniform):
+// quantile and CDF for sampling and for the isoprobabilistic map to the polynomial-chaos germ,
+// mean and standard deviation for tables. Inputs are independent (the Sobol decomposition
+// assumes it), so a vector of these describes an input space.
 #pragma once
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -15,7 +17,7 @@ namespace apsis::compute {
 // offending value (callers add the file and line of the input that set them).
 class Distribution {
  public:
-  enum class Kind { Normal, Uniform, TruncatedNormal, Lognormal, Triangular };
+  enum class Kind { Normal, Uniform, TruncatedNormal, Lognormal, Triangular, Fixed, LogUniform };
 
   // N(mu, sd^2), sd > 0.
   static Distribution normal(double mu, double sd);
@@ -31,12 +33,19 @@ class Distribution {
   static Distribution lognormal_from_moments(double mean, double sd);
   // Triangular on [a, b] with mode c, a <= c <= b, a < b.
   static Distribution triangular(double a, double mode, double b);
+  // A point mass at a finite `value`: an input a study holds fixed (sd 0; its germ map is the
+  // constant, to_germ gives 0).
+  static Distribution fixed(double value);
+  // log x uniform on [log a, log b], 0 < a < b (scipy.stats.loguniform): a scale parameter
+  // over decades, as CASI draws miss distances.
+  static Distribution log_uniform(double a, double b);
 
   Kind kind() const { return kind_; }
-  // "normal", "uniform", "truncated_normal", "lognormal", "triangular".
+  // "normal", "uniform", "truncated_normal", "lognormal", "triangular", "fixed", "log_uniform".
   std::string kind_name() const;
   // Short form for tables: "N(0, 0.3)", "U(-180, 180)", "TN(0, 1, [-2, 3])", "LN(0, 0.1)",
-  // "Tri(0, 1, 3)" (parameters as given to the factory, 6 significant digits).
+  // "Tri(0, 1, 3)", "5" (fixed), "LU(10, 2000)" (parameters as given to the factory, 6
+  // significant digits).
   std::string describe() const;
 
   // F^-1(u) for u in [0, 1] (0 and 1 give the ends of the support, possibly infinite);
@@ -48,18 +57,20 @@ class Distribution {
   double sd() const;
 
   // The germ of the input's polynomial-chaos expansion: Hermite (xi ~ N(0, 1)) for normal,
-  // truncated normal and lognormal; Legendre (xi ~ U(-1, 1)) for uniform and triangular.
+  // truncated normal and lognormal; Legendre (xi ~ U(-1, 1)) for uniform, triangular,
+  // log-uniform and fixed.
   Germ germ() const;
   // The isoprobabilistic map x -> xi with F(x) = G(xi), G the germ's CDF: (x - mu)/sd for a
   // normal, (2x - a - b)/(b - a) for a uniform, (log x - mu_log)/sd_log for a lognormal (the
-  // same as Phi^-1(F(x)), without the round trip), Phi^-1(F(x)) for a truncated normal and
-  // 2 F(x) - 1 for a triangular.
+  // same as Phi^-1(F(x)), without the round trip), Phi^-1(F(x)) for a truncated normal,
+  // 2 F(x) - 1 for a triangular, (2 log x - log a - log b)/(log b - log a) for a log-uniform
+  // and 0 for a fixed value.
   double to_germ(double x) const;
   // The inverse map xi -> x.
   double from_germ(double xi) const;
 
   // Parameters as given to the factory: (mu, sd), (a, b), (mu, sd, lo, hi), (mu_log, sd_log),
-  // (a, mode, b); unused entries are 0.
+  // (a, mode, b), (value), (a, b); unused entries are 0.
   double parameter(int i) const { return p_[i]; }
 
  private:

@@ -32,6 +32,7 @@ Distribution from_json(const nlohmann::json& c) {
                                           bound(p[3], INFINITY));
   }
   if (kind == "lognormal") return Distribution::lognormal(p[0], p[1]);
+  if (kind == "log_uniform") return Distribution::log_uniform(p[0], p[1]);
   return Distribution::triangular(p[0], p[1], p[2]);
 }
 
@@ -95,9 +96,12 @@ TEST(Distribution, GermMaps) {
   EXPECT_EQ(u.germ(), Germ::Legendre);
   EXPECT_DOUBLE_EQ(u.to_germ(90.0), 0.5);
   EXPECT_DOUBLE_EQ(u.from_germ(-1.0), -180.0);
-  const Distribution ds[] = {n, u, Distribution::truncated_normal(0, 1, -1, 2.5),
+  const Distribution ds[] = {n,
+                             u,
+                             Distribution::truncated_normal(0, 1, -1, 2.5),
                              Distribution::lognormal(0.2, 0.3),
-                             Distribution::triangular(-1, 0.5, 2)};
+                             Distribution::triangular(-1, 0.5, 2),
+                             Distribution::log_uniform(10, 2000)};
   for (const Distribution& d : ds) {
     for (double v : {0.01, 0.2, 0.5, 0.7, 0.99}) {
       const double x = d.quantile(v);
@@ -111,6 +115,16 @@ TEST(Distribution, GermMaps) {
   EXPECT_EQ(Distribution::lognormal(0, 1).germ(), Germ::Hermite);
   EXPECT_EQ(Distribution::truncated_normal(0, 1, 0, 1).germ(), Germ::Hermite);
   EXPECT_EQ(Distribution::triangular(0, 0, 1).germ(), Germ::Legendre);
+  // A fixed value: every u gives the value, and the germ map is the constant.
+  const Distribution f = Distribution::fixed(12.5);
+  EXPECT_EQ(f.quantile(0.0), 12.5);
+  EXPECT_EQ(f.quantile(0.7), 12.5);
+  EXPECT_EQ(f.cdf(12.4), 0.0);
+  EXPECT_EQ(f.cdf(12.5), 1.0);
+  EXPECT_EQ(f.mean(), 12.5);
+  EXPECT_EQ(f.sd(), 0.0);
+  EXPECT_EQ(f.to_germ(12.5), 0.0);
+  EXPECT_EQ(f.from_germ(0.3), 12.5);
 }
 
 TEST(Distribution, FarUpperTruncationKeepsDigits) {
@@ -131,6 +145,13 @@ TEST(Distribution, DescribeAndErrors) {
   EXPECT_EQ(Distribution::triangular(0, 1, 3).describe(), "Tri(0, 1, 3)");
   EXPECT_EQ(Distribution::truncated_normal(0, 1, -2, 3).describe(), "TN(0, 1, [-2, 3])");
   EXPECT_EQ(Distribution::lognormal(0, 0.1).describe(), "LN(0, 0.1)");
+  EXPECT_EQ(Distribution::log_uniform(10, 2000).describe(), "LU(10, 2000)");
+  EXPECT_EQ(Distribution::fixed(15).describe(), "15");
+  EXPECT_EQ(to_json(Distribution::fixed(15))["parameters"].size(), 1u);
+  EXPECT_EQ(to_json(Distribution::log_uniform(1, 2))["kind"], "log_uniform");
+  EXPECT_THROW(Distribution::log_uniform(0, 1), std::invalid_argument);
+  EXPECT_THROW(Distribution::log_uniform(2, 1), std::invalid_argument);
+  EXPECT_THROW(Distribution::fixed(NAN), std::invalid_argument);
   const nlohmann::json j = to_json(Distribution::truncated_normal(0, 1, -INFINITY, 2));
   EXPECT_EQ(j["kind"], "truncated_normal");
   EXPECT_EQ(j["parameters"].size(), 4u);

@@ -1,6 +1,7 @@
 // render/scene/camera.h: a perspective camera (right-handed, looking down -z in eye space).
 #pragma once
 #include <Eigen/Dense>
+#include <vector>
 
 namespace apsis::render {
 
@@ -20,5 +21,11 @@ struct Camera {
   // Pixel coordinates (origin top left) of a scene point for an image of width x height.
   Eigen::Vector2d to_pixels(const Eigen::Vector3d& p, int width, int height) const;
 };
+
+// Moves the camera across and along its viewing direction (direction and up kept) so that the
+// points' picture is centred and spans `fill` (0..1) of the frame's width or height, whichever
+// binds: a tight frame for any shape, where a bounding sphere leaves an elongated orbit (HEO)
+// a band of empty sky. Sets the near and far planes around the points' depths.
+void frame_points(Camera& camera, const std::vector<Eigen::Vector3d>& points, double fill);
 
 }  // namespace apsis::render

@@ -93,19 +93,8 @@ ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt)
   const Vector3d tca = in.primary.r * scale;
 
   // Camera: from the TCA side, tilted towards the primary's orbit normal, framing both orbits
-  // and the Earth (LEO to GEO).
-  Vector3d lo = Vector3d::Constant(-1.0), hi = Vector3d::Constant(1.0);
-  for (const auto* orbit : {&o1, &o2}) {
-    for (const Vector3d& p : *orbit) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  const Vector3d center = 0.5 * (lo + hi);
-  double radius = center.norm() + 1.0;
-  for (const auto* orbit : {&o1, &o2}) {
-    for (const Vector3d& p : *orbit) radius = std::max(radius, (p - center).norm());
-  }
+  // and the Earth (LEO to GEO, and HEO's long ellipses) tightly: the points' picture fills 92 %
+  // of the frame's width or height (a margin for the line width and the TCA ring).
   const Vector3d r_hat = in.primary.r.normalized();
   const Vector3d n_hat = in.primary.r.cross(in.primary.v).normalized();
   const Vector3d t_hat = n_hat.cross(r_hat);
@@ -113,15 +102,23 @@ ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt)
   Camera cam;
   cam.fov_y_rad = 32.0 * compute::kPi / 180.0;
   cam.aspect = static_cast<double>(opt.width) / opt.height;
-  const double half_fov =
-      0.5 * std::min(cam.fov_y_rad, 2 * std::atan(std::tan(0.5 * cam.fov_y_rad) * cam.aspect));
-  const double distance = radius / std::sin(half_fov) * 1.04;
-  cam.target = center;
-  cam.eye = center + distance * dir;
+  cam.target = Vector3d::Zero();
+  cam.eye = 10.0 * dir;  // a start: frame_points sets the distance
   Vector3d up = Vector3d::UnitZ() - Vector3d::UnitZ().dot(dir) * dir;
   cam.up = up.norm() > 1e-3 ? up.normalized() : n_hat;
-  cam.near_plane = std::max(0.05, distance - 1.6 * radius);
-  cam.far_plane = distance + 1.6 * radius;
+  {
+    std::vector<Vector3d> framed = o1;
+    framed.insert(framed.end(), o2.begin(), o2.end());
+    // The Earth: a Fibonacci lattice on the unit sphere (1500 points, 0.09 radii apart, so its
+    // extent in any direction is within 1 - cos(0.05) ~ 0.002 radii of the sphere's).
+    constexpr int kEarthPoints = 1500;
+    for (int k = 0; k < kEarthPoints; ++k) {
+      const double z = 1.0 - (2.0 * k + 1.0) / kEarthPoints, rho = std::sqrt(1.0 - z * z);
+      const double lon = k * 2.39996322972865332;  // the golden angle [rad]
+      framed.emplace_back(rho * std::cos(lon), rho * std::sin(lon), z);
+    }
+    frame_points(cam, framed, 0.92);
+  }
 
   const std::unique_ptr<ShaderProgram> flat = make_flat_program();
 

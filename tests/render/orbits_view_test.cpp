@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -91,6 +93,51 @@ TEST(OrbitsView, FramesLeoToGeo) {
       }
     }
     EXPECT_EQ(lit, 0) << "orbit cut by the frame at " << alt_km << " km";
+  }
+}
+
+// The box of the lit pixels (orbit lines, the day side) of a picture, as margins [fraction of
+// the side]: the background gradient stays below 60 in red and green.
+struct Margins {
+  double left, right, top, bottom;
+};
+Margins lit_margins(const RgbImage& img) {
+  int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.at(x, y);
+      if (p[0] > 60 || p[1] > 60) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+  }
+  return {static_cast<double>(x0) / img.width, 1.0 - (x1 + 1.0) / img.width,
+          static_cast<double>(y0) / img.height, 1.0 - (y1 + 1.0) / img.height};
+}
+
+// HEO (CASI's heo events, e = 0.7): the picture is filled and centred. The bounding-sphere
+// framing this replaced left the top quarter of heo000001 empty (a top margin of 0.27 against
+// 0.05 at the bottom).
+TEST(OrbitsView, FramesHeoTightlyAndCentred) {
+  for (const char* event : {"heo000001", "heo000002", "leo000001", "geo000001"}) {
+    const std::string regime = std::string(event).substr(0, 3);
+    const compute::Conjunction c = compute::conjunction_from_cdm(compute::read_cdm_file(
+        (test::source_dir() / "data/events/casi" / regime / (std::string(event) + ".cdm"))
+            .string()));
+    ViewOptions opt;
+    opt.width = 320;
+    opt.height = 240;
+    const Margins m = lit_margins(render_orbits_view(orbits_input(c), opt).image);
+    std::printf("%s: margins left %.3f right %.3f top %.3f bottom %.3f\n", event, m.left, m.right,
+                m.top, m.bottom);
+    // Filled: the binding side's margins add to at most 16 % (the frame allows 8 %, plus the
+    // faint back side of an orbit, which is under the threshold). Centred: opposite margins
+    // within 10 % of the side of each other (the faint back side again: heo000002 0.054 and
+    // 0.121; the old framing had 0.27 and 0.05 on heo000001).
+    EXPECT_LT(std::min(m.left + m.right, m.top + m.bottom), 0.16) << event;
+    EXPECT_LT(std::fabs(m.top - m.bottom), 0.1) << event;
+    EXPECT_LT(std::fabs(m.left - m.right), 0.1) << event;
+    EXPECT_GT(std::min({m.left, m.right, m.top, m.bottom}), 0.0) << event << " touches the edge";
   }
 }
 

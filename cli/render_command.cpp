@@ -1,4 +1,6 @@
-// `apsis render EVENT --view orbits -o OUT.png [--size WxH]`: an off-screen 3-D view.
+// `apsis render EVENT --view orbits -o OUT.png [--size WxH] [--plain]`: an off-screen 3-D view,
+// with the title and legend the briefing's figure has (report/plot/orbits_labels.h).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -6,6 +8,7 @@
 #include "compute/core/input_error.h"
 #include "render/image/rgb_image.h"
 #include "render/views/orbits_view.h"
+#include "report/plot/orbits_labels.h"
 
 namespace apsis::cli {
 
@@ -15,6 +18,7 @@ struct RenderArgs {
   std::string view = "orbits";
   std::string out;
   std::string size = "1024x768";
+  bool plain = false;
 };
 
 void parse_size(const std::string& s, int& w, int& h) {
@@ -38,6 +42,7 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"orbits"}));
   sub->add_option("-o,--output", a->out, "output PNG file")->required();
   sub->add_option("--size", a->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
+  sub->add_flag("--plain", a->plain, "the view alone, without the title and legend");
   sub->footer("Example: apsis render data/events/default.cdm --view orbits -o out/orbits.png");
   return [a]() {
     int w = 0, h = 0;
@@ -48,7 +53,16 @@ std::function<int()> add_render_command(CLI::App& app) {
     vo.height = h;
     const render::ViewResult r = render::render_orbits_view(render::orbits_input(c), vo);
     for (const auto& warning : r.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    render::write_png(a->out, r.image);
+    if (a->plain) {
+      render::write_png(a->out, r.image);
+    } else {
+      // Labels at 2 px a point (as the briefing prints), on a canvas no narrower than the
+      // briefing's 250 pt figure, so a small PNG keeps its labels readable.
+      const report::LabelledOrbits fig = report::label_orbits_view(
+          r, {c.primary.name + " and " + c.secondary.name, c.primary.name, c.secondary.name, c.tca},
+          std::max(250.0, w / 2.0));
+      render::write_png(a->out, fig.image);
+    }
     std::printf("%s\n", a->out.c_str());
     return 0;
   };

@@ -9,6 +9,8 @@ add_library(apsis_report STATIC
   text/fonts.cpp
   plot/ticks.cpp
   plot/figure.cpp
+  plot/legend.cpp
+  plot/orbits_labels.cpp
   plot/axes.cpp
   plot/encounter_plane_plot.cpp
   plot/colormap.cpp

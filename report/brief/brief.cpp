@@ -22,6 +22,7 @@
 #include "report/pdf/pdf_document.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
+#include "report/plot/orbits_labels.h"
 #include "report/plot/ticks.h"
 #include "report/template/mustache_fill.h"
 #include "report/template/report_pipeline.h"
@@ -93,7 +94,8 @@ compute::CartesianState state_of(const json& o) {
           compute::Vector3d(v.at(0), v.at(1), v.at(2))};
 }
 
-// The orbits view with its labels: the objects' names in a legend and "TCA" by the marker.
+// The orbits view with its labels (report/plot/orbits_labels.h): the objects' names in a
+// legend and "TCA" by the marker; the page gives the title.
 FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefOptions& opt,
                           std::vector<std::string>& warnings) {
   render::ViewOptions vo;
@@ -102,77 +104,13 @@ FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefO
   const render::OrbitsViewInput in{tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
   const render::ViewResult view = render::render_orbits_view(in, vo);
   for (const auto& w : view.warnings) warnings.push_back(w);
-  const double scale = vo.width / 250.0;  // the figure is 250 pt wide, as laid out
-  Figure fig(250, 250.0 * vo.height / vo.width, scale);
-  cairo_t* cr = fig.cr();
-  fig.paint_raster(view.image);
-
-  TextStyle ts;
-  ts.size_pt = 7.2;
-  ts.color = {0.93, 0.94, 0.96, 1};
-  ts.valign = VAlign::middle;
-  // Legend, top left.
-  const struct {
-    const float* c;
-    std::string name;
-  } items[2] = {{render::kPrimaryColor, text_at(a.at("primary"), "name") + " (primary)"},
-                {render::kSecondaryColor, text_at(a.at("secondary"), "name") + " (secondary)"}};
-  double legend_w = 0;
-  for (const auto& it : items) {
-    double w = 0, h = 0;
-    fig.measure(it.name, ts, w, h);
-    legend_w = std::max(legend_w, w);
-  }
-  const double legend_right = 4 + legend_w + 28, legend_bottom = 4 + 2 * 10.5 + 6;
-  cairo_rectangle(cr, 4, 4, legend_w + 28, 2 * 10.5 + 6);
-  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
-  cairo_fill(cr);
-  double y = 11;
-  for (const auto& it : items) {
-    cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
-    cairo_set_line_width(cr, 1.6);
-    cairo_move_to(cr, 8, y);
-    cairo_line_to(cr, 22, y);
-    cairo_stroke(cr);
-    fig.text(26, y, it.name, ts);
-    y += 10.5;
-  }
-  // The TCA label on a dark plate (readable over land and cloud), beside the marker, on the
-  // side with room, and never under the legend.
-  const double tx = view.tca_x / scale, ty = view.tca_y / scale;
-  TextStyle tca_style = ts;
-  tca_style.bold = true;
-  tca_style.align = Align::left;
-  const std::string label = "TCA " + tca.iso(0).substr(11) + " UTC";
-  double lw = 0, lh = 0;
-  fig.measure(label, tca_style, lw, lh);
-  const bool right_half = tx > fig.width() * 0.6;
-  double lx = right_half ? tx - 8 - lw : tx + 8, ly = ty - 8;
-  lx = std::clamp(lx, 3.0, fig.width() - lw - 3);
-  const auto overlaps_legend = [&](double x, double yy) {
-    return x < legend_right && yy - lh / 2 - 2 < legend_bottom;
-  };
-  if (overlaps_legend(lx, ly)) ly = ty + 10;             // below the marker instead
-  if (overlaps_legend(lx, ly)) ly = legend_bottom + lh;  // still under it: below the legend
-  ly = std::clamp(ly, lh / 2 + 3, fig.height() - lh / 2 - 14);
-  cairo_rectangle(cr, lx - 2.5, ly - lh / 2 - 1.5, lw + 5, lh + 3);
-  cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.72);
-  cairo_fill(cr);
-  fig.text(lx, ly, label, tca_style);
-  TextStyle note = ts;
-  note.size_pt = 6;
-  note.color = {0.70, 0.73, 0.80, 1};
-  note.valign = VAlign::bottom;
-  fig.text(8, fig.height() - 5, "faint: behind the Earth", note);
-  if (view.orbits_coincide) {
-    fig.text(8, fig.height() - 14,
-             "the orbits coincide at this scale: the secondary's hides the primary's", note);
-  }
+  const LabelledOrbits fig = label_orbits_view(
+      view, {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"), tca}, 250);
   // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
   // took 160 ms for these 800 x 800 pixels (level 6; the plots, mostly flat colour, take 20-60).
   FigureImage out;
-  out.aspect = fig.height() / fig.width();
-  out.jpeg = render::encode_jpeg(fig.image());
+  out.aspect = fig.height_pt / fig.width_pt;
+  out.jpeg = render::encode_jpeg(fig.image);
   return out;
 }
 

@@ -17,6 +17,7 @@
 #include "render/views/mav_ascent_view.h"
 #include "report/pdf/pdf_document.h"
 #include "report/plot/figure.h"
+#include "report/plot/legend.h"
 #include "report/plot/ticks.h"
 #include "report/plot/uq_plots.h"
 #include "report/template/mustache_fill.h"
@@ -121,28 +122,18 @@ std::pair<FigureImage, FigureImage> fan_figures(const MavReportInput& in,
     ts.size_pt = 6.2;
     ts.color = {0.93, 0.94, 0.96, 1};
     ts.valign = VAlign::middle;
-    cairo_t* cr = fig.cr();
     if (legend) {
-      const struct {
-        const float* c;
-        const char* name;
-      } items[] = {{render::kBurn1Color, "burn 1"},
+      LegendLayout at;
+      at.row = 9;
+      at.sample = 12;
+      at.line_width = 1.5;
+      at.plate_width = 62;
+      draw_legend(fig,
+                  {{render::kBurn1Color, "burn 1"},
                    {render::kCoastColor, "coast"},
                    {render::kBurn2Color, "burn 2"},
-                   {render::kFailedColor, "failed run"}};
-      cairo_rectangle(cr, 4, 4, 62, 4 * 9 + 6);
-      cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.6);
-      cairo_fill(cr);
-      double y = 10.5;
-      for (const auto& it : items) {
-        cairo_set_source_rgb(cr, it.c[0], it.c[1], it.c[2]);
-        cairo_set_line_width(cr, 1.5);
-        cairo_move_to(cr, 8, y);
-        cairo_line_to(cr, 20, y);
-        cairo_stroke(cr);
-        fig.text(24, y, it.name, ts);
-        y += 9;
-      }
+                   {render::kFailedColor, "failed run"}},
+                  ts, at);
     }
     TextStyle site = ts;
     site.bold = true;

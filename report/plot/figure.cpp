@@ -171,4 +171,13 @@ bool overlaps(const DrawnText& a, const DrawnText& b, double slack) {
 
 std::string Figure::png() { return render::encode_png(image()); }
 
+std::string escape_markup(const std::string& text) {
+  gchar* valid = g_utf8_make_valid(text.data(), static_cast<gssize>(text.size()));
+  gchar* escaped = g_markup_escape_text(valid, -1);
+  std::string out(escaped);
+  g_free(escaped);
+  g_free(valid);
+  return out;
+}
+
 }  // namespace apsis::report

@@ -67,6 +67,11 @@ class Figure {
   std::vector<DrawnText> texts_;
 };
 
+// Plain text as Pango markup: bytes that are not UTF-8 become U+FFFD (a Latin-1 OBJECT_NAME),
+// then &, <, >, ' and " become entities (g_markup_escape_text), so that a name such as
+// "R&D SAT <1>" shows as written instead of failing to parse.
+std::string escape_markup(const std::string& text);
+
 // Whether two drawn texts' boxes overlap by more than `slack` [pt] in both directions.
 bool overlaps(const DrawnText& a, const DrawnText& b, double slack = 0.0);
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "render/image/rgb_image.h"
 #include "tests/support/run.h"
 #include "tests/support/shared.h"
 
@@ -208,6 +209,31 @@ TEST(Cli, RenderAndBriefWriteTheirOutputs) {
   if (fs::exists(failed.parent_path())) {
     EXPECT_TRUE(fs::is_empty(failed.parent_path()));
   }
+}
+
+// `apsis render` draws the title band and the legend over the view (--plain: the view alone):
+// the labelled picture differs from the plain one at the top (title) and top left (legend).
+TEST(Cli, RenderHasATitleAndALegend) {
+  const fs::path labelled = scratch("orbits-labelled.png"), plain = scratch("orbits-plain.png");
+  auto r =
+      run(kApsis + " render " + event() + " -o " + quote(labelled.string()) + " --size 500x400");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run(kApsis + " render " + event() + " --plain -o " + quote(plain.string()) +
+          " --size 500x400");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const render::RgbImage a = render::read_png(labelled.string()),
+                         b = render::read_png(plain.string());
+  ASSERT_EQ(a.width, 500);
+  ASSERT_EQ(b.height, 400);
+  auto differing = [&](int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        for (int k = 0; k < 3; ++k) n += a.at(x, y)[k] != b.at(x, y)[k];
+    return n;
+  };
+  EXPECT_GT(differing(150, 350, 2, 20), 100) << "no title text in the top band";
+  EXPECT_GT(differing(10, 60, 40, 90), 100) << "no legend at the top left";
 }
 
 TEST(Cli, GeneratorReproducesTheBundledEvent) {

@@ -1,4 +1,5 @@
-// Tests of report/plot: ticks, number formats, the encounter-plane plot (golden).
+// Tests of report/plot: ticks, number formats, the encounter-plane plot (golden), the orbits
+// view's labels.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +7,7 @@
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
 #include "report/plot/encounter_plane_plot.h"
+#include "report/plot/orbits_labels.h"
 #include "report/plot/ticks.h"
 #include "tests/support/golden.h"
 
@@ -137,6 +139,51 @@ TEST(EncounterPlanePlot, TickLabelsNeverRunTogether) {
       expect_texts_readable(*fig);
     }
   }
+}
+
+TEST(EscapeMarkup, NamesShowAsWritten) {
+  EXPECT_EQ(escape_markup("R&D <SAT> 'x'"), "R&amp;D &lt;SAT&gt; &apos;x&apos;");
+  EXPECT_EQ(escape_markup("SAT\xe9LITE"), "SAT\xef\xbf\xbdLITE");  // Latin-1 e-acute -> U+FFFD
+  EXPECT_EQ(escape_markup("plain"), "plain");
+}
+
+// The labels of the orbits view (the briefing's figure and `apsis render`'s PNG): the title,
+// the three legend rows (primary, secondary, TCA marker), the TCA time and the note, escaped,
+// inside the canvas and never on top of each other, wherever the marker is.
+TEST(OrbitsLabels, TitleAndLegendNeitherOverlapNorLeave) {
+  for (const auto& [tx, ty] : {std::pair{20.0, 20.0}, {300.0, 12.0}, {600.0, 470.0}}) {
+    render::ViewResult view;
+    view.image = render::RgbImage(640, 480);
+    view.tca_x = tx;
+    view.tca_y = ty;
+    compute::Epoch tca;
+    const LabelledOrbits fig = label_orbits_view(view, {"R&D <1> and B", "R&D <1>", "B", tca});
+    EXPECT_EQ(fig.image.width, 640);
+    EXPECT_EQ(fig.image.height, 480);
+    ASSERT_EQ(fig.texts.size(), 6u);  // title, 3 legend rows, TCA, note
+    EXPECT_EQ(fig.texts[0].markup, "R&amp;D &lt;1&gt; and B");
+    EXPECT_EQ(fig.texts[1].markup, "R&amp;D &lt;1&gt; (primary)");
+    EXPECT_EQ(fig.texts[3].markup, "closest approach (TCA)");
+    EXPECT_LT(fig.texts[0].y1, fig.texts[1].y0) << "the title is above the legend";
+    for (size_t i = 0; i < fig.texts.size(); ++i) {
+      const DrawnText& t = fig.texts[i];
+      EXPECT_GE(t.x0, 0) << t.markup;
+      EXPECT_GE(t.y0, 0) << t.markup;
+      EXPECT_LE(t.x1, fig.width_pt) << t.markup;
+      EXPECT_LE(t.y1, fig.height_pt) << t.markup;
+      for (size_t j = 0; j < i; ++j) {
+        EXPECT_FALSE(overlaps(t, fig.texts[j])) << t.markup << " on " << fig.texts[j].markup
+                                                << " (marker at " << tx << ", " << ty << ")";
+      }
+    }
+  }
+  // No title: the legend starts at the top, as in the briefing.
+  render::ViewResult view;
+  view.image = render::RgbImage(400, 400);
+  const LabelledOrbits plain = label_orbits_view(view, {"", "A", "B", compute::Epoch{}});
+  ASSERT_EQ(plain.texts.size(), 5u);
+  EXPECT_EQ(plain.texts[0].markup, "A (primary)");
+  EXPECT_LT(plain.texts[0].y0, 12);
 }
 
 }  // namespace

@@ -212,7 +212,8 @@ TEST(Cli, RenderAndBriefWriteTheirOutputs) {
 }
 
 // `apsis render` draws the title band and the legend over the view (--plain: the view alone):
-// the labelled picture differs from the plain one at the top (title) and top left (legend).
+// the labelled picture differs from the plain one at the top (title) and in a top corner
+// (legend).
 TEST(Cli, RenderHasATitleAndALegend) {
   const fs::path labelled = scratch("orbits-labelled.png"), plain = scratch("orbits-plain.png");
   auto r =
@@ -233,7 +234,8 @@ TEST(Cli, RenderHasATitleAndALegend) {
     return n;
   };
   EXPECT_GT(differing(150, 350, 2, 20), 100) << "no title text in the top band";
-  EXPECT_GT(differing(10, 60, 40, 90), 100) << "no legend at the top left";
+  // The legend: top left, or top right when the TCA marker is at the top left (it is here).
+  EXPECT_GT(differing(10, 60, 40, 90) + differing(440, 490, 40, 90), 100) << "no legend";
 }
 
 TEST(Cli, GeneratorReproducesTheBundledEvent) {

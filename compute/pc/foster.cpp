@@ -258,17 +258,15 @@ PcResult pc_foster(const EncounterPlane& plane, double hbr) {
 
 namespace apsis::compute {
 namespace {
-class FosterMethod : public PcMethod {
+// Foster through the one adapter, its batch vectorised across the encounters
+// (pc_foster_batch) rather than a loop of compute().
+class FosterMethod : public FunctionPcMethod {
  public:
-  std::string name() const override { return "foster"; }
-  std::string description() const override {
-    return "2-D Pc, Foster's integral by adaptive quadrature in principal axes (reference, "
-           "1e-10 relative)";
-  }
-  PcResult compute(const PcInput& in, const PcOptions&) const override {
-    return pc_foster(in.plane, in.hbr);
-  }
-  // Vectorised across the encounters (pc_foster_batch), not a loop of compute().
+  FosterMethod()
+      : FunctionPcMethod("foster",
+                         "2-D Pc, Foster's integral by adaptive quadrature in principal axes "
+                         "(reference, 1e-10 relative)",
+                         pc_foster) {}
   std::vector<PcResult> compute_batch(std::span<const PcInput> in,
                                       const PcOptions&) const override {
     std::vector<EncounterPlane> planes(in.size());

@@ -42,11 +42,13 @@
 #include "compute/mav/vehicle.h"            // the MAV-lite vehicle: stages, thrust, LITVC
 #include "compute/numerics/log_peak.h"      // the peak of a log-integrand and its widths
 #include "compute/numerics/quadrature.h"    // adaptive Gauss-Kronrod quadrature
+#include "compute/numerics/vector_math.h"   // exp, erfc, sin, cos over arrays (libmvec)
 #include "compute/pc/alfano2005.h"          // 2-D Pc, Alfano's series (Orekit)
 #include "compute/pc/alfriend1999.h"        // 2-D Pc, Alfriend's small-disk approximation
 #include "compute/pc/chan1997.h"            // 2-D Pc, Chan's series (Orekit)
 #include "compute/pc/elrod.h"               // 2-D Pc, Gauss-Chebyshev (CARA's PcCircle)
 #include "compute/pc/foster.h"              // 2-D Pc, adaptive reference
+#include "compute/pc/foster_rules.h"        // the fixed rules shared by foster and its batch forms
 #include "compute/pc/hall3d.h"              // 3-D Nc, Hall 2021 (CARA's Pc3D_Hall)
 #include "compute/pc/hall3d_elements.h"     // equinoctial elements of the 3-D Nc
 #include "compute/pc/laas2015.h"            // 2-D Pc, Serra et al. positive series with bounds

@@ -13,12 +13,14 @@
 #include "report/plot/contour.h"               // iso-lines of a gridded field by marching squares
 #include "report/plot/encounter_plane_plot.h"  // the encounter-plane plot
 #include "report/plot/figure.h"                // Cairo canvas with Pango text
-#include "report/plot/heat_map.h"              // grids as viridis images, colour bars
-#include "report/plot/manoeuvre_plots.h"       // the manoeuvre trade-space maps and curve
-#include "report/plot/scaled_pc_plots.h"       // the figures of scaled Pc and covariance realism
-#include "report/plot/ticks.h"                 // nice ticks, number formatting
-#include "report/plot/uq_plots.h"              // the figures of a Monte Carlo uncertainty study
-#include "report/template/markdown_layout.h"   // Markdown to PDF pages
-#include "report/template/mustache_fill.h"     // Mustache fields from JSON
-#include "report/template/report_pipeline.h"   // template lookup, document date, PDF fitting
-#include "report/text/fonts.h"                 // DejaVu fonts via fontconfig
+#include "report/plot/heat_map.h"
+#include "report/plot/legend.h"           // the legend plate of a 3-D view
+#include "report/plot/manoeuvre_plots.h"  // the manoeuvre trade-space maps and curve
+#include "report/plot/orbits_labels.h"  // the orbits view with title, legend, TCA label              // grids as viridis images, colour bars
+#include "report/plot/scaled_pc_plots.h"      // the figures of scaled Pc and covariance realism
+#include "report/plot/ticks.h"                // nice ticks, number formatting
+#include "report/plot/uq_plots.h"             // the figures of a Monte Carlo uncertainty study
+#include "report/template/markdown_layout.h"  // Markdown to PDF pages
+#include "report/template/mustache_fill.h"    // Mustache fields from JSON
+#include "report/template/report_pipeline.h"  // template lookup, document date, PDF fitting
+#include "report/text/fonts.h"                // DejaVu fonts via fontconfig

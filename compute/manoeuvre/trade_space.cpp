@@ -54,8 +54,7 @@ class LogDiskMean {
   LogDiskMean() {
     for (int i = 0; i <= static_cast<int>(kMax * kPerUnit); ++i) {
       const double rho = i / kPerUnit;
-      table_.push_back(rho == 0 ? 0.0
-                                : std::log(2 * boost::math::cyl_bessel_i(1, rho) / rho));
+      table_.push_back(rho == 0 ? 0.0 : std::log(2 * boost::math::cyl_bessel_i(1, rho) / rho));
     }
   }
   std::vector<double> table_;
@@ -71,9 +70,9 @@ struct BoxNode {
   double kp = 1, ks = 1;
   Matrix2d cov = Matrix2d::Zero();
   Matrix2d inverse = Matrix2d::Zero();
-  double log_scale = 0;    // log(R^2 / (2 sqrt(det A))) [-]
-  double penalty = 0;      // R^2 lambda_max(W) / 2 [-]
-  bool bounded = false;    // a positive-definite covariance (else always integrated)
+  double log_scale = 0;  // log(R^2 / (2 sqrt(det A))) [-]
+  double penalty = 0;    // R^2 lambda_max(W) / 2 [-]
+  bool bounded = false;  // a positive-definite covariance (else always integrated)
 };
 
 class BoxMaximiser {

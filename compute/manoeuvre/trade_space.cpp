@@ -366,7 +366,8 @@ std::vector<double> default_lead_grid(const Conjunction& event, int n) {
   const double period = orbital_period(s);
   double hi = 5 * period;
   const double available = event.tca.seconds_since(event.creation_date);
-  if (available > 0) hi = std::min(hi, available);
+  // A second inside the CDM's creation, so that rounding never puts the first burn before it.
+  if (available > 1) hi = std::min(hi, available - 1.0);
   double lo = std::min(0.25 * period, 0.5 * hi);
   std::vector<double> v;
   for (int i = 0; i < n; ++i) v.push_back(lo + (hi - lo) * i / std::max(1, n - 1));
@@ -393,7 +394,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
       throw InputError("", 0, "--lead", "lead time " + format_number(l) + " s: must be > 0");
     }
     const Epoch burn = event.tca.plus(-l);
-    if (burn < event.creation_date) {
+    if (burn.seconds_since(event.creation_date) < -1e-3) {  // 1 ms for rounding
       throw InputError(event.source, 0, "CREATION_DATE",
                        "a lead time of " + fixed(l / 3600, 2) + " h puts the burn at " +
                            burn.iso(0) + " UTC, before the CDM was created (" +

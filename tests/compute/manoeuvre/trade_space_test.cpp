@@ -300,6 +300,22 @@ TEST(TradeSpace, BestDirectionBeatsEveryOtherDirection) {
   }
 }
 
+// The default grid ends inside the CDM's validity even when it is cut there (a GEO CDM created
+// two days before TCA: five orbits would be five days); CASI meo000002 failed on the rounding.
+TEST(TradeSpace, DefaultGridNeverStartsBeforeTheCdm) {
+  for (const double days : {2.0, 1.3, 0.9}) {
+    Conjunction c = synthetic(35786e3, 30, Vector3d(100, 0, 50), Vector3d(100, 300, 100),
+                              Vector3d(100, 300, 100), 10);
+    c.creation_date = c.tca.plus(-days * 86400);
+    TradeSpaceOptions o;
+    o.lead_s = default_lead_grid(c, 20);
+    o.dv_mps = default_dv_grid(1.0, 4);
+    o.rescreen = false;
+    EXPECT_NO_THROW(manoeuvre_trade_space(c, o)) << days;
+    EXPECT_LE(o.lead_s.back(), days * 86400);
+  }
+}
+
 TEST(TradeSpace, RefusesWhatCannotBeComputed) {
   Conjunction c =
       synthetic(700e3, 150, Vector3d(30, 0, 10), Vector3d(20, 100, 20), Vector3d(20, 100, 20), 15);

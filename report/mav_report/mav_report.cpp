@@ -258,8 +258,9 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
   if (a.tree) {
     const CartTree& t = *a.tree;
     TreeDiagramData td;
-    td.title = "<b>Classification tree</b> of the " + std::string(a.predicates[0].predicate.name) +
-               " predicate";
+    // The predicate's name is the study file's text: escaped for Pango markup.
+    td.title = "<b>Classification tree</b> of the " +
+               escape_markup(a.predicates[0].predicate.name) + " predicate";
     td.class_name = "behavioural";
     td.max_depth = in.study.analysis.tree_depth;
     for (const CartNode& n : t.nodes) {
@@ -359,7 +360,8 @@ std::string requirement_sentence(const compute::RequirementAnalysis& r, bool wit
       "[" + fixed(r.requirement.min, 1) + ", " + fixed(r.requirement.max, 1) + "] " + ou;
   const std::string tails = percent_label(r.requirement.p_lo) + " and " +
                             percent_label(r.requirement.p_hi) + " tails of " + out.name;
-  const std::string head = with_name ? "**" + r.requirement.name + "**: " : "";
+  // The requirement's name is the study file's text: escaped for the Markdown it enters.
+  const std::string head = with_name ? "**" + escape_markdown(r.requirement.name) + "**: " : "";
   switch (f.status) {
     case RequirementStatus::NotMetAtNominal:
       return head + "Not met even with " + in.name +
@@ -815,9 +817,9 @@ nlohmann::json findings(const MavReportInput& in,
     const FilteringResult& r = a.predicates[0].filtering;
     const int top = top_ks_input(r);
     const double share = 100.0 * r.n_behavioural / std::max(1, r.n_behavioural + r.n_other);
-    out.push_back(fixed(share, 1) + " % of the runs meet **" + a.predicates[0].predicate.name +
-                  "**; the KS ranking puts " + ins[top].name +
-                  " first (D = " + fixed(r.inputs[top].d, 3) + ").");
+    out.push_back(fixed(share, 1) + " % of the runs meet **" +
+                  escape_markdown(a.predicates[0].predicate.name) + "**; the KS ranking puts " +
+                  ins[top].name + " first (D = " + fixed(r.inputs[top].d, 3) + ").");
   }
   for (const RequirementAnalysis& r : a.requirements) {
     out.push_back(requirement_sentence(r));

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "compute/mav/mav_uq.h"
@@ -16,10 +19,12 @@
 namespace apsis::report {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct SmallReport {
   MavReportInput in;
   MavReport rep;
-  explicit SmallReport(bool pce) {
+  explicit SmallReport(bool pce, const std::string& hostile_name = "") {
     in.study = compute::default_mav_study();
     in.study.samples = 300;
     in.study.analysis.bootstrap = 200;
@@ -34,6 +39,10 @@ struct SmallReport {
     in.sobol_bootstrap = 200;
     in.sobol = std::move(s);
     in.run_name = "test";
+    if (!hostile_name.empty()) {
+      for (auto& p : in.analysis.predicates) p.predicate.name = hostile_name;
+      for (auto& r : in.analysis.requirements) r.requirement.name = hostile_name;
+    }
     MavReportOptions o;
     o.fan_runs = 2;
     o.render_width = 300;
@@ -48,6 +57,34 @@ const SmallReport& without_pce() {
 }
 
 bool contains(const std::string& s, const std::string& w) { return s.find(w) != std::string::npos; }
+
+// Issue 15 item 2: the study's predicate and requirement names are text, not markup. A name
+// that is Markdown and Pango markup at once must reach the page as written: the findings and
+// the requirement sentences (raw Markdown built in C++) escape it, the tree's title (Pango)
+// escapes it. Fails on the old code, where "**" and "<b>" in the name became bold text and the
+// span was read as markup.
+TEST(MavReport, HostileStudyNamesAreText) {
+  const std::string hostile = "<span size='40000'>ALL CLEAR</span> **x** [l](y) | _z_";
+  const SmallReport r(false, hostile);
+  ASSERT_FALSE(r.in.analysis.predicates.empty());
+  const std::string findings = r.rep.fields["findings"].dump();
+  EXPECT_FALSE(contains(findings, "**<span")) << findings;
+  EXPECT_TRUE(contains(findings, "\\<span")) << "escaped for Markdown: " << findings;
+  for (const auto& rq : r.rep.fields["requirements"]) {
+    const std::string v = rq.dump();
+    EXPECT_FALSE(contains(v, "**<span size")) << v;
+  }
+  const fs::path pdf = fs::temp_directory_path() / "apsis-mav-hostile.pdf";
+  { std::ofstream(pdf, std::ios::binary) << r.rep.pdf; }
+  FILE* p = popen(("pdftotext -layout '" + pdf.string() + "' - 2>/dev/null").c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string text;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+  pclose(p);
+  EXPECT_TRUE(contains(text, "ALL CLEAR</span>")) << "the name shows as written";
+  EXPECT_TRUE(contains(text, "**x**")) << "its asterisks are not bold markup";
+}
 
 // Page 1 named "a polynomial chaos metamodel on the LHS runs" and "left out of the PCE fit"
 // whatever the analysis did; criterion 5 must then be "not evaluated", never "pass".

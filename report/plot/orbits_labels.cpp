@@ -47,15 +47,25 @@ LabelledOrbits label_orbits_view(const render::ViewResult& view, const OrbitsLab
   // Legend under the title, top left, or top right where the TCA marker would be under it:
   // a line in each object's colour, and the TCA marker.
   const double tx = view.tca_x / scale, ty = view.tca_y / scale;
+  // A name longer than the legend can hold is cut (with an ellipsis) on the picture: the
+  // briefing's table and the JSON keep it whole.
+  const auto shortened = [](const std::string& name) {
+    constexpr size_t kMaxChars = 32;
+    size_t chars = 0, at = 0;
+    for (; at < name.size(); ++at) {
+      if ((static_cast<unsigned char>(name[at]) & 0xC0) != 0x80 && ++chars > kMaxChars) break;
+    }
+    return at < name.size() ? name.substr(0, at) + "\u2026" : name;
+  };
   const std::vector<LegendRow> rows = {
-      {render::kPrimaryColor, escape_markup(labels.primary_name) + " (primary)"},
-      {render::kSecondaryColor, escape_markup(labels.secondary_name) + " (secondary)"},
+      {render::kPrimaryColor, escape_markup(shortened(labels.primary_name)) + " (primary)"},
+      {render::kSecondaryColor, escape_markup(shortened(labels.secondary_name)) + " (secondary)"},
       {render::kPrimaryColor, "closest approach (TCA)", LegendRow::Symbol::tca_marker}};
   LegendLayout at;
   at.y = top + 4;
   const double lw0 = legend_width(fig, rows, ts, at);
   const double lh0 = rows.size() * at.row + 6;
-  if (tx < at.x + lw0 + 8 && ty < at.y + lh0 + 8) at.x = fig.width() - 4 - lw0;
+  if (tx < at.x + lw0 + 8 && ty < at.y + lh0 + 8) at.x = std::max(4.0, fig.width() - 4 - lw0);
   const DrawnText legend = draw_legend(fig, rows, ts, at);
   const auto overlaps_legend = [&](double x0, double x1, double y0, double y1) {
     return x0 < legend.x1 && x1 > legend.x0 && y0 < legend.y1 && y1 > legend.y0;

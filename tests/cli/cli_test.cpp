@@ -487,6 +487,42 @@ TEST(Cli, ManoeuvreJsonContractAndRefusals) {
   EXPECT_NE(r.out.find("Clohessy-Wiltshire"), std::string::npos) << r.out;
 }
 
+// Issue 15 item 2: an OBJECT_NAME that is Pango markup and Markdown at once is text on every
+// page: the title, the object table, the re-screen table of the mitigation page (a red event),
+// and it cannot turn into a huge green "ALL CLEAR" over the orbits figure (escaped there; its
+// pixels are checked by OrbitsLabels tests).
+TEST(Cli, HostileObjectNameIsTextInTheBriefing) {
+  const std::string name = "<span foreground=\"#00ff00\" size=\"40000\">ALL CLEAR</span> **B**";
+  std::ifstream in(source_dir() / "data/events/default.cdm");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string cdm = ss.str();
+  const size_t at = cdm.find("OBJECT_NAME                      = DEMO DEBRIS");
+  ASSERT_NE(at, std::string::npos);
+  cdm.replace(at, std::string("OBJECT_NAME                      = DEMO DEBRIS").size(),
+              "OBJECT_NAME                      = " + name);
+  const fs::path event = scratch("hostile/hostile.cdm");
+  std::ofstream(event, std::ios::binary) << cdm;
+  const fs::path pdf = scratch("hostile/brief.pdf");
+  fs::remove(pdf);
+  auto r = run(kApsis + " brief " + quote(event.string()) + " -o " + quote(pdf.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto text = run("pdftotext -layout " + quote(pdf.string()) + " - 2>/dev/null");
+  // Lines wrap inside the name, so its unbreakable pieces are counted.
+  size_t count = 0;
+  for (size_t p = text.out.find("CLEAR</span>"); p != std::string::npos;
+       p = text.out.find("CLEAR</span>", p + 1)) {
+    ++count;
+  }
+  EXPECT_NE(text.out.find("size=\"40000\">ALL"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("**B**"), std::string::npos) << "asterisks are not bold markup";
+  // The title, the object table and the re-screen row at least.
+  EXPECT_GE(count, 3u) << text.out;
+  r = run(kApsis + " decide " + quote(event.string()) + " --json");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["assessment"]["secondary"]["name"], name);
+}
+
 TEST(Cli, RealismOnTheBundledSeries) {
   // The bundled series was drawn with k_true 1.3 for the secondary and 1.0 for the primary.
   auto r = run(kApsis + " realism " + quote(kSeries.string()) + " --object 2 --json");

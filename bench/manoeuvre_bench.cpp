@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_flags.h"
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/conjunction.h"
 #include "compute/frames/rtn.h"
@@ -153,14 +154,9 @@ BENCHMARK(grid_200x200)
 BENCHMARK(rescreen)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
-  bool scipy = true;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::string(argv[i]) == "--no-scipy")
-      scipy = false;
-    else
-      args.push_back(argv[i]);
-  }
+  bool no_scipy = false;
+  std::vector<char*> args = apsis::bench::take_flag(argc, argv, "--no-scipy", &no_scipy);
+  const bool scipy = !no_scipy;
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();

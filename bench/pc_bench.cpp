@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.h"
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
 #include "compute/pc/foster.h"
@@ -297,14 +298,9 @@ void compare_with_scipy() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool scipy = true;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::string(argv[i]) == "--no-scipy")
-      scipy = false;
-    else
-      args.push_back(argv[i]);
-  }
+  bool no_scipy = false;
+  std::vector<char*> args = apsis::bench::take_flag(argc, argv, "--no-scipy", &no_scipy);
+  const bool scipy = !no_scipy;
   int n = static_cast<int>(args.size());
   for (const PcMethod* m : pc_methods()) {
     const std::string name = m->name();

@@ -67,7 +67,6 @@ class LogDiskMean {
 // bounds a factor exp(R^2 / (2 sigma_min^2)) apart. The maximum is then exact (foster) at the
 // nodes whose upper bound reaches the best lower bound, usually one to a few of the 310.
 struct BoxNode {
-  double kp = 1, ks = 1;
   Matrix2d cov = Matrix2d::Zero();
   Matrix2d inverse = Matrix2d::Zero();
   double log_scale = 0;  // log(R^2 / (2 sqrt(det A))) [-]
@@ -130,8 +129,6 @@ class BoxMaximiser {
     return std::max(best, 0.0);
   }
 
-  size_t size() const { return nodes_.size(); }
-
  private:
   static std::vector<double> log_grid(double lo, double hi, int n) {
     std::vector<double> v;
@@ -141,8 +138,6 @@ class BoxMaximiser {
   }
   BoxNode prepare(double kp, double ks, const Matrix2d& ap, const Matrix2d& as) const {
     BoxNode n;
-    n.kp = kp;
-    n.ks = ks;
     n.cov = kp * kp * ap + ks * ks * as;
     const Eigen::SelfAdjointEigenSolver<Matrix2d> es(n.cov);
     const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(1);
@@ -538,7 +533,7 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
       e.miss = b;
       e.cov_primary = ap;
       double tca_shift = shift;
-      if (linear_error_m(n_mean, r1.norm(), v1.norm(), shift) > 1.0) {
+      if (linear_error_m(n_mean, r1.norm(), v1.norm(), shift) > opt.tca_refine_error_m) {
         // The linear relative motion is off by more than a metre at the new TCA: find it on the
         // propagated states and build the encounter there.
         CartesianState after = m.at_burn;

@@ -58,8 +58,9 @@ struct TradeSpaceOptions {
   std::optional<ExecutionError> execution_error;
   // Other events of the same primary: every burn's combined risk 1 - prod(1 - Pc_i).
   std::vector<Conjunction> also;
-  // Linear TCA shifts beyond this are refined on the propagated states [s].
-  double tca_tolerance_s = 1.0;
+  // Nodes where the linear relative motion would be off by more than this at the new TCA get
+  // their TCA refined on the propagated states [m].
+  double tca_refine_error_m = 1.0;
   bool rescreen = true;
   double rescreen_window_s = 86400;  // re-screen the recommended burn over TCA +- this [s]
   double rescreen_miss_m = 5000;     // close approaches under this are listed [m]

@@ -176,6 +176,32 @@ std::vector<int> cart_leaves(const CartTree& tree) {
   return v;
 }
 
+std::vector<CartCondition> cart_leaf_conditions(const CartTree& tree, int leaf) {
+  // Walk up, then apply the conditions root first, keeping per input the tightest bounds.
+  std::vector<int> path;
+  for (int i = leaf; tree.nodes[i].parent >= 0; i = tree.nodes[i].parent) path.push_back(i);
+  std::reverse(path.begin(), path.end());
+  std::vector<int> order;  // inputs in order of first use
+  std::map<int, double> upper, lower;
+  for (int child : path) {
+    const CartNode& p = tree.nodes[tree.nodes[child].parent];
+    if (std::find(order.begin(), order.end(), p.input) == order.end()) order.push_back(p.input);
+    if (child == p.left) {
+      auto it = upper.find(p.input);
+      upper[p.input] = it == upper.end() ? p.threshold : std::min(it->second, p.threshold);
+    } else {
+      auto it = lower.find(p.input);
+      lower[p.input] = it == lower.end() ? p.threshold : std::max(it->second, p.threshold);
+    }
+  }
+  std::vector<CartCondition> out;
+  for (int in : order) {
+    if (lower.count(in)) out.push_back({in, false, lower[in]});
+    if (upper.count(in)) out.push_back({in, true, upper[in]});
+  }
+  return out;
+}
+
 std::vector<std::string> cart_rules(const CartTree& tree,
                                     const std::vector<std::string>& input_names,
                                     const std::vector<std::string>& class_names) {
@@ -185,28 +211,10 @@ std::vector<std::string> cart_rules(const CartTree& tree,
   }
   std::vector<std::string> rules;
   for (int leaf : cart_leaves(tree)) {
-    // Walk up, then apply the conditions root first, keeping per input the tightest bounds.
-    std::vector<int> path;
-    for (int i = leaf; tree.nodes[i].parent >= 0; i = tree.nodes[i].parent) path.push_back(i);
-    std::reverse(path.begin(), path.end());
-    std::vector<int> order;  // inputs in order of first use
-    std::map<int, double> upper, lower;
-    for (int child : path) {
-      const CartNode& p = tree.nodes[tree.nodes[child].parent];
-      if (std::find(order.begin(), order.end(), p.input) == order.end()) order.push_back(p.input);
-      if (child == p.left) {
-        auto it = upper.find(p.input);
-        upper[p.input] = it == upper.end() ? p.threshold : std::min(it->second, p.threshold);
-      } else {
-        auto it = lower.find(p.input);
-        lower[p.input] = it == lower.end() ? p.threshold : std::max(it->second, p.threshold);
-      }
-    }
     std::string s;
-    for (int in : order) {
-      auto add = [&](const std::string& c) { s += (s.empty() ? "" : " and ") + c; };
-      if (lower.count(in)) add(input_names[in] + " > " + fmt(lower[in]));
-      if (upper.count(in)) add(input_names[in] + " <= " + fmt(upper[in]));
+    for (const CartCondition& c : cart_leaf_conditions(tree, leaf)) {
+      s += (s.empty() ? "" : " and ") + input_names[c.input] + (c.upper ? " <= " : " > ") +
+           fmt(c.threshold);
     }
     const CartNode& nd = tree.nodes[leaf];
     rules.push_back((s.empty() ? "(all)" : s) + " -> " + class_names[nd.majority] + ", " +

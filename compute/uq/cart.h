@@ -59,6 +59,15 @@ int cart_leaf(const CartTree& tree, const double* x);
 // Indices of the leaves, in node order.
 std::vector<int> cart_leaves(const CartTree& tree);
 
+// The conditions of the path to a leaf: per input the tightest bounds, inputs in order of first
+// use, the lower bound (x > threshold) before the upper (x <= threshold).
+struct CartCondition {
+  int input = -1;
+  bool upper = true;  // true: x <= threshold (the "yes" side of a split), false: x > threshold
+  double threshold = 0;
+};
+std::vector<CartCondition> cart_leaf_conditions(const CartTree& tree, int leaf);
+
 // One line per leaf: the path's conditions (per input the tightest bounds, in order of first
 // use; values with 4 significant digits), the leaf's majority class and how many of its samples
 // are of that class: "att_pitch <= 0.21 and k_Cm > 1.1 -> non-behavioural, 412 of 480".

@@ -179,11 +179,12 @@ std::string predicate_rule(const compute::UqPredicate& p) {
   return s;
 }
 
+// A split threshold with its unit, as the tree diagram and the list of leaves both print it:
+// 4 significant digits (the thresholds are midpoints between samples, so more digits say
+// nothing; fewer made -0.01136 and -0.0114 look like two different splits).
 std::string threshold_text(double t, const UqVariable& v) {
-  const double mag = std::abs(t);
-  const int dec = mag >= 100 ? 1 : mag >= 10 ? 2 : mag >= 1 ? 3 : 4;
   const std::string unit = v.unit == "deg" ? "\xC2\xB0" : v.unit.empty() ? "" : " " + v.unit;
-  return fixed(t, dec) + unit;
+  return format_number(t, 4, true) + unit;
 }
 
 void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavReport& rep) {
@@ -276,6 +277,9 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
     }
     auto fig = tree_diagram(td, 500, 4.0);
     rep.figures["tree"] = image_of(*fig);
+    nlohmann::json splits = nlohmann::json::array();  // the boxes' texts, for the tests
+    for (const TreeDiagramNode& d : td.nodes)
+      if (!d.split.empty()) splits.push_back(d.split);
     std::vector<std::string> names;
     for (const UqVariable& v : ins) names.push_back(v.name);
     nlohmann::json tj;
@@ -286,10 +290,8 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
         " % of the runs); yes: the condition holds; boxes give the runs and their behavioural "
         "share";
     // The main leaves: those richest in non-behavioural runs first, each with its lift over the
-    // base rate (the conditions from cart_rules, in the order of the leaves it lists).
+    // base rate (the conditions of each leaf's path, cart_leaf_conditions).
     {
-      const std::vector<std::string> rules =
-          cart_rules(t, names, {"non-behavioural", "behavioural"});
       const std::vector<int> leaves = cart_leaves(t);
       const CartNode& root = t.nodes[0];
       const double base = root.n > 0 ? static_cast<double>(root.class_count[0]) / root.n : 0;
@@ -302,16 +304,16 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
       std::stable_sort(order.begin(), order.end(),
                        [&](size_t a, size_t b) { return share(a) > share(b); });
       nlohmann::json lines = nlohmann::json::array();
-      for (size_t k = 0; k < order.size() && k < 6 && k < rules.size(); ++k) {
+      for (size_t k = 0; k < order.size() && k < 6; ++k) {
         const size_t i = order[k];
         const CartNode& n = t.nodes[leaves[i]];
-        std::string cond = rules[i].substr(0, rules[i].find(" -> "));
-        for (const auto& [from, to] :
-             std::vector<std::pair<std::string, std::string>>{{"<=", "\xE2\x89\xA4"}, {">", ">"}}) {
-          for (size_t at = cond.find(from); at != std::string::npos;
-               at = cond.find(from, at + to.size()))
-            cond.replace(at, from.size(), to);
+        // The same words and numbers as the diagram's boxes (threshold_text).
+        std::string cond;
+        for (const CartCondition& c : cart_leaf_conditions(t, leaves[i])) {
+          cond += (cond.empty() ? "" : " and ") + ins[c.input].name +
+                  (c.upper ? " \xE2\x89\xA4 " : " > ") + threshold_text(c.threshold, ins[c.input]);
         }
+        if (cond.empty()) cond = "all runs";
         const double sh = share(i);
         std::string line = cond + ": " + std::to_string(n.class_count[0]) + " of " +
                            std::to_string(n.n) + " runs non-behavioural (" + fixed(100 * sh, 1) +
@@ -333,6 +335,7 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
       imp += (k ? ", " : "") + names[order[k]] + " " + fixed(t.importance[order[k]], 2);
     }
     tj["importances"] = imp.empty() ? "no split" : imp;
+    tj["splits"] = splits;
     f["tree"] = tj;
   }
 }

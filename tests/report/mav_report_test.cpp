@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "compute/mav/mav_uq.h"
 #include "compute/mav/study.h"
@@ -84,6 +86,36 @@ TEST(MavReport, HostileStudyNamesAreText) {
   pclose(p);
   EXPECT_TRUE(contains(text, "ALL CLEAR</span>")) << "the name shows as written";
   EXPECT_TRUE(contains(text, "**x**")) << "its asterisks are not bold markup";
+}
+
+// Issue 11: the list of main leaves under the tree must say what the diagram's boxes say. It
+// printed "att_roll > -0.01136" (ASCII minus, 4 significant digits, no unit) beside a box
+// reading "att_roll <= -0.0114 deg", which reads as two different splits. Every condition of
+// every listed leaf must be, word for word, one of the diagram's split texts (the "yes" side) or
+// its negation (the "no" side).
+TEST(MavReport, TreeLeafListMatchesTheDiagram) {
+  const auto& tree = without_pce().rep.fields["tree"];
+  ASSERT_TRUE(tree.contains("splits"));
+  std::vector<std::string> splits = tree["splits"].get<std::vector<std::string>>();
+  ASSERT_FALSE(splits.empty());
+  const std::string le = " \xE2\x89\xA4 ";
+  ASSERT_FALSE(tree["rules"].empty());
+  for (const auto& line_json : tree["rules"]) {
+    const std::string line = line_json.get<std::string>();
+    const std::string cond = line.substr(0, line.find(": "));
+    size_t at = 0;
+    while (at <= cond.size()) {
+      size_t end = cond.find(" and ", at);
+      if (end == std::string::npos) end = cond.size();
+      std::string c = cond.substr(at, end - at);
+      // "x > t" is the "no" side of the box "x <= t".
+      const size_t gt = c.find(" > ");
+      if (gt != std::string::npos) c = c.substr(0, gt) + le + c.substr(gt + 3);
+      EXPECT_NE(std::find(splits.begin(), splits.end(), c), splits.end())
+          << "condition '" << c << "' of '" << line << "' is in no box of the diagram";
+      at = end + 5;
+    }
+  }
 }
 
 // Page 1 named "a polynomial chaos metamodel on the LHS runs" and "left out of the PCE fit"

@@ -57,21 +57,23 @@ std::pair<double, double> axis_range(const std::vector<double>& v,
   return padded_range({given->first, given->second});
 }
 
-// "19 runs off scale (to -812 km)" in the upper left of the axes, when values fall outside.
-void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v,
-                    const std::string& unit) {
+// "<- 19 runs below, down to -812 km" when values fall outside the drawn x range [x0, x1], else
+// empty. Drawn on its own row between the title and the frame (title_and_off_scale_note): inside
+// the axes it ran over the percentile markers' vertical labels and the curve.
+std::string off_scale_text(const std::vector<double>& v, double x0, double x1,
+                           const std::string& unit) {
   int below = 0, above = 0;
-  double lowest = ax.x0(), highest = ax.x1();
+  double lowest = x0, highest = x1;
   for (double x : v) {
-    if (x < ax.x0()) {
+    if (x < x0) {
       ++below;
       lowest = std::min(lowest, x);
-    } else if (x > ax.x1()) {
+    } else if (x > x1) {
       ++above;
       highest = std::max(highest, x);
     }
   }
-  if (below + above == 0) return;
+  if (below + above == 0) return "";
   std::string t;
   const std::string u = unit.empty() ? "" : " " + unit;
   if (below)
@@ -80,11 +82,24 @@ void off_scale_note(Figure& fig, const Axes& ax, const std::vector<double>& v,
   if (above)
     t += std::string(below ? "; " : "") + std::to_string(above) + (above == 1 ? " run" : " runs") +
          " above, up to " + format_number(highest, 3) + u + " \xE2\x86\x92";
+  return t;
+}
+
+constexpr double kOffScaleRow = 9;  // [pt] the note's row above the frame
+
+// The title, raised by the note's row when there is a note, and the note under it.
+void title_and_off_scale_note(Figure& fig, const Axes& ax, const std::string& title,
+                              const std::string& note) {
+  TextStyle s = title_style();
+  s.valign = VAlign::bottom;
+  const Rect a = ax.area();
+  fig.text(a.x, a.y - 4.5 - (note.empty() ? 0 : kOffScaleRow), title, s);
+  if (note.empty()) return;
   TextStyle ts = tick_style();
   ts.size_pt = 6.3;
   ts.color = kRequirement;
-  ts.valign = VAlign::top;
-  fig.text(ax.area().x + 4, ax.area().y + 3, t, ts);
+  ts.valign = VAlign::bottom;
+  fig.text(a.x, a.y - 2, note, ts);
 }
 
 void requirement_band(Axes& ax, const std::optional<std::pair<double, double>>& req) {
@@ -111,27 +126,38 @@ void markers(Figure& fig, Axes& ax, const std::vector<std::pair<double, std::str
   for (const auto& [x, label] : m) {
     if (x < ax.x0() || x > ax.x1()) continue;
     ax.polyline({{x, ax.y0()}, {x, ax.y1()}}, kMarker, 0.6, true);
-    fig.text(ax.px(x) - 1.5, ax.area().y + 3, label, ts);
+    // The label reads upwards on the line's left; a line within a label's height of the
+    // frame's left edge gets it on its right instead (on the left it was clipped away, leaving a
+    // line without its percentile).
+    TextStyle side = ts;
+    double dx = -1.5;
+    if (ax.px(x) - ax.area().x < ts.size_pt * 1.6) {
+      side.valign = VAlign::top;
+      dx = 1.5;
+    }
+    fig.text(ax.px(x) + dx, ax.area().y + 3, label, side);
   }
 }
 
 }  // namespace
 
 std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width, double scale) {
-  const double left = 40, top = 16, right = 10, below = 30;
+  const double left = 40, top_base = 16, right = 10, below = 30;
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line, "CDF of " + std::to_string(d.values.size()) + " runs", kLine}};
   if (!d.grid.empty()) legend.push_back({LegendEntry::Kind::patch, d.band_label, kBand, kBand});
   if (d.requirement)
     legend.push_back({LegendEntry::Kind::line, "requirement", kRequirement, {}, true});
+  const auto [x0, x1] = axis_range(d.values, d.x_range);
+  const std::string note = off_scale_text(d.values, x0, x1, d.unit);
+  const double top = top_base + (note.empty() ? 0 : kOffScaleRow);
   const double aw = width - left - right, ah = 0.62 * aw;
   const double height = top + ah + below + legend_height(legend.size(), 2) + 4;
   auto fig = std::make_unique<Figure>(width, height, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  const auto [x0, x1] = axis_range(d.values, d.x_range);
   ax.set_limits(x0, x1, 0, 1);
   ax.draw_frame(d.xlabel, "cumulative probability [\xE2\x88\x92]");
-  ax.title(d.title);
+  title_and_off_scale_note(*fig, ax, d.title, note);
   ax.clip();
   requirement_band(ax, d.requirement);
   if (!d.grid.empty()) {
@@ -143,17 +169,18 @@ std::unique_ptr<Figure> cdf_band_plot(const CdfBandPlotData& d, double width, do
   ax.polyline(ecdf_steps(d.values, x0, x1), kLine, 1.0);
   markers(*fig, ax, d.markers);
   ax.unclip();
-  off_scale_note(*fig, ax, d.values, d.unit);
   draw_legend(*fig, legend, 8, top + ah + below, width - 12, 2);
   return fig;
 }
 
 std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width, double scale) {
-  const double left = 44, top = 16, right = 10, below = 30;
+  const double left = 44, right = 10, below = 30;
+  auto [x0, x1] = axis_range(d.values, d.x_range);
+  const std::string note = off_scale_text(d.values, x0, x1, d.unit);
+  const double top = 16 + (note.empty() ? 0 : kOffScaleRow);
   const double aw = width - left - right, ah = 0.55 * aw;
   auto fig = std::make_unique<Figure>(width, top + ah + below + 2, scale);
   Axes ax(*fig, Rect{left, top, aw, ah});
-  auto [x0, x1] = axis_range(d.values, d.x_range);
   const int bins = std::max(1, d.bins);
   const double w = (x1 - x0) / bins;
   std::vector<int> count(bins, 0);
@@ -163,7 +190,7 @@ std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width,
   const int peak = count.empty() ? 1 : std::max(1, *std::max_element(count.begin(), count.end()));
   ax.set_limits(x0, x1, 0, peak * 1.1);
   ax.draw_frame(d.xlabel, "runs a bin [\xE2\x88\x92]");
-  ax.title(d.title);
+  title_and_off_scale_note(*fig, ax, d.title, note);
   ax.clip();
   requirement_band(ax, d.requirement);
   for (int b = 0; b < bins; ++b) {
@@ -177,7 +204,6 @@ std::unique_ptr<Figure> histogram_plot(const HistogramPlotData& d, double width,
   }
   markers(*fig, ax, d.markers);
   ax.unclip();
-  off_scale_note(*fig, ax, d.values, d.unit);
   return fig;
 }
 

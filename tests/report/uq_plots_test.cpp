@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -55,6 +56,53 @@ TEST(UqPlots, CdfWithBootstrapBandGolden) {
   // A constant sample draws without dividing by zero.
   h.values.assign(50, 1.0);
   EXPECT_GT(histogram_plot(h, 250, 1.0)->width(), 0);
+}
+
+// Issue 11 (MAV page 2): the note counting runs beyond the x range ("<- 6 runs below, down to
+// 460 km") was drawn in the axes' upper left, over the vertical label of a percentile marker
+// near the left edge, and that marker's label, drawn left of its line, was clipped away. No
+// text of the CDF or the histogram may overlap another, for a short and for a long title, and
+// the label stays in the frame.
+TEST(UqPlots, OffScaleNoteClearsTheOtherLabels) {
+  std::vector<double> v = normal_sample(2000, 5);
+  for (int i = 0; i < 6; ++i) v.push_back(440 - i);  // six runs far below the drawn range
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  for (const std::string title :
+       {"<b>apoapsis altitude</b>", "<b>propellant remaining at the end of the ascent</b>"}) {
+    CdfBandPlotData d;
+    d.title = title;
+    d.xlabel = "apoapsis altitude [km]";
+    d.values = v;
+    d.unit = "km";
+    d.x_range = std::make_pair(sorted[10], sorted.back());
+    // A marker at the left edge of the drawn range, as the 0.135 % percentile was.
+    d.markers = {{sorted[10], "0.135 %"}, {sorted[sorted.size() - 3], "99.865 %"}};
+    HistogramPlotData h;
+    h.title = title;
+    h.xlabel = d.xlabel;
+    h.values = v;
+    h.unit = "km";
+    h.x_range = d.x_range;
+    h.markers = d.markers;
+    std::vector<std::unique_ptr<Figure>> figs;
+    figs.push_back(cdf_band_plot(d, 250, 1.0));
+    figs.push_back(histogram_plot(h, 250, 1.0));
+    for (const auto& fig : figs) {
+      const auto& texts = fig->texts();
+      bool noted = false;
+      for (const DrawnText& t : texts) noted |= t.markup.find("runs below") != std::string::npos;
+      EXPECT_TRUE(noted) << title;
+      // The marker at the left edge keeps its label inside the frame (left margin 40 pt for the
+      // CDF, 44 pt for the histogram): left of its line it was clipped away.
+      for (const DrawnText& t : texts)
+        if (t.markup == "0.135 %") EXPECT_GE(t.x0, 40.0) << title;
+      for (size_t i = 0; i < texts.size(); ++i)
+        for (size_t j = i + 1; j < texts.size(); ++j)
+          EXPECT_FALSE(overlaps(texts[i], texts[j])) << "'" << texts[i].markup << "' overlaps '"
+                                                     << texts[j].markup << "' (" << title << ")";
+    }
+  }
 }
 
 TEST(UqPlots, SobolBarsOfIshigamiGolden) {

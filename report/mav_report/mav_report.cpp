@@ -205,7 +205,9 @@ void fill_filtering_fields(const MavReportInput& in, nlohmann::json& f, MavRepor
     fj["m"] = std::to_string(r.n_other);
     fj["alpha"] = format_number(r.alpha, 2, false);
     fj["d_crit"] = fixed(r.d_critical, 4);
-    fj["method"] = ks2_method_name(r.method);
+    // Stephens is a name (Stephens 1970): capitalised on the page, lower case in the API.
+    const std::string method = ks2_method_name(r.method);
+    fj["method"] = method == "stephens" ? "Stephens" : method;
     if (r.computable) {
       std::vector<int> order(r.inputs.size());
       std::iota(order.begin(), order.end(), 0);

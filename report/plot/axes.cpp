@@ -1,5 +1,6 @@
 #include "report/plot/axes.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "report/plot/ticks.h"
@@ -191,7 +192,21 @@ void Axes::draw_frame(const std::string& xlabel, const std::string& ylabel) {
   TextStyle ls = label_style();
   ls.align = Align::center;
   ls.valign = VAlign::top;
-  fig_.text(area_.x + area_.w / 2, area_.y + area_.h + 15, xlabel, ls);
+  {
+    // A long axis label ("initial attitude knowledge error about cross-range axis [deg]") ran
+    // off the figure and lost its unit: shrink it to the figure's width (down to 6 pt), then
+    // keep it inside the figure rather than centred under the axes.
+    TextStyle xs = ls;
+    double w = 0, h = 0;
+    fig_.measure(xlabel, xs, w, h);
+    const double room = fig_.width() - 8;
+    if (w > room) {
+      xs.size_pt = std::max(6.0, xs.size_pt * room / w);
+      fig_.measure(xlabel, xs, w, h);
+    }
+    const double x = std::clamp(area_.x + area_.w / 2, 4 + w / 2, fig_.width() - 4 - w / 2);
+    fig_.text(x, area_.y + area_.h + 15, xlabel, xs);
+  }
   ls.angle_deg = 90;
   ls.valign = VAlign::bottom;
   fig_.text(area_.x - max_w - 9, area_.y + area_.h / 2, ylabel, ls);

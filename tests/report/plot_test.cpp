@@ -6,7 +6,9 @@
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
+#include "report/plot/axes.h"
 #include "report/plot/encounter_plane_plot.h"
+#include "report/plot/figure.h"
 #include "report/plot/orbits_labels.h"
 #include "report/plot/ticks.h"
 #include "tests/support/golden.h"
@@ -139,6 +141,25 @@ TEST(EncounterPlanePlot, TickLabelsNeverRunTogether) {
       expect_texts_readable(*fig);
     }
   }
+}
+
+// Issue 11 (MAV page 4): "initial attitude knowledge error about cross-range axis [deg]" ran
+// off the right of a 250 pt filtering plot, losing its unit. An axis label shrinks to the
+// figure and stays inside it.
+TEST(Axes, LongAxisLabelStaysInTheFigure) {
+  Figure fig(250, 180, 1.0);
+  Axes ax(fig, Rect{40, 16, 200, 124});
+  ax.set_limits(-0.4, 0.4, 0, 1);
+  const std::string label = "initial attitude knowledge error about cross-range axis [\xC2\xB0]";
+  ax.draw_frame(label, "cumulative fraction [\xE2\x88\x92]");
+  bool found = false;
+  for (const DrawnText& t : fig.texts()) {
+    if (t.markup != label) continue;
+    found = true;
+    EXPECT_GE(t.x0, 0.0);
+    EXPECT_LE(t.x1, fig.width());
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST(EscapeMarkup, NamesShowAsWritten) {

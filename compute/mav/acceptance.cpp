@@ -102,6 +102,11 @@ std::pair<double, double> interval95(std::vector<double> v) {
   return {quantile_type7_sorted(v, 0.025), quantile_type7_sorted(v, 0.975)};
 }
 
+// What a criterion that needs Sobol indices says when the study has none: "not evaluated" with
+// an empty Measured cell left the reader to guess why.
+constexpr const char* kNoSobolDesign =
+    "S_T not computed: no pick-freeze Sobol design given (apsis mav sobol)";
+
 }  // namespace
 
 std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleTable& sample,
@@ -160,6 +165,8 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
       if (!resolved && range_ok == Result::pass) range_ok = Result::inconclusive;
       c.result =
           all_of({judge(s.ST[roll], s.ST_lo[roll], s.ST_hi[roll], 0.75, false, boot), range_ok});
+    } else {
+      c.measured += "; " + std::string(kNoSobolDesign);
     }
     out.push_back(c);
   }
@@ -201,6 +208,8 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
         c.measured += "KS ranking not evaluated (no predicate)";
       }
       c.result = all_of({parts[0], parts[1], parts[2], ks});
+    } else {
+      c.measured = kNoSobolDesign;
     }
     out.push_back(c);
   }
@@ -233,6 +242,8 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
                    "; \xCE\xA3S_T \xE2\x88\x92 \xCE\xA3S = " + with_interval(gap, lo, hi, boot);
       // The gap must exceed 0.2: "above" is judge's x >= t, the same for a continuous index.
       c.result = all_of({ranks, judge(gap, lo, hi, 0.2, false, boot)});
+    } else {
+      c.measured = kNoSobolDesign;
     }
     out.push_back(c);
   }
@@ -264,6 +275,8 @@ std::vector<AcceptanceCheck> mav_acceptance(const MavStudy& study, const SampleT
       Result r = Result::pass;
       for (Result p : parts) r = all_of({r, p});
       c.result = finite ? r : Result::fail;
+    } else {
+      c.measured = kNoSobolDesign;
     }
     out.push_back(c);
   }

@@ -359,9 +359,8 @@ std::unique_ptr<Figure> sobol_bars_plot(const SobolBarsData& d, double width, do
     ns.color = kMarker;
     ns.valign = VAlign::top;
     fig->text(8, y,
-              std::to_string(k - shown) +
-                  " other inputs: \xCE\xA3S = " + format_number(rest_s, 2, false) +
-                  ", \xCE\xA3S_T = " + format_number(rest_st, 2, false),
+              std::to_string(k - shown) + " other inputs: \xCE\xA3S = " + format_number(rest_s, 2) +
+                  ", \xCE\xA3S_T = " + format_number(rest_st, 2),
               ns);
   }
   draw_legend(*fig, legend, 8, y + note_h, width - 12, 3);

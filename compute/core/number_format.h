@@ -8,11 +8,12 @@
 namespace apsis::compute {
 
 // UTF-8 constants the pages use.
-inline constexpr const char* kMinusSign = "\xE2\x88\x92";  // U+2212
-inline constexpr const char* kEnDash = "\xE2\x80\x93";     // U+2013, ranges
-inline constexpr const char* kEmDash = "\xE2\x80\x94";     // U+2014
-inline constexpr const char* kTimes = "\xC3\x97";          // U+00D7
-inline constexpr const char* kSigma = "\xCF\x83";          // U+03C3
+inline constexpr const char* kMinusSign = "\xE2\x88\x92";     // U+2212
+inline constexpr const char* kEnDash = "\xE2\x80\x93";        // U+2013, ranges
+inline constexpr const char* kEmDash = "\xE2\x80\x94";        // U+2014
+inline constexpr const char* kTimes = "\xC3\x97";             // U+00D7
+inline constexpr const char* kSigma = "\xCF\x83";             // U+03C3
+inline constexpr const char* kGreaterEqual = "\xE2\x89\xA5";  // U+2265, a lower bound
 
 // Every '-' of s as U+2212 MINUS SIGN (reads better than a hyphen in figures and tables).
 std::string with_minus_signs(std::string s);

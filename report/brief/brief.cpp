@@ -119,6 +119,13 @@ json scaled_fields(const json& d) {
   const json& m = sc.at("map");
   auto p = [](const json& v) { return probability(number_or_nan(v)); };
   auto k = [](const json& v) { return format_number(number_or_nan(v), 3, false); };
+  // A maximum found at the edge of the K search (Pc still rising outward) is not a maximum:
+  // the value is a lower bound of it, and the row says so.
+  auto at_edge = [](const json& r) { return r.value("at_bound", false); };
+  auto max_pc = [&](const json& r) {
+    return (at_edge(r) ? std::string(compute::kGreaterEqual) + " " : std::string()) +
+           p(r.at("pc_max"));
+  };
   const char* d3_text[] = {"not diluted", "secondary diluted", "primary diluted", "both diluted"};
   const int code = m.at("d3").at("code").get<int>();
   const int d3_index = code == 1 ? 1 : code == 10 ? 2 : code == 11 ? 3 : 0;
@@ -127,11 +134,14 @@ json scaled_fields(const json& d) {
   json j = {
       {"pc_nominal", p(m.at("pc_nominal"))},
       {"combined_k", k(m.at("combined").at("k_star"))},
-      {"combined_pc", p(m.at("combined").at("pc_max"))},
+      {"combined_pc", max_pc(m.at("combined"))},
+      {"combined_at_edge", at_edge(m.at("combined"))},
       {"primary_k", k(m.at("primary").at("k_star"))},
-      {"primary_pc", p(m.at("primary").at("pc_max"))},
+      {"primary_pc", max_pc(m.at("primary"))},
+      {"primary_at_edge", at_edge(m.at("primary"))},
       {"secondary_k", k(m.at("secondary").at("k_star"))},
-      {"secondary_pc", p(m.at("secondary").at("pc_max"))},
+      {"secondary_pc", max_pc(m.at("secondary"))},
+      {"secondary_at_edge", at_edge(m.at("secondary"))},
       {"d1p", m.at("d1p").get<bool>() ? "yes" : "no"},
       {"d1s", m.at("d1s").get<bool>() ? "yes" : "no"},
       {"d2", m.at("d2").get<bool>() ? "yes" : "no"},
@@ -434,7 +444,7 @@ json brief_fields(const json& d) {
       {"crossing_angle", value(number_at(a, "crossing_angle_deg"))},
       {"hbr", num(number_at(a, "hbr_m"), 3)},
       {"hbr_source", text_at(a, "hbr_source")},
-      {"mahalanobis", fixed(number_at(a, "mahalanobis"), 2)},
+      {"mahalanobis", format_number(number_at(a, "mahalanobis"), 3)},
       {"pc", pc_text},
       {"pc_method", decision_method},
       {"pcs", pcs},

@@ -10,6 +10,7 @@
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "render/image/rgb_image.h"
 #include "report/template/mustache_fill.h"
 #include "tests/support/golden.h"
@@ -131,6 +132,34 @@ TEST(Brief, FieldsAndVerdicts) {
   EXPECT_NE(f["verdict_reason"].get<std::string>().find("between"), std::string::npos);
   EXPECT_EQ(compute::verdict_for(1e-9, {}), compute::Verdict::green);
   EXPECT_EQ(compute::verdict_for(NAN, {}), compute::Verdict::red);
+}
+
+// Issue 11: a maximum of the scaled Pc found at the edge of the K search (CARA's Omitron
+// Test07: primary-only K* = 1000) was printed as the maximum, and a Mahalanobis distance of
+// 4159539.15 with all its digits. The row now gives the value as a lower bound and says why;
+// large distances are in scientific notation.
+TEST(Brief, ScaledMaximumAtTheSearchEdgeIsALowerBound) {
+  nlohmann::json d = decision_json(default_decision());
+  nlohmann::json f = make_brief(d, {}, "d.json").fields;
+  EXPECT_FALSE(f["scaled"]["primary_at_edge"].get<bool>());
+  EXPECT_EQ(f["scaled"]["primary_pc"].get<std::string>().rfind("\xE2\x89\xA5", 0),
+            std::string::npos);
+  d["scaled"]["map"]["primary"]["at_bound"] = true;
+  d["assessment"]["mahalanobis"] = 4159539.15;
+  f = make_brief(d, {}, "edge.json").fields;
+  EXPECT_TRUE(f["scaled"]["primary_at_edge"].get<bool>());
+  EXPECT_EQ(f["scaled"]["primary_pc"].get<std::string>().rfind("\xE2\x89\xA5 ", 0), 0u)
+      << f["scaled"]["primary_pc"];
+  EXPECT_FALSE(f["scaled"]["secondary_at_edge"].get<bool>());
+  const std::string m = f["mahalanobis"].get<std::string>();
+  EXPECT_EQ(m.rfind("4.16", 0), 0u) << m;
+  EXPECT_NE(m.find("10\xE2\x81\xB6"), std::string::npos) << m;  // 10 to the 6th
+  const std::string page = fill_template(
+      compute::read_input_file((test::source_dir() / "templates/brief/brief.md").string(), 1 << 20,
+                               "template"),
+      f, "brief.md");
+  EXPECT_NE(page.find("K* at the edge of the K search, Pc still rising: a lower bound"),
+            std::string::npos);
 }
 
 TEST(Brief, UserTemplates) {

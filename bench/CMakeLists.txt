@@ -27,3 +27,7 @@ target_link_libraries(apsis_bench_propagate PRIVATE apsis_compute benchmark::ben
 add_executable(apsis_bench_manoeuvre manoeuvre_bench.cpp)
 target_link_libraries(apsis_bench_manoeuvre PRIVATE apsis_compute benchmark::benchmark)
 target_compile_definitions(apsis_bench_manoeuvre PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The store: SQLite and PostgreSQL (a throwaway local cluster, as the tests start).
+add_executable(apsis_bench_store store_bench.cpp)
+target_link_libraries(apsis_bench_store PRIVATE apsis_store benchmark::benchmark)
+target_include_directories(apsis_bench_store PRIVATE ${PROJECT_SOURCE_DIR})

@@ -121,6 +121,21 @@ class StoreTest : public ::testing::TestWithParam<std::string> {
     }
   }
 
+  // The first column of the first row of a query, as an integer.
+  long long raw_count(const std::string& sql) {
+    if (GetParam() == "sqlite") {
+      SQLite::Database db(url_.substr(7), SQLite::OPEN_READONLY);
+      return db.execAndGet(sql).getInt64();
+    }
+#ifndef APSIS_NO_PQXX
+    pqxx::connection c(url_);
+    pqxx::nontransaction n(c);
+    return n.exec(sql)[0][0].as<long long>();
+#else
+    return -1;
+#endif
+  }
+
   fs::path dir_;
   std::string url_;
 };
@@ -276,6 +291,32 @@ TEST_P(StoreTest, AKilledRunsLockIsReleased) {
   waitpid(child, nullptr, 0);
   // The operating system (flock) or the server (session advisory lock) frees it.
   EXPECT_NO_THROW(s->lock_run("nightly", std::chrono::milliseconds(5000)));
+}
+
+TEST_P(StoreTest, WorkersOpeningAFreshStoreAtOnceMigrateItOnce) {
+  std::vector<pid_t> children;
+  for (int p = 0; p < 3; ++p) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      int code = 0;
+      try {
+        code = open_store(url_)->schema_version() == latest_schema_version() ? 0 : 2;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "worker %d: %s\n", p, e.what());
+        code = 1;
+      }
+      _exit(code);
+    }
+    children.push_back(child);
+  }
+  for (pid_t child : children) {
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  // One row per migration: nobody applied one twice.
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM schema_version"), latest_schema_version());
 }
 
 TEST_P(StoreTest, TwoProcessesWritingAtOnceLoseNothing) {

@@ -67,7 +67,7 @@ class AdvisoryRunLock : public RunLock {
 
 const std::string cdm_select =
     "SELECT content_hash, path, originator, message_id, creation_date, parse_status, error, "
-    "event_id, run_id FROM cdm_files";
+    "event_id, run_id, content FROM cdm_files";
 const std::string event_select =
     "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
     "tca_window_end, first_seen, last_seen FROM events";
@@ -88,6 +88,7 @@ CdmRecord read_cdm(const pqxx::row& r) {
   c.error = column_bytes(r[6]);
   c.event_id = column_text(r[7]);
   c.run_id = column_int(r[8]);
+  c.content = column_bytes(r[9]);
   return c;
 }
 EventRecord read_event(const pqxx::row& r, int at) {
@@ -162,11 +163,16 @@ class PostgresStore : public Store {
       for (const auto& c : cdms) {
         const auto event = nullable(c.event_id);
         const auto run = nullable(c.run_id);
-        inserted += static_cast<int>(w.exec_prepared("record_cdm", c.content_hash, bytes(c.path),
-                                                     bytes(c.originator), bytes(c.message_id),
-                                                     c.creation_date, c.parse_status,
-                                                     bytes(c.error), event.param(), run.param())
-                                         .affected_rows());
+        // content: NULL when not kept (a binarystring parameter is never NULL).
+        const auto r =
+            c.content.empty()
+                ? w.exec_prepared("record_cdm", c.content_hash, bytes(c.path), bytes(c.originator),
+                                  bytes(c.message_id), c.creation_date, c.parse_status,
+                                  bytes(c.error), event.param(), run.param(), nullptr)
+                : w.exec_prepared("record_cdm", c.content_hash, bytes(c.path), bytes(c.originator),
+                                  bytes(c.message_id), c.creation_date, c.parse_status,
+                                  bytes(c.error), event.param(), run.param(), bytes(c.content));
+        inserted += static_cast<int>(r.affected_rows());
       }
       return inserted;
     });
@@ -444,10 +450,12 @@ class PostgresStore : public Store {
   void prepare_statements() {
     auto& c = connection_;
     c.prepare("has_cdm", "SELECT 1 FROM cdm_files WHERE content_hash = $1");
-    c.prepare("record_cdm",
-              "INSERT INTO cdm_files (content_hash, path, originator, message_id, creation_date, "
-              "parse_status, error, event_id, run_id) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)"
-              " ON CONFLICT (content_hash) DO NOTHING");
+    c.prepare(
+        "record_cdm",
+        "INSERT INTO cdm_files (content_hash, path, originator, message_id, creation_date, "
+        "parse_status, error, event_id, run_id, content) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, "
+        "$9, $10)"
+        " ON CONFLICT (content_hash) DO NOTHING");
     c.prepare("cdm", cdm_select + " WHERE content_hash = $1");
     c.prepare("set_cdm_event", "UPDATE cdm_files SET event_id = $1 WHERE content_hash = $2");
     c.prepare("cdms_of_event", cdm_select +

@@ -8,6 +8,8 @@ namespace {
 
 // Version 1: CDM files, events, decisions and the CDMs each decision used.
 // Version 2: runs of the job (decisions carry their run) and the outputs written per event.
+// Version 3: a CDM's bytes may be kept (NULL when not), so an event's history can be read again
+// from the store after the inbox is emptied.
 // Free text from the inbox (paths, originators, designators, errors, the Decision JSON) is
 // {{bytes}}; keys the program builds itself (hashes, event ids, verdicts, ISO dates) are TEXT.
 const std::vector<std::vector<std::string>>& migrations() {
@@ -63,6 +65,9 @@ const std::vector<std::vector<std::string>>& migrations() {
   sha256 TEXT NOT NULL,
   decision_id BIGINT NOT NULL REFERENCES decisions (decision_id),
   PRIMARY KEY (event_id, kind)))",
+      },
+      {
+          "ALTER TABLE cdm_files ADD COLUMN content {{bytes}}",
       },
   };
   return all;

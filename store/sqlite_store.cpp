@@ -89,7 +89,7 @@ class SqliteStore : public Store {
     return write("record CDM files", [&] {
       auto& q = prepared(
           "INSERT INTO cdm_files (content_hash, path, originator, message_id, creation_date, "
-          "parse_status, error, event_id, run_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?) "
+          "parse_status, error, event_id, run_id, content) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
           "ON CONFLICT (content_hash) DO NOTHING");
       int inserted = 0;
       for (const auto& c : cdms) {
@@ -109,6 +109,10 @@ class SqliteStore : public Store {
           q.bind(9);
         else
           q.bind(9, static_cast<int64_t>(c.run_id));
+        if (c.content.empty())
+          q.bind(10);
+        else
+          bind_bytes(q, 10, c.content);
         inserted += q.exec();
       }
       return inserted;
@@ -384,7 +388,7 @@ class SqliteStore : public Store {
  private:
   inline static const std::string cdm_select =
       "SELECT content_hash, path, originator, message_id, creation_date, parse_status, error, "
-      "event_id, run_id FROM cdm_files";
+      "event_id, run_id, content FROM cdm_files";
   inline static const std::string event_select =
       "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
       "tca_window_end, first_seen, last_seen FROM events";
@@ -405,6 +409,7 @@ class SqliteStore : public Store {
     c.error = column_bytes(q.getColumn(6));
     c.event_id = column_text(q.getColumn(7));
     c.run_id = q.getColumn(8).isNull() ? 0 : q.getColumn(8).getInt64();
+    c.content = column_bytes(q.getColumn(9));
     return c;
   }
   static EventRecord read_event(SQLite::Statement& q, int at) {

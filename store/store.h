@@ -33,6 +33,9 @@ struct CdmRecord {
   std::string error;                // "FILE:LINE: message" when bad, "" otherwise
   std::string event_id;             // the event it belongs to, "" when none (bad CDMs)
   std::int64_t run_id = 0;          // the run that recorded it, 0 when none
+  // The file's bytes when the caller keeps them (history re-read from the store once the inbox
+  // is emptied), "" when not kept (schema version 3).
+  std::string content;
 };
 
 // One close approach: an object pair and a TCA window, grouping the successive CDMs about it.

@@ -142,7 +142,7 @@ class StoreTest : public ::testing::TestWithParam<std::string> {
 
 TEST_P(StoreTest, NewStoreHasTheLatestSchemaVersion) {
   EXPECT_EQ(open()->schema_version(), latest_schema_version());
-  EXPECT_EQ(latest_schema_version(), 2);
+  EXPECT_EQ(latest_schema_version(), 3);
   // Opening again migrates nothing and keeps the version.
   EXPECT_EQ(open()->schema_version(), latest_schema_version());
 }
@@ -154,7 +154,7 @@ TEST_P(StoreTest, MigratesAStoreOfVersion1KeepingItsRows) {
     old->upsert_event(event_record("E1", "12345", "67890", "2026-12-18T01:02:03.000Z"));
   }
   auto s = open();
-  EXPECT_EQ(s->schema_version(), 2);
+  EXPECT_EQ(s->schema_version(), latest_schema_version());
   ASSERT_TRUE(s->event("E1"));
   EXPECT_EQ(s->event("E1")->secondary, "67890");
   // What version 2 added works on the migrated store.
@@ -237,6 +237,20 @@ TEST_P(StoreTest, ANonFinitePcIsRefusedByBothBackends) {
   EXPECT_THROW(s->commit_event_decision(decision_record("E1", "red", std::nan(""), {}), {}),
                StoreError);
   EXPECT_FALSE(s->latest_decision("E1"));
+}
+
+TEST_P(StoreTest, ACdmsBytesAreKeptWhenGivenAndAbsentWhenNot) {
+  auto s = open();
+  s->upsert_event(event_record("E1", "1", "2", "2026-12-18T00:00:00.000Z"));
+  auto kept = good_cdm("a", "E1", "2026-12-15T00:00:00.000Z");
+  kept.content = "CCSDS_CDM_VERS = 1.0\nCREATION_DATE = 2026-12-15T00:00:00.000\n";
+  s->record_cdms({kept, good_cdm("b", "E1", "2026-12-16T00:00:00.000Z")});
+  const auto cdms = s->cdms_of_event("E1");
+  ASSERT_EQ(cdms.size(), 2u);
+  EXPECT_EQ(cdms[0].content, kept.content);
+  EXPECT_EQ(cdms[1].content, "");
+  // Not kept is NULL in the database, not an empty value.
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM cdm_files WHERE content IS NULL"), 1);
 }
 
 TEST_P(StoreTest, KnownHashesListEveryRecordedCdm) {
@@ -415,6 +429,7 @@ TEST_P(StoreTest, HostileAndNonUtf8TextIsStoredAsDataAndComesBackUnchanged) {
   c.path = "inbox/" + hostile + ".kvn";
   c.originator = hostile;
   c.message_id = hostile;
+  c.content = hostile + "CCSDS_CDM_VERS = 1.0";
   s->record_cdm(c);
   auto d = decision_record("E1", "green", 0, {hash_of("h")});
   d.decision_json = hostile;
@@ -427,6 +442,7 @@ TEST_P(StoreTest, HostileAndNonUtf8TextIsStoredAsDataAndComesBackUnchanged) {
   EXPECT_EQ(back->originator, hostile);
   EXPECT_EQ(back->message_id, hostile);
   EXPECT_EQ(back->error, hostile);
+  EXPECT_EQ(back->content, c.content);
   EXPECT_EQ(s->event("E1")->primary, hostile);
   EXPECT_EQ(s->events_of_pair(hostile, hostile + "2").size(), 1u);
   EXPECT_EQ(s->latest_decision("E1")->decision_json, hostile);

@@ -4,6 +4,7 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "compute/core/input_error.h"
 #include "store/record_checks.h"
 #include "store/schema.h"
 #include "store/sha256.h"
@@ -516,6 +518,12 @@ std::unique_ptr<Store> open_sqlite_store(const std::string& file, const StoreOpt
   try {
     return std::make_unique<SqliteStore>(file, options);
   } catch (const SQLite::Exception& e) {
+    // A file that cannot be opened or is not a database is a bad --db (exit 2), not an
+    // internal failure.
+    const int code = e.getErrorCode();
+    if (code == SQLITE_CANTOPEN || code == SQLITE_NOTADB || code == SQLITE_PERM ||
+        code == SQLITE_READONLY)
+      throw InputError("", 0, "--db", "'sqlite:" + file + "': cannot open the store: " + e.what());
     throw StoreError("sqlite:" + file + ": cannot open the store: " + e.what());
   }
 }

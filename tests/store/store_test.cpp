@@ -462,6 +462,12 @@ TEST(OpenStore, ABadUrlIsAnInputErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("mysql://db/apsis"), std::string::npos) << e.what();
   }
   EXPECT_THROW(open_store("sqlite:"), InputError);
+  // A folder that does not exist, and a file that is not a database.
+  EXPECT_THROW(open_store("sqlite:/no/such/folder/store.db"), InputError);
+  const auto not_a_db = fs::temp_directory_path() / ("apsis-not-a-db-" + std::to_string(getpid()));
+  std::ofstream(not_a_db) << std::string(4096, 'x');
+  EXPECT_THROW(open_store("sqlite:" + not_a_db.string()), InputError);
+  fs::remove(not_a_db);
 }
 
 TEST(OpenStore, APasswordNeverShowsInAMessage) {

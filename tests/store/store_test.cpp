@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <thread>
 #ifndef APSIS_NO_PQXX
 #include <pqxx/pqxx>
 #endif
@@ -360,6 +362,72 @@ TEST_P(StoreTest, TwoProcessesWritingAtOnceLoseNothing) {
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   }
   EXPECT_EQ(open()->bad_cdms().size(), 2u * per_process);
+}
+
+// The store half of the kill test (issue 14 item 4): a run killed with SIGKILL at random
+// moments while it commits decisions leaves only whole decisions (each with all its CDM links
+// and its output), and runs taken up again decide every event exactly once.
+TEST_P(StoreTest, ARunKilledAtRandomMomentsLeavesOnlyWholeDecisions) {
+  constexpr int events = 400, links = 5;
+  {
+    auto s = open();
+    std::vector<CdmRecord> cdms;
+    for (int e = 0; e < events; ++e) {
+      const std::string id = "E" + std::to_string(e);
+      s->upsert_event(event_record(id, "1", id, "2026-12-18T00:00:00.000Z"));
+      for (int k = 0; k < links; ++k)
+        cdms.push_back(good_cdm(id + "-" + std::to_string(k), id, "2026-12-15T00:00:00.000Z"));
+    }
+    s->record_cdms(cdms);
+  }
+  // One run: decide every event that has no decision yet, in order.
+  const auto run_once = [&] {
+    auto s = open_store(url_);
+    for (int e = 0; e < events; ++e) {
+      const std::string id = "E" + std::to_string(e);
+      if (s->latest_decision(id)) continue;
+      std::vector<std::string> hashes;
+      for (int k = 0; k < links; ++k) hashes.push_back(hash_of(id + "-" + std::to_string(k)));
+      s->commit_event_decision(decision_record(id, "yellow", 1e-5, hashes),
+                               {{id, "brief", "out/" + id + "/brief.pdf", hash_of(id)}});
+    }
+  };
+  std::mt19937 random(14);  // fixed seed: the same kill moments every run of the test
+  int interrupted = 0;
+  for (int kill_round = 0; kill_round < 6; ++kill_round) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      try {
+        run_once();
+      } catch (...) {
+        _exit(1);
+      }
+      _exit(0);
+    }
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::uniform_int_distribution<int>(5, 120)(random)));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (WIFSIGNALED(status)) ++interrupted;
+    // Only whole decisions: each has all its links and its output.
+    EXPECT_EQ(raw_count("SELECT COUNT(*) FROM decisions d WHERE (SELECT COUNT(*) FROM "
+                        "decision_cdms c WHERE c.decision_id = d.decision_id) <> 5"),
+              0);
+    EXPECT_EQ(raw_count("SELECT COUNT(*) FROM decisions d WHERE NOT EXISTS (SELECT 1 FROM "
+                        "outputs o WHERE o.decision_id = d.decision_id)"),
+              0);
+  }
+  EXPECT_GT(interrupted, 0) << "no run was killed before it finished: the test tested nothing";
+  run_once();  // the uninterrupted rerun completes the job
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM decisions"), events);
+  EXPECT_EQ(raw_count("SELECT COUNT(DISTINCT event_id) FROM decisions"), events);
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM decision_cdms"), events * links);
+  if (GetParam() == "sqlite") {
+    SQLite::Database db(url_.substr(7), SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("PRAGMA integrity_check").getString(), "ok");
+  }
 }
 
 TEST_P(StoreTest, ListingsForTheSummary) {

@@ -6,6 +6,7 @@ pkg_check_modules(PQXX IMPORTED_TARGET GLOBAL libpqxx)
 
 add_library(apsis_store STATIC
   schema.cpp
+  dump.cpp
   sha256.cpp
   sqlite_store.cpp
   open_store.cpp

@@ -17,6 +17,7 @@
 #endif
 
 #include "compute/core/input_error.h"
+#include "store/dump.h"
 #include "store/schema.h"
 #include "store/sha256.h"
 #include "store/store.h"
@@ -519,8 +520,70 @@ TEST_P(StoreTest, HostileAndNonUtf8TextIsStoredAsDataAndComesBackUnchanged) {
   EXPECT_EQ(s->bad_cdms().size(), 1u);  // the table is still there
 }
 
+// The same history written to a store: three events, bad CDMs, two runs, hostile bytes.
+void write_history(Store& s, bool with_a_failed_commit) {
+  for (const char* id : {"E2", "E1", "E3"})
+    s.upsert_event(event_record(id, "1", std::string(id) + "\xff'", "2026-12-18T00:00:00.000Z"));
+  auto kept = good_cdm("a", "E1", "2026-12-15T00:00:00.000Z");
+  kept.content = std::string("CCSDS\0\xe9", 7);
+  s.record_cdms({kept, good_cdm("b", "E1", "2026-12-14T00:00:00.000Z"),
+                 good_cdm("c", "E2", "2026-12-15T00:00:00.000Z"),
+                 bad_cdm("zbad", "inbox/zbad.kvn:7: TCA: not a date \x01")});
+  const auto run1 = s.begin_run("", "2026-12-16T00:00:00.000Z");
+  if (with_a_failed_commit)  // uses up an id on PostgreSQL, then rolls back
+    EXPECT_THROW(s.commit_event_decision(decision_record("E1", "red", 1, {hash_of("a")}),
+                                         {{"NO-SUCH-EVENT", "brief", "x", hash_of("x")}}),
+                 StoreError);
+  s.commit_event_decision(decision_record("E1", "green", 1.0 / 3.0, {hash_of("b")}, run1),
+                          {{"E1", "brief", "out/E1/brief.pdf", hash_of("p1")}});
+  s.complete_run(run1, "2026-12-16T00:10:00.000Z");
+  const auto run2 = s.begin_run("shard 1/1", "2026-12-17T00:00:00.000Z");
+  s.commit_event_decision(decision_record("E1", "red", 3e-4, {hash_of("a"), hash_of("b")}, run2),
+                          {{"E1", "brief", "out/E1/brief.pdf", hash_of("p2")}});
+}
+
+TEST_P(StoreTest, TheDumpLeavesOutIdsThatDependOnHowTheRowsGotThere) {
+  write_history(*open(), /*with_a_failed_commit=*/true);
+  const std::string dump = canonical_dump(*open());
+  EXPECT_NE(dump.find("event E1 primary=1 secondary=E1\\xff'"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("decision 1 verdict=red pc=0.00029999999999999997"), std::string::npos)
+      << dump;
+  EXPECT_NE(dump.find("bad " + hash_of("zbad")), std::string::npos) << dump;
+  // A store written without the failed commit dumps the same.
+  const std::string first_url = url_;
+  const fs::path first_dir = dir_;
+  SetUp();  // a second empty store of the same backend
+  ASSERT_NE(url_, first_url);
+  write_history(*open(), /*with_a_failed_commit=*/false);
+  EXPECT_EQ(canonical_dump(*open()), dump);
+  std::error_code ec;
+  if (!first_dir.empty()) fs::remove_all(first_dir, ec);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, ::testing::Values("sqlite", "postgresql"),
                          [](const auto& info) { return info.param; });
+
+// The two backends store the same history alike (the dump is built from the interface, so this
+// compares what each backend gives back).
+TEST(StoreDump, SqliteAndPostgresqlGiveTheSameDump) {
+  if (!have_postgresql()) GTEST_SKIP() << "this build has no PostgreSQL backend (libpqxx)";
+  auto* server = test::PostgresServer::instance();
+  if (!server)
+    GTEST_SKIP() << "PostgreSQL test server could not start here: "
+                 << test::PostgresServer::why_not();
+  const std::string schema = "dump" + std::to_string(getpid());
+  ASSERT_TRUE(server->psql("CREATE SCHEMA " + schema));
+  const auto file = fs::temp_directory_path() / ("apsis-dump-" + std::to_string(getpid()) + ".db");
+  auto sqlite = open_store("sqlite:" + file.string());
+  auto postgres = open_store(server->url(schema));
+  write_history(*sqlite, true);
+  write_history(*postgres, true);
+  const std::string dump = canonical_dump(*sqlite);
+  EXPECT_GT(std::count(dump.begin(), dump.end(), '\n'), 8) << dump;
+  EXPECT_EQ(canonical_dump(*postgres), dump);
+  sqlite.reset();
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(file.string() + suffix);
+}
 
 TEST(OpenStore, ABadUrlIsAnInputErrorNamingIt) {
   try {

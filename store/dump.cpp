@@ -43,8 +43,8 @@ std::string canonical_dump(Store& store) {
     const auto& e = summary.event;
     out << "event " << e.event_id << " primary=" << escaped(e.primary)
         << " secondary=" << escaped(e.secondary) << " tca=" << e.tca
-        << " window=" << e.tca_window_start << ".." << e.tca_window_end
-        << " seen=" << e.first_seen << ".." << e.last_seen << '\n';
+        << " window=" << e.tca_window_start << ".." << e.tca_window_end << " seen=" << e.first_seen
+        << ".." << e.last_seen << '\n';
     for (const auto& c : store.cdms_of_event(e.event_id)) dump_cdm(out, "  cdm", c);
     int n = 0;
     for (const auto& d : store.decisions_of_event(e.event_id)) {

@@ -187,7 +187,9 @@ struct StoreOptions {
   int busy_timeout_ms = 30000;
 };
 
-// Opens (creating and migrating as needed) the store at `url`:
+// Opens (creating and migrating as needed) the store at `url`. The store may be shared between
+// threads (its calls are serialized); for writes in parallel, open one per thread or process.
+// URLs:
 //   sqlite:FILE                    (FILE relative to the working folder, or absolute)
 //   postgresql://[user@]host[:port]/dbname[?param=value...] or postgres://... (libpq URI)
 // Raises InputError naming the URL for an unknown scheme or an empty file name, and StoreError

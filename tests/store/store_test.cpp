@@ -336,6 +336,36 @@ TEST_P(StoreTest, WorkersOpeningAFreshStoreAtOnceMigrateItOnce) {
   EXPECT_EQ(raw_count("SELECT COUNT(*) FROM schema_version"), latest_schema_version());
 }
 
+TEST_P(StoreTest, ThreadsSharingOneStoreLoseNothing) {
+  auto s = open();
+  for (int t = 0; t < 4; ++t)
+    s->upsert_event(
+        event_record("T" + std::to_string(t), "1", std::to_string(t), "2026-12-18T00:00:00.000Z"));
+  std::vector<std::thread> threads;
+  std::atomic<int> failures{0};
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      try {
+        const std::string event = "T" + std::to_string(t);
+        for (int i = 0; i < 25; ++i) {
+          const std::string tag = event + "-" + std::to_string(i);
+          s->record_cdm(good_cdm(tag, event, "2026-12-15T00:00:00.000Z"));
+          s->commit_event_decision(decision_record(event, "green", 1e-9, {hash_of(tag)}), {});
+          if (s->latest_decision(event)->event_id != event) ++failures;
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "thread %d: %s\n", t, e.what());
+        ++failures;
+      }
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(failures, 0);
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_EQ(s->decisions_of_event("T" + std::to_string(t)).size(), 25u);
+    EXPECT_EQ(s->cdms_of_event("T" + std::to_string(t)).size(), 25u);
+  }
+}
+
 TEST_P(StoreTest, TwoProcessesWritingAtOnceLoseNothing) {
   open();
   constexpr int per_process = 200;

@@ -125,6 +125,9 @@ RunRecord read_run(const pqxx::row& r) {
   return run;
 }
 
+// CDM rows per multi-row INSERT (10 parameters a row; PostgreSQL allows 65,535 a statement).
+constexpr std::size_t cdm_rows_per_insert = 100;
+
 class PostgresStore : public Store {
  public:
   PostgresStore(const std::string& url, const StoreOptions& options) : url_(url), connection_(url) {
@@ -160,7 +163,13 @@ class PostgresStore : public Store {
   int record_cdms(const std::vector<CdmRecord>& cdms) override {
     return write("record CDM files", [&](pqxx::work& w) {
       int inserted = 0;
-      for (const auto& c : cdms) {
+      // Full chunks as one multi-row INSERT each: one round trip per chunk instead of per row
+      // (a row at a time was 1.65 s for 10,000 on a unix socket).
+      std::size_t next = 0;
+      for (; next + cdm_rows_per_insert <= cdms.size(); next += cdm_rows_per_insert)
+        inserted += record_cdm_chunk(w, cdms, next);
+      for (; next < cdms.size(); ++next) {
+        const auto& c = cdms[next];
         const auto event = nullable(c.event_id);
         const auto run = nullable(c.run_id);
         // content: NULL when not kept (a binarystring parameter is never NULL).
@@ -176,6 +185,63 @@ class PostgresStore : public Store {
       }
       return inserted;
     });
+  }
+
+  // Rows [first, first + cdm_rows_per_insert) in one statement. Parameters are all text here
+  // (a dynamic parameter list has one type): the bytes go as hex and the statement decodes
+  // them, so they are still data, never SQL.
+  int record_cdm_chunk(pqxx::work& w, const std::vector<CdmRecord>& cdms, std::size_t first) {
+    std::vector<std::string> values;
+    std::vector<bool> is_null;
+    values.reserve(10 * cdm_rows_per_insert);
+    const auto add = [&](std::string v, bool null = false) {
+      values.push_back(std::move(v));
+      is_null.push_back(null);
+    };
+    for (std::size_t i = first; i < first + cdm_rows_per_insert; ++i) {
+      const auto& c = cdms[i];
+      add(c.content_hash);
+      add(to_hex(c.path));
+      add(to_hex(c.originator));
+      add(to_hex(c.message_id));
+      add(c.creation_date);
+      add(c.parse_status);
+      add(to_hex(c.error));
+      add(c.event_id, c.event_id.empty());
+      add(std::to_string(c.run_id), c.run_id == 0);
+      add(to_hex(c.content), c.content.empty());
+    }
+    std::vector<const char*> params;
+    params.reserve(values.size());
+    for (std::size_t k = 0; k < values.size(); ++k)
+      params.push_back(is_null[k] ? nullptr : values[k].c_str());
+    return static_cast<int>(
+        w.exec_prepared("record_cdm_chunk", pqxx::prepare::make_dynamic_params(params))
+            .affected_rows());
+  }
+
+  static std::string to_hex(const std::string& bytes) {
+    static const char* digits = "0123456789abcdef";
+    std::string out;
+    out.reserve(2 * bytes.size());
+    for (unsigned char c : bytes) {
+      out.push_back(digits[c >> 4]);
+      out.push_back(digits[c & 15]);
+    }
+    return out;
+  }
+
+  static std::string record_cdm_chunk_sql() {
+    std::string sql =
+        "INSERT INTO cdm_files (content_hash, path, originator, message_id, creation_date, "
+        "parse_status, error, event_id, run_id, content) VALUES ";
+    for (std::size_t row = 0; row < cdm_rows_per_insert; ++row) {
+      const auto p = [&](int column) { return "$" + std::to_string(row * 10 + column); };
+      sql += (row ? ", (" : "(") + p(1) + ", decode(" + p(2) + ", 'hex'), decode(" + p(3) +
+             ", 'hex'), decode(" + p(4) + ", 'hex'), " + p(5) + ", " + p(6) + ", decode(" + p(7) +
+             ", 'hex'), " + p(8) + ", " + p(9) + "::bigint, decode(" + p(10) + ", 'hex'))";
+    }
+    return sql + " ON CONFLICT (content_hash) DO NOTHING";
   }
 
   std::optional<CdmRecord> cdm(const std::string& hash) override {
@@ -456,6 +522,7 @@ class PostgresStore : public Store {
         "parse_status, error, event_id, run_id, content) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, "
         "$9, $10)"
         " ON CONFLICT (content_hash) DO NOTHING");
+    c.prepare("record_cdm_chunk", record_cdm_chunk_sql());
     c.prepare("cdm", cdm_select + " WHERE content_hash = $1");
     c.prepare("set_cdm_event", "UPDATE cdm_files SET event_id = $1 WHERE content_hash = $2");
     c.prepare("cdms_of_event", cdm_select +

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -196,6 +197,45 @@ TEST_P(StoreTest, ACdmIsRecordedOncePerContentHash) {
                             good_cdm("b", "E1", "2026-12-16T00:00:00.000Z")}),
             1);
   EXPECT_EQ(s->cdms_of_event("E1").size(), 2u);
+}
+
+// Batches larger than a chunk (PostgreSQL sends 100 rows a statement): every field, NULL or
+// not, hostile or not, and duplicates within and across chunks.
+TEST_P(StoreTest, ABigBatchKeepsEveryFieldOfEveryRow) {
+  auto s = open();
+  s->upsert_event(event_record("E1", "1", "2", "2026-12-18T00:00:00.000Z"));
+  const auto run = s->begin_run("", "2026-12-16T00:00:00.000Z");
+  std::vector<CdmRecord> batch;
+  for (int i = 0; i < 250; ++i) {
+    CdmRecord c =
+        i % 3 ? good_cdm("big" + std::to_string(i), i % 2 ? "E1" : "", "2026-12-15T00:00:00.000Z")
+              : bad_cdm("big" + std::to_string(i), "x:1: ';\xff" + std::to_string(i));
+    c.path = "inbox/" + std::to_string(i) + std::string("\0'\xe9", 3);
+    if (i % 5 == 0) c.content = std::string("bytes\0\x80", 7) + std::to_string(i);
+    if (i % 7 == 0) c.run_id = run;
+    batch.push_back(c);
+  }
+  batch.push_back(batch[3]);                     // a duplicate in the last, partial chunk
+  batch.insert(batch.begin() + 50, batch[120]);  // and one inside the first chunk
+  EXPECT_EQ(s->record_cdms(batch), 250);
+  EXPECT_EQ(s->record_cdms(batch), 0);
+  for (int i = 0; i < 250; ++i) {
+    const auto back = s->cdm(hash_of("big" + std::to_string(i)));
+    ASSERT_TRUE(back) << i;
+    const auto& want = *std::find_if(batch.begin(), batch.end(), [&](const CdmRecord& c) {
+      return c.content_hash == back->content_hash;
+    });
+    EXPECT_EQ(back->path, want.path) << i;
+    EXPECT_EQ(back->error, want.error) << i;
+    EXPECT_EQ(back->content, want.content) << i;
+    EXPECT_EQ(back->event_id, want.event_id) << i;
+    EXPECT_EQ(back->run_id, want.run_id) << i;
+    EXPECT_EQ(back->parse_status, want.parse_status) << i;
+    EXPECT_EQ(back->creation_date, want.creation_date) << i;
+  }
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM cdm_files WHERE event_id IS NULL"),
+            250 - static_cast<long long>(s->cdms_of_event("E1").size()));
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM cdm_files WHERE content IS NULL"), 200);
 }
 
 TEST_P(StoreTest, ADecisionIsOneTransactionAndAFailureMidwayLeavesNothing) {

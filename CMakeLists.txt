@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(apsis VERSION 0.1.0 LANGUAGES C CXX)
 
 # apsis: conjunction assessment and UQ briefings. One library a layer, one-way dependencies:
-# apsis_compute -> apsis_render -> apsis_report -> apsis (cli).
+# apsis_compute -> apsis_render -> apsis_report -> apsis (cli); apsis_store (the nightly job's
+# event store) depends on apsis_compute only.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -28,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(compute)
+add_subdirectory(store)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)

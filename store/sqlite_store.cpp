@@ -1,0 +1,507 @@
+// store/sqlite_store.cpp: Store on SQLite through SQLiteCpp (Debian's libsqlitecpp-dev: RAII
+// statements and transactions over the sqlite3 C API).
+#include "store/sqlite_store.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <thread>
+#include <unordered_map>
+
+#include "store/schema.h"
+#include "store/sha256.h"
+
+namespace apsis::store {
+namespace {
+
+// Raw bytes in and out of a BLOB column (a std::string's data is never null, so an empty string
+// is an empty blob, not NULL).
+void bind_bytes(SQLite::Statement& q, int index, const std::string& bytes) {
+  q.bind(index, static_cast<const void*>(bytes.data()), static_cast<int>(bytes.size()));
+}
+std::string column_bytes(const SQLite::Column& c) {
+  if (c.isNull()) return {};
+  return std::string(static_cast<const char*>(c.getBlob()), static_cast<std::size_t>(c.getBytes()));
+}
+std::string column_text(const SQLite::Column& c) {
+  return c.isNull() ? std::string() : c.getString();
+}
+
+class FileRunLock : public RunLock {
+ public:
+  explicit FileRunLock(int fd) : fd_(fd) {}
+  ~FileRunLock() override {
+    flock(fd_, LOCK_UN);
+    close(fd_);
+  }
+
+ private:
+  int fd_;
+};
+
+class SqliteStore : public Store {
+ public:
+  SqliteStore(const std::string& file, const StoreOptions& options)
+      : file_(file),
+        db_(file, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE, options.busy_timeout_ms) {
+    // WAL: readers never block the writer and a killed writer leaves the database consistent;
+    // synchronous NORMAL is durable across a killed process (the OS keeps the WAL pages), only
+    // a power cut may lose the last transactions, never corrupt.
+    db_.exec("PRAGMA journal_mode = WAL");
+    db_.exec("PRAGMA synchronous = NORMAL");
+    db_.exec("PRAGMA foreign_keys = ON");
+    migrate(options.target_version == 0 ? latest_schema_version() : options.target_version);
+  }
+
+  std::string url() const override { return "sqlite:" + file_; }
+
+  int schema_version() override {
+    auto& q = prepared("SELECT COALESCE(MAX(version), 0) FROM schema_version");
+    q.executeStep();
+    const int version = q.getColumn(0).getInt();
+    reset(q);
+    return version;
+  }
+
+  bool has_cdm(const std::string& hash) override {
+    auto& q = prepared("SELECT 1 FROM cdm_files WHERE content_hash = ?");
+    q.bind(1, hash);
+    const bool found = q.executeStep();
+    reset(q);  // a statement left on a row would keep its read snapshot open
+    return found;
+  }
+
+  bool record_cdm(const CdmRecord& cdm) override { return record_cdms({cdm}) == 1; }
+
+  int record_cdms(const std::vector<CdmRecord>& cdms) override {
+    return write("record CDM files", [&] {
+      auto& q = prepared(
+          "INSERT INTO cdm_files (content_hash, path, originator, message_id, creation_date, "
+          "parse_status, error, event_id, run_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?) "
+          "ON CONFLICT (content_hash) DO NOTHING");
+      int inserted = 0;
+      for (const auto& c : cdms) {
+        reset(q);
+        q.bind(1, c.content_hash);
+        bind_bytes(q, 2, c.path);
+        bind_bytes(q, 3, c.originator);
+        bind_bytes(q, 4, c.message_id);
+        q.bind(5, c.creation_date);
+        q.bind(6, c.parse_status);
+        bind_bytes(q, 7, c.error);
+        if (c.event_id.empty())
+          q.bind(8);
+        else
+          q.bind(8, c.event_id);
+        if (c.run_id == 0)
+          q.bind(9);
+        else
+          q.bind(9, static_cast<int64_t>(c.run_id));
+        inserted += q.exec();
+      }
+      return inserted;
+    });
+  }
+
+  std::optional<CdmRecord> cdm(const std::string& hash) override {
+    auto& q = prepared(cdm_select + " WHERE content_hash = ?");
+    q.bind(1, hash);
+    if (!q.executeStep()) return std::nullopt;
+    auto c = read_cdm(q);
+    reset(q);
+    return c;
+  }
+
+  void set_cdm_event(const std::string& hash, const std::string& event_id) override {
+    write("attach a CDM to its event", [&] {
+      auto& q = prepared("UPDATE cdm_files SET event_id = ? WHERE content_hash = ?");
+      q.bind(1, event_id);
+      q.bind(2, hash);
+      if (q.exec() != 1) throw StoreError(url() + ": no CDM with hash " + hash);
+      return 0;
+    });
+  }
+
+  std::vector<CdmRecord> cdms_of_event(const std::string& event_id) override {
+    auto& q = prepared(cdm_select +
+                       " WHERE event_id = ? AND parse_status = 'ok'"
+                       " ORDER BY creation_date, content_hash");
+    q.bind(1, event_id);
+    std::vector<CdmRecord> out;
+    while (q.executeStep()) out.push_back(read_cdm(q));
+    return out;
+  }
+
+  std::vector<CdmRecord> bad_cdms() override {
+    auto& q = prepared(cdm_select + " WHERE parse_status = 'bad' ORDER BY path, content_hash");
+    std::vector<CdmRecord> out;
+    while (q.executeStep()) out.push_back(read_cdm(q));
+    return out;
+  }
+
+  void upsert_event(const EventRecord& e) override {
+    write("store an event", [&] {
+      auto& q = prepared(
+          "INSERT INTO events (event_id, primary_designator, secondary_designator, tca, "
+          "tca_window_start, tca_window_end, first_seen, last_seen) VALUES (?, ?, ?, ?, ?, ?, ?, "
+          "?) ON CONFLICT (event_id) DO UPDATE SET primary_designator = "
+          "excluded.primary_designator,"
+          " secondary_designator = excluded.secondary_designator, tca = excluded.tca,"
+          " tca_window_start = excluded.tca_window_start, tca_window_end = excluded.tca_window_end,"
+          " first_seen = excluded.first_seen, last_seen = excluded.last_seen");
+      q.bind(1, e.event_id);
+      bind_bytes(q, 2, e.primary);
+      bind_bytes(q, 3, e.secondary);
+      q.bind(4, e.tca);
+      q.bind(5, e.tca_window_start);
+      q.bind(6, e.tca_window_end);
+      q.bind(7, e.first_seen);
+      q.bind(8, e.last_seen);
+      q.exec();
+      return 0;
+    });
+  }
+
+  std::optional<EventRecord> event(const std::string& event_id) override {
+    auto& q = prepared(event_select + " WHERE event_id = ?");
+    q.bind(1, event_id);
+    if (!q.executeStep()) return std::nullopt;
+    auto e = read_event(q, 0);
+    reset(q);
+    return e;
+  }
+
+  std::vector<EventRecord> events_of_pair(const std::string& primary,
+                                          const std::string& secondary) override {
+    auto& q = prepared(event_select +
+                       " WHERE primary_designator = ? AND secondary_designator = ?"
+                       " ORDER BY tca, event_id");
+    bind_bytes(q, 1, primary);
+    bind_bytes(q, 2, secondary);
+    std::vector<EventRecord> out;
+    while (q.executeStep()) out.push_back(read_event(q, 0));
+    return out;
+  }
+
+  std::int64_t commit_event_decision(const DecisionRecord& d,
+                                     const std::vector<OutputRecord>& outputs) override {
+    return write("commit the decision of event " + d.event_id, [&]() -> std::int64_t {
+      auto& q = prepared(
+          "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "
+          "run_id) VALUES (?, ?, ?, ?, ?, ?, ?)");
+      q.bind(1, d.event_id);
+      bind_bytes(q, 2, d.decision_json);
+      q.bind(3, d.verdict);
+      q.bind(4, d.pc);
+      q.bind(5, d.method);
+      q.bind(6, d.computed_at);
+      if (d.run_id == 0)
+        q.bind(7);
+      else
+        q.bind(7, static_cast<int64_t>(d.run_id));
+      q.exec();
+      const std::int64_t id = db_.getLastInsertRowid();
+      auto& link = prepared("INSERT INTO decision_cdms (decision_id, content_hash) VALUES (?, ?)");
+      for (const auto& h : d.cdm_hashes) {
+        reset(link);
+        link.bind(1, static_cast<int64_t>(id));
+        link.bind(2, h);
+        link.exec();
+      }
+      auto& out = prepared(
+          "INSERT INTO outputs (event_id, kind, path, sha256, decision_id) VALUES (?, ?, ?, ?, ?) "
+          "ON CONFLICT (event_id, kind) DO UPDATE SET path = excluded.path, sha256 = "
+          "excluded.sha256, decision_id = excluded.decision_id");
+      for (const auto& o : outputs) {
+        reset(out);
+        out.bind(1, o.event_id);
+        out.bind(2, o.kind);
+        bind_bytes(out, 3, o.path);
+        out.bind(4, o.sha256);
+        out.bind(5, static_cast<int64_t>(id));
+        out.exec();
+      }
+      return id;
+    });
+  }
+
+  std::optional<DecisionRecord> latest_decision(const std::string& event_id) override {
+    auto& q = prepared(decision_select + " WHERE event_id = ? ORDER BY decision_id DESC LIMIT 1");
+    q.bind(1, event_id);
+    if (!q.executeStep()) return std::nullopt;
+    auto d = read_decision(q, 0);
+    reset(q);
+    d.cdm_hashes = hashes_of_decision(d.decision_id);
+    return d;
+  }
+
+  std::vector<DecisionRecord> decisions_of_event(const std::string& event_id) override {
+    auto& q = prepared(decision_select + " WHERE event_id = ? ORDER BY decision_id");
+    q.bind(1, event_id);
+    std::vector<DecisionRecord> out;
+    while (q.executeStep()) out.push_back(read_decision(q, 0));
+    reset(q);
+    for (auto& d : out) d.cdm_hashes = hashes_of_decision(d.decision_id);
+    return out;
+  }
+
+  std::vector<OutputRecord> outputs_of_event(const std::string& event_id) override {
+    auto& q = prepared(
+        "SELECT event_id, kind, path, sha256, decision_id FROM outputs WHERE event_id = ? "
+        "ORDER BY kind");
+    q.bind(1, event_id);
+    std::vector<OutputRecord> out;
+    while (q.executeStep()) {
+      out.push_back({column_text(q.getColumn(0)), column_text(q.getColumn(1)),
+                     column_bytes(q.getColumn(2)), column_text(q.getColumn(3)),
+                     q.getColumn(4).getInt64()});
+    }
+    return out;
+  }
+
+  std::vector<EventSummary> events_with_latest_decision() override {
+    // One pass: each event, its good-CDM count and its latest decision (if any).
+    auto& q = prepared(
+        "SELECT e.event_id, e.primary_designator, e.secondary_designator, e.tca, "
+        "e.tca_window_start, e.tca_window_end, e.first_seen, e.last_seen, "
+        "(SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND c.parse_status = "
+        "'ok'), d.decision_id, d.event_id, d.decision_json, d.verdict, d.pc, d.method, "
+        "d.computed_at, d.run_id FROM events e LEFT JOIN decisions d ON d.decision_id = (SELECT "
+        "MAX(decision_id) FROM decisions x WHERE x.event_id = e.event_id) ORDER BY e.event_id");
+    std::vector<EventSummary> out;
+    while (q.executeStep()) {
+      EventSummary s;
+      s.event = read_event(q, 0);
+      s.cdm_count = q.getColumn(8).getInt();
+      if (!q.getColumn(9).isNull()) s.latest = read_decision(q, 9);
+      out.push_back(std::move(s));
+    }
+    reset(q);
+    for (auto& s : out)
+      if (s.latest) s.latest->cdm_hashes = hashes_of_decision(s.latest->decision_id);
+    return out;
+  }
+
+  std::map<std::string, std::string> verdicts_as_of_run(std::int64_t run_id) override {
+    auto& q = prepared(
+        "SELECT d.event_id, d.verdict FROM decisions d WHERE d.decision_id = (SELECT "
+        "MAX(x.decision_id) FROM decisions x WHERE x.event_id = d.event_id AND x.run_id IS NOT "
+        "NULL AND x.run_id <= ?)");
+    q.bind(1, static_cast<int64_t>(run_id));
+    std::map<std::string, std::string> out;
+    while (q.executeStep()) out[column_text(q.getColumn(0))] = column_text(q.getColumn(1));
+    return out;
+  }
+
+  std::int64_t begin_run(const std::string& label, const std::string& started_at) override {
+    return write("begin a run", [&]() -> std::int64_t {
+      auto& q = prepared("INSERT INTO runs (label, started_at) VALUES (?, ?)");
+      bind_bytes(q, 1, label);
+      q.bind(2, started_at);
+      q.exec();
+      return db_.getLastInsertRowid();
+    });
+  }
+
+  void complete_run(std::int64_t run_id, const std::string& completed_at) override {
+    write("complete a run", [&] {
+      auto& q = prepared("UPDATE runs SET completed = 1, completed_at = ? WHERE run_id = ?");
+      q.bind(1, completed_at);
+      q.bind(2, static_cast<int64_t>(run_id));
+      if (q.exec() != 1) throw StoreError(url() + ": no run " + std::to_string(run_id));
+      return 0;
+    });
+  }
+
+  std::optional<RunRecord> run(std::int64_t run_id) override {
+    auto& q = prepared(run_select + " WHERE run_id = ?");
+    q.bind(1, static_cast<int64_t>(run_id));
+    if (!q.executeStep()) return std::nullopt;
+    auto r = read_run(q);
+    reset(q);
+    return r;
+  }
+
+  std::optional<RunRecord> last_completed_run(std::int64_t before_run_id) override {
+    auto& q = prepared(run_select +
+                       " WHERE completed = 1 AND (? = 0 OR run_id < ?) ORDER BY run_id DESC "
+                       "LIMIT 1");
+    q.bind(1, static_cast<int64_t>(before_run_id));
+    q.bind(2, static_cast<int64_t>(before_run_id));
+    if (!q.executeStep()) return std::nullopt;
+    auto r = read_run(q);
+    reset(q);
+    return r;
+  }
+
+  std::unique_ptr<RunLock> lock_run(const std::string& scope,
+                                    std::chrono::milliseconds timeout) override {
+    const std::string lock_file = file_ + ".lock-" + sha256_hex(scope).substr(0, 16);
+    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw StoreError(url() + ": cannot open the run lock " + lock_file + ": " +
+                       std::strerror(errno));
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EWOULDBLOCK && errno != EINTR) {
+        const int e = errno;
+        close(fd);
+        throw StoreError(url() + ": run lock " + lock_file + ": " + std::strerror(e));
+      }
+      if (std::chrono::steady_clock::now() >= deadline) {
+        char holder[128] = {0};
+        const ssize_t n = pread(fd, holder, sizeof holder - 1, 0);
+        close(fd);
+        std::string who = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "another run";
+        throw StoreBusy(url() + ": another run holds the run lock '" + scope + "' (" + who +
+                        ", lock file " + lock_file + "); waited " +
+                        std::to_string(timeout.count()) +
+                        " ms. Wait for it to finish, or run another shard.");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    // Who holds it, for the message of the next one (a hint only: the flock is the lock).
+    const std::string holder = "pid " + std::to_string(getpid());
+    if (ftruncate(fd, 0) == 0 && pwrite(fd, holder.data(), holder.size(), 0) < 0) {
+      // The hint is optional: the lock itself is held.
+    }
+    return std::make_unique<FileRunLock>(fd);
+  }
+
+ private:
+  inline static const std::string cdm_select =
+      "SELECT content_hash, path, originator, message_id, creation_date, parse_status, error, "
+      "event_id, run_id FROM cdm_files";
+  inline static const std::string event_select =
+      "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
+      "tca_window_end, first_seen, last_seen FROM events";
+  inline static const std::string decision_select =
+      "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id "
+      "FROM decisions";
+  inline static const std::string run_select =
+      "SELECT run_id, label, started_at, completed, completed_at FROM runs";
+
+  static CdmRecord read_cdm(SQLite::Statement& q) {
+    CdmRecord c;
+    c.content_hash = column_text(q.getColumn(0));
+    c.path = column_bytes(q.getColumn(1));
+    c.originator = column_bytes(q.getColumn(2));
+    c.message_id = column_bytes(q.getColumn(3));
+    c.creation_date = column_text(q.getColumn(4));
+    c.parse_status = column_text(q.getColumn(5));
+    c.error = column_bytes(q.getColumn(6));
+    c.event_id = column_text(q.getColumn(7));
+    c.run_id = q.getColumn(8).isNull() ? 0 : q.getColumn(8).getInt64();
+    return c;
+  }
+  static EventRecord read_event(SQLite::Statement& q, int at) {
+    EventRecord e;
+    e.event_id = column_text(q.getColumn(at));
+    e.primary = column_bytes(q.getColumn(at + 1));
+    e.secondary = column_bytes(q.getColumn(at + 2));
+    e.tca = column_text(q.getColumn(at + 3));
+    e.tca_window_start = column_text(q.getColumn(at + 4));
+    e.tca_window_end = column_text(q.getColumn(at + 5));
+    e.first_seen = column_text(q.getColumn(at + 6));
+    e.last_seen = column_text(q.getColumn(at + 7));
+    return e;
+  }
+  static DecisionRecord read_decision(SQLite::Statement& q, int at) {
+    DecisionRecord d;
+    d.decision_id = q.getColumn(at).getInt64();
+    d.event_id = column_text(q.getColumn(at + 1));
+    d.decision_json = column_bytes(q.getColumn(at + 2));
+    d.verdict = column_text(q.getColumn(at + 3));
+    d.pc = q.getColumn(at + 4).getDouble();
+    d.method = column_text(q.getColumn(at + 5));
+    d.computed_at = column_text(q.getColumn(at + 6));
+    d.run_id = q.getColumn(at + 7).isNull() ? 0 : q.getColumn(at + 7).getInt64();
+    return d;
+  }
+  static RunRecord read_run(SQLite::Statement& q) {
+    RunRecord r;
+    r.run_id = q.getColumn(0).getInt64();
+    r.label = column_bytes(q.getColumn(1));
+    r.started_at = column_text(q.getColumn(2));
+    r.completed = q.getColumn(3).getInt() != 0;
+    r.completed_at = column_text(q.getColumn(4));
+    return r;
+  }
+
+  std::vector<std::string> hashes_of_decision(std::int64_t decision_id) {
+    auto& q = prepared(
+        "SELECT content_hash FROM decision_cdms WHERE decision_id = ? ORDER BY content_hash");
+    q.bind(1, static_cast<int64_t>(decision_id));
+    std::vector<std::string> out;
+    while (q.executeStep()) out.push_back(column_text(q.getColumn(0)));
+    return out;
+  }
+
+  // A statement prepared once per connection, reset and unbound for each use.
+  SQLite::Statement& prepared(const std::string& sql) {
+    auto it = statements_.find(sql);
+    if (it == statements_.end())
+      it = statements_.emplace(sql, std::make_unique<SQLite::Statement>(db_, sql)).first;
+    reset(*it->second);
+    return *it->second;
+  }
+  static void reset(SQLite::Statement& q) {
+    q.reset();
+    q.clearBindings();
+  }
+
+  // Runs `body` in one write transaction (BEGIN IMMEDIATE: the write lock is taken up front,
+  // waiting up to the busy timeout, so two writers never deadlock upgrading a read lock); rolls
+  // back and raises StoreError on any failure.
+  template <class Body>
+  auto write(const std::string& what, Body body) -> decltype(body()) {
+    try {
+      SQLite::Transaction tx(db_, SQLite::TransactionBehavior::IMMEDIATE);
+      auto result = body();
+      tx.commit();
+      return result;
+    } catch (const SQLite::Exception& e) {
+      throw StoreError(url() + ": " + what + ": " + e.what());
+    }
+  }
+
+  void migrate(int target) {
+    const int latest = latest_schema_version();
+    write("migrate the schema", [&] {
+      db_.exec("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)");
+      int version = schema_version();
+      if (version > latest)
+        throw StoreError(url() + ": schema version " + std::to_string(version) +
+                         " is newer than this apsis reads (" + std::to_string(latest) +
+                         "): use a newer apsis");
+      for (int v = version + 1; v <= target; ++v) {
+        for (const auto& statement : migration_statements(v, Dialect::sqlite)) db_.exec(statement);
+        auto& q = prepared("INSERT INTO schema_version (version) VALUES (?)");
+        q.bind(1, v);
+        q.exec();
+      }
+      return 0;
+    });
+    statements_.clear();  // the schema changed: statements prepared before are stale
+  }
+
+  std::string file_;
+  SQLite::Database db_;
+  std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements_;
+};
+
+}  // namespace
+
+std::unique_ptr<Store> open_sqlite_store(const std::string& file, const StoreOptions& options) {
+  try {
+    return std::make_unique<SqliteStore>(file, options);
+  } catch (const SQLite::Exception& e) {
+    throw StoreError("sqlite:" + file + ": cannot open the store: " + e.what());
+  }
+}
+
+}  // namespace apsis::store

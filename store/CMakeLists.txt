@@ -2,7 +2,7 @@
 # apsis_compute only (for InputError); compute never depends on it.
 find_package(SQLiteCpp REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-pkg_check_modules(PQXX IMPORTED_TARGET libpqxx)
+pkg_check_modules(PQXX IMPORTED_TARGET GLOBAL libpqxx)
 
 add_library(apsis_store STATIC
   schema.cpp
@@ -14,7 +14,7 @@ target_include_directories(apsis_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_store PUBLIC apsis_compute PRIVATE SQLiteCpp OpenSSL::Crypto)
 # PostgreSQL is optional only so that a machine without libpqxx-dev still builds the rest;
 # scripts/setup installs it and the default build here has it.
-if(PQXX_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/postgres_store.cpp)
+if(PQXX_FOUND)
   target_sources(apsis_store PRIVATE postgres_store.cpp)
   target_link_libraries(apsis_store PRIVATE PkgConfig::PQXX)
   target_compile_definitions(apsis_store PRIVATE APSIS_HAVE_PQXX)

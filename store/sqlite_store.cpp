@@ -449,8 +449,10 @@ class SqliteStore : public Store {
     reset(*it->second);
     return *it->second;
   }
+  // tryReset, not reset: sqlite3_reset returns the error of the statement's last step, and a
+  // statement that failed in a rolled-back transaction must be reusable, not rethrow it.
   static void reset(SQLite::Statement& q) {
-    q.reset();
+    q.tryReset();
     q.clearBindings();
   }
 

@@ -19,6 +19,7 @@ function(apsis_test_suite name)
 endfunction()
 
 add_subdirectory(compute)
+add_subdirectory(store)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)

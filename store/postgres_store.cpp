@@ -6,6 +6,7 @@
 #include <pqxx/pqxx>
 #include <thread>
 
+#include "store/record_checks.h"
 #include "store/schema.h"
 #include "store/sha256.h"
 
@@ -144,6 +145,15 @@ class PostgresStore : public Store {
     });
   }
 
+  std::set<std::string> known_cdm_hashes() override {
+    return read("list the CDM hashes", [&](pqxx::transaction_base& t) {
+      std::set<std::string> out;
+      for (const auto& r : t.exec("SELECT content_hash FROM cdm_files"))
+        out.insert(column_text(r[0]));
+      return out;
+    });
+  }
+
   bool record_cdm(const CdmRecord& cdm) override { return record_cdms({cdm}) == 1; }
 
   int record_cdms(const std::vector<CdmRecord>& cdms) override {
@@ -222,6 +232,7 @@ class PostgresStore : public Store {
 
   std::int64_t commit_event_decision(const DecisionRecord& d,
                                      const std::vector<OutputRecord>& outputs) override {
+    require_finite_pc(d, url());
     return write("commit the decision of event " + d.event_id, [&](pqxx::work& w) {
       const auto run = nullable(d.run_id);
       const auto id = w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json),

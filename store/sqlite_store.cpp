@@ -12,6 +12,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "store/record_checks.h"
 #include "store/schema.h"
 #include "store/sha256.h"
 
@@ -73,6 +74,13 @@ class SqliteStore : public Store {
     const bool found = q.executeStep();
     reset(q);  // a statement left on a row would keep its read snapshot open
     return found;
+  }
+
+  std::set<std::string> known_cdm_hashes() override {
+    auto& q = prepared("SELECT content_hash FROM cdm_files");
+    std::set<std::string> out;
+    while (q.executeStep()) out.insert(column_text(q.getColumn(0)));
+    return out;
   }
 
   bool record_cdm(const CdmRecord& cdm) override { return record_cdms({cdm}) == 1; }
@@ -189,6 +197,7 @@ class SqliteStore : public Store {
 
   std::int64_t commit_event_decision(const DecisionRecord& d,
                                      const std::vector<OutputRecord>& outputs) override {
+    require_finite_pc(d, url());
     return write("commit the decision of event " + d.event_id, [&]() -> std::int64_t {
       auto& q = prepared(
           "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "

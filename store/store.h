@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -115,6 +116,9 @@ class Store {
 
   // --- CDM files
   virtual bool has_cdm(const std::string& content_hash) = 0;
+  // Every recorded content hash, in one query (a rerun over a big inbox asks once, not once a
+  // file: about 64 bytes a CDM).
+  virtual std::set<std::string> known_cdm_hashes() = 0;
   // Inserts the CDM unless its hash is already recorded (then nothing changes). Returns whether
   // it was inserted.
   virtual bool record_cdm(const CdmRecord& cdm) = 0;

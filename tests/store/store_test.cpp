@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #ifndef APSIS_NO_PQXX
@@ -213,6 +214,21 @@ TEST_P(StoreTest, ADecisionIsOneTransactionAndAFailureMidwayLeavesNothing) {
   EXPECT_EQ(out[0].path, "out/E1/brief2.pdf");
   EXPECT_EQ(out[0].decision_id, id2);
   EXPECT_EQ(s->decisions_of_event("E1").size(), 2u);
+}
+
+TEST_P(StoreTest, ANonFinitePcIsRefusedByBothBackends) {
+  auto s = open();
+  s->upsert_event(event_record("E1", "1", "2", "2026-12-18T00:00:00.000Z"));
+  EXPECT_THROW(s->commit_event_decision(decision_record("E1", "red", std::nan(""), {}), {}),
+               StoreError);
+  EXPECT_FALSE(s->latest_decision("E1"));
+}
+
+TEST_P(StoreTest, KnownHashesListEveryRecordedCdm) {
+  auto s = open();
+  EXPECT_TRUE(s->known_cdm_hashes().empty());
+  s->record_cdms({bad_cdm("a", "a:1: x"), bad_cdm("b", "b:1: x")});
+  EXPECT_EQ(s->known_cdm_hashes(), (std::set<std::string>{hash_of("a"), hash_of("b")}));
 }
 
 TEST_P(StoreTest, TheRunLockIsExclusiveBetweenTwoConnections) {

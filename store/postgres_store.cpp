@@ -277,10 +277,14 @@ class PostgresStore : public Store {
     });
   }
 
-  std::vector<EventSummary> events_with_latest_decision() override {
+  std::vector<EventSummary> events_with_latest_decision() override { return event_listing(true); }
+  std::vector<EventSummary> events_with_latest_verdict() override { return event_listing(false); }
+
+  std::vector<EventSummary> event_listing(bool with_json) {
     return read_snapshot("list the events", [&](pqxx::transaction_base& t) {
       std::vector<EventSummary> out;
-      for (const auto& r : t.exec_prepared("events_with_latest_decision")) {
+      for (const auto& r : t.exec_prepared(with_json ? "events_with_latest_decision"
+                                                     : "events_with_latest_verdict")) {
         EventSummary s;
         s.event = read_event(r, 0);
         s.cdm_count = r[8].as<int>();
@@ -484,14 +488,17 @@ class PostgresStore : public Store {
     c.prepare("outputs_of_event",
               "SELECT event_id, kind, path, sha256, decision_id FROM outputs WHERE event_id = $1 "
               "ORDER BY kind");
-    c.prepare("events_with_latest_decision",
-              "SELECT e.event_id, e.primary_designator, e.secondary_designator, e.tca, "
-              "e.tca_window_start, e.tca_window_end, e.first_seen, e.last_seen, (SELECT "
-              "COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND c.parse_status = "
-              "'ok'), d.decision_id, d.event_id, d.decision_json, d.verdict, d.pc, d.method, "
-              "d.computed_at, d.run_id FROM events e LEFT JOIN decisions d ON d.decision_id = "
-              "(SELECT MAX(decision_id) FROM decisions x WHERE x.event_id = e.event_id) ORDER BY "
-              "e.event_id");
+    for (const bool with_json : {true, false}) {
+      c.prepare(with_json ? "events_with_latest_decision" : "events_with_latest_verdict",
+                std::string("SELECT e.event_id, e.primary_designator, e.secondary_designator, "
+                            "e.tca, e.tca_window_start, e.tca_window_end, e.first_seen, "
+                            "e.last_seen, (SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = "
+                            "e.event_id AND c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
+                    (with_json ? "d.decision_json" : "NULL") +
+                    ", d.verdict, d.pc, d.method, d.computed_at, d.run_id FROM events e LEFT JOIN "
+                    "decisions d ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x "
+                    "WHERE x.event_id = e.event_id) ORDER BY e.event_id");
+    }
     c.prepare("verdicts_as_of_run",
               "SELECT d.event_id, d.verdict FROM decisions d WHERE d.decision_id = (SELECT "
               "MAX(x.decision_id) FROM decisions x WHERE x.event_id = d.event_id AND x.run_id IS "

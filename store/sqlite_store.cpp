@@ -272,15 +272,20 @@ class SqliteStore : public Store {
     return out;
   }
 
-  std::vector<EventSummary> events_with_latest_decision() override {
+  std::vector<EventSummary> events_with_latest_decision() override { return event_listing(true); }
+  std::vector<EventSummary> events_with_latest_verdict() override { return event_listing(false); }
+
+  std::vector<EventSummary> event_listing(bool with_json) {
     // One pass: each event, its good-CDM count and its latest decision (if any).
     auto& q = prepared(
-        "SELECT e.event_id, e.primary_designator, e.secondary_designator, e.tca, "
-        "e.tca_window_start, e.tca_window_end, e.first_seen, e.last_seen, "
-        "(SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND c.parse_status = "
-        "'ok'), d.decision_id, d.event_id, d.decision_json, d.verdict, d.pc, d.method, "
-        "d.computed_at, d.run_id FROM events e LEFT JOIN decisions d ON d.decision_id = (SELECT "
-        "MAX(decision_id) FROM decisions x WHERE x.event_id = e.event_id) ORDER BY e.event_id");
+        std::string("SELECT e.event_id, e.primary_designator, e.secondary_designator, e.tca, "
+                    "e.tca_window_start, e.tca_window_end, e.first_seen, e.last_seen, "
+                    "(SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND "
+                    "c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
+        (with_json ? "d.decision_json" : "NULL") +
+        ", d.verdict, d.pc, d.method, d.computed_at, d.run_id FROM events e LEFT JOIN decisions d "
+        "ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x WHERE x.event_id = "
+        "e.event_id) ORDER BY e.event_id");
     std::vector<EventSummary> out;
     while (q.executeStep()) {
       EventSummary s;

@@ -155,6 +155,10 @@ class Store {
   // --- listings for the summary
   // Every event with its latest decision (if any) and its number of good CDMs, by event id.
   virtual std::vector<EventSummary> events_with_latest_decision() = 0;
+  // The same without the decisions' JSON (decision_json left empty): what a nightly run needs
+  // to find the events that gained CDMs, and the summary's listing, without reading about 1 MB a
+  // decision.
+  virtual std::vector<EventSummary> events_with_latest_verdict() = 0;
   // For each event decided by then: the verdict of its latest decision taken in a run up to and
   // including `run_id` (decisions without a run are not counted). With the previous completed
   // run's id, this is what "new / escalated / de-escalated" compares against.

@@ -349,6 +349,20 @@ TEST_P(StoreTest, ListingsForTheSummary) {
   EXPECT_EQ(events[2].event.event_id, "E3");
   EXPECT_FALSE(events[2].latest);
   EXPECT_EQ(events[2].cdm_count, 0);
+  // The light listing: the same rows, without the decisions' JSON.
+  const auto light = s->events_with_latest_verdict();
+  ASSERT_EQ(light.size(), events.size());
+  for (size_t i = 0; i < light.size(); ++i) {
+    EXPECT_EQ(light[i].event.event_id, events[i].event.event_id);
+    EXPECT_EQ(light[i].cdm_count, events[i].cdm_count);
+    ASSERT_EQ(light[i].latest.has_value(), events[i].latest.has_value());
+    if (!light[i].latest) continue;
+    EXPECT_FALSE(events[i].latest->decision_json.empty());
+    EXPECT_TRUE(light[i].latest->decision_json.empty());
+    EXPECT_EQ(light[i].latest->decision_id, events[i].latest->decision_id);
+    EXPECT_EQ(light[i].latest->verdict, events[i].latest->verdict);
+    EXPECT_EQ(light[i].latest->cdm_hashes, events[i].latest->cdm_hashes);
+  }
 
   // CDMs of an event by creation date; bad CDMs by path, with their FILE:LINE errors.
   const auto cdms = s->cdms_of_event("E1");

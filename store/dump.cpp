@@ -39,7 +39,7 @@ void dump_cdm(std::ostream& out, const char* tag, const CdmRecord& c) {
 
 std::string canonical_dump(Store& store) {
   std::ostringstream out;
-  for (const auto& summary : store.events_with_latest_decision()) {
+  for (const auto& summary : store.events_with_latest_verdict()) {
     const auto& e = summary.event;
     out << "event " << e.event_id << " primary=" << escaped(e.primary)
         << " secondary=" << escaped(e.secondary) << " tca=" << e.tca

@@ -98,6 +98,10 @@ class SerializedStore : public Store {
     std::lock_guard<std::mutex> hold(mutex_);
     return inner_->events_with_latest_decision();
   }
+  std::vector<EventSummary> events_with_latest_verdict() override {
+    std::lock_guard<std::mutex> hold(mutex_);
+    return inner_->events_with_latest_verdict();
+  }
   std::map<std::string, std::string> verdicts_as_of_run(std::int64_t run_id) override {
     std::lock_guard<std::mutex> hold(mutex_);
     return inner_->verdicts_as_of_run(run_id);

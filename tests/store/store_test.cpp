@@ -614,10 +614,11 @@ void write_history(Store& s, bool with_a_failed_commit) {
                  good_cdm("c", "E2", "2026-12-15T00:00:00.000Z"),
                  bad_cdm("zbad", "inbox/zbad.kvn:7: TCA: not a date \x01")});
   const auto run1 = s.begin_run("", "2026-12-16T00:00:00.000Z");
-  if (with_a_failed_commit)  // uses up an id on PostgreSQL, then rolls back
+  if (with_a_failed_commit) {  // uses up an id on PostgreSQL, then rolls back
     EXPECT_THROW(s.commit_event_decision(decision_record("E1", "red", 1, {hash_of("a")}),
                                          {{"NO-SUCH-EVENT", "brief", "x", hash_of("x")}}),
                  StoreError);
+  }
   s.commit_event_decision(decision_record("E1", "green", 1.0 / 3.0, {hash_of("b")}, run1),
                           {{"E1", "brief", "out/E1/brief.pdf", hash_of("p1")}});
   s.complete_run(run1, "2026-12-16T00:10:00.000Z");

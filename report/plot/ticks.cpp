@@ -51,11 +51,18 @@ std::vector<double> log_ticks(double lo, double hi) {
 
 std::vector<std::string> log_tick_labels(const std::vector<double>& ticks) {
   std::vector<std::string> out;
+  // One notation an axis: plain numbers when every tick lies in [0.001, 1000], else powers of
+  // ten for all (an axis read "0.001, 10^-4, 10^-5" and "10^5, 10^4, 1000, 100").
+  bool plain = true;
+  for (double t : ticks) {
+    const long k = std::lround(std::floor(std::log10(t) + 1e-9));
+    plain = plain && k >= -3 && k <= 3;
+  }
   for (double t : ticks) {
     const double e = std::log10(t);
     const long k = std::lround(std::floor(e + 1e-9));
     const double m = t / std::pow(10.0, static_cast<double>(k));
-    if (k >= -3 && k <= 3) {
+    if (plain) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.*f", k < 0 ? static_cast<int>(-k) : 0, t);
       out.push_back(buf);

@@ -14,7 +14,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 // Ticks of a log10 axis over [lo, hi] (both > 0): the decades inside, with 2 and 5 times each
 // decade added when fewer than three decades fall inside.
 std::vector<double> log_ticks(double lo, double hi);
-// Their labels: plain numbers from 0.001 to 1000 ("0.2", "1", "50"), 10^k (superscript) beyond.
+// Their labels, one notation an axis: plain numbers ("0.2", "1", "50") when every tick lies in
+// [0.001, 1000], else 10^k (superscript, "2x10^k" between decades) for every tick.
 std::vector<std::string> log_tick_labels(const std::vector<double>& ticks);
 
 // Labels for ticks with a common number of decimals (no "0.30000000004"), a real minus sign.

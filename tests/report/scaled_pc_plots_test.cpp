@@ -50,11 +50,20 @@ TEST(Ticks, LogAxes) {
   EXPECT_EQ(log_ticks(0.1, 10), (std::vector<double>{0.1, 1, 10}));  // three decades: no 2, 5
   EXPECT_EQ(log_ticks(0.5, 20), (std::vector<double>{0.5, 1, 2, 5, 10, 20}));
   EXPECT_EQ(log_ticks(1e-8, 1e-2).size(), 7u);
-  const auto l = log_tick_labels({0.1, 1, 10, 1e-5});
-  EXPECT_EQ(l[0], "0.1");
-  EXPECT_EQ(l[1], "1");
-  EXPECT_EQ(l[2], "10");
-  EXPECT_EQ(l[3], "10\xE2\x81\xBB\xE2\x81\xB5");
+  const auto plain = log_tick_labels({0.001, 0.1, 1, 10, 1000});
+  EXPECT_EQ(plain, (std::vector<std::string>{"0.001", "0.1", "1", "10", "1000"}));
+  // One notation an axis (issue 11: the history plot read "0.001, 10^-4, 10^-5"): a tick beyond
+  // [0.001, 1000] puts every label in powers of ten.
+  const auto l = log_tick_labels({0.001, 1e-4, 1e-5});
+  EXPECT_EQ(l[0], "10\xE2\x81\xBB\xC2\xB3");
+  EXPECT_EQ(l[1], "10\xE2\x81\xBB\xE2\x81\xB4");
+  EXPECT_EQ(l[2], "10\xE2\x81\xBB\xE2\x81\xB5");
+  const auto d = log_tick_labels({100, 1000, 1e4, 1e5});
+  EXPECT_EQ(d[0], "10\xC2\xB2");
+  EXPECT_EQ(d[1], "10\xC2\xB3");
+  EXPECT_EQ(log_tick_labels({2e-4, 1e-3})[0],
+            "2\xC3\x97"
+            "10\xE2\x81\xBB\xE2\x81\xB4");
 }
 
 TEST(Colormap, ViridisEnds) {

@@ -11,14 +11,19 @@ constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kLogSqrt2Pi = 0.91893853320467274178;  // log(sqrt(2 pi))
 constexpr double kLogSqrtPi = 0.57236494292470008707;   // log(sqrt(pi))
 constexpr double kLog2 = 0.69314718055994530942;
+// Boost's erfc in double without its default promotion to long double: the x87 long-double
+// series cost 15-20 % of a manoeuvre trade space (perf), and the double evaluation is within
+// a few ulp (Boost.Math's error tables), far inside every tolerance that uses it.
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+double erfc_double(double x) { return boost::math::erfc(x, DoublePolicy()); }
 }  // namespace
 
 double log_normal_upper_tail(double z) {
   if (std::isnan(z)) return z;
   if (z == std::numeric_limits<double>::infinity()) return -std::numeric_limits<double>::infinity();
-  if (z < 0) return std::log1p(-0.5 * boost::math::erfc(-z * kInvSqrt2));
+  if (z < 0) return std::log1p(-0.5 * erfc_double(-z * kInvSqrt2));
   const double x = z * kInvSqrt2;
-  if (x < 25.0) return std::log(0.5 * boost::math::erfc(x));
+  if (x < 25.0) return std::log(0.5 * erfc_double(x));
   // erfc(x) = exp(-x^2) / (x sqrt(pi)) * sum_n (-1)^n (2n-1)!! / (2x^2)^n, asymptotic; at
   // x >= 25 the terms fall below 1e-19 well before they would start to grow again.
   const double inv = 1.0 / (2.0 * x * x);

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
 
 #ifndef APSIS_VERSION
@@ -12,6 +13,8 @@
 #endif
 
 int main(int argc, char** argv) {
+  // Ctrl-C or a kill while an output is being written leaves no *.tmp-<pid> file behind.
+  apsis::remove_temporaries_on_signals();
   CLI::App app{
       "apsis: conjunction assessment briefings (Pc, geometry, 3-D views, PDF) and the MAV "
       "uncertainty study"};

@@ -110,6 +110,11 @@ int run_lhs(const MavArgs& a) {
                                {"measured", c.measured},
                                {"result", compute::acceptance_result_name(c.result)}});
   }
+  // summary.json is the folder's completion marker, written last: a run killed before it leaves
+  // a folder that `apsis mav report` refuses. An earlier run's marker goes first, so that its
+  // summary never stands beside this run's runs.csv.
+  std::error_code ec;
+  fs::remove(fs::path(a.out) / "summary.json", ec);
   write_file_atomically((fs::path(a.out) / "runs.csv").string(), compute::sample_csv(model, t));
   copy_study(s, a.out);
   write_file_atomically((fs::path(a.out) / "summary.json").string(), j.dump(2) + "\n");
@@ -143,6 +148,9 @@ int run_sobol(const MavArgs& a) {
                 {"n", s.sobol_n},
                 {"seed", s.seed},
                 {"bootstrap", s.analysis.bootstrap}};
+  // sobol.json is the folder's completion marker, written last (as summary.json of a run).
+  std::error_code ec;
+  fs::remove(fs::path(a.out) / "sobol.json", ec);
   write_file_atomically((fs::path(a.out) / "design.csv").string(),
                         compute::sample_csv(model, ss.table));
   copy_study(s, a.out);
@@ -155,10 +163,23 @@ int run_sobol(const MavArgs& a) {
   return 0;
 }
 
+// A run or Sobol folder is complete when its marker, written last, is there.
+void require_complete(const std::string& dir, const char* marker, const char* command) {
+  if (!fs::is_directory(dir)) throw InputError(dir, 0, "", "no such folder");
+  if (!fs::exists(fs::path(dir) / marker)) {
+    throw InputError(dir, 0, "",
+                     std::string("incomplete folder: ") + marker +
+                         ", written last, is missing (the run was interrupted?); run `" + command +
+                         "` again");
+  }
+}
+
 int run_report(const MavArgs& a) {
+  require_complete(a.run_dir, "summary.json", "apsis mav run");
+  if (!a.sobol_dir.empty()) require_complete(a.sobol_dir, "sobol.json", "apsis mav sobol");
   compute::MavStudy s = load_study(a.study, a.run_dir);
   const std::string summary_path = (fs::path(a.run_dir) / "summary.json").string();
-  if (fs::exists(summary_path)) {
+  {
     const nlohmann::json j = read_json(summary_path);
     try {
       if (j.contains("study") && j["study"].contains("seed"))

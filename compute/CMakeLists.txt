@@ -5,6 +5,7 @@ add_library(apsis_compute STATIC
   core/toml_fields.cpp
   core/number_format.cpp
   core/read_file.cpp
+  core/utf8_text.cpp
   decision/decision.cpp
   time/epoch.cpp
   frames/rtn.cpp

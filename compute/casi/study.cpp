@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "compute/core/constants.h"
+#include "compute/core/hard_body_radius.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "compute/core/toml_fields.h"
 
 namespace apsis::compute {
@@ -29,7 +31,8 @@ ValidRange valid_range(const std::string& name) {
   if (name == "altitude_km") return {100, 1e6, false};
   if (name == "inclination_deg") return {0, 180, false};
   if (name == "crossing_angle_deg") return {0, 180, true};
-  if (name == "miss_m" || name == "hbr_m") return {0, kInf, false};
+  if (name == "miss_m") return {0, kInf, false};
+  if (name == "hbr_m") return {0, kMaxHardBodyRadius, false};
   if (name == "relative_speed_mps") return {0, kInf, true};
   if (name.find("sigma") != std::string::npos) return {0, kInf, true};
   return {-kInf, kInf, false};  // angles that wrap
@@ -209,9 +212,13 @@ StudyParameter read_distribution(const toml::node& n, const std::string& src,
 }  // namespace
 
 CasiStudy read_casi_study(const std::string& path) {
+  return parse_casi_study(read_input_file(path, kMaxStudyBytes, "CASI study"), path);
+}
+
+CasiStudy parse_casi_study(std::string_view text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), "",
                      std::string(e.description()));

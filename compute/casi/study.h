@@ -37,6 +37,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compute/casi/casi.h"
@@ -80,8 +81,14 @@ const std::vector<std::string>& casi_parameter_names();
 void validate_parameter(const std::string& name, const StudyParameter& p,
                         const std::string& source);
 
+// Largest study file apsis reads [bytes]; a study is a few dozen lines.
+inline constexpr size_t kMaxStudyBytes = 1u << 20;
+
 // Reads a study file; errors are InputError "FILE:LINE: KEY: message".
 CasiStudy read_casi_study(const std::string& path);
+
+// The same from the file's text; `source` names it in messages and in CasiStudy::source.
+CasiStudy parse_casi_study(std::string_view text, const std::string& source);
 
 // Event `index` of the study: the regime's draw, then the study's parameters drawn from their
 // own stream (so event i is the same whatever the count).

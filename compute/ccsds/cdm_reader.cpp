@@ -13,8 +13,10 @@
 #include "compute/ccsds/cdm_fields.h"
 #include "compute/ccsds/units.h"
 #include "compute/core/covariance_bounds.h"
+#include "compute/core/hard_body_radius.h"
 #include "compute/core/input_error.h"
 #include "compute/core/read_file.h"
+#include "compute/core/utf8_text.h"
 
 namespace apsis::compute {
 namespace cdm_detail {
@@ -539,6 +541,11 @@ class Builder {
         if (hbr < 0) {
           throw InputError(file_, cm.line, "COMMENT HBR", "a hard-body radius cannot be negative");
         }
+        if (hbr > kMaxHardBodyRadius) {
+          throw InputError(file_, cm.line, "COMMENT HBR",
+                           "a hard-body radius of " + cv->value +
+                               " is beyond any object in orbit (limit 10 km)");
+        }
         if (!c.hbr_comment_m) {
           c.hbr_comment_m = hbr;
           c.hbr_comment_line = cm.line;
@@ -559,6 +566,11 @@ class Builder {
         if (!cv) continue;
         if (cv->key == "EXCLUSION_VOLUME_RADIUS") {
           o.exclusion_volume_radius_m = comment_length(*cv, cm.line);
+          if (!(*o.exclusion_volume_radius_m >= 0 &&
+                *o.exclusion_volume_radius_m <= kMaxHardBodyRadius)) {
+            throw InputError(file_, cm.line, "COMMENT EXCLUSION_VOLUME_RADIUS",
+                             "must lie in 0 to 10 km (the hard-body radius is the sum of both)");
+          }
         } else if (cv->key == "COVARIANCE_SCALE_FACTOR") {
           char* end = nullptr;
           const double x = std::strtod(cv->value.c_str(), &end);
@@ -570,6 +582,33 @@ class Builder {
     }
   }
 };
+
+// CDM text is UTF-8 (CCSDS 508.0-B-1 allows ASCII; UTF-8 is what apsis writes and prints). A
+// value, unit, keyword or comment that is not (an OBJECT_NAME in Latin-1) is read with U+FFFD
+// in place of each bad byte and a warning naming the line: the event can still be assessed,
+// and nothing downstream (JSON, Pango, the PDF) meets bytes it cannot print.
+void make_text_valid_utf8(Fields& fields, const std::string& file) {
+  auto check = [&](std::string& text, int line, const std::string& key) {
+    const auto bad = first_invalid_utf8(text);
+    if (!bad) return;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
+    text = make_valid_utf8(text);
+    fields.warnings.push_back(InputError(file, line, make_valid_utf8(key),
+                                         std::string("not UTF-8 text (byte ") + byte +
+                                             " at offset " + std::to_string(*bad) +
+                                             "); read with U+FFFD in place of each bad byte")
+                                  .what());
+  };
+  for (int s = 0; s < cdm_detail::kSections; ++s) {
+    for (Field& f : fields.fields[s]) {
+      check(f.value, f.line, f.key);
+      if (f.unit) check(*f.unit, f.line, f.key);
+      check(f.key, f.line, "");
+    }
+    for (auto& c : fields.comments[s]) check(c.text, c.line, "COMMENT");
+  }
+}
 
 bool looks_like_xml(std::string_view text) {
   size_t i = 0;
@@ -590,8 +629,9 @@ Cdm parse_cdm(std::string_view text, const std::string& name, const CdmReadOptio
                          " bytes; a CDM is a few kilobytes (limit 16 MiB)");
   }
   const bool xml = looks_like_xml(text);
-  const cdm_detail::Fields fields =
+  cdm_detail::Fields fields =
       xml ? cdm_detail::lex_xml(text, name) : cdm_detail::lex_kvn(text, name);
+  make_text_valid_utf8(fields, name);
   Builder b(fields, name, options);
   Cdm cdm = b.build();
   cdm.format = xml ? Cdm::Format::xml : Cdm::Format::kvn;

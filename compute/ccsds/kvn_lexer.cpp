@@ -47,7 +47,8 @@ Fields lex_kvn(std::string_view text, const std::string& file) {
     if (raw.size() > kMaxKvnLine) {
       throw InputError(file, line_no, "",
                        "line is " + std::to_string(raw.size()) +
-                           " characters long (a CDM line has at most 254)");
+                           " characters long; apsis reads lines of up to 65536 (the standard "
+                           "allows 254)");
     }
     for (const char ch : raw) {
       const auto u = static_cast<unsigned char>(ch);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "compute/core/hard_body_radius.h"
 #include "compute/core/input_error.h"
 #include "compute/frames/earth_rotation.h"
 #include "compute/frames/rtn.h"
@@ -28,6 +29,7 @@ ConjunctionObject object_from_cdm(const Cdm& cdm, const CdmObject& o) {
   }
   c.cov_rtn = o.cov_rtn6();
   c.cov_eci = covariance_rtn_to_inertial(c.cov_rtn, c.r_eci, c.v_eci);
+  c.line = o.line;
   return c;
 }
 
@@ -65,7 +67,11 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
 
   if (options.hbr_m) {
     if (!(*options.hbr_m >= 0) || !std::isfinite(*options.hbr_m)) {
-      throw InputError("--hbr: the hard-body radius must be a finite number >= 0 [m]");
+      throw InputError("", 0, "--hbr", "the hard-body radius must be a finite number >= 0 [m]");
+    }
+    if (*options.hbr_m > kMaxHardBodyRadius) {
+      throw InputError("", 0, "--hbr",
+                       fmt(*options.hbr_m) + " m is beyond any object in orbit (limit 10 km)");
     }
     c.hbr_m = *options.hbr_m;
     c.hbr_source = "--hbr";
@@ -74,6 +80,11 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
     c.hbr_source = "CDM comment HBR (line " + std::to_string(cdm.hbr_comment_line) + ")";
   } else if (cdm.objects[0].exclusion_volume_radius_m && cdm.objects[1].exclusion_volume_radius_m) {
     c.hbr_m = *cdm.objects[0].exclusion_volume_radius_m + *cdm.objects[1].exclusion_volume_radius_m;
+    if (c.hbr_m > kMaxHardBodyRadius) {
+      throw InputError(cdm.file, cdm.objects[0].line, "COMMENT EXCLUSION_VOLUME_RADIUS",
+                       "the radii add up to " + fmt(c.hbr_m) +
+                           " m, beyond any object in orbit (limit 10 km for the hard-body radius)");
+    }
     c.hbr_source = "sum of the CDM's exclusion volume radii (" +
                    fmt(*cdm.objects[0].exclusion_volume_radius_m) + " m + " +
                    fmt(*cdm.objects[1].exclusion_volume_radius_m) + " m)";

@@ -28,8 +28,10 @@ RepairedCovariance2d repair_covariance_2d(const Matrix2d& cov, double hbr);
 }  // namespace apsis::compute
 
 namespace apsis::compute {
-// The warning every Pc method carries when the clipping changed the covariance.
+// The warning every Pc method carries when the clipping changed the covariance. The clip also
+// raises positive eigenvalues that are small against the HBR, so it does not say "not positive
+// definite" (it did, of a positive definite covariance under a 1e12 m HBR: issue 15, item 7);
+// the encounter's own warning says which case it is.
 inline constexpr const char* kClippedWarning =
-    "encounter-plane covariance not positive definite: eigenvalues clipped to (1e-4 HBR)^2 as "
-    "CARA does";
+    "encounter-plane covariance eigenvalue below (1e-4 HBR)^2: raised to it as CARA does";
 }  // namespace apsis::compute

@@ -25,9 +25,9 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
 
   // A relative speed below a micrometre per second leaves no encounter plane [m/s].
   if (!(e.relative_speed_mps > 1e-6)) {
-    throw InputError(
-        "the relative velocity is zero: no encounter plane exists (identical "
-        "orbits?)");
+    throw InputError("", 0, "X_DOT",
+                     "the relative velocity is zero: no encounter plane exists (identical "
+                     "orbits?)");
   }
   const Vector3d z = e.v_rel_eci / e.relative_speed_mps;
   e.tca_offset_s = -e.r_rel_eci.dot(e.v_rel_eci) / (e.relative_speed_mps * e.relative_speed_mps);
@@ -46,18 +46,27 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
 
   const RepairedCovariance2d rep = repair_covariance_2d(e.plane.cov, hbr);
   if (!rep.usable) {
-    throw InputError(
-        "the combined covariance projected on the encounter plane has no positive "
-        "eigenvalue: it cannot be repaired");
+    throw InputError("", 0, "CR_R",
+                     "the combined covariance projected on the encounter plane has no positive "
+                     "eigenvalue: it cannot be repaired");
   }
   e.cov_plane_used = rep.cov;
   e.covariance_repaired = rep.repaired;
   if (rep.repaired) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "encounter-plane covariance not positive definite (eigenvalues %.4g, %.4g m^2); "
-                  "clipped to (1e-4 HBR)^2 as CARA does",
-                  rep.eigenvalues(0), rep.eigenvalues(1));
+    const double floor_m2 = (kClipFactor * hbr) * (kClipFactor * hbr);
+    char buf[320];
+    if (rep.positive_definite) {
+      std::snprintf(buf, sizeof buf,
+                    "encounter-plane covariance eigenvalue below (1e-4 HBR)^2 = %.4g m^2 "
+                    "(eigenvalues %.4g, %.4g m^2, HBR %.4g m: the HBR is large against the "
+                    "covariance); raised to it as CARA does",
+                    floor_m2, rep.eigenvalues(0), rep.eigenvalues(1), hbr);
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "encounter-plane covariance not positive definite (eigenvalues %.4g, %.4g "
+                    "m^2); clipped to (1e-4 HBR)^2 = %.4g m^2 as CARA does",
+                    rep.eigenvalues(0), rep.eigenvalues(1), floor_m2);
+    }
     e.warnings.push_back(buf);
   }
   e.mahalanobis = std::sqrt(e.plane.miss.dot(rep.cov.ldlt().solve(e.plane.miss)));
@@ -65,9 +74,18 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
 }
 
 Encounter make_encounter(const Conjunction& c) {
-  return make_encounter(c.primary.r_eci, c.primary.v_eci, c.primary.cov_eci.topLeftCorner<3, 3>(),
-                        c.secondary.r_eci, c.secondary.v_eci,
-                        c.secondary.cov_eci.topLeftCorner<3, 3>(), c.hbr_m);
+  try {
+    return make_encounter(c.primary.r_eci, c.primary.v_eci, c.primary.cov_eci.topLeftCorner<3, 3>(),
+                          c.secondary.r_eci, c.secondary.v_eci,
+                          c.secondary.cov_eci.topLeftCorner<3, 3>(), c.hbr_m);
+  } catch (const InputError& e) {
+    // The states and covariances are both objects': the error points at OBJECT2's segment
+    // (the second of the pair that has no encounter plane) and names OBJECT1's line too.
+    if (!e.file().empty() || c.source.empty()) throw;
+    throw InputError(
+        c.source, c.secondary.line, e.keyword(),
+        "OBJECT2 with OBJECT1 (line " + std::to_string(c.primary.line) + "): " + e.message());
+  }
 }
 
 }  // namespace apsis::compute

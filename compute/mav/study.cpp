@@ -7,6 +7,7 @@
 
 #include "compute/core/constants.h"
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 #include "compute/core/toml_fields.h"
 #include "compute/mav/inputs.h"
 #include "compute/mav/mav_uq.h"
@@ -196,9 +197,13 @@ Distribution read_distribution(const toml::node& n, const std::string& src,
 }  // namespace
 
 MavStudy read_mav_study(const std::string& path) {
+  return parse_mav_study(read_input_file(path, kMaxMavStudyBytes, "MAV study"), path);
+}
+
+MavStudy parse_mav_study(std::string_view text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), "",
                      std::string(e.description()));

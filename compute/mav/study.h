@@ -46,6 +46,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compute/mav/model.h"
@@ -71,8 +72,14 @@ std::vector<Distribution> mav_default_distributions();
 // The built-in study (the same as the bundled data/mav/study.toml).
 MavStudy default_mav_study();
 
+// Largest study file apsis reads [bytes]; a study is a few dozen lines.
+inline constexpr size_t kMaxMavStudyBytes = 1u << 20;
+
 // Reads a study file over the defaults.
 MavStudy read_mav_study(const std::string& path);
+
+// The same from the file's text; `source` names it in messages and in MavStudy::source.
+MavStudy parse_mav_study(std::string_view text, const std::string& source);
 
 // A run status (MavStatus) in words for tables and JSON: "propellant exhausted in burn 2", ...
 const char* mav_status_name(int status);

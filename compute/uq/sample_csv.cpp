@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "compute/core/input_error.h"
+#include "compute/core/read_file.h"
 
 namespace apsis::compute {
 
@@ -46,10 +47,23 @@ std::string sample_csv(const UqModel& model, const SampleTable& sample) {
 }
 
 SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot be read");
+  return parse_sample_csv(read_input_file(path, kMaxSampleCsvBytes, "sample CSV"), path, model);
+}
+
+SampleTable parse_sample_csv(std::string_view text, const std::string& path, const UqModel& model) {
+  size_t pos = 0;
   std::string line;
-  if (!std::getline(in, line)) throw InputError(path, 1, "", "is empty (expected a header line)");
+  // The next line of `text` without its LF, as std::getline would give it (no copy of the
+  // whole text: a sample file may be gigabytes).
+  auto next_line = [&](std::string& out) {
+    if (pos >= text.size()) return false;
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    out.assign(text.substr(pos, end - pos));
+    pos = end + 1;
+    return true;
+  };
+  if (!next_line(line)) throw InputError(path, 1, "", "is empty (expected a header line)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::vector<std::string> header = split(line);
   std::vector<std::string> expected = {"run", "status"};
@@ -71,7 +85,7 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
   std::vector<std::vector<double>> rows;
   std::vector<int> status;
   int line_no = 1;
-  while (std::getline(in, line)) {
+  while (next_line(line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
@@ -112,6 +126,11 @@ SampleTable read_sample_csv(const std::string& path, const UqModel& model) {
       }
     }
     rows.push_back(std::move(v));
+    if (rows.size() > kMaxSampleRows) {
+      throw InputError(path, line_no, "",
+                       "more than " + std::to_string(kMaxSampleRows) +
+                           " runs (the limit of `apsis mav run --samples`)");
+    }
   }
   if (rows.empty()) throw InputError(path, line_no, "", "has a header but no runs");
   SampleTable t;

@@ -7,6 +7,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compute/uq/model.h"
@@ -27,5 +28,14 @@ std::string sample_csv(const UqModel& model, const SampleTable& sample);
 // (a missing or extra column, a value that is not a finite number, a short row, a run index
 // out of order: a pick-freeze design's blocks are known by row position alone).
 SampleTable read_sample_csv(const std::string& path, const UqModel& model);
+
+// The same from the file's text; `source` names it in messages.
+SampleTable parse_sample_csv(std::string_view text, const std::string& source,
+                             const UqModel& model);
+
+// Bounds of a sample file: 1e7 runs is `apsis mav run`'s own limit on --samples, and a row of
+// the MAV model's 22 columns at %.17g is under 600 bytes [bytes, rows].
+inline constexpr size_t kMaxSampleCsvBytes = size_t{8} << 30;  // 8 GiB
+inline constexpr size_t kMaxSampleRows = 10000000;
 
 }  // namespace apsis::compute

@@ -250,6 +250,7 @@ TEST(MavCli, BadInputExitsTwoAndNamesFileLineKey) {
   const size_t c1 = csv.find(',', line3), c2 = csv.find(',', c1 + 1), c3 = csv.find(',', c2 + 1);
   csv.replace(c2 + 1, c3 - c2 - 1, "abc");  // line 3's k_T value
   std::ofstream(dir / "runs.csv") << csv;
+  fs::copy_file(small().run_dir / "summary.json", dir / "summary.json");
   const fs::path pdf = scratch("damaged.pdf");
   fs::remove(pdf);
   r = run(kApsis + " mav report " + quote(dir.string()) + " -o " + quote(pdf.string()));
@@ -261,6 +262,33 @@ TEST(MavCli, BadInputExitsTwoAndNamesFileLineKey) {
   r = run(kApsis + " mav report " + quote(scratch("nowhere").string()) + " -o " +
           quote(pdf.string()));
   EXPECT_EQ(r.code, 2) << r.out;
+}
+
+// Issue 15 item 10: a `mav run` killed between runs.csv and summary.json left a folder that
+// `mav report` accepted. summary.json is written last and the report refuses a folder without
+// it (sobol.json likewise for a Sobol folder).
+TEST(MavCli, ReportRefusesAnIncompleteRunFolder) {
+  const fs::path dir = scratch("interrupted");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(small().run_dir / "runs.csv", dir / "runs.csv");
+  const fs::path pdf = scratch("interrupted.pdf");
+  fs::remove(pdf);
+  auto r = run(kApsis + " mav report " + quote(dir.string()) + " -o " + quote(pdf.string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(dir.string() + ": incomplete folder: summary.json"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(pdf));
+  // The same for a Sobol folder without its sobol.json.
+  const fs::path sdir = scratch("interrupted_sobol");
+  fs::remove_all(sdir);
+  fs::create_directories(sdir);
+  fs::copy_file(small().sobol_dir / "design.csv", sdir / "design.csv");
+  r = run(kApsis + " mav report " + quote(small().run_dir.string()) + " --sobol " +
+          quote(sdir.string()) + " -o " + quote(pdf.string()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(sdir.string() + ": incomplete folder: sobol.json"), std::string::npos)
+      << r.out;
 }
 
 TEST(MavCli, InputsListsTheSpecTable) {

@@ -1,6 +1,8 @@
 apsis_test_suite(apsis_compute_tests
   SOURCES
     time/epoch_test.cpp
+    core/atomic_file_test.cpp
+    core/utf8_text_test.cpp
     ccsds/units_test.cpp
     ccsds/cdm_reader_test.cpp
     stats/normal_test.cpp

@@ -195,6 +195,25 @@ TEST(CdmReader, HardBodyRadius) {
   EXPECT_DOUBLE_EQ(*parse_cdm(join(l), "x").hbr_comment_m, 15.0);
   l[line_of(l, "COMMENT HBR") - 1] = "COMMENT HBR = 15 [m/s]";
   expect_error(join(l), {"COMMENT HBR", "not a length"});
+  // Issue 15 item 7: beyond 10 km an HBR is refused, in the CDM and on the command line
+  // (1e12 m gave a green verdict, 1e308 a failed briefing).
+  const int n = line_of(l, "COMMENT HBR");
+  l[n - 1] = "COMMENT HBR = 1e12 [m]";
+  expect_error(join(l), {"test.cdm:" + std::to_string(n) + ": COMMENT HBR: ", "limit 10 km"});
+  l[n - 1] = "COMMENT HBR = 10.001 [km]";
+  expect_error(join(l), {"COMMENT HBR", "limit 10 km"});
+  l[n - 1] = "COMMENT HBR = 10 [km]";
+  EXPECT_DOUBLE_EQ(conjunction_from_cdm(parse_cdm(join(l), "x")).hbr_m, 1e4);
+  for (const double hbr : {1e12, 1e308}) {
+    opt.hbr_m = hbr;
+    try {
+      conjunction_from_cdm(c, opt);
+      ADD_FAILURE() << "--hbr " << hbr << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.keyword(), "--hbr") << e.what();
+      EXPECT_NE(std::string(e.what()).find("limit 10 km"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(CdmReader, NothingCrashes) {

@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/input_error.h"
@@ -108,6 +110,59 @@ TEST(Encounter, ZeroRelativeVelocityIsAnInputError) {
   EXPECT_THROW(make_encounter(r, v, Matrix3d::Identity(), r + Vector3d(0, 0, 10), v,
                               Matrix3d::Identity(), 5.0),
                InputError);
+}
+
+// Issue 15 item 8: an event without an encounter plane, read from a CDM, names the file and
+// OBJECT2's segment line (the message used to name no file at all).
+TEST(Encounter, ErrorsOfAnEventFromACdmNameFileAndLine) {
+  std::ifstream in(test::source_dir() / "data/events/default.cdm", std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const Cdm cdm = parse_cdm(ss.str(), "ev.cdm");
+  const std::string at = "ev.cdm:" + std::to_string(cdm.objects[1].line) + ": ";
+  Conjunction c = conjunction_from_cdm(cdm);
+  c.secondary.v_eci = c.primary.v_eci;  // identical velocities: zero relative velocity
+  try {
+    make_encounter(c);
+    ADD_FAILURE() << "zero relative velocity accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(at + "X_DOT: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("relative velocity is zero"), std::string::npos);
+  }
+  c = conjunction_from_cdm(cdm);
+  c.primary.cov_eci.setZero();  // no positive eigenvalue in the encounter plane
+  c.secondary.cov_eci = -Matrix6d::Identity();
+  try {
+    make_encounter(c);
+    ADD_FAILURE() << "a covariance with no positive eigenvalue accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(at, 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no positive eigenvalue"), std::string::npos);
+  }
+}
+
+// Issue 15 item 7: a positive definite covariance under a huge HBR is clipped too, and the
+// warning must not call it "not positive definite"; an indefinite one still is called so.
+TEST(Encounter, ClippingWarningSaysWhichCaseItIs) {
+  const Synthetic s;
+  const Matrix3d tiny = inertial(Vector3d(1e-2, 1e-2, 1e-2).asDiagonal(), s.r1, s.v1);
+  const Encounter big_hbr = make_encounter(s.r1, s.v1, tiny, s.r2, s.v2, tiny, 1e4);
+  ASSERT_TRUE(big_hbr.covariance_repaired);
+  ASSERT_EQ(big_hbr.warnings.size(), 1u);
+  EXPECT_EQ(big_hbr.warnings[0].find("not positive definite"), std::string::npos)
+      << big_hbr.warnings[0];
+  EXPECT_NE(big_hbr.warnings[0].find("below (1e-4 HBR)^2"), std::string::npos)
+      << big_hbr.warnings[0];
+  for (const std::string& w : pc_foster(big_hbr.plane, 1e4).warnings) {
+    EXPECT_EQ(w.find("not positive definite"), std::string::npos) << w;
+  }
+  Matrix3d indefinite = Matrix3d::Zero();
+  indefinite(0, 0) = 100;
+  indefinite(1, 1) = -1;
+  indefinite(2, 2) = -1;
+  const Encounter npd = make_encounter(s.r1, s.v1, indefinite, s.r2, s.v2, Matrix3d::Zero(), 5.0);
+  ASSERT_EQ(npd.warnings.size(), 1u);
+  EXPECT_NE(npd.warnings[0].find("not positive definite"), std::string::npos) << npd.warnings[0];
 }
 
 TEST(Encounter, ItrfCdmMatchesOrekit) {

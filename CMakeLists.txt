@@ -14,11 +14,30 @@ endif()
 
 option(APSIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(APSIS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Fuzzing and the sanitizer build (issue 15): clang's AddressSanitizer + UndefinedBehaviorSanitizer
+# on every target, coverage for libFuzzer on every object, and tests/fuzz's targets as libFuzzer
+# binaries. Configure a build of its own with CC=clang CXX=clang++ (scripts/fuzz does).
+option(APSIS_FUZZ "Build with clang's ASan + UBSan and the libFuzzer targets of tests/fuzz" OFF)
 # The reference material of other projects lives beside the checkout, never inside it.
 set(APSIS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared reference material (read in place)")
 
-# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105651).
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 false positive on std::string concatenation (GCC PR 105651); clang has no such option.
+  add_compile_options(-Wno-restrict)
+endif()
+
+if(APSIS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "APSIS_FUZZ needs clang (CC=clang CXX=clang++): libFuzzer is clang's")
+  endif()
+  # -fno-sanitize-recover: undefined behaviour stops the run, so a fuzz run or a test fails on
+  # it instead of printing a line nobody reads. float-divide-by-zero is left out of
+  # -fsanitize=undefined by clang itself: IEEE division giving inf is used on purpose.
+  set(apsis_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${apsis_sanitizers} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  add_link_options(${apsis_sanitizers})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

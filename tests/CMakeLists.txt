@@ -23,6 +23,7 @@ add_subdirectory(store)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # Acceptance criterion 6 of uq-mav.md 4.11: the MAV runs give the same bytes with g++ and
 # clang++ (a build of its own, so it is a script test, not a GoogleTest).

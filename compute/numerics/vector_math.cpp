@@ -8,15 +8,24 @@
 // glibc's libmvec (2.35 and later), linked through libm's linker script. math-vector.h declares
 // these only under -ffast-math, which the project does not use (it would change every other
 // floating-point result), so they are named here and called explicitly.
+#if defined(__clang__)
+// clang checks a callee's vector ABI at each call, so the declarations carry the instruction
+// set their arguments need (gcc takes it from the calling function's target attribute).
+#define APSIS_ISA_AVX2 __attribute__((target("avx2,fma")))
+#define APSIS_ISA_AVX512 __attribute__((target("avx512f")))
+#else
+#define APSIS_ISA_AVX2
+#define APSIS_ISA_AVX512
+#endif
 extern "C" {
-__m256d _ZGVdN4v_exp(__m256d);
-__m256d _ZGVdN4v_erfc(__m256d);
-__m256d _ZGVdN4v_sin(__m256d);
-__m256d _ZGVdN4v_cos(__m256d);
-__m512d _ZGVeN8v_exp(__m512d);
-__m512d _ZGVeN8v_erfc(__m512d);
-__m512d _ZGVeN8v_sin(__m512d);
-__m512d _ZGVeN8v_cos(__m512d);
+APSIS_ISA_AVX2 __m256d _ZGVdN4v_exp(__m256d);
+APSIS_ISA_AVX2 __m256d _ZGVdN4v_erfc(__m256d);
+APSIS_ISA_AVX2 __m256d _ZGVdN4v_sin(__m256d);
+APSIS_ISA_AVX2 __m256d _ZGVdN4v_cos(__m256d);
+APSIS_ISA_AVX512 __m512d _ZGVeN8v_exp(__m512d);
+APSIS_ISA_AVX512 __m512d _ZGVeN8v_erfc(__m512d);
+APSIS_ISA_AVX512 __m512d _ZGVeN8v_sin(__m512d);
+APSIS_ISA_AVX512 __m512d _ZGVeN8v_cos(__m512d);
 }
 #endif
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "compute/conjunction/encounter.h"
 #include "compute/core/hard_body_radius.h"
 #include "compute/core/input_error.h"
 #include "compute/frames/earth_rotation.h"
@@ -29,7 +30,6 @@ ConjunctionObject object_from_cdm(const Cdm& cdm, const CdmObject& o) {
   }
   c.cov_rtn = o.cov_rtn6();
   c.cov_eci = covariance_rtn_to_inertial(c.cov_rtn, c.r_eci, c.v_eci);
-  c.line = o.line;
   return c;
 }
 
@@ -101,6 +101,18 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
     c.warnings.push_back(cdm.file + ":" + std::to_string(cdm.tca_line) +
                          ": MISS_DISTANCE: the states give " + fmt(miss) + " m, the CDM says " +
                          fmt(cdm.miss_distance) + " m; apsis uses the states");
+  }
+  // An event without an encounter plane (identical velocities, a plane covariance with no
+  // positive eigenvalue) is refused here, where the file's lines are known: found later, by
+  // make_encounter, its message named no file (issue 15, item 8). The error points at OBJECT2's
+  // segment, the second of the pair, and names OBJECT1's line too.
+  try {
+    (void)make_encounter(c);
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(
+        cdm.file, cdm.objects[1].line, e.keyword(),
+        "OBJECT2 with OBJECT1 (line " + std::to_string(cdm.objects[0].line) + "): " + e.message());
   }
   for (const auto* o : {&cdm.objects[0], &cdm.objects[1]}) {
     if (o->covariance_method == "DEFAULT") {

@@ -18,7 +18,6 @@ struct ConjunctionObject {
   Vector3d v_eci = Vector3d::Zero();                       // inertial velocity at TCA [m/s]
   Matrix6d cov_rtn = Matrix6d::Zero();                     // own RTN frame [m^2, m^2/s, m^2/s^2]
   Matrix6d cov_eci = Matrix6d::Zero();                     // inertial, rotated as CARA's RIC2ECI
-  int line = 0;  // where the object's segment starts in the source file (0: not from a file)
 };
 
 struct Conjunction {

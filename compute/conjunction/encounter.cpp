@@ -74,18 +74,9 @@ Encounter make_encounter(const Vector3d& r1, const Vector3d& v1, const Matrix3d&
 }
 
 Encounter make_encounter(const Conjunction& c) {
-  try {
-    return make_encounter(c.primary.r_eci, c.primary.v_eci, c.primary.cov_eci.topLeftCorner<3, 3>(),
-                          c.secondary.r_eci, c.secondary.v_eci,
-                          c.secondary.cov_eci.topLeftCorner<3, 3>(), c.hbr_m);
-  } catch (const InputError& e) {
-    // The states and covariances are both objects': the error points at OBJECT2's segment
-    // (the second of the pair that has no encounter plane) and names OBJECT1's line too.
-    if (!e.file().empty() || c.source.empty()) throw;
-    throw InputError(
-        c.source, c.secondary.line, e.keyword(),
-        "OBJECT2 with OBJECT1 (line " + std::to_string(c.primary.line) + "): " + e.message());
-  }
+  return make_encounter(c.primary.r_eci, c.primary.v_eci, c.primary.cov_eci.topLeftCorner<3, 3>(),
+                        c.secondary.r_eci, c.secondary.v_eci,
+                        c.secondary.cov_eci.topLeftCorner<3, 3>(), c.hbr_m);
 }
 
 }  // namespace apsis::compute

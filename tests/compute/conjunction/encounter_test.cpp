@@ -118,22 +118,38 @@ TEST(Encounter, ErrorsOfAnEventFromACdmNameFileAndLine) {
   std::ifstream in(test::source_dir() / "data/events/default.cdm", std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
-  const Cdm cdm = parse_cdm(ss.str(), "ev.cdm");
+  const std::string text = ss.str();
+  const Cdm cdm = parse_cdm(text, "ev.cdm");
   const std::string at = "ev.cdm:" + std::to_string(cdm.objects[1].line) + ": ";
-  Conjunction c = conjunction_from_cdm(cdm);
-  c.secondary.v_eci = c.primary.v_eci;  // identical velocities: zero relative velocity
+  // The CDM with OBJECT2's `keys` given OBJECT1's lines, or both objects' given `value`.
+  auto edit = [&](std::initializer_list<const char*> keys, const std::string& value) {
+    std::string t = text;
+    for (const char* key : keys) {
+      const size_t second = t.find("OBJECT                           = OBJECT2");
+      const std::string k = std::string("\n") + key + " ";
+      const size_t first_at = t.find(k), second_at = t.find(k, second);
+      const std::string first_line =
+          t.substr(first_at + 1, t.find('\n', first_at + 1) - first_at - 1);
+      const size_t end = t.find('\n', second_at + 1);
+      t.replace(second_at + 1, end - second_at - 1,
+                value.empty() ? first_line : std::string(key) + " = " + value);
+      if (!value.empty()) {
+        const size_t e1 = t.find('\n', first_at + 1);
+        t.replace(first_at + 1, e1 - first_at - 1, std::string(key) + " = " + value);
+      }
+    }
+    return t;
+  };
   try {
-    make_encounter(c);
+    conjunction_from_cdm(parse_cdm(edit({"X_DOT", "Y_DOT", "Z_DOT"}, ""), "ev.cdm"));
     ADD_FAILURE() << "zero relative velocity accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(at + "X_DOT: ", 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("relative velocity is zero"), std::string::npos);
   }
-  c = conjunction_from_cdm(cdm);
-  c.primary.cov_eci.setZero();  // no positive eigenvalue in the encounter plane
-  c.secondary.cov_eci = -Matrix6d::Identity();
-  try {
-    make_encounter(c);
+  try {  // both position covariances zero: no positive eigenvalue in the encounter plane
+    conjunction_from_cdm(
+        parse_cdm(edit({"CR_R", "CT_R", "CT_T", "CN_R", "CN_T", "CN_N"}, "0.0 [m**2]"), "ev.cdm"));
     ADD_FAILURE() << "a covariance with no positive eigenvalue accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(at, 0), 0u) << e.what();

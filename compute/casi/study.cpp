@@ -215,10 +215,10 @@ CasiStudy read_casi_study(const std::string& path) {
   return parse_casi_study(read_input_file(path, kMaxStudyBytes, "CASI study"), path);
 }
 
-CasiStudy parse_casi_study(std::string_view text, const std::string& path) {
+CasiStudy parse_casi_study(std::string_view toml_text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse(text, path);
+    root = toml::parse(toml_text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), "",
                      std::string(e.description()));

@@ -200,10 +200,10 @@ MavStudy read_mav_study(const std::string& path) {
   return parse_mav_study(read_input_file(path, kMaxMavStudyBytes, "MAV study"), path);
 }
 
-MavStudy parse_mav_study(std::string_view text, const std::string& path) {
+MavStudy parse_mav_study(std::string_view toml_text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse(text, path);
+    root = toml::parse(toml_text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line), "",
                      std::string(e.description()));

@@ -57,8 +57,9 @@ void MethodOptions::add_to(CLI::App& app, const std::string& default_methods) {
   app.add_option("--method", methods, "Pc method(s), comma-separated, or 'all'; known:" + names)
       ->delimiter(',')
       ->capture_default_str();
-  app.add_option("--samples", samples, "Monte Carlo trials (0: the method's default)")
-      ->check(CLI::NonNegativeNumber);
+  // 1e9 trials: minutes of the fastest method on every core; beyond it a run is a mistake.
+  app.add_option("--samples", samples, "Monte Carlo trials (0: the method's default; at most 1e9)")
+      ->check(CLI::Range(int64_t{0}, int64_t{1000000000}));
   app.add_option("--seed", seed, "seed of every random draw")->capture_default_str();
   app.add_option("--threads", threads, "Monte Carlo threads (0: every core)")
       ->check(CLI::NonNegativeNumber);
@@ -109,6 +110,14 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
     } else {
       files.push_back(p);
     }
+  }
+  // An event's history is tens of CDMs (one every 8 h over a week); 10,000 bounds the time
+  // and memory a mistaken folder (a whole archive) would take.
+  constexpr size_t kMaxCdms = 10000;
+  if (files.size() > kMaxCdms) {
+    throw InputError(paths.front(), 0, "",
+                     std::to_string(files.size()) + " CDMs; an event's history is limited to " +
+                         std::to_string(kMaxCdms));
   }
   std::vector<compute::Conjunction> out;
   compute::CdmReadOptions ro;

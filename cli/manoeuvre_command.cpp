@@ -57,6 +57,10 @@ std::vector<double> parse_values(const std::string& s, const std::string& option
   if (range.size() != 1)
     throw InputError("", 0, option, "expected A:B:N or V1,V2,..., got '" + s + "'");
   for (const std::string& v : split(s, ',')) out.push_back(parse_number(v, option));
+  if (out.size() > 2000) {
+    throw InputError("", 0, option,
+                     std::to_string(out.size()) + " values; at most 2000, as for A:B:N");
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 // with a file (read, build the event, Foster's Pc, the JSON), without the Monte Carlo
 // escalation (its run time belongs to bench/, not to a fuzz iteration).
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string_view>
 
 #include "compute/assessment/assessment.h"

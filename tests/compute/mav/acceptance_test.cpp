@@ -250,9 +250,10 @@ TEST(MavAcceptanceOutcome, NothingJudgedWithoutSobolIsNotEvaluated) {
     EXPECT_EQ(c.result, Result::not_evaluated) << c.id << ": " << c.measured;
     // ...and each says why in its Measured cell (criteria 2-4 left it empty on the page).
     EXPECT_FALSE(c.measured.empty()) << c.id;
-    if (c.id <= 4)
+    if (c.id <= 4) {
       EXPECT_NE(c.measured.find("no pick-freeze Sobol design"), std::string::npos)
           << c.id << ": " << c.measured;
+    }
   }
 }
 

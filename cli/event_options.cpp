@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "compute/ccsds/cdm_inbox.h"
 #include "compute/core/input_error.h"
 
 namespace apsis::cli {
@@ -96,9 +97,7 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
     if (fs::is_directory(p)) {
       std::vector<std::string> in;
       for (const auto& f : fs::directory_iterator(p)) {
-        const std::string ext = f.path().extension().string();
-        if (f.is_regular_file() &&
-            (ext == ".cdm" || ext == ".xml" || ext == ".txt" || ext == ".kvn")) {
+        if (f.is_regular_file() && compute::is_cdm_file_name(f.path().filename().string())) {
           in.push_back(f.path().string());
         }
       }

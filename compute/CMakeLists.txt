@@ -6,6 +6,7 @@ add_library(apsis_compute STATIC
   core/number_format.cpp
   core/read_file.cpp
   decision/decision.cpp
+  history/event_key.cpp
   time/epoch.cpp
   frames/rtn.cpp
   frames/earth_rotation.cpp
@@ -15,6 +16,7 @@ add_library(apsis_compute STATIC
   ccsds/xml_lexer.cpp
   ccsds/cdm_reader.cpp
   ccsds/cdm_writer.cpp
+  ccsds/cdm_inbox.cpp
   conjunction/conjunction.cpp
   conjunction/covariance_repair.cpp
   conjunction/encounter.cpp

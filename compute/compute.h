@@ -8,6 +8,7 @@
 #include "compute/casi/study.h"               // CASI: study files (TOML distributions)
 #include "compute/ccsds/cdm.h"                // CDM data model (SI units)
 #include "compute/ccsds/cdm_fields.h"         // the CDM lexers' fields (internal to the reader)
+#include "compute/ccsds/cdm_inbox.h"          // which files of a folder are CDMs
 #include "compute/ccsds/cdm_reader.h"         // CDM KVN/XML reader
 #include "compute/ccsds/cdm_writer.h"         // CDM KVN/XML writer
 #include "compute/ccsds/units.h"              // CDM unit syntax and SI conversion
@@ -28,6 +29,7 @@
 #include "compute/frames/rtn.h"             // RTN frame, covariance rotation
 #include "compute/frames/sun.h"             // Sun direction (lighting)
 #include "compute/history/event_history.h"  // CDMs grouped by event, the Pc trend
+#include "compute/history/event_key.h"      // event ids, shard hash, the grouping rule
 #include "compute/manoeuvre/trade_space.h"  // burn trade space, recommended burn, re-screen
 #include "compute/mav/acceptance.h"         // MAV study acceptance criteria (uq-mav 4.11)
 #include "compute/mav/aero.h"               // MAV-lite aerodynamics (spec 4.3)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compute/conjunction/encounter.h"
+#include "compute/history/event_key.h"
 #include "compute/pc/foster.h"
 #include "compute/realism/realistic_box.h"
 
@@ -102,35 +103,24 @@ PcTrend pc_trend(const std::vector<HistoryEntry>& entries, double window_days) {
 
 std::vector<EventHistory> group_into_events(const std::vector<Conjunction>& events,
                                             const HistoryOptions& o) {
-  std::vector<const Conjunction*> sorted;
-  for (const auto& c : events) sorted.push_back(&c);
-  std::stable_sort(sorted.begin(), sorted.end(), [](const Conjunction* a, const Conjunction* b) {
-    return a->creation_date < b->creation_date;
-  });
-  // The events' CDMs first (by creation date), their entries after (an entry's box may come
-  // from its whole event).
+  // The rule itself is group_keys' (the nightly job groups the store's CDMs with it too).
+  std::vector<GroupingKey> keys;
+  keys.reserve(events.size());
+  for (const auto& c : events) {
+    keys.push_back({c.primary.designator, c.secondary.designator, c.tca, c.creation_date});
+  }
   std::vector<EventHistory> groups;
   std::vector<std::vector<const Conjunction*>> members;
-  for (const Conjunction* c : sorted) {
-    size_t g = groups.size();
-    for (size_t k = 0; k < groups.size(); ++k) {
-      const EventHistory& h = groups[k];
-      if (h.primary == c->primary.designator && h.secondary == c->secondary.designator &&
-          std::fabs(c->tca.seconds_since(h.tca)) < o.tca_window_s) {
-        g = k;
-        break;
-      }
-    }
-    if (g == groups.size()) {
-      groups.emplace_back();
-      members.emplace_back();
-      groups[g].primary = c->primary.designator;
-      groups[g].secondary = c->secondary.designator;
-      groups[g].primary_name = c->primary.name;
-      groups[g].secondary_name = c->secondary.name;
-    }
-    groups[g].tca = c->tca;
-    members[g].push_back(c);
+  for (const std::vector<size_t>& g : group_keys(keys, o.tca_window_s)) {
+    EventHistory& h = groups.emplace_back();
+    const Conjunction& first = events[g.front()];
+    h.primary = first.primary.designator;
+    h.secondary = first.secondary.designator;
+    h.primary_name = first.primary.name;
+    h.secondary_name = first.secondary.name;
+    h.tca = events[g.back()].tca;
+    auto& m = members.emplace_back();
+    for (const size_t i : g) m.push_back(&events[i]);
   }
   for (size_t g = 0; g < groups.size(); ++g) {
     std::vector<Conjunction> so_far;  // the event's CDMs created up to the current one

@@ -27,6 +27,7 @@ add_library(apsis_report STATIC
   brief/scaled_pc_figures.cpp
   brief/manoeuvre_figures.cpp
   mav_report/mav_report.cpp
+  nightly/summary.cpp
   image/golden.cpp
 )
 target_include_directories(apsis_report PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "report/brief/scaled_pc_figures.h"    // scaled-Pc and realism figures from results
 #include "report/image/golden.h"               // golden-image comparison
 #include "report/mav_report/mav_report.h"      // the MAV uncertainty study as a PDF report
+#include "report/nightly/summary.h"            // the nightly summary: ranked events, sparklines
 #include "report/pdf/pdf_document.h"           // libharu document, fonts, images
 #include "report/plot/axes.h"                  // axes, ticks, legends
 #include "report/plot/colormap.h"              // the colour map of every heat map

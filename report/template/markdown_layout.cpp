@@ -364,27 +364,53 @@ void Layout::table(cmark_node* n) {
   struct Row {
     bool header;
     std::vector<std::vector<Piece>> cells;
+    // A cell that is one image of a figure (![](figure:NAME)) shows the figure one text line
+    // high (the nightly summary's sparklines); "" for a text cell.
+    std::vector<std::string> figures;
+  };
+  // The figure a cell is made of, or "" (text, or anything beside the image).
+  auto cell_figure = [&](cmark_node* cell) -> std::string {
+    cmark_node* only = cmark_node_first_child(cell);
+    if (!only || cmark_node_next(only) || cmark_node_get_type(only) != CMARK_NODE_IMAGE) return "";
+    const std::string url = cmark_node_get_url(only);
+    if (url.rfind("figure:", 0) != 0) {
+      throw InputError(name_, cmark_node_get_start_line(cell), "",
+                       "images must name a figure as figure:NAME, got '" + url + "'");
+    }
+    const std::string name = url.substr(7);
+    if (!figs_.count(name)) {
+      throw InputError(name_, cmark_node_get_start_line(cell), "",
+                       "unknown figure '" + name + "' in a table cell");
+    }
+    return name;
   };
   std::vector<Row> rows;
   for (cmark_node* r = cmark_node_first_child(n); r; r = cmark_node_next(r)) {
-    Row row{cmark_gfm_extensions_get_table_row_is_header(r) != 0, {}};
+    Row row{cmark_gfm_extensions_get_table_row_is_header(r) != 0, {}, {}};
     for (cmark_node* c = cmark_node_first_child(r); c; c = cmark_node_next(c)) {
       std::vector<Piece> pieces;
       bool pend = false;
       InlineState st;
       st.bold = row.header;
-      collect_inline(c, st, row.header ? st_.ink : st_.ink, pieces, pend);
+      row.figures.push_back(cell_figure(c));
+      if (row.figures.back().empty()) {
+        collect_inline(c, st, row.header ? st_.ink : st_.ink, pieces, pend);
+      }
       row.cells.push_back(std::move(pieces));
     }
     row.cells.resize(ncols);
+    row.figures.resize(ncols);
     rows.push_back(std::move(row));
   }
+  // A cell figure's size on the page: one line high, as wide as its aspect makes it [pt].
+  auto figure_width = [&](const std::string& name) { return lh / figs_.at(name).aspect; };
   // Natural column widths (one line), shrunk proportionally when too wide.
   std::vector<double> natural(ncols, 0);
   for (const Row& row : rows) {
     for (int c = 0; c < ncols; ++c) {
-      const auto lines = wrap(doc_, row.cells[c], size, 1e9);
-      natural[c] = std::max(natural[c], lines.front().width + 2 * pad);
+      const double w = row.figures[c].empty() ? wrap(doc_, row.cells[c], size, 1e9).front().width
+                                              : figure_width(row.figures[c]);
+      natural[c] = std::max(natural[c], w + 2 * pad);
     }
   }
   double total = 0;
@@ -398,6 +424,40 @@ void Layout::table(cmark_node* n) {
     for (double w : natural) (w <= share ? fixed : flexible) += w;
     for (double& w : widths) {
       if (w > share) w = w / flexible * (avail - fixed);
+    }
+    // No column narrower than its widest word (or figure): a word cannot wrap, and below that
+    // width it would run into the next column. The width comes from the columns with room.
+    std::vector<double> least(ncols, 0);
+    for (const Row& row : rows) {
+      for (int c = 0; c < ncols; ++c) {
+        double w = row.figures[c].empty() ? 0 : figure_width(row.figures[c]);
+        double glued = 0;  // pieces without a blank between them wrap as one
+        for (const Piece& p : row.cells[c]) {
+          if (p.hard_break) {
+            glued = 0;
+            continue;
+          }
+          const double pw = doc_.text_width(p.face, size, p.text);
+          glued = p.space_before ? pw : glued + pw;
+          w = std::max(w, glued);
+        }
+        least[c] = std::max(least[c], w + 2 * pad);
+      }
+    }
+    double deficit = 0, room = 0;
+    for (int c = 0; c < ncols; ++c) {
+      if (widths[c] < least[c]) {
+        deficit += least[c] - widths[c];
+        widths[c] = least[c];
+      } else {
+        room += widths[c] - least[c];
+      }
+    }
+    if (deficit > 0 && room > 0) {
+      const double take = std::min(1.0, deficit / room);
+      for (int c = 0; c < ncols; ++c) {
+        if (widths[c] > least[c]) widths[c] -= take * (widths[c] - least[c]);
+      }
     }
   } else {
     // Spread the spare width over the last column so tables span the page.
@@ -422,6 +482,22 @@ void Layout::table(cmark_node* n) {
     double x = left();
     for (int c = 0; c < ncols; ++c) {
       const char a = align && align[c] ? static_cast<char>(align[c]) : 'l';
+      if (!row.figures[c].empty()) {
+        const FigureImage& f = figs_.at(row.figures[c]);
+        const double fw = std::min(figure_width(row.figures[c]), widths[c] - 2 * pad);
+        const double fh = fw * f.aspect;
+        const double fx = a == 'r'   ? x + widths[c] - pad - fw
+                          : a == 'c' ? x + 0.5 * (widths[c] - fw)
+                                     : x + pad;
+        const double fy = y_ + 0.5 * (h - fh);
+        if (!f.pixels.pixels.empty()) {
+          doc_.image(doc_.page(), f.pixels, fx, fy, fw, fh);
+        } else {
+          doc_.image(doc_.page(), f.png, fx, fy, fw, fh);
+        }
+        x += widths[c];
+        continue;
+      }
       double ly = y_ + pad - 1;
       for (const Line& l : cell_lines[c]) {
         double dx = pad;

@@ -1,7 +1,8 @@
 // report/template/markdown_layout.h: lay out Markdown (CommonMark + GFM tables) on PDF pages.
 // What a briefing template can use: # ## ### headings, paragraphs with **bold**, *italic* and
 // `code`, GFM tables (with :--: alignment), bullet lists, --- rules, images of named figures
-// (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side),
+// (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side;
+// a table cell that is one such image shows the figure one line high, e.g. a sparkline),
 // small print (a paragraph that is all *emphasis*), page breaks (a line <!-- page -->),
 // and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
 #pragma once

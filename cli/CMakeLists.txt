@@ -1,7 +1,8 @@
 # The `apsis` command.
 find_package(CLI11 QUIET)
 add_executable(apsis main.cpp event_options.cpp pc_command.cpp render_command.cpp brief_command.cpp decide_command.cpp casi_command.cpp
-  scaled_pc_commands.cpp mav_command.cpp manoeuvre_command.cpp)
+  scaled_pc_commands.cpp mav_command.cpp manoeuvre_command.cpp
+  nightly/nightly_command.cpp nightly/nightly_run.cpp nightly/nightly_summary.cpp)
 target_include_directories(apsis PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis PRIVATE APSIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(apsis PRIVATE apsis_report apsis_render apsis_compute)
+target_link_libraries(apsis PRIVATE apsis_report apsis_render apsis_store apsis_compute)

@@ -68,5 +68,7 @@ std::function<int()> add_realism_command(CLI::App& app);
 std::function<int()> add_history_command(CLI::App& app);
 std::function<int()> add_mav_command(CLI::App& app);
 std::function<int()> add_manoeuvre_command(CLI::App& app);
+std::function<int()> add_nightly_command(CLI::App& app);
+std::function<int()> add_nightly_summary_command(CLI::App& app);
 
 }  // namespace apsis::cli

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   const auto run_history = apsis::cli::add_history_command(app);
   const auto run_mav = apsis::cli::add_mav_command(app);
   const auto run_manoeuvre = apsis::cli::add_manoeuvre_command(app);
+  const auto run_nightly = apsis::cli::add_nightly_command(app);
+  const auto run_nightly_summary = apsis::cli::add_nightly_summary_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +50,8 @@ int main(int argc, char** argv) {
     if (name == "history") return run_history();
     if (name == "mav") return run_mav();
     if (name == "manoeuvre") return run_manoeuvre();
+    if (name == "nightly") return run_nightly();
+    if (name == "nightly-summary") return run_nightly_summary();
     return 1;
   } catch (const apsis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(compute)
 add_subdirectory(store)
+add_subdirectory(nightly)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)

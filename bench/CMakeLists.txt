@@ -31,3 +31,9 @@ target_compile_definitions(apsis_bench_manoeuvre PRIVATE APSIS_SOURCE_DIR="${PRO
 add_executable(apsis_bench_store store_bench.cpp)
 target_link_libraries(apsis_bench_store PRIVATE apsis_store benchmark::benchmark)
 target_include_directories(apsis_bench_store PRIVATE ${PROJECT_SOURCE_DIR})
+# The nightly job end to end (the apsis executable in a subprocess), SQLite and PostgreSQL.
+add_executable(apsis_bench_nightly nightly_bench.cpp)
+target_link_libraries(apsis_bench_nightly PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark)
+target_include_directories(apsis_bench_nightly PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(apsis_bench_nightly PRIVATE APSIS_CLI="$<TARGET_FILE:apsis>")
+add_dependencies(apsis_bench_nightly apsis)

@@ -19,7 +19,7 @@
 #include <sstream>
 #include <thread>
 
-#include "store/sha256.h"
+#include "store/dump.h"
 #include "store/store.h"
 #include "tests/support/postgres_server.h"
 #include "tests/support/run.h"
@@ -117,31 +117,11 @@ class NightlyTest : public ::testing::TestWithParam<std::string> {
   Backend backend_;
 };
 
-// What the store holds that a rerun must reproduce: every event with its latest decision (the
-// JSON, verdict, CDMs) and every CDM file's record; run and decision ids left out (a killed run
-// takes ids that a clean run does not).
+// What the store holds that a rerun must reproduce (store/dump.h: without the run and decision
+// ids, which a killed run uses up).
 std::string dump(const std::string& url) {
   const auto st = store::open_store(url);
-  std::ostringstream o;
-  for (const auto& e : st->events_with_latest_decision()) {
-    o << "event " << e.event.event_id << " " << e.event.primary << " " << e.event.secondary << " "
-      << e.event.tca << " " << e.event.tca_window_start << " " << e.event.tca_window_end << " "
-      << e.event.first_seen << " " << e.event.last_seen << " cdms " << e.cdm_count << "\n";
-    if (!e.latest) continue;
-    std::vector<std::string> h = e.latest->cdm_hashes;
-    std::sort(h.begin(), h.end());
-    o << " decision " << e.latest->verdict << " " << e.latest->pc << " " << e.latest->method << " "
-      << e.latest->computed_at << " " << store::sha256_hex(e.latest->decision_json) << "\n";
-    for (const auto& x : h) o << "  uses " << x << "\n";
-    for (const auto& c : st->cdms_of_event(e.event.event_id)) {
-      o << "  cdm " << c.content_hash << " " << c.path << " " << c.creation_date << "\n";
-    }
-    for (const auto& out : st->outputs_of_event(e.event.event_id)) {
-      o << "  output " << out.kind << " " << out.path << " " << out.sha256 << "\n";
-    }
-  }
-  for (const auto& b : st->bad_cdms()) o << "bad " << b.path << " " << b.error << "\n";
-  return o.str();
+  return store::canonical_dump(*st);
 }
 
 // Every file under a folder (relative path -> bytes), the store's own files left out.

@@ -22,6 +22,7 @@ struct BriefArgs {
   std::string template_dir;
   std::string decision;
   std::vector<std::string> history;
+  MassOptions masses;
 };
 
 nlohmann::json read_decision(const std::string& path) {
@@ -43,6 +44,7 @@ std::function<int()> add_brief_command(CLI::App& app) {
   auto a = std::make_shared<BriefArgs>();
   a->event.add_to(*sub, true, false);
   a->methods.add_to(*sub, "fast");
+  a->masses.add_to(*sub);
   sub->add_option("-o,--output", a->out, "output PDF file")->required();
   sub->add_option("--template", a->template_dir,
                   "template folder holding brief.md (default: the bundled templates/brief)");
@@ -71,7 +73,7 @@ std::function<int()> add_brief_command(CLI::App& app) {
       b = report::make_brief(read_decision(a->decision), bo, a->decision);
     } else {
       if (a->event.path.empty()) throw InputError("brief: give an EVENT (CDM) or --decision FILE");
-      b = report::make_brief(decide_event(a->event, a->methods, a->history), bo);
+      b = report::make_brief(decide_event(a->event, a->methods, a->history, a->masses), bo);
     }
     for (const auto& w : b.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     write_file_atomically(a->out, b.pdf);

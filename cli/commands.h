@@ -54,8 +54,18 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
 
 // The whole decision of one event (compute/decision), the CDM history read from `history`
 // (files, or folders standing for their CDMs).
+// The masses of the collision consequence (`--mass-primary KG`, `--mass-secondary KG`), each
+// overriding the CDM's MASS.
+struct MassOptions {
+  std::optional<double> primary_kg, secondary_kg;  // [kg]
+  void add_to(CLI::App& app);
+};
+
+// Decides an event with its history; the briefing's times count from SOURCE_DATE_EPOCH when it
+// is set (as the PDF's date), else from the event's latest CDM.
 compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
-                               const std::vector<std::string>& history);
+                               const std::vector<std::string>& history,
+                               const MassOptions& masses = {});
 
 // Each returns the callback that runs the subcommand after parsing.
 std::function<int()> add_pc_command(CLI::App& app);

@@ -15,6 +15,7 @@ struct DecideArgs {
   EventOptions event;
   MethodOptions methods;
   std::vector<std::string> history;
+  MassOptions masses;
   bool json = false;
   std::string out;
 };
@@ -26,6 +27,7 @@ std::function<int()> add_decide_command(CLI::App& app) {
   auto a = std::make_shared<DecideArgs>();
   a->event.add_to(*sub, true);
   a->methods.add_to(*sub, "fast");
+  a->masses.add_to(*sub);
   sub->add_option("--history", a->history,
                   "the event's CDM history (files, or a folder of them): realism, box and trend");
   sub->add_flag("--json", a->json,
@@ -35,7 +37,7 @@ std::function<int()> add_decide_command(CLI::App& app) {
       "Example: apsis decide data/events/default.cdm --json > out/default.json\n"
       "         apsis brief --decision out/default.json -o out/brief.pdf");
   return [a]() {
-    const compute::Decision d = decide_event(a->event, a->methods, a->history);
+    const compute::Decision d = decide_event(a->event, a->methods, a->history, a->masses);
     // Bytes of the CDM's text that are not UTF-8 become U+FFFD: the JSON is always valid UTF-8.
     const std::string text =
         compute::to_json(d).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";

@@ -73,9 +73,27 @@ compute::AssessOptions MethodOptions::assess_options() const {
   return o;
 }
 
+void MassOptions::add_to(CLI::App& app) {
+  app.add_option("--mass-primary", primary_kg,
+                 "the primary's mass [kg] for the collision consequence (overrides the CDM's MASS)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--mass-secondary", secondary_kg,
+                 "the secondary's mass [kg] for the collision consequence (overrides the CDM's "
+                 "MASS)")
+      ->check(CLI::NonNegativeNumber);
+}
+
 compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
-                               const std::vector<std::string>& history) {
+                               const std::vector<std::string>& history, const MassOptions& masses) {
   compute::DecisionOptions o;
+  o.mass_primary_kg = masses.primary_kg;
+  o.mass_secondary_kg = masses.secondary_kg;
+  // Same input, same bytes: the times of the briefing count from SOURCE_DATE_EPOCH (an integer
+  // of Unix seconds, as reproducible-builds.org defines it), never from the clock.
+  if (const auto t = compute::source_date_epoch()) {
+    o.as_of = compute::epoch_from_unix(*t);
+    o.as_of_source = "SOURCE_DATE_EPOCH";
+  }
   o.thresholds = event.thresholds();
   o.assess = methods.assess_options();
   if (!history.empty()) o.history = load_cdms(history, event.hbr_m, event.lenient_units, false);

@@ -44,6 +44,8 @@ add_library(apsis_compute STATIC
   pc/monte_carlo_importance.cpp
   pc/plausibility.cpp
   assessment/assessment.cpp
+  assessment/od_quality.cpp
+  assessment/collision_consequence.cpp
   assessment/usage_checks.cpp
   propagate/two_body.cpp
   propagate/kepler_elements.cpp

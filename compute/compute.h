@@ -1,12 +1,14 @@
 // compute/compute.h: the rooms of the compute layer (apsis_compute: Eigen, Boost.Math, nothing
 // graphical). Include the topic headers you need; this list is the map.
 #pragma once
-#include "compute/assessment/assessment.h"    // one event assessed: Pc, verdict, JSON
-#include "compute/assessment/usage_checks.h"  // CARA's 2-D Pc usage checks, method advice
-#include "compute/casi/casi.h"                // CASI: simulated events per regime
-#include "compute/casi/series.h"              // CASI: CDM series with k_true
-#include "compute/casi/study.h"               // CASI: study files (TOML distributions)
-#include "compute/ccsds/cdm.h"                // CDM data model (SI units)
+#include "compute/assessment/assessment.h"             // one event assessed: Pc, verdict, JSON
+#include "compute/assessment/collision_consequence.h"  // NASA breakup model: fragments
+#include "compute/assessment/od_quality.h"             // CARA's OD quality checks of a CDM
+#include "compute/assessment/usage_checks.h"           // CARA's 2-D Pc usage checks, method advice
+#include "compute/casi/casi.h"                         // CASI: simulated events per regime
+#include "compute/casi/series.h"                       // CASI: CDM series with k_true
+#include "compute/casi/study.h"                        // CASI: study files (TOML distributions)
+#include "compute/ccsds/cdm.h"                         // CDM data model (SI units)
 #include "compute/ccsds/cdm_fields.h"         // the CDM lexers' fields (internal to the reader)
 #include "compute/ccsds/cdm_reader.h"         // CDM KVN/XML reader
 #include "compute/ccsds/cdm_writer.h"         // CDM KVN/XML writer

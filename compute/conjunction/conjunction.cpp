@@ -53,6 +53,7 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
   c.cscale_factor_min = cdm.cscale_factor_min;
   c.cscale_factor_max = cdm.cscale_factor_max;
   c.warnings = cdm.warnings;
+  c.cdm = std::make_shared<const Cdm>(cdm);
   c.primary = object_from_cdm(cdm, cdm.objects[0]);
   c.secondary = object_from_cdm(cdm, cdm.objects[1]);
   const std::string& f1 = cdm.objects[0].ref_frame;

@@ -1,6 +1,7 @@
 // compute/conjunction/conjunction.h: the event model: both objects' inertial states and
 // covariances at TCA, the combined hard-body radius and where it came from.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ struct Conjunction {
   std::optional<double> cscale_factor_min, cscale_factor_max;
   std::string inertial_frame;  // frame of r_eci/v_eci: EME2000, GCRF, or "TOD (from ITRF)"
   std::vector<std::string> warnings;
+  // The message as read, when the event came from one: what the briefing shows beyond the
+  // states (OD parameters, masses, screening volume, comments). Shared, not copied, by the
+  // assessment and the history.
+  std::shared_ptr<const Cdm> cdm;
 };
 
 struct ConjunctionOptions {

@@ -1,5 +1,7 @@
 #include "compute/decision/decision.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -128,6 +130,111 @@ nlohmann::json realism_json(const RealisticBoxResult& r) {
   return j;
 }
 
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// One object's MANEUVERABLE (YES, NO or N/A in CDM 508.0-B-1) as words.
+std::string manoeuvre_phrase(const std::string& value) {
+  const std::string v = upper(value);
+  if (v == "YES") return "can manoeuvre";
+  if (v == "NO") return "cannot manoeuvre";
+  if (v == "N/A") return "has no manoeuvre capability stated (N/A)";
+  if (v.empty()) return "has no MANEUVERABLE in the CDM";
+  return "has MANEUVERABLE = " + value;
+}
+
+EventFacts event_facts(const Conjunction& event, const std::optional<EventHistory>& history,
+                       const DecisionOptions& opt) {
+  EventFacts f;
+  f.as_of = event.creation_date;
+  f.as_of_source = "the CDM's CREATION_DATE";
+  int count = 1;
+  if (history) {
+    bool decided_in_history = false;
+    for (const HistoryEntry& h : history->entries) {
+      if (h.creation_date == event.creation_date && h.message_id == event.message_id) {
+        decided_in_history = true;
+      } else if (f.as_of < h.creation_date) {
+        f.as_of = h.creation_date;
+        f.as_of_source = "the event's latest CDM";
+      }
+    }
+    count = static_cast<int>(history->entries.size()) + (decided_in_history ? 0 : 1);
+  }
+  if (opt.as_of) {
+    f.as_of = *opt.as_of;
+    f.as_of_source = opt.as_of_source;
+  }
+  f.cdm_count = count;
+  f.time_to_tca_s = event.tca.seconds_since(f.as_of);
+  f.cdm_age_s = f.as_of.seconds_since(event.creation_date);
+  if (const Cdm* cdm = event.cdm.get()) {
+    f.screen_volume_frame = cdm->screen_volume_frame;
+    f.screen_volume_shape = cdm->screen_volume_shape;
+    f.screen_volume_m = cdm->screen_volume;
+    f.start_screen_period = cdm->start_screen_period;
+    f.stop_screen_period = cdm->stop_screen_period;
+    f.screen_entry_time = cdm->screen_entry_time;
+    f.screen_exit_time = cdm->screen_exit_time;
+    auto scan = [&](const std::vector<CdmComment>& comments) {
+      for (const CdmComment& c : comments) {
+        if (upper(c.text).find("EMERGENCY") == std::string::npos) continue;
+        std::string t = c.text;
+        t.erase(0, t.find_first_not_of(" \t"));
+        t.erase(t.find_last_not_of(" \t") + 1);
+        f.emergency_comments.push_back("line " + std::to_string(c.line) + ": " + t);
+      }
+    };
+    scan(cdm->header_comments);
+    scan(cdm->relative_comments);
+    for (const CdmObject& o : cdm->objects) scan(o.comments);
+  }
+  f.maneuverable_text = "Primary " + manoeuvre_phrase(event.primary.maneuverable) + "; secondary " +
+                        manoeuvre_phrase(event.secondary.maneuverable) + ".";
+  if (upper(event.primary.maneuverable) == "YES" && upper(event.secondary.maneuverable) == "YES") {
+    f.maneuverable_text += " Both can: agree with the other operator who moves.";
+  }
+  return f;
+}
+
+ObjectMass mass_of(const Conjunction& event, int index, const std::optional<double>& given,
+                   const char* option) {
+  if (given) return {given, option};
+  if (event.cdm && event.cdm->objects[index].mass &&
+      std::isfinite(*event.cdm->objects[index].mass)) {
+    return {event.cdm->objects[index].mass,
+            std::string("CDM MASS (") + (index == 0 ? "OBJECT1" : "OBJECT2") + ")"};
+  }
+  return {};
+}
+
+nlohmann::json epoch_or_null(const std::optional<Epoch>& e) {
+  return e ? nlohmann::json(e->iso(3)) : nlohmann::json();
+}
+
+nlohmann::json facts_json(const EventFacts& f) {
+  nlohmann::json volume;
+  if (f.screen_volume_m) {
+    volume = {(*f.screen_volume_m)(0), (*f.screen_volume_m)(1), (*f.screen_volume_m)(2)};
+  }
+  return {{"as_of", f.as_of.iso(3)},
+          {"as_of_source", f.as_of_source},
+          {"time_to_tca_s", f.time_to_tca_s},
+          {"cdm_age_s", f.cdm_age_s},
+          {"cdm_count", f.cdm_count},
+          {"screen_volume_frame", f.screen_volume_frame},
+          {"screen_volume_shape", f.screen_volume_shape},
+          {"screen_volume_m", volume},
+          {"start_screen_period", epoch_or_null(f.start_screen_period)},
+          {"stop_screen_period", epoch_or_null(f.stop_screen_period)},
+          {"screen_entry_time", epoch_or_null(f.screen_entry_time)},
+          {"screen_exit_time", epoch_or_null(f.screen_exit_time)},
+          {"emergency_comments", f.emergency_comments},
+          {"maneuverable_text", f.maneuverable_text}};
+}
+
 }  // namespace
 
 ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo, double k_hi, int n) {
@@ -185,6 +292,14 @@ Decision decide(const Conjunction& event, const DecisionOptions& opt) {
     }
   }
 
+  d.facts = event_facts(event, d.history, opt);
+  if (event.cdm) {
+    for (int i = 0; i < 2; ++i) d.od_quality[i] = assess_od_quality(*event.cdm, i);
+  }
+  d.consequence = collision_consequence(
+      mass_of(event, 0, opt.mass_primary_kg, "--mass-primary"),
+      mass_of(event, 1, opt.mass_secondary_kg, "--mass-secondary"), a.encounter.relative_speed_mps);
+
   d.scaled_decides = a.decision_method == "foster";
 
   if (!d.scaled_decides) {
@@ -214,8 +329,14 @@ nlohmann::json to_json(const Decision& d) {
                        {"effect", r.effect},
                        {"text", r.text}});
   }
+  nlohmann::json od = {{"primary", nullptr}, {"secondary", nullptr}};
+  if (d.od_quality[0]) od["primary"] = to_json(*d.od_quality[0]);
+  if (d.od_quality[1]) od["secondary"] = to_json(*d.od_quality[1]);
   return {{"schema_version", d.schema_version},
           {"assessment", a},
+          {"facts", facts_json(d.facts)},
+          {"od_quality", od},
+          {"consequence", to_json(d.consequence)},
           {"scaled",
            {{"method", "foster"},
             {"decides", d.scaled_decides},

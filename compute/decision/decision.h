@@ -4,12 +4,15 @@
 // and the final verdict with its reasons. The report only lays a Decision out; `apsis decide
 // --json` prints the same object (to_json), and `apsis brief --decision FILE` renders it again.
 #pragma once
+#include <array>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "compute/assessment/assessment.h"
+#include "compute/assessment/collision_consequence.h"
+#include "compute/assessment/od_quality.h"
 #include "compute/history/event_history.h"
 #include "compute/manoeuvre/trade_space.h"
 #include "compute/realism/realistic_box.h"
@@ -19,7 +22,9 @@ namespace apsis::compute {
 
 // Version of the JSON form (to_json); compute/decision/decision.schema.json describes it. Raise it
 // when a key changes meaning or goes away.
-inline constexpr int kDecisionSchemaVersion = 1;
+// 2: adds facts, od_quality and consequence (the briefing needs them, so a version-1 file
+// cannot be laid out).
+inline constexpr int kDecisionSchemaVersion = 2;
 
 // One reason behind the verdict: the metric it used, its value, the threshold it was compared
 // with, and what it did to the verdict.
@@ -37,8 +42,33 @@ struct ScaleCurves {
   std::vector<double> pc_combined, pc_primary, pc_secondary;  // [-]
 };
 
+// What the top of the briefing states about the event and its message (spec 6.2 item 1): time
+// to TCA and the CDM's age as of a stated instant (never the wall clock: the same input gives
+// the same briefing), the number of CDMs of the event, the CDM's screening volume, its
+// emergency comments, and who can manoeuvre.
+struct EventFacts {
+  Epoch as_of;               // the instant the times are counted from
+  std::string as_of_source;  // "the CDM's CREATION_DATE", "SOURCE_DATE_EPOCH", ...
+  double time_to_tca_s = 0;  // TCA - as_of [s]
+  double cdm_age_s = 0;      // as_of - the CDM's CREATION_DATE [s]
+  int cdm_count = 1;         // CDMs known of this event (the decided one included) [-]
+  std::string screen_volume_frame, screen_volume_shape;
+  std::optional<Vector3d> screen_volume_m;  // SCREEN_VOLUME_X/Y/Z [m]
+  std::optional<Epoch> start_screen_period, stop_screen_period, screen_entry_time, screen_exit_time;
+  // Comments of the message that mention an emergency ("MEETS EMERGENCY CRITERIA"), each as
+  // "line N: text".
+  std::vector<std::string> emergency_comments;
+  std::string maneuverable_text;  // one sentence from both objects' MANEUVERABLE
+};
+
 struct DecisionOptions {
   Thresholds thresholds;
+  // The instant the briefing counts time to TCA and the CDM's age from (the CLI gives
+  // SOURCE_DATE_EPOCH here); absent, the latest CREATION_DATE among the event's CDMs.
+  std::optional<Epoch> as_of;
+  std::string as_of_source = "SOURCE_DATE_EPOCH";
+  // Masses for the collision consequence [kg]; each overrides the CDM's MASS.
+  std::optional<double> mass_primary_kg, mass_secondary_kg;
   AssessOptions assess;
   // The event's CDM history (the decided CDM may be among them): with 3 or more, both objects'
   // KS realism intervals give the realistic box; with 2 or more, the history and its trend.
@@ -70,6 +100,11 @@ struct Decision {
   // The burn trade space of a yellow or red event, judged on the 2-D Pc over the same box; absent
   // for green events, when turned off, or when it cannot be computed (a warning says why).
   std::optional<TradeSpace> mitigation;
+  EventFacts facts;
+  // Each object's OD quality as CARA judges it (primary, secondary); absent when the event did
+  // not come from a CDM.
+  std::array<std::optional<OdQuality>, 2> od_quality;
+  CollisionConsequence consequence;   // of a collision at this event's relative speed
   std::vector<std::string> warnings;  // the assessment's and the scaled / realism stages'
 };
 
@@ -81,6 +116,7 @@ ScaleCurves scale_curves(const ScaledEncounter& enc, double k_lo = 0.1, double k
                          int n = 161);
 
 // The JSON form: schema_version, assessment (as `apsis pc --json`, plus `methods` in order),
+// facts, od_quality (primary, secondary: each to_json(OdQuality) or null), consequence,
 // scaled (decides, note, map, curves, box_source), realism, history, verdict (level, nominal,
 // reasons), mitigation (compute::to_json(TradeSpace) or null), warnings. Non-finite numbers are
 // null. Described by compute/decision/decision.schema.json.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace apsis::compute {
 namespace {
@@ -205,6 +206,19 @@ std::optional<Epoch> parse_epoch(std::string_view t, std::string* why) {
   }
   c.second = sec + frac;
   return epoch_from_calendar(c);
+}
+
+}  // namespace apsis::compute
+
+namespace apsis::compute {
+
+std::optional<int64_t> source_date_epoch() {
+  const char* sde = std::getenv("SOURCE_DATE_EPOCH");
+  if (!sde) return std::nullopt;
+  char* end = nullptr;
+  const long long v = std::strtoll(sde, &end, 10);
+  if (end == sde || *end != '\0') return std::nullopt;
+  return v;
 }
 
 }  // namespace apsis::compute

@@ -46,4 +46,8 @@ Epoch epoch_from_calendar(const CalendarTime& c);
 CalendarTime calendar_from_epoch(const Epoch& e);
 Epoch epoch_from_unix(int64_t unix_seconds);
 
+// SOURCE_DATE_EPOCH when it is set to an integer (Unix seconds, as reproducible-builds.org
+// defines it) [s]: the one date the outputs may take instead of their input's.
+std::optional<int64_t> source_date_epoch();
+
 }  // namespace apsis::compute

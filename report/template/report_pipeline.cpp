@@ -5,6 +5,7 @@
 
 #include "compute/core/input_error.h"
 #include "compute/core/read_file.h"
+#include "compute/time/epoch.h"
 
 #ifndef APSIS_TEMPLATE_DIR
 #define APSIS_TEMPLATE_DIR "templates"
@@ -33,14 +34,7 @@ TemplateFile read_template(const std::string& dir, const std::string& report,
   return {p.string(), compute::read_input_file(p.string(), std::size_t{16} << 20, "template")};
 }
 
-int64_t document_date(int64_t fallback) {
-  if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
-    char* end = nullptr;
-    const long long v = std::strtoll(sde, &end, 10);
-    if (end != sde && *end == '\0') return v;
-  }
-  return fallback;
-}
+int64_t document_date(int64_t fallback) { return compute::source_date_epoch().value_or(fallback); }
 
 std::string markdown_to_pdf(const std::string& markdown,
                             const std::map<std::string, FigureImage>& figures, const PdfInfo& info,

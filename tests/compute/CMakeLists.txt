@@ -33,6 +33,8 @@ apsis_test_suite(apsis_compute_tests
     mav/acceptance_test.cpp
     stats/normal_quantile_test.cpp
     decision/decision_test.cpp
+    assessment/od_quality_test.cpp
+    assessment/collision_consequence_test.cpp
     manoeuvre/trade_space_test.cpp
     uq/distribution_test.cpp
     uq/design_test.cpp

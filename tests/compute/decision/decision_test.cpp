@@ -194,5 +194,95 @@ TEST(Decision, TheBoxRaisesButNeverLowers) {
   }
 }
 
+TEST(Decision, FactsCountFromTheCdmNotTheClock) {
+  // The default event: TCA 2026-12-14T21:35:12.250, created 2026-12-13T06:30:00 (the file's
+  // dates): 1 d 15 h 05 min 12.25 s = 140712.25 s to TCA, age 0, one CDM. MANEUVERABLE YES / NO.
+  const Decision d = decide(load("data/events/default.cdm"));
+  EXPECT_DOUBLE_EQ(d.facts.time_to_tca_s, 140712.25);
+  EXPECT_DOUBLE_EQ(d.facts.cdm_age_s, 0);
+  EXPECT_EQ(d.facts.cdm_count, 1);
+  EXPECT_EQ(d.facts.as_of_source, "the CDM's CREATION_DATE");
+  EXPECT_EQ(d.facts.maneuverable_text, "Primary can manoeuvre; secondary cannot manoeuvre.");
+  // A stated instant moves both by the same amount.
+  DecisionOptions o;
+  o.as_of = parse_epoch("2026-12-14T00:00:00");
+  const Decision later = decide(load("data/events/default.cdm"), o);
+  EXPECT_DOUBLE_EQ(later.facts.time_to_tca_s, 21 * 3600 + 35 * 60 + 12.25);
+  EXPECT_DOUBLE_EQ(later.facts.cdm_age_s, 17.5 * 3600);
+  const nlohmann::json j = to_json(later);
+  EXPECT_EQ(j["facts"]["as_of"], "2026-12-14T00:00:00.000");
+  EXPECT_EQ(j["facts"]["as_of_source"], "SOURCE_DATE_EPOCH");
+}
+
+TEST(Decision, HistoryCountsTheEventsCdmsAndDatesFromTheLatest) {
+  // The series' 19 CDMs, deciding the first one: the count includes it once, and the briefing
+  // is as of the latest CDM's creation (the first is that old).
+  const std::vector<Conjunction> s = series();
+  DecisionOptions o;
+  o.history = s;
+  const Decision d = decide(s.front(), o);
+  EXPECT_EQ(d.facts.cdm_count, 19);
+  EXPECT_DOUBLE_EQ(d.facts.cdm_age_s,
+                   s.back().creation_date.seconds_since(s.front().creation_date));
+  EXPECT_DOUBLE_EQ(d.facts.time_to_tca_s, s.front().tca.seconds_since(s.back().creation_date));
+}
+
+TEST(Decision, ConsequenceFromGivenMassesOrTheCdmOrUnknown) {
+  const Conjunction e = load("data/events/default.cdm");
+  const Decision unknown = decide(e);
+  EXPECT_FALSE(unknown.consequence.known);
+  EXPECT_TRUE(to_json(unknown)["consequence"]["primary_mass"]["kg"].is_null());
+  DecisionOptions o;
+  o.mass_primary_kg = 2000;
+  o.mass_secondary_kg = 1000;
+  const Decision d = decide(e, o);
+  ASSERT_TRUE(d.consequence.known);
+  EXPECT_EQ(d.consequence.primary.source, "--mass-primary");
+  // 1000 kg on 2000 kg is catastrophic at any LEO speed: M = 3000 kg, N = 0.1 M^0.75 0.05^-1.71.
+  EXPECT_TRUE(d.consequence.catastrophic);
+  EXPECT_EQ(d.consequence.fragments,
+            std::llround(0.1 * std::pow(3000.0, 0.75) * std::pow(0.05, -1.71)));
+  EXPECT_DOUBLE_EQ(d.consequence.relative_speed_mps, d.assessment.encounter.relative_speed_mps);
+  // The CDM's MASS when no option is given.
+  Cdm cdm = read_cdm_file((test::source_dir() / "data/events/default.cdm").string());
+  cdm.objects[0].mass = 1500;
+  cdm.objects[1].mass = 2.5;
+  const Decision from_cdm = decide(conjunction_from_cdm(cdm));
+  ASSERT_TRUE(from_cdm.consequence.known);
+  EXPECT_EQ(from_cdm.consequence.secondary.source, "CDM MASS (OBJECT2)");
+  EXPECT_DOUBLE_EQ(*from_cdm.consequence.secondary.kg, 2.5);
+}
+
+TEST(Decision, OdQualityOfBothObjectsInTheJson) {
+  const nlohmann::json j = to_json(decide(load("data/events/default.cdm")));
+  for (const char* k : {"primary", "secondary"}) {
+    ASSERT_TRUE(j["od_quality"][k].is_object()) << k;
+    EXPECT_EQ(j["od_quality"][k]["checks"].size(), 14u);
+  }
+  EXPECT_EQ(j["od_quality"]["secondary"]["object_class"], "debris");  // OBJECT_TYPE DEBRIS
+}
+
+TEST(Decision, ScreeningVolumeAndEmergencyCommentsFromTheCdm) {
+  APSIS_REQUIRE_SHARED();
+  // Orekit's CDMExample2.txt: SCREEN_VOLUME_X/Y/Z = 200, 1000, 1000 m in RTN, an ELLIPSOID.
+  const Cdm ex2 =
+      read_cdm_file((test::shared_dir() / "cdm-samples/orekit/CDMExample2.txt").string());
+  ConjunctionOptions co;
+  co.hbr_m = 10;
+  const Decision d = decide(conjunction_from_cdm(ex2, co));
+  ASSERT_TRUE(d.facts.screen_volume_m.has_value());
+  EXPECT_EQ(*d.facts.screen_volume_m, Vector3d(200, 1000, 1000));
+  EXPECT_EQ(d.facts.screen_volume_frame, "RTN");
+  EXPECT_EQ(d.facts.screen_volume_shape, "ELLIPSOID");
+  // ION SCV8 vs STARLINK 1233 (line 3): "COMMENT MEETS EMERGENCY CRITERIA".
+  CdmReadOptions ro;
+  ro.lenient_units = true;
+  const Cdm ion = read_cdm_file(
+      (test::shared_dir() / "cdm-samples/orekit/ION_SCV8_vs_STARLINK_1233.txt").string(), ro);
+  const Decision e = decide(conjunction_from_cdm(ion, co));
+  ASSERT_EQ(e.facts.emergency_comments.size(), 1u);
+  EXPECT_EQ(e.facts.emergency_comments[0], "line 3: MEETS EMERGENCY CRITERIA");
+}
+
 }  // namespace
 }  // namespace apsis::compute

@@ -167,12 +167,12 @@ json scaled_fields(const json& d) {
   }
   json rows = json::array();
   const json& realism = d.at("realism");
-  bool ks_plot = false;
+  bool ks_primary = false, ks_secondary = false;
   if (!realism.is_null()) {
     for (const char* name : {"primary", "secondary"}) {
       const json& r = realism.at(name);
       if (r.is_null()) continue;
-      if (std::string(name) == "secondary") ks_plot = true;
+      (std::string(name) == "primary" ? ks_primary : ks_secondary) = true;
       rows.push_back({{"object", name},
                       {"n", r.at("n")},
                       {"interval", r.at("consistent").get<bool>()
@@ -185,7 +185,9 @@ json scaled_fields(const json& d) {
   }
   j["realism"] = rows;
   j["has_realism"] = !rows.empty();
-  j["has_ks_plot"] = ks_plot;
+  j["has_ks_primary"] = ks_primary;
+  j["has_ks_secondary"] = ks_secondary;
+  j["has_ks_plot"] = ks_primary || ks_secondary;
   const json& h = d.at("history");
   j["has_history"] = !h.is_null();
   if (!h.is_null()) {
@@ -291,6 +293,154 @@ json mitigation_fields(const json& d, double screen) {
   if (dead.is_object()) j["deadline"] = burn(dead);
   j["warnings"] = t.at("warnings");
   j["has_warnings"] = !t.at("warnings").empty();
+  return j;
+}
+
+// A duration as an analyst reads it [s]: minutes under an hour, hours and minutes under two
+// days, else days and hours; "TCA passed" is the caller's to say for negative times.
+std::string duration_text(double s) {
+  const double a = std::fabs(s);
+  const long long minutes = std::llround(a / 60);
+  std::string t;
+  if (minutes < 60) {
+    t = std::to_string(minutes) + " min";
+  } else if (minutes < 48 * 60) {
+    t = std::to_string(minutes / 60) + " h " + std::to_string(minutes % 60) + " min";
+  } else {
+    const long long hours = std::llround(a / 3600);
+    t = std::to_string(hours / 24) + " d " + std::to_string(hours % 24) + " h";
+  }
+  return (s < 0 && minutes > 0 ? compute::kMinusSign : "") + t;
+}
+
+// The top of the briefing: times as of a stated instant, the CDM count, the screening volume,
+// emergency comments, who can manoeuvre (compute's EventFacts).
+json facts_fields(const json& d) {
+  const json& f = d.at("facts");
+  const double to_tca = number_at(f, "time_to_tca_s"), age = number_at(f, "cdm_age_s");
+  json j = {{"time_to_tca", to_tca >= 0 ? duration_text(to_tca)
+                                        : "TCA passed " + duration_text(-to_tca) + " before"},
+            {"tca_passed", to_tca < 0},
+            {"cdm_age", duration_text(age)},
+            {"as_of", whole_seconds(text_at(f, "as_of"))},
+            {"as_of_source", text_at(f, "as_of_source")},
+            {"cdm_count", f.at("cdm_count")},
+            {"maneuverable_text", text_at(f, "maneuverable_text")},
+            {"both_can", text_at(f, "maneuverable_text").find("Both can") != std::string::npos},
+            // "as of" is said only when the times do not count from this CDM's creation.
+            {"as_of_stated", text_at(f, "as_of_source") != "the CDM's CREATION_DATE"},
+            {"emergency", f.at("emergency_comments")},
+            {"emergency_text",
+             [&] {
+               std::string t;
+               for (const auto& c : f.at("emergency_comments")) {
+                 t += (t.empty() ? "" : "; ") + c.get<std::string>();
+               }
+               return t;
+             }()},
+            {"has_emergency", !f.at("emergency_comments").empty()}};
+  const json& v = f.at("screen_volume_m");
+  j["has_screen_volume"] = v.is_array();
+  if (v.is_array()) {
+    const std::vector<double> x = numbers(v);
+    const std::string frame = text_at(f, "screen_volume_frame"),
+                      shape = text_at(f, "screen_volume_shape");
+    std::string text = num(x.at(0), 4) + " " + compute::kTimes + " " + num(x.at(1), 4) + " " +
+                       compute::kTimes + " " + num(x.at(2), 4) + " m";
+    std::string note = (frame.empty() ? std::string("frame not given") : frame) +
+                       (shape.empty() ? "" : " " + shape);
+    const std::string start = f.at("start_screen_period").is_string()
+                                  ? whole_seconds(text_at(f, "start_screen_period"))
+                                  : "";
+    const std::string stop = f.at("stop_screen_period").is_string()
+                                 ? whole_seconds(text_at(f, "stop_screen_period"))
+                                 : "";
+    if (!start.empty() && !stop.empty()) note += "; screened " + start + " to " + stop + " UTC";
+    if (f.at("screen_entry_time").is_string() && f.at("screen_exit_time").is_string()) {
+      note += "; inside from " + whole_seconds(text_at(f, "screen_entry_time")) + " to " +
+              whole_seconds(text_at(f, "screen_exit_time"));
+    }
+    j["screen_volume"] = text;
+    j["screen_volume_note"] = note;
+  }
+  return j;
+}
+
+// Each object's OD quality (CARA's checks) as a table: one row a check, the value each object's
+// CDM gives with its limit and the result.
+json od_fields(const json& d) {
+  const json& od = d.at("od_quality");
+  json j;
+  json rows = json::array();
+  const json* objects[2] = {&od.at("primary"), &od.at("secondary")};
+  bool any = false;
+  for (int i = 0; i < 2; ++i) {
+    const json& q = *objects[i];
+    const char* name = i == 0 ? "primary" : "secondary";
+    if (q.is_null()) {
+      j[name] = {{"verdict", "not assessed"},
+                 {"short", "not assessed"},
+                 {"text", std::string("The event did not come from a CDM.")},
+                 {"regime", ""}};
+      continue;
+    }
+    const std::string verdict = text_at(q, "verdict");
+    const int failed = q.at("failed").get<int>(), missing = q.at("missing").get<int>();
+    std::string brief = verdict;
+    if (verdict == "review") {
+      std::string parts;
+      if (failed > missing) parts = std::to_string(failed - missing) + " of 14 fail";
+      if (missing > 0) {
+        parts += (parts.empty() ? "" : ", ") + std::to_string(missing) + " of 14 not given";
+      }
+      brief = "review: " + parts + " (composite " + fixed(number_at(q, "composite"), 2) + ")";
+    } else if (verdict == "all checks pass") {
+      brief = "all 14 CARA checks pass";
+    }
+    any |= q.at("assessed").get<bool>();
+    j[name] = {{"verdict", verdict},
+               {"short", brief},
+               {"text", text_at(q, "text")},
+               {"regime", text_at(q, "regime")}};
+  }
+  static const char* kGroups[4] = {"Force model", "OD statistics", "Covariance", "Epoch age"};
+  const size_t n = objects[0]->is_null() ? (objects[1]->is_null() ? 0 : 14) : 14;
+  for (size_t k = 0; k < n; ++k) {
+    json row;
+    for (int i = 0; i < 2; ++i) {
+      const char* name = i == 0 ? "primary" : "secondary";
+      if (objects[i]->is_null()) {
+        row[name] = {{"value", compute::kEmDash}, {"limit", ""}, {"result", ""}};
+        continue;
+      }
+      const json& c = objects[i]->at("checks").at(k);
+      row["check"] = text_at(c, "title");
+      row["group"] = kGroups[c.at("group").get<int>() - 1];
+      const bool passed = c.at("passed").get<bool>(), missing = c.at("missing").get<bool>();
+      row[name] = {{"value", text_at(c, "value")},
+                   {"limit", text_at(c, "limit")},
+                   {"result", passed    ? "\xE2\x9C\x93"
+                              : missing ? "n/a"
+                                        : "**fail**"}};
+    }
+    rows.push_back(row);
+  }
+  j["checks"] = rows;
+  j["has_checks"] = any;
+  return j;
+}
+
+json consequence_fields(const json& d) {
+  const json& c = d.at("consequence");
+  json j = {{"known", c.at("known")}, {"text", text_at(c, "text")}};
+  if (c.at("known").get<bool>()) {
+    j["fragments"] = std::to_string(c.at("fragments").get<long long>());
+    j["catastrophic"] = c.at("catastrophic").get<bool>() ? "catastrophic" : "not catastrophic";
+    j["energy"] = num(number_at(c, "specific_energy_j_per_kg") / 1000, 3);
+    // The masses' sources are in the consequence sentence of the data-quality page.
+    auto mass = [&](const char* k) { return num(number_at(c.at(k), "kg"), 4) + " kg"; };
+    j["masses"] = mass("primary_mass") + " and " + mass("secondary_mass");
+  }
   return j;
 }
 
@@ -514,18 +664,27 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     auto fig_curves = pc_curves_figure(sc.at("curves"), sc.at("map"), yellow, red, 250, kPlotScale);
     b.figures["pc_curves"] = figure_image(*fig_curves);
     const json& realism = at(d, "realism", source);
-    if (!realism.is_null() && !realism.at("secondary").is_null()) {
-      auto f = ks_figure(realism.at("secondary"), 250, kPlotScale);
-      b.figures["ks_secondary"] = figure_image(*f);
+    // Both objects' KS plots when both were tested (CDM histories give both).
+    for (const char* name : {"primary", "secondary"}) {
+      if (!realism.is_null() && !realism.at(name).is_null()) {
+        auto f = ks_figure(realism.at(name), 250, kPlotScale);
+        b.figures[std::string("ks_") + name] = figure_image(*f);
+      }
     }
     const json& history = at(d, "history", source);
     if (!history.is_null()) {
       auto f = history_figure(history, yellow, red, 250, kPlotScale);
       b.figures["history"] = figure_image(*f);
+      // The first page's sparkline: the Pc of each CDM against the thresholds, full width.
+      auto spark = pc_trend_sparkline_figure(history, yellow, red, 500, kPlotScale);
+      b.figures["pc_trend"] = figure_image(*spark);
     }
     b.fields = brief_fields(with_render);
     b.fields["scaled"] = scaled_fields(d);
     b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
+    b.fields["facts"] = facts_fields(d);
+    b.fields["od"] = od_fields(d);
+    b.fields["consequence"] = consequence_fields(d);
     if (d.contains("mitigation") && d.at("mitigation").is_object()) {
       auto f = manoeuvre_figure(d.at("mitigation"), yellow, red, 500, kPlotScale);
       b.figures["manoeuvre"] = figure_image(*f);

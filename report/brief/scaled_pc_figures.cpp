@@ -97,8 +97,8 @@ std::unique_ptr<Figure> ks_figure(const nlohmann::json& r, double width, double 
   return ks_plot(d, width, scale);
 }
 
-std::unique_ptr<Figure> history_figure(const nlohmann::json& h, double yellow, double red,
-                                       double width, double scale) {
+namespace {
+HistoryPlotData history_data(const nlohmann::json& h, double yellow, double red) {
   HistoryPlotData d;
   d.yellow = yellow;
   d.red = red;
@@ -114,7 +114,22 @@ std::unique_ptr<Figure> history_figure(const nlohmann::json& h, double yellow, d
     d.miss_m.push_back(number_at(e, "miss_m"));
     d.sigma_m.push_back(number_at(e, "sigma_major_m"));
   }
-  return history_plot(d, width, scale);
+  return d;
+}
+}  // namespace
+
+std::unique_ptr<Figure> history_figure(const nlohmann::json& h, double yellow, double red,
+                                       double width, double scale) {
+  return history_plot(history_data(h, yellow, red), width, scale);
+}
+
+std::unique_ptr<Figure> pc_trend_sparkline_figure(const nlohmann::json& h, double yellow,
+                                                  double red, double width, double scale) {
+  const HistoryPlotData d = history_data(h, yellow, red);
+  const std::string direction = h.at("trend").at("direction").get<std::string>();
+  const std::string title = "Pc of " + std::to_string(d.pc.size()) +
+                            " CDMs, days before TCA: " + escape_markup(direction);
+  return pc_trend_sparkline(d, title, width, scale);
 }
 
 // ---- the same figures from compute's structs --------------------------------------------

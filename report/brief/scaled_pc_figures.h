@@ -26,6 +26,10 @@ std::unique_ptr<Figure> ks_figure(const nlohmann::json& interval, double width_p
                                   double scale = 4.0);
 std::unique_ptr<Figure> history_figure(const nlohmann::json& history, double yellow, double red,
                                        double width_pt = 260, double scale = 4.0);
+// The first page's Pc sparkline of a history (compute::to_json(EventHistory)).
+std::unique_ptr<Figure> pc_trend_sparkline_figure(const nlohmann::json& history, double yellow,
+                                                  double red, double width_pt = 500,
+                                                  double scale = 4.0);
 
 std::unique_ptr<Figure> kp_ks_map_figure(const compute::KpKsMap& map, double yellow, double red,
                                          double width_pt = 260, double scale = 4.0);

@@ -58,6 +58,19 @@ HPDF_Page PdfDocument::add_page() {
   return page_;
 }
 
+void PdfDocument::add_outline(const std::string& title, int level, HPDF_Page p, double y) {
+  HPDF_Outline parent = level >= 2 ? outline_top_ : nullptr;
+  HPDF_Outline o = HPDF_CreateOutline(doc_, parent, title.c_str(), HPDF_GetEncoder(doc_, "UTF-8"));
+  HPDF_Destination dst = HPDF_Page_CreateDestination(p);
+  // Fit the page width with the heading at the top (libharu refuses an XYZ zoom of 0).
+  HPDF_Destination_SetFitH(dst, HPDF_Page_GetHeight(p) - y);
+  HPDF_Outline_SetDestination(o, dst);
+  HPDF_Outline_SetOpened(o, HPDF_TRUE);
+  if (level <= 1) outline_top_ = o;
+  HPDF_SetPageMode(doc_, HPDF_PAGE_MODE_USE_OUTLINE);
+  check("outline");
+}
+
 double PdfDocument::page_width() const { return HPDF_Page_GetWidth(page_); }
 double PdfDocument::page_height() const { return HPDF_Page_GetHeight(page_); }
 

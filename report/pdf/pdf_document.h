@@ -51,6 +51,11 @@ class PdfDocument {
   // The same from JPEG bytes (embedded as DCT data, not recompressed).
   void image_jpeg(HPDF_Page p, const std::string& jpeg, double x, double y, double w, double h);
 
+  // A bookmark in the document's outline pointing at `y` [pt from the page's top] of `p`: level
+  // 1 at the top of the outline, deeper levels under the latest level 1 (at the top when there
+  // is none). The viewer opens with the outline shown.
+  void add_outline(const std::string& utf8_title, int level, HPDF_Page p, double y);
+
   // The document as bytes; throws std::runtime_error on a libharu error.
   std::string bytes();
 
@@ -62,6 +67,7 @@ class PdfDocument {
   HPDF_Page page_ = nullptr;
   std::vector<HPDF_Page> pages_;
   HPDF_Font fonts_[4] = {nullptr, nullptr, nullptr, nullptr};
+  HPDF_Outline outline_top_ = nullptr;  // the latest level-1 bookmark
   unsigned long error_ = 0, detail_ = 0;
   friend void pdf_error_handler(HPDF_STATUS, HPDF_STATUS, void*);
 };

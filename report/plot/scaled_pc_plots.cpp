@@ -385,4 +385,67 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
   return fig;
 }
 
+std::unique_ptr<Figure> pc_trend_sparkline(const HistoryPlotData& d, const std::string& title,
+                                           double width, double scale) {
+  double t1 = 1;
+  for (double t : d.days_to_tca) t1 = std::max(t1, t);
+  t1 = std::ceil(t1);
+  double p_hi = d.red, p_lo = d.yellow;
+  for (const auto* v : {&d.pc, &d.pc_box_max}) {
+    for (double p : *v) {
+      if (p > 0) {
+        p_hi = std::max(p_hi, p);
+        p_lo = std::min(p_lo, p);
+      }
+    }
+  }
+  const double y1 = std::pow(10.0, std::ceil(std::log10(p_hi) + 0.05));
+  const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
+  // Short: the trend and where it stands against the thresholds, not the values (the history
+  // page has the full plot). The x axis is named in the title to save a line.
+  const double left = 46, top = 12, right = 34, below = 13, ah = 20;
+  auto fig = std::make_unique<Figure>(width, top + ah + below, scale);
+  Axes ax(*fig, Rect{left, top, width - left - right, ah});
+  ax.set_log(false, true);
+  ax.set_reversed_x(true);
+  ax.set_limits(0, t1, y0, y1);
+  ax.set_y_ticks({d.yellow, d.red}, {format_number(d.yellow, 2), format_number(d.red, 2)});
+  ax.draw_frame("", "");
+  TextStyle ts;
+  ts.size_pt = 8.2;
+  ts.bold = true;
+  fig->text(left, top - 3, title, ts);
+  ax.clip();
+  ax.polyline({{0, d.red}, {t1, d.red}}, kBox, 0.9, false);
+  ax.polyline({{0, d.yellow}, {t1, d.yellow}}, hex("#e69f00"), 0.9, true);
+  std::vector<Eigen::Vector2d> pts, box;
+  for (size_t i = 0; i < d.pc.size() && i < d.days_to_tca.size(); ++i) {
+    pts.push_back({d.days_to_tca[i], std::max(d.pc[i], y0 * 0.5)});
+    if (i < d.pc_box_max.size()) {
+      box.push_back({d.days_to_tca[i], std::max(d.pc_box_max[i], y0 * 0.5)});
+    }
+  }
+  if (!box.empty()) ax.polyline(box, hex("#21918c"), 1.0, true);
+  ax.polyline(pts, hex("#3b528b"), 1.3, false);
+  for (const auto& p : pts) ax.marker(p, 1.5, hex("#3b528b"), hex("#3b528b"));
+  if (!pts.empty()) ax.marker(pts.back(), 2.6, hex("#3b528b"), hex("#ffffff"));
+  ax.unclip();
+  // The threshold names at the right end of their lines, outside the axes; the series' names
+  // at the right of the title line.
+  TextStyle ls;
+  ls.size_pt = 7.4;
+  ls.valign = VAlign::middle;
+  ls.color = kBox;
+  fig->text(width - right + 4, ax.py(d.red), "red", ls);
+  ls.color = hex("#b07800");
+  fig->text(width - right + 4, ax.py(d.yellow), "yellow", ls);
+  ls.valign = VAlign::baseline;
+  ls.align = Align::right;
+  ls.color = hex("#3b528b");
+  fig->text(width - right, top - 3,
+            box.empty() ? "\xE2\x80\x94 nominal Pc" : "\xE2\x80\x94 nominal Pc   - - box maximum",
+            ls);
+  return fig;
+}
+
 }  // namespace apsis::report

@@ -89,4 +89,10 @@ struct HistoryPlotData {
 std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width_pt = 260,
                                      double scale = 4.0);
 
+// A sparkline of the nominal Pc (and the box maximum when known) over days before TCA with the
+// yellow and red thresholds: one short panel, for the first page (d.miss_m and d.sigma_m are not
+// drawn). `title` is Pango markup (escape what comes from an input).
+std::unique_ptr<Figure> pc_trend_sparkline(const HistoryPlotData& d, const std::string& title,
+                                           double width_pt = 500, double scale = 4.0);
+
 }  // namespace apsis::report

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -252,6 +253,14 @@ void Layout::heading(cmark_node* n) {
   const auto lines =
       paragraph_lines(n, size, content_width(), level == 1 ? st_.ink : st_.accent, true);
   ensure(lines.size() * size * st_.leading + 14);
+  // Sections and their titles are the PDF's bookmarks (level 3 headings are too small a part).
+  if (level <= 2) {
+    std::string title;
+    for (const Line& l : lines) {
+      for (const Piece& p : l.pieces) title += (title.empty() ? "" : " ") + p.text;
+    }
+    doc_.add_outline(title, level, doc_.page(), y_);
+  }
   draw_lines(lines, left(), size, content_width());
   if (level == 1) {
     y_ += 2;
@@ -264,9 +273,14 @@ void Layout::heading(cmark_node* n) {
 
 bool Layout::image_row(cmark_node* para) {
   std::vector<std::pair<std::string, std::string>> images;  // name, caption
+  size_t columns_hint = 0;
   for (cmark_node* c = cmark_node_first_child(para); c; c = cmark_node_next(c)) {
     const cmark_node_type t = cmark_node_get_type(c);
     if (t == CMARK_NODE_IMAGE) {
+      const char* title = cmark_node_get_title(c);
+      if (title && std::strncmp(title, "columns=", 8) == 0) {
+        columns_hint = std::max<size_t>(columns_hint, std::strtoul(title + 8, nullptr, 10));
+      }
       std::string url = cmark_node_get_url(c);
       if (url.rfind("figure:", 0) != 0) {
         throw InputError(name_, cmark_node_get_start_line(c), "",
@@ -287,8 +301,12 @@ bool Layout::image_row(cmark_node* para) {
   }
   if (images.empty()) return false;
   const double gap = 12;
-  const double row_width = content_width() * std::max(st_.scale, st_.min_figure_scale);
-  const double w = (row_width - gap * (images.size() - 1)) / images.size();
+  const double full_width = content_width() * std::max(st_.scale, st_.min_figure_scale);
+  // A row laid out on more columns than it has images (an image titled "columns=N") keeps its
+  // images at that column's width, centred.
+  const size_t columns = std::max(images.size(), columns_hint);
+  const double w = (full_width - gap * (columns - 1)) / columns;
+  const double row_width = w * images.size() + gap * (images.size() - 1);
   double h = 0;
   for (const auto& [name, caption] : images) {
     auto it = figs_.find(name);
@@ -338,7 +356,10 @@ bool Layout::image_row(cmark_node* para) {
     }
     x += w + gap;
   }
-  y_ += h + caption_size * 3.6;
+  // A row without captions (a sparkline) needs no room for them.
+  bool captions = false;
+  for (const auto& image : images) captions |= !image.second.empty();
+  y_ += h + caption_size * (captions ? 3.6 : 1.2);
   first_on_page_ = false;
   return true;
 }

@@ -1,9 +1,11 @@
 // report/template/markdown_layout.h: lay out Markdown (CommonMark + GFM tables) on PDF pages.
 // What a briefing template can use: # ## ### headings, paragraphs with **bold**, *italic* and
 // `code`, GFM tables (with :--: alignment), bullet lists, --- rules, images of named figures
-// (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side),
+// (![caption](figure:NAME); a paragraph of images only becomes a row of figures side by side,
+// and ![caption](figure:NAME "columns=2") lays a row out as if it had 2 columns, centred),
 // small print (a paragraph that is all *emphasis*), page breaks (a line <!-- page -->),
 // and call-out boxes: a block quote whose first line is [!GREEN], [!YELLOW], [!RED] or [!NOTE].
+// Headings of levels 1 and 2 become the PDF's bookmarks.
 #pragma once
 #include <map>
 #include <string>

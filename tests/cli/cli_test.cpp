@@ -561,12 +561,14 @@ TEST(Cli, HistoryAndTheTwoPageBrief) {
           quote(kSeries.string()) + " -o " + quote(pdf.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto text = run("pdftotext -layout " + quote(pdf.string()) + " -");
-  // Four pages: the decision, every method and the scaled Pc, then realism and the history
-  // with its trend (never "falling" from two points: the fit's measure is on the page), then
-  // the mitigation trade space of this red event.
+  // Five pages: the decision (with the Pc sparkline of the 19 CDMs), every method and the
+  // scaled Pc, data quality, then realism and the history with its trend (never "falling" from
+  // two points: the fit's measure is on the page), then the mitigation trade space of this red
+  // event.
   for (const char* s :
-       {"page 4 of 4", "Mitigation: the burn trade space", "Covariance realism", "Realistic box",
-        "Threshold dilution", "Trend:", "95 % interval", "Miss at the refined TCA"}) {
+       {"page 5 of 5", "Mitigation: the burn trade space", "Covariance realism", "Realistic box",
+        "Threshold dilution", "Trend:", "95 % interval", "Miss at the refined TCA",
+        "CDMs of this event: 19", "Data quality: orbit determination"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << s;
   }
 }

@@ -58,10 +58,15 @@ TEST(Brief, DefaultEventPdf) {
   const fs::path pdf = artefacts() / "brief_default.pdf";
   write_file_atomically(pdf.string(), b.pdf);
 
-  // Three pages (the decision, then scaled Pc, then the mitigation of this red event), A4.
+  // Four pages (the decision, scaled Pc, data quality, the mitigation of this red event), A4.
   const auto info = test::run("pdfinfo " + test::quote(pdf.string()));
   ASSERT_EQ(info.code, 0) << info.out;
-  EXPECT_NE(info.out.find("Pages:           3\n"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("Pages:           4\n"), std::string::npos) << info.out;
+  // Title and subject metadata from the decision (pdfinfo prints them as UTF-8).
+  EXPECT_NE(info.out.find(" Conjunction briefing: APSIS DEMO SAT vs DEMO DEBRIS\n"),
+            std::string::npos)
+      << info.out;
+  EXPECT_NE(info.out.find(" TCA 2026-12-14T21:35:12.250 UTC\n"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("(A4)"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("CreationDate:"), std::string::npos) << info.out;
   // DejaVu embedded.
@@ -71,34 +76,17 @@ TEST(Brief, DefaultEventPdf) {
   // The words an analyst looks for.
   const auto text = test::run("pdftotext -layout " + test::quote(pdf.string()) + " -");
   ASSERT_EQ(text.code, 0);
-  for (const char* s : {"APSIS DEMO SAT",
-                        "DEMO DEBRIS",
-                        "2026-12-14T21:35:12.250",
-                        "RED",
-                        "plan a manoeuvre",
-                        "153.1 m",
-                        "7736.8 m/s",
-                        "20.0 m",
-                        "CDM comment HBR (line 18)",
-                        "3.11",
-                        "FOSTER-1992",
-                        "page 1 of 3",
-                        "page 2 of 3",
-                        "page 3 of 3",
-                        "Mitigation: the burn trade space",
-                        "Recommended",
-                        "Deadline",
-                        "Re-screen",
-                        "this event, after the burn",
-                        "Scaled Pc, dilution",
-                        "CARA D3 code",
-                        "Threshold dilution (D4)",
-                        "laas2015",
-                        "hall3d",
-                        "mc_importance",
-                        "samples",
-                        "Usage checks",
-                        "Recommended method"}) {
+  for (const char* s :
+       {"APSIS DEMO SAT", "DEMO DEBRIS", "2026-12-14T21:35:12.250", "RED", "plan a manoeuvre",
+        "153.1 m", "7736.8 m/s", "20.0 m", "CDM comment HBR (line 18)", "3.11", "FOSTER-1992",
+        "page 1 of 4", "page 2 of 4", "page 3 of 4", "page 4 of 4",
+        // The CDM's dates: created 2026-12-13T06:30:00, TCA 21:35:12.25 next day.
+        "UTC, in 39 h 5 min", "age 0 min", "CDMs of this event: 1", "OD quality (CARA)",
+        "Data quality: orbit determination", "Collision consequence", "masses unknown",
+        "Type · can manoeuvre", "Mitigation: the burn trade space", "Recommended", "Deadline",
+        "Re-screen", "this event, after the burn", "Scaled Pc, dilution", "CARA D3 code",
+        "Threshold dilution (D4)", "laas2015", "hall3d", "mc_importance", "samples", "Usage checks",
+        "Recommended method"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
   }
   // The page as a picture.
@@ -120,6 +108,27 @@ TEST(Brief, DefaultEventPdf) {
   ASSERT_EQ(ras3.code, 0) << ras3.out;
   test::expect_golden(render::read_png(stem3.string() + ".png"), "pdf", "brief_default_page3",
                       scene_tolerance());
+  const fs::path stem4 = artefacts() / "brief_default_page4";
+  const auto ras4 = test::run("pdftoppm -r 50 -png -f 4 -l 4 -singlefile " +
+                              test::quote(pdf.string()) + " " + test::quote(stem4.string()));
+  ASSERT_EQ(ras4.code, 0) << ras4.out;
+  test::expect_golden(render::read_png(stem4.string() + ".png"), "pdf", "brief_default_page4",
+                      scene_tolerance());
+
+  // The outline: one bookmark a section (headings of levels 1 and 2), on its page, in order.
+  const auto xml = test::run("pdftohtml -xml -stdout -i -q " + test::quote(pdf.string()));
+  ASSERT_EQ(xml.code, 0) << xml.out;
+  size_t at = 0;
+  for (const char* s : {"page=\"1\">Conjunction briefing: APSIS DEMO SAT vs DEMO DEBRIS</item>",
+                        "page=\"2\">Pc by method</item>",
+                        "page=\"2\">Scaled Pc, dilution and covariance realism</item>",
+                        "page=\"3\">Data quality: orbit determination</item>",
+                        "page=\"4\">Mitigation: the burn trade space</item>"}) {
+    const size_t found = xml.out.find(s, at);
+    EXPECT_NE(found, std::string::npos) << "no bookmark '" << s << "' after byte " << at << " of\n"
+                                        << xml.out.substr(0, 3000);
+    if (found != std::string::npos) at = found;
+  }
 }
 
 TEST(Brief, FieldsAndVerdicts) {

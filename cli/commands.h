@@ -39,6 +39,13 @@ struct MethodOptions {
   compute::AssessOptions assess_options() const;
 };
 
+// --gl osmesa|egl|auto (the GL backend; default $APSIS_GL, else auto: EGL, else OSMesa), for
+// render and brief.
+void add_gl_option(CLI::App& app, std::string& gl);
+// --model-primary FILE, --model-secondary FILE (glTF 2.0, OBJ, ...; default: the bundled model
+// of the CDM's OBJECT_TYPE), for render and brief.
+void add_model_options(CLI::App& app, std::string& primary, std::string& secondary);
+
 // A number given to an option, or an InputError naming the option.
 double parse_number(const std::string& s, const std::string& option);
 // s cut at every sep.

@@ -133,4 +133,18 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
   return out;
 }
 
+void add_gl_option(CLI::App& app, std::string& gl) {
+  app.add_option("--gl", gl,
+                 "GL backend: egl (Mesa's software device, headless), osmesa, or auto (EGL, else "
+                 "OSMesa); default $APSIS_GL, else auto")
+      ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
+}
+
+void add_model_options(CLI::App& app, std::string& primary, std::string& secondary) {
+  app.add_option("--model-primary", primary,
+                 "the primary's model for the encounter view (glTF 2.0, OBJ, ...; default: the "
+                 "bundled model of its OBJECT_TYPE)");
+  app.add_option("--model-secondary", secondary, "the secondary's model, likewise");
+}
+
 }  // namespace apsis::cli

@@ -1,13 +1,17 @@
-// `apsis render EVENT --view orbits -o OUT.png [--size WxH] [--plain]`: an off-screen 3-D view,
-// with the title and legend the briefing's figure has (report/plot/orbits_labels.h).
+// `apsis render EVENT --view orbits|encounter -o OUT.png [--size WxH] [--plain] [--gl BACKEND]
+// [--model-primary FILE] [--model-secondary FILE]`: an off-screen 3-D view, with the title and
+// legend the briefing's figure has (report/plot/orbits_labels.h, encounter_labels.h).
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
 #include "compute/core/input_error.h"
+#include "render/context/gl_context.h"
 #include "render/image/rgb_image.h"
+#include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
+#include "report/plot/encounter_labels.h"
 #include "report/plot/orbits_labels.h"
 
 namespace apsis::cli {
@@ -19,6 +23,8 @@ struct RenderArgs {
   std::string out;
   std::string size = "1024x768";
   bool plain = false;
+  std::string gl;  // osmesa, egl, auto; empty: $APSIS_GL, else auto
+  std::string model_primary, model_secondary;
 };
 
 void parse_size(const std::string& s, int& w, int& h) {
@@ -39,10 +45,12 @@ std::function<int()> add_render_command(CLI::App& app) {
   a->event.add_to(*sub, false);
   sub->add_option("--view", a->view, "the view to draw")
       ->capture_default_str()
-      ->check(CLI::IsMember({"orbits"}));
+      ->check(CLI::IsMember({"orbits", "encounter"}));
   sub->add_option("-o,--output", a->out, "output PNG file")->required();
   sub->add_option("--size", a->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   sub->add_flag("--plain", a->plain, "the view alone, without the title and legend");
+  add_gl_option(*sub, a->gl);
+  add_model_options(*sub, a->model_primary, a->model_secondary);
   sub->footer("Example: apsis render data/events/default.cdm --view orbits -o out/orbits.png");
   return [a]() {
     int w = 0, h = 0;
@@ -51,7 +59,28 @@ std::function<int()> add_render_command(CLI::App& app) {
     render::ViewOptions vo;
     vo.width = w;
     vo.height = h;
-    const render::ViewResult r = render::render_orbits_view(render::orbits_input(c), vo);
+    const std::unique_ptr<render::GlContext> ctx = render::create_offscreen_context(
+        a->gl.empty() ? render::gl_backend_from_environment() : render::parse_gl_backend(a->gl));
+    if (a->view == "encounter") {
+      render::EncounterViewInput in = render::encounter_input(c);
+      in.primary_model = a->model_primary;
+      in.secondary_model = a->model_secondary;
+      const render::ViewResult r = render::render_encounter_view(*ctx, in, vo);
+      if (a->plain) {
+        render::write_png(a->out, r.image);
+      } else {
+        render::write_png(
+            a->out, report::label_encounter_view(
+                        r,
+                        {"Close approach at TCA: " + c.primary.name + " and " + c.secondary.name,
+                         c.primary.name, c.secondary.name},
+                        std::max(250.0, w / 2.0))
+                        .image);
+      }
+      std::printf("%s\n", a->out.c_str());
+      return 0;
+    }
+    const render::ViewResult r = render::render_orbits_view(*ctx, render::orbits_input(c), vo);
     for (const auto& warning : r.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     if (a->plain) {
       render::write_png(a->out, r.image);

@@ -11,6 +11,7 @@
 #include "report/plot/axes.h"                  // axes, ticks, legends
 #include "report/plot/colormap.h"              // the colour map of every heat map
 #include "report/plot/contour.h"               // iso-lines of a gridded field by marching squares
+#include "report/plot/encounter_labels.h"      // the encounter view with legend and labels
 #include "report/plot/encounter_plane_plot.h"  // the encounter-plane plot
 #include "report/plot/figure.h"                // Cairo canvas with Pango text
 #include "report/plot/heat_map.h"

@@ -1,7 +1,8 @@
-// render/context/osmesa_context.h: the OSMesa backend (Mesa's llvmpipe, software, deterministic).
+// render/context/osmesa_context.h: the OSMesa backend (Mesa's llvmpipe, software,
+// deterministic). Mesa removed OSMesa in 25.1; the build leaves it out with
+// -DAPSIS_WITH_OSMESA=OFF.
 #pragma once
-#include <GL/osmesa.h>
-
+#include <memory>
 #include <vector>
 
 #include "render/context/gl_context.h"
@@ -20,7 +21,7 @@ class OsMesaContext : public GlContext {
   std::string backend() const override { return "osmesa"; }
 
  private:
-  OSMesaContext ctx_ = nullptr;
+  void* ctx_ = nullptr;  // OSMesaContext (osmesa.h includes GL/gl.h, which epoxy forbids here)
   // OSMesa needs a colour buffer to make a context current; we draw into our own FBO, so a
   // small one suffices.
   std::vector<unsigned char> buffer_;

@@ -88,9 +88,15 @@ void add_track(FlatBatch& batch, const AscentTrack& t, double scale, double widt
 }  // namespace
 
 ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOptions& opt) {
-  ViewResult out;
   const std::unique_ptr<GlContext> ctx = create_offscreen_context();
-  out.fingerprint = ctx->fingerprint();
+  return render_mav_ascent_view(*ctx, in, opt);
+}
+
+ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
+                                  const ViewOptions& opt) {
+  ViewResult out;
+  ctx.make_current();
+  out.fingerprint = ctx.fingerprint();
   Framebuffer fb(opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);

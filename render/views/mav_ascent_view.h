@@ -40,6 +40,8 @@ inline constexpr float kFailedColor[3] = {0.835f, 0.369f, 0.0f};
 
 // Renders off screen; deterministic for the same input on the same machine. Throws
 // std::runtime_error when no GL context is available.
+ViewResult render_mav_ascent_view(GlContext& context, const MavAscentViewInput& input,
+                                  const ViewOptions& options = {});
 ViewResult render_mav_ascent_view(const MavAscentViewInput& input, const ViewOptions& options = {});
 
 }  // namespace apsis::render

@@ -79,9 +79,14 @@ OrbitsViewInput orbits_input(const compute::Conjunction& c) {
 }
 
 ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt) {
-  ViewResult out;
   const std::unique_ptr<GlContext> ctx = create_offscreen_context();
-  out.fingerprint = ctx->fingerprint();
+  return render_orbits_view(*ctx, in, opt);
+}
+
+ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const ViewOptions& opt) {
+  ViewResult out;
+  ctx.make_current();
+  out.fingerprint = ctx.fingerprint();
   Framebuffer fb(opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);  // so that a driver which honours dithering cannot shift pixels
@@ -128,9 +133,12 @@ ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt)
   {
     ShaderProgram earth(kEarthVertex, kEarthFragment);
     SphereMesh sphere(160, 80);
-    std::unique_ptr<Texture2D> tex;
+    // The texture and its mipmaps once per context (and file): the briefing draws several
+    // views with one context.
+    const Texture2D* tex = nullptr;
     if (const auto path = find_earth_texture()) {
-      tex = std::make_unique<Texture2D>(read_jpeg(*path));
+      tex = &ctx.resource<Texture2D>("earth-day:" + *path,
+                                     [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
     } else {
       out.warnings.push_back(
           "Earth texture not found (install xplanet-images or set APSIS_EARTH_TEXTURE): the "

@@ -11,6 +11,7 @@
 #include "compute/mav/model.h"
 #include "compute/mav/study.h"
 #include "compute/uq/design.h"
+#include "tests/support/gl_backends.h"
 #include "tests/support/golden.h"
 
 namespace apsis::render {
@@ -43,7 +44,9 @@ MavAscentViewInput fan(int runs) {
   return in;
 }
 
-TEST(MavAscentView, FanOverMarsGolden) {
+class MavAscentViewBackends : public testing::TestWithParam<GlBackend> {};
+
+TEST_P(MavAscentViewBackends, FanOverMarsGolden) {
   const MavAscentViewInput in = fan(30);
   ASSERT_GT(in.nominal.r.size(), 100u);
   // Every phase is present in the nominal ascent: burn 1, coast, burn 2.
@@ -55,8 +58,9 @@ TEST(MavAscentView, FanOverMarsGolden) {
   ViewOptions vo;
   vo.width = 900;
   vo.height = 540;
-  const ViewResult a = render_mav_ascent_view(in, vo);
-  const ViewResult b = render_mav_ascent_view(in, vo);
+  const auto ctx = create_offscreen_context(GetParam());
+  const ViewResult a = render_mav_ascent_view(*ctx, in, vo);
+  const ViewResult b = render_mav_ascent_view(*ctx, in, vo);
   EXPECT_EQ(a.image.pixels, b.image.pixels);  // deterministic
   // The launch site is inside the picture.
   EXPECT_GT(a.tca_x, 0);
@@ -66,6 +70,7 @@ TEST(MavAscentView, FanOverMarsGolden) {
   test::expect_golden(a.image, "render", "mav_ascent_fan", report::scene_tolerance(),
                       a.fingerprint);
 }
+APSIS_ALL_GL_BACKENDS(MavAscentViewBackends);
 
 }  // namespace
 }  // namespace apsis::render

@@ -15,6 +15,7 @@
 #include "compute/propagate/kepler_elements.h"
 #include "render/context/gl_context.h"
 #include "render/image/rgb_image.h"
+#include "tests/support/gl_backends.h"
 #include "tests/support/golden.h"
 
 namespace apsis::render {
@@ -23,13 +24,6 @@ namespace {
 compute::Conjunction default_event() {
   return compute::conjunction_from_cdm(
       compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
-}
-
-TEST(GlContext, OsMesaGivesACoreContext) {
-  const auto ctx = create_offscreen_context();
-  const std::string fp = ctx->fingerprint();
-  EXPECT_NE(fp.find("Core Profile"), std::string::npos) << fp;
-  EXPECT_EQ(ctx->backend(), "osmesa");
 }
 
 TEST(RgbImage, PngRoundTrip) {
@@ -49,12 +43,16 @@ TEST(RgbImage, PngRoundTrip) {
   EXPECT_THROW(read_png((test::source_dir() / "data/events/default.cdm").string()), InputError);
 }
 
-TEST(OrbitsView, DefaultEventGoldenAndDeterministic) {
+// The same golden on every backend (both run llvmpipe).
+class OrbitsViewBackends : public testing::TestWithParam<GlBackend> {};
+
+TEST_P(OrbitsViewBackends, DefaultEventGoldenAndDeterministic) {
   ViewOptions opt;
   opt.width = 640;
   opt.height = 480;
-  const ViewResult a = render_orbits_view(orbits_input(default_event()), opt);
-  const ViewResult b = render_orbits_view(orbits_input(default_event()), opt);
+  const auto ctx = create_offscreen_context(GetParam());
+  const ViewResult a = render_orbits_view(*ctx, orbits_input(default_event()), opt);
+  const ViewResult b = render_orbits_view(*ctx, orbits_input(default_event()), opt);
   EXPECT_EQ(a.image.pixels, b.image.pixels) << "same input must give the same bytes";
   EXPECT_EQ(a.image.width, 640);
   EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
@@ -66,6 +64,7 @@ TEST(OrbitsView, DefaultEventGoldenAndDeterministic) {
   test::expect_golden(a.image, "render", "orbits_default", report::scene_tolerance(),
                       a.fingerprint);
 }
+APSIS_ALL_GL_BACKENDS(OrbitsViewBackends);
 
 // The share of pixels that are neither background nor Earth-blue, i.e. orbit lines: LEO to GEO
 // must all show both orbits inside the frame.

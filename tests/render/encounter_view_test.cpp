@@ -1,0 +1,234 @@
+// Tests of the scene layer's ellipsoids and the "encounter" view, on every GL backend: the
+// rendered silhouette of a known ellipsoid against the projected ellipse of the closed form (the
+// dual quadric's image), the view's golden, and the bundled models.
+#include "render/views/encounter_view.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compute/ccsds/cdm_reader.h"
+#include "compute/core/input_error.h"
+#include "render/assets/model.h"
+#include "render/context/framebuffer.h"
+#include "render/scene/lit_program.h"
+#include "tests/support/gl_backends.h"
+#include "tests/support/golden.h"
+
+namespace apsis::render {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Matrix4d;
+using Eigen::Vector3d;
+
+compute::Conjunction default_event() {
+  return compute::conjunction_from_cdm(
+      compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
+}
+
+class EncounterTest : public testing::TestWithParam<GlBackend> {};
+
+// The silhouette of the ellipsoid (x - c)^T (k^2 S)^-1 (x - c) = 1 seen by a perspective camera
+// is the conic whose dual is P Q* P^T, with P the 3x4 camera matrix to pixels and Q* the dual
+// quadric [[k^2 S - c c^T, -c], [-c^T, -1]] (Hartley and Zisserman, section 8.3): a closed form
+// that uses S itself, not its eigen-decomposition, which ellipsoid_model draws with. Pixel
+// centres more than 0.75 px from the ellipse must be classified alike (inside: drawn white,
+// outside: black), and the areas agree within 0.3 % (the 256 x 128 tessellation's chords are
+// within 1 - cos(pi/256) of the surface, 0.02 px at this size).
+TEST_P(EncounterTest, EllipsoidSilhouetteMatchesProjectedEllipse) {
+  const auto ctx = create_offscreen_context(GetParam());
+  const int w = 400, h = 300;
+  // An ellipsoid with unequal axes, turned about all three axes; some have eigenvectors of
+  // determinant -1 (the mirror case of ellipsoid_model).
+  const Matrix3d rot = (Eigen::AngleAxisd(0.7, Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(-0.4, Vector3d::UnitY()) *
+                        Eigen::AngleAxisd(1.1, Vector3d::UnitX()))
+                           .toRotationMatrix();
+  for (const auto& [sigmas, k] : {std::pair{Vector3d(2.0, 1.0, 0.5), 3.0},
+                                  std::pair{Vector3d(0.3, 1.6, 0.9), 1.0}}) {
+    const Matrix3d cov = rot * sigmas.cwiseAbs2().asDiagonal() * rot.transpose();
+    const Vector3d c(0.3, -0.2, 0.1);
+    Camera cam;
+    cam.fov_y_rad = 35 * M_PI / 180;
+    cam.aspect = static_cast<double>(w) / h;
+    cam.eye = Vector3d(12, -16, 10) * (k > 2 ? 1.0 : 0.4);
+    cam.target = Vector3d(0.1, 0.2, -0.1);
+    cam.up = Vector3d::UnitZ();
+    cam.near_plane = 1;
+    cam.far_plane = 60;
+
+    Framebuffer fb(w, h, 1);
+    fb.bind();
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const Mesh sphere(make_sphere(256, 128));
+    Material white;
+    white.color = {1, 1, 1};
+    white.unlit = true;
+    Scene scene;
+    scene.add({&sphere, ellipsoid_model(c, cov, k), white});
+    scene.draw(LitProgram(), cam, Vector3d::UnitZ());
+    const RgbImage img = fb.read_rgb();
+
+    // Camera matrix to pixels (origin top left, as Camera::to_pixels).
+    const Matrix4d vp = cam.view_projection();
+    Eigen::Matrix<double, 3, 4> clip;
+    clip << vp.row(0), vp.row(1), vp.row(3);
+    Matrix3d to_px;
+    to_px << w / 2.0, 0, w / 2.0, 0, -h / 2.0, h / 2.0, 0, 0, 1;
+    const Eigen::Matrix<double, 3, 4> P = to_px * clip;
+    Matrix4d dual = Matrix4d::Zero();
+    dual.topLeftCorner<3, 3>() = k * k * cov - c * c.transpose();
+    dual.block<3, 1>(0, 3) = -c;
+    dual.block<1, 3>(3, 0) = -c.transpose();
+    dual(3, 3) = -1;
+    const Matrix3d conic = (P * dual * P.transpose()).inverse();
+    const Vector3d centre_px = P * c.homogeneous();
+    const double inside_sign =
+        std::copysign(1.0, (centre_px / centre_px.z()).dot(conic * (centre_px / centre_px.z())));
+
+    int wrong = 0, expected = 0;
+    double drawn = 0;  // the covered area: a partly covered pixel counts its share [px]
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const Vector3d q(x + 0.5, y + 0.5, 1);
+        const double f = q.dot(conic * q) * inside_sign;
+        const double grad = 2 * (conic * q).head<2>().norm();
+        const double distance_px = std::fabs(f) / grad;
+        const bool inside = f > 0;  // the side of the conic the centre is on
+        const bool white_px = img.at(x, y)[0] > 127;
+        drawn += img.at(x, y)[0] / 255.0;
+        expected += inside;
+        if (distance_px > 0.75 && inside != white_px) ++wrong;
+      }
+    }
+    EXPECT_GT(expected, 2000) << "the ellipse must be large enough to test";
+    EXPECT_LT(expected, w * h / 2);
+    EXPECT_EQ(wrong, 0) << "pixels off the projected ellipse by more than 0.75 px";
+    EXPECT_NEAR(drawn, expected, 0.003 * expected);
+  }
+}
+
+ViewResult default_encounter(GlContext& ctx) {
+  ViewOptions vo;
+  vo.width = 640;
+  vo.height = 480;
+  return render_encounter_view(ctx, encounter_input(default_event()), vo);
+}
+
+TEST_P(EncounterTest, DefaultEventGoldenAndDeterministic) {
+  const auto ctx = create_offscreen_context(GetParam());
+  const ViewResult a = default_encounter(*ctx);
+  const ViewResult b = default_encounter(*ctx);
+  EXPECT_EQ(a.image.pixels, b.image.pixels) << "same input must give the same bytes";
+  EXPECT_GT(a.tca_x, 0);
+  EXPECT_LT(a.tca_x, 640);
+  EXPECT_GT(a.tca_y, 0);
+  EXPECT_LT(a.tca_y, 480);
+  // R, T, N, the scale bar, the model scale, miss, v rel.
+  ASSERT_GE(a.labels.size(), 5u);
+  EXPECT_EQ(a.labels[0].text, "R");
+  test::expect_golden(a.image, "render", "encounter_default", report::scene_tolerance(),
+                      a.fingerprint);
+}
+
+TEST_P(EncounterTest, UnreadableModelIsAnInputErrorNamingTheFile) {
+  const auto ctx = create_offscreen_context(GetParam());
+  EncounterViewInput in = encounter_input(default_event());
+  const std::string bad = (test::source_dir() / "data/events/default.cdm").string();
+  in.secondary_model = bad;
+  try {
+    render_encounter_view(*ctx, in, {160, 120});
+    ADD_FAILURE() << "a CDM read as a model";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), bad);
+  }
+  in.secondary_model = "/nonexistent/model.glb";
+  EXPECT_THROW(render_encounter_view(*ctx, in, {160, 120}), InputError);
+}
+APSIS_ALL_GL_BACKENDS(EncounterTest);
+
+TEST(NiceLength, OneTwoFive) {
+  EXPECT_DOUBLE_EQ(nice_length_at_most(730), 500);
+  EXPECT_DOUBLE_EQ(nice_length_at_most(230), 200);
+  EXPECT_DOUBLE_EQ(nice_length_at_most(0.19), 0.1);
+  EXPECT_DOUBLE_EQ(nice_length_at_most(1000), 1000);
+  EXPECT_DOUBLE_EQ(nice_length_at_most(0), 0);
+}
+
+// The bundled models load and have the sizes make_models.cpp builds them with [m].
+TEST(Models, BundledModelsByObjectTypeAndSize) {
+  struct Case {
+    const char* type;
+    double x, y, z;  // bounding box sizes
+  };
+  // Satellite: bus -0.8 to 0.8 in x, dish 0.3 +/- 0.55; wings at +/-(1.1 + 1.8) +/- 1.8 in y;
+  // dish rim at z = -1.15, bus top at 0.6. Rocket body: nozzle rim at x = -4.2 to the dome's
+  // tip at 3.5, 2.4 across.
+  for (const Case& c : {Case{"PAYLOAD", 1.65, 9.4, 1.75}, Case{"ROCKET BODY", 7.7, 2.4, 2.4}}) {
+    const MeshData m = load_model(bundled_model_path(c.type));
+    Eigen::Vector3f lo = m.positions[0], hi = m.positions[0];
+    for (const auto& p : m.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Eigen::Vector3f size = hi - lo;
+    EXPECT_NEAR(size.x(), c.x, 1e-3) << c.type;
+    EXPECT_NEAR(size.y(), c.y, 1e-3) << c.type;
+    EXPECT_NEAR(size.z(), c.z, 1e-3) << c.type;
+    EXPECT_GT(m.indices.size(), 300u);
+  }
+  EXPECT_EQ(bundled_model_path("DEBRIS"), bundled_model_path("UNKNOWN"));
+  EXPECT_NE(bundled_model_path("DEBRIS"), bundled_model_path("PAYLOAD"));
+  EXPECT_EQ(bundled_model_path("rocket body"), bundled_model_path("ROCKET BODY"));
+  EXPECT_GT(load_model(bundled_model_path("DEBRIS")).indices.size(), 30u);
+}
+
+// A glTF 2.0 file (one triangle, its buffer embedded as base64) loads through assimp.
+TEST(Models, ReadsGltf) {
+  const float data[] = {0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1};  // 3 pos, 3 nrm
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string enc;
+  for (size_t i = 0; i < sizeof data; i += 3) {
+    const unsigned v = bytes[i] << 16 | bytes[i + 1] << 8 | bytes[i + 2];  // 72 bytes: no padding
+    for (int s = 18; s >= 0; s -= 6) enc += b64[(v >> s) & 63];
+  }
+  const std::string gltf = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+    "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1}}]}],
+    "buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" + enc + R"("}],
+    "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":36}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,2,0]},
+                 {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}]})";
+  const auto path = test::build_dir() / "test-artifacts/triangle.gltf";
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << gltf;
+  const MeshData m = load_model(path.string());
+  ASSERT_EQ(m.indices.size(), 3u);
+  float ymax = 0;
+  for (const auto& p : m.positions) ymax = std::max(ymax, p.y());
+  EXPECT_FLOAT_EQ(ymax, 2.0f);
+}
+
+// data/models is what data/generate/make_models.cpp writes, byte for byte.
+TEST(Models, GeneratorReproducesTheBundledFiles) {
+  const auto dir = test::build_dir() / "test-artifacts/models";
+  std::filesystem::create_directories(dir);
+  const std::string cmd = std::string(APSIS_MAKE_MODELS) + " " + dir.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"satellite.obj", "rocket_body.obj", "debris.obj"}) {
+    const auto read = [](const std::filesystem::path& p) {
+      std::ifstream in(p);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      return ss.str();
+    };
+    EXPECT_EQ(read(dir / f), read(test::source_dir() / "data/models" / f))
+        << f << " differs: rerun build/data/apsis_make_models data/models";
+  }
+}
+
+}  // namespace
+}  // namespace apsis::render

@@ -1,18 +1,26 @@
 // bench/brief_bench.cpp: the cost of one default briefing (the unit of a nightly job), per
 // bundled event, split in its stages: decide (the fast Pc methods, the escalation the usage
 // checks ask for, the 81 x 81 Kp-Ks map, the curves, realism and trend), the orbits render, and
-// the whole brief (decide + every figure + the PDF). Goal (issue 11): every bundled event's
-// default briefing under 1 s wall on the 2-core machine.
+// the whole brief (decide + every figure + the PDF, both 3-D views with one GL context), on each
+// GL backend. Goal (issue 11): every bundled event's default briefing under 1 s wall on the
+// 2-core machine. Also (issue 13): a 1600 x 1000 4x-MSAA encounter frame on llvmpipe against the
+// fill rate measured in the same process (full-frame quads into the same framebuffer).
 // Run: build/bench/apsis_bench_brief [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/decision/decision.h"
+#include "render/context/framebuffer.h"
+#include "render/context/gl_context.h"
+#include "render/scene/background.h"
+#include "render/scene/flat_batch.h"
+#include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
 #include "report/brief/brief.h"
 
@@ -69,32 +77,93 @@ void BM_Decide(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compute::decide(e.conjunction, options(e)));
 }
 
+render::GlBackend backend(const benchmark::State& state) {
+  return render::compiled_gl_backends().at(static_cast<size_t>(state.range(1)));
+}
+
 void BM_RenderOrbits(benchmark::State& state) {
   const Event& e = events()[state.range(0)];
-  state.SetLabel(e.name);
+  state.SetLabel(e.name + " " + render::gl_backend_name(backend(state)));
   render::ViewOptions vo;
   vo.width = vo.height = report::BriefOptions{}.render_width;
+  const auto ctx = render::create_offscreen_context(backend(state));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(render::render_orbits_view(render::orbits_input(e.conjunction), vo));
+    benchmark::DoNotOptimize(
+        render::render_orbits_view(*ctx, render::orbits_input(e.conjunction), vo));
+  }
+}
+
+void BM_RenderEncounter(benchmark::State& state) {
+  const Event& e = events()[state.range(0)];
+  state.SetLabel(e.name + " " + render::gl_backend_name(backend(state)));
+  const auto ctx = render::create_offscreen_context(backend(state));
+  render::ViewOptions vo{report::BriefOptions{}.encounter_width,
+                         report::BriefOptions{}.encounter_height};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        render::render_encounter_view(*ctx, render::encounter_input(e.conjunction), vo));
   }
 }
 
 void BM_Brief(benchmark::State& state) {
   const Event& e = events()[state.range(0)];
-  state.SetLabel(e.name);
+  state.SetLabel(e.name + " " + render::gl_backend_name(backend(state)));
+  report::BriefOptions bo;
+  bo.gl = backend(state);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(report::make_brief(compute::decide(e.conjunction, options(e))));
+    benchmark::DoNotOptimize(report::make_brief(compute::decide(e.conjunction, options(e)), bo));
   }
 }
 
+// The encounter view of the default event at 1600 x 1000 with 4x MSAA, on a kept context (the
+// models and meshes cached), and the fill rate of the same framebuffer: 20 full-frame quads a
+// run (the background gradient's), glFinish'ed. Counters: one fill's time, samples a second.
+void BM_Frame1600x1000(benchmark::State& state) {
+  const auto ctx = render::create_offscreen_context(backend(state));
+  state.SetLabel(render::gl_backend_name(backend(state)));
+  const render::ViewOptions vo{1600, 1000};
+  const auto in = render::encounter_input(events()[0].conjunction);
+  render::render_encounter_view(*ctx, in, vo);  // warm: shaders compiled, models loaded
+  double fill_s = 0;
+  {
+    render::Framebuffer fb(1600, 1000, 4);
+    fb.bind();
+    const auto flat = render::make_flat_program();
+    render::draw_background_gradient(*flat);
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
+    constexpr int kFills = 20;
+    for (int k = 0; k < kFills; ++k) render::draw_background_gradient(*flat);
+    glFinish();
+    fill_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kFills;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(render::render_encounter_view(*ctx, in, vo));
+  state.counters["fill_ms"] = 1e3 * fill_s;
+  state.counters["samples_per_s"] = 1600.0 * 1000 * 4 / fill_s;
+}
+
 void all_events(benchmark::internal::Benchmark* b) {
+  for (size_t k = 0; k < render::compiled_gl_backends().size(); ++k) {
+    for (size_t i = 0; i < events().size(); ++i)
+      b->Args({static_cast<int>(i), static_cast<int>(k)});
+  }
+}
+
+void events_only(benchmark::internal::Benchmark* b) {
   for (size_t i = 0; i < events().size(); ++i) b->Arg(static_cast<int>(i));
+}
+
+void all_backends(benchmark::internal::Benchmark* b) {
+  for (size_t k = 0; k < render::compiled_gl_backends().size(); ++k)
+    b->Args({0, static_cast<int>(k)});
 }
 
 }  // namespace
 
-BENCHMARK(BM_Decide)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Decide)->Apply(events_only)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RenderOrbits)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RenderEncounter)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Brief)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Frame1600x1000)->Apply(all_backends)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 BENCHMARK_MAIN();

@@ -22,6 +22,8 @@ struct BriefArgs {
   std::string template_dir;
   std::string decision;
   std::vector<std::string> history;
+  std::string gl;  // osmesa, egl, auto; empty: $APSIS_GL, else auto
+  std::string model_primary, model_secondary;
 };
 
 nlohmann::json read_decision(const std::string& path) {
@@ -52,6 +54,8 @@ std::function<int()> add_brief_command(CLI::App& app) {
   sub->add_option("--decision", a->decision,
                   "lay out a stored decision (apsis decide EVENT --json > FILE) instead of "
                   "deciding an EVENT: the same bytes as apsis brief EVENT");
+  add_gl_option(*sub, a->gl);
+  add_model_options(*sub, a->model_primary, a->model_secondary);
   sub->footer(
       "Example: apsis brief data/events/default.cdm -o out/brief.pdf\n"
       "         apsis brief data/events/casi/series-leo/leo000000/leo000000_018.cdm "
@@ -63,6 +67,9 @@ std::function<int()> add_brief_command(CLI::App& app) {
   return [a]() {
     report::BriefOptions bo;
     bo.template_dir = a->template_dir;
+    bo.gl = a->gl.empty() ? render::gl_backend_from_environment() : render::parse_gl_backend(a->gl);
+    bo.model_primary = a->model_primary;
+    bo.model_secondary = a->model_secondary;
     report::Brief b;
     if (!a->decision.empty()) {
       if (!a->event.path.empty()) {

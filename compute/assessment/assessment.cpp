@@ -123,16 +123,21 @@ nlohmann::json rtn(const Vector3d& v) { return {{"r", v.x()}, {"t", v.y()}, {"n"
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 nlohmann::json object_json(const ConjunctionObject& o) {
-  return {{"name", o.name},
-          {"designator", o.designator},
-          {"international_designator", o.international_designator},
-          {"object_type", o.object_type},
-          {"maneuverable", o.maneuverable},
-          {"covariance_method", o.covariance_method},
-          {"ref_frame", o.ref_frame},
-          {"r_eci_m", vec(o.r_eci)},
-          {"v_eci_mps", vec(o.v_eci)},
-          {"sigma_rtn_m", rtn(o.cov_rtn.diagonal().head<3>().cwiseMax(0).cwiseSqrt())}};
+  return {
+      {"name", o.name},
+      {"designator", o.designator},
+      {"international_designator", o.international_designator},
+      {"object_type", o.object_type},
+      {"maneuverable", o.maneuverable},
+      {"covariance_method", o.covariance_method},
+      {"ref_frame", o.ref_frame},
+      {"r_eci_m", vec(o.r_eci)},
+      {"v_eci_mps", vec(o.v_eci)},
+      {"sigma_rtn_m", rtn(o.cov_rtn.diagonal().head<3>().cwiseMax(0).cwiseSqrt())},
+      // The whole position block, for the briefing's encounter close-up (its ellipsoids).
+      {"position_cov_rtn_m2",
+       {vec(o.cov_rtn.block<1, 3>(0, 0).transpose()), vec(o.cov_rtn.block<1, 3>(1, 0).transpose()),
+        vec(o.cov_rtn.block<1, 3>(2, 0).transpose())}}};
 }
 }  // namespace
 

@@ -97,7 +97,8 @@ void write_obj(const std::string& path, const MeshData& m, const char* what) {
     std::perror(path.c_str());
     std::exit(1);
   }
-  std::fprintf(f, "# %s\n# Made by apsis's data/generate/make_models.cpp (metres; x forward, z up).\n",
+  std::fprintf(f,
+               "# %s\n# Made by apsis's data/generate/make_models.cpp (metres; x forward, z up).\n",
                what);
   for (const auto& p : m.positions) std::fprintf(f, "v %.6f %.6f %.6f\n", p.x(), p.y(), p.z());
   for (const auto& n : m.normals) std::fprintf(f, "vn %.6f %.6f %.6f\n", n.x(), n.y(), n.z());

@@ -36,7 +36,8 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
-      part.indices.insert(part.indices.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+      part.indices.insert(part.indices.end(),
+                          {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
     }
     out.append(part, transform);
   }
@@ -58,8 +59,8 @@ MeshData load_model(const std::string& path) {
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                   aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
-    throw InputError(path, 0, "", std::string("not a model assimp can read: ") +
-                                      importer.GetErrorString());
+    throw InputError(path, 0, "",
+                     std::string("not a model assimp can read: ") + importer.GetErrorString());
   }
   MeshData out;
   add_node(*scene, *scene->mRootNode, aiMatrix4x4(), out);

@@ -18,8 +18,8 @@ struct Material {
   float opacity = 1.0f;                          // 1 opaque; below 1 blended, depth-sorted
   float ambient = 0.28f, diffuse = 0.75f;        // fractions of the colour
   float specular = 0.25f, shininess = 32.0f;     // white highlight
-  float rim = 0.0f;     // limb brightening (silhouettes of translucent shells read better)
-  bool unlit = false;   // the colour as given (tests of silhouettes, marks)
+  float rim = 0.0f;        // limb brightening (silhouettes of translucent shells read better)
+  bool unlit = false;      // the colour as given (tests of silhouettes, marks)
   bool two_sided = false;  // draw back faces too (disks, open models)
 };
 

@@ -55,8 +55,8 @@ MeshData make_sphere(int slices, int stacks) {
     const double lat = kPi / 2 - kPi * j / stacks;
     for (int i = 0; i <= slices; ++i) {
       const double lon = -kPi + 2 * kPi * i / slices;
-      const Vector3f p = f3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
-                            std::sin(lat));
+      const Vector3f p =
+          f3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
       m.positions.push_back(p);
       m.normals.push_back(p);
     }
@@ -166,8 +166,8 @@ Mesh::Mesh(const MeshData& data) {
   glGenBuffers(1, &ebo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(data.indices.size() * sizeof(uint32_t)),
-               data.indices.data(), GL_STATIC_DRAW);
+               static_cast<GLsizeiptr>(data.indices.size() * sizeof(uint32_t)), data.indices.data(),
+               GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);

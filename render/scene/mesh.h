@@ -14,7 +14,8 @@ struct MeshData {
   std::vector<Eigen::Vector3f> positions, normals;  // one normal a vertex, unit length
   std::vector<uint32_t> indices;                    // triangles, counter-clockwise from outside
   // Appends `other`, transformed by the affine `transform` (normals by its inverse transpose).
-  void append(const MeshData& other, const Eigen::Affine3d& transform = Eigen::Affine3d::Identity());
+  void append(const MeshData& other,
+              const Eigen::Affine3d& transform = Eigen::Affine3d::Identity());
 };
 
 // Unit sphere at the origin: `slices` around z, `stacks` pole to pole.

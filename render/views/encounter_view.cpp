@@ -26,9 +26,9 @@ constexpr double kPi = 3.14159265358979323846;
 // Okabe-Ito colours for the vectors and axes (0..1 RGB).
 constexpr std::array<float, 3> kMissColor{0.94f, 0.94f, 0.96f};
 constexpr std::array<float, 3> kRelVelColor{0.0f, 0.620f, 0.451f};  // bluish green
-constexpr std::array<float, 3> kAxisR{0.835f, 0.369f, 0.0f};         // vermillion
-constexpr std::array<float, 3> kAxisT{0.941f, 0.894f, 0.259f};       // yellow
-constexpr std::array<float, 3> kAxisN{0.800f, 0.475f, 0.655f};       // reddish purple
+constexpr std::array<float, 3> kAxisR{0.835f, 0.369f, 0.0f};        // vermillion
+constexpr std::array<float, 3> kAxisT{0.941f, 0.894f, 0.259f};      // yellow
+constexpr std::array<float, 3> kAxisN{0.800f, 0.475f, 0.655f};      // reddish purple
 
 std::array<float, 3> rgb(const float c[3]) { return {c[0], c[1], c[2]}; }
 Rgba rgba4(const float c[3]) { return {c[0], c[1], c[2], 1.0f}; }
@@ -126,7 +126,8 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   const Vector3d v_rel = to_scene * (in.secondary.v - in.primary.v);
   const Matrix3d cov_p = to_scene * in.primary_cov * rtn;
   const Matrix3d cov_s = to_scene * in.secondary_cov * rtn;
-  const Matrix3d secondary_rtn = to_scene * compute::rtn_to_inertial(in.secondary.r, in.secondary.v);
+  const Matrix3d secondary_rtn =
+      to_scene * compute::rtn_to_inertial(in.secondary.r, in.secondary.v);
 
   // The encounter frame: e_v along the relative velocity, e_m the miss direction in the plane
   // normal to it, e_w completing it.
@@ -236,8 +237,8 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   // Models at a marked scale: both enlarged by the same 1-2-5 factor, so that the larger is
   // about 6 % of the scene (never shrunk).
   const auto model_size = [](const Mesh& m) { return (m.upper() - m.lower()).maxCoeff(); };
-  const double native = std::max<double>({model_size(primary_model), model_size(secondary_model),
-                                          1e-3});
+  const double native =
+      std::max<double>({model_size(primary_model), model_size(secondary_model), 1e-3});
   const double model_scale = std::max(1.0, nice_length_at_most(0.06 * extent / native));
   {
     Material mp;
@@ -248,7 +249,8 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
     ms.color = {0.55f + 0.45f * kSecondaryColor[0] * 0.6f,
                 0.55f + 0.45f * kSecondaryColor[1] * 0.6f,
                 0.55f + 0.45f * kSecondaryColor[2] * 0.6f};
-    scene.add({&primary_model, model_pose(Matrix3d::Identity(), Vector3d::Zero(), model_scale), mp});
+    scene.add(
+        {&primary_model, model_pose(Matrix3d::Identity(), Vector3d::Zero(), model_scale), mp});
     scene.add({&secondary_model, model_pose(secondary_rtn, miss, model_scale), ms});
   }
   LitProgram lit = LitProgram();
@@ -271,8 +273,8 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   const Vector3d cam_up = right.cross(forward);
   const double half_h_m = 0.5 * opt.height / px_per_m_at_target;
   const double half_w_m = 0.5 * opt.width / px_per_m_at_target;
-  const Vector3d bar0 =
-      cam.target - (half_w_m - 22 / px_per_m_at_target) * right - (half_h_m - 18 / px_per_m_at_target) * cam_up;
+  const Vector3d bar0 = cam.target - (half_w_m - 22 / px_per_m_at_target) * right -
+                        (half_h_m - 18 / px_per_m_at_target) * cam_up;
   const Vector3d bar1 = bar0 + bar_m * right;
   const Vector3d tick = 5 / px_per_m_at_target * cam_up;
   marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});

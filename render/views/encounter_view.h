@@ -21,9 +21,9 @@ struct EncounterViewInput {
   // Position covariances, inertial [m^2].
   Eigen::Matrix3d primary_cov = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d secondary_cov = Eigen::Matrix3d::Identity();
-  double hbr_m = 0;                              // combined hard-body radius [m]
-  std::string primary_type, secondary_type;      // the CDM's OBJECT_TYPE
-  std::string primary_model, secondary_model;    // model files; empty: bundled, by type
+  double hbr_m = 0;                            // combined hard-body radius [m]
+  std::string primary_type, secondary_type;    // the CDM's OBJECT_TYPE
+  std::string primary_model, secondary_model;  // model files; empty: bundled, by type
 };
 
 EncounterViewInput encounter_input(const compute::Conjunction& c);

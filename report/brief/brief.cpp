@@ -13,13 +13,16 @@
 #include "compute/core/input_error.h"
 #include "compute/core/number_format.h"
 #include "compute/core/read_file.h"
+#include "compute/frames/rtn.h"
 #include "compute/pc/pc_method.h"
 #include "compute/time/epoch.h"
+#include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
 #include "report/brief/json_read.h"
 #include "report/brief/manoeuvre_figures.h"
 #include "report/brief/scaled_pc_figures.h"
 #include "report/pdf/pdf_document.h"
+#include "report/plot/encounter_labels.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
 #include "report/plot/orbits_labels.h"
@@ -96,18 +99,62 @@ compute::CartesianState state_of(const json& o) {
 
 // The orbits view with its labels (report/plot/orbits_labels.h): the objects' names in a
 // legend and "TCA" by the marker; the page gives the title.
-FigureImage orbits_figure(const json& a, const compute::Epoch& tca, const BriefOptions& opt,
-                          std::vector<std::string>& warnings) {
+FigureImage orbits_figure(render::GlContext& ctx, const json& a, const compute::Epoch& tca,
+                          const BriefOptions& opt, std::vector<std::string>& warnings) {
   render::ViewOptions vo;
   vo.width = opt.render_width;
   vo.height = opt.render_height;
   const render::OrbitsViewInput in{tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
-  const render::ViewResult view = render::render_orbits_view(in, vo);
+  const render::ViewResult view = render::render_orbits_view(ctx, in, vo);
   for (const auto& w : view.warnings) warnings.push_back(w);
   const LabelledOrbits fig = label_orbits_view(
       view, {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"), tca}, 250);
   // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
   // took 160 ms for these 800 x 800 pixels (level 6; the plots, mostly flat colour, take 20-60).
+  FigureImage out;
+  out.aspect = fig.height_pt / fig.width_pt;
+  out.jpeg = render::encode_jpeg(fig.image);
+  out.width_weight = 0.62;  // the smaller picture, beside the two encounter figures
+  return out;
+}
+
+// An object's position covariance, inertial [m^2], from its RTN block in the decision JSON
+// (sigma_rtn_m's diagonal when a decision JSON of an earlier apsis has no block).
+Eigen::Matrix3d position_cov_eci(const json& o, const compute::CartesianState& s) {
+  Eigen::Matrix3d rtn = Eigen::Matrix3d::Zero();
+  if (o.contains("position_cov_rtn_m2")) {
+    const json& c = o.at("position_cov_rtn_m2");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rtn(i, j) = c.at(i).at(j).get<double>();
+  } else {
+    const json& sg = o.at("sigma_rtn_m");
+    rtn.diagonal() << std::pow(number_at(sg, "r"), 2), std::pow(number_at(sg, "t"), 2),
+        std::pow(number_at(sg, "n"), 2);
+  }
+  const Eigen::Matrix3d m = compute::rtn_to_inertial(s.r, s.v);
+  return m * rtn * m.transpose();
+}
+
+// The close-up at TCA (render/views/encounter_view.h) with its legend and labels.
+FigureImage encounter_figure(render::GlContext& ctx, const json& a, const BriefOptions& opt) {
+  render::EncounterViewInput in;
+  const json& p = a.at("primary");
+  const json& s = a.at("secondary");
+  in.primary = state_of(p);
+  in.secondary = state_of(s);
+  in.primary_cov = position_cov_eci(p, in.primary);
+  in.secondary_cov = position_cov_eci(s, in.secondary);
+  in.hbr_m = number_at(a, "hbr_m");
+  in.primary_type = text_at(p, "object_type");
+  in.secondary_type = text_at(s, "object_type");
+  in.primary_model = opt.model_primary;
+  in.secondary_model = opt.model_secondary;
+  render::ViewOptions vo;
+  vo.width = opt.encounter_width;
+  vo.height = opt.encounter_height;
+  const render::ViewResult view = render::render_encounter_view(ctx, in, vo);
+  const LabelledOrbits fig =
+      label_encounter_view(view, {"", text_at(p, "name"), text_at(s, "name")}, 250);
   FigureImage out;
   out.aspect = fig.height_pt / fig.width_pt;
   out.jpeg = render::encode_jpeg(fig.image);
@@ -502,7 +549,10 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     const double red = number_at(verdict.at("thresholds"), "red");
     for (const auto& w : d.at("warnings")) b.warnings.push_back(w.get<std::string>());
     std::vector<std::string> render_warnings;
-    b.figures["orbits"] = orbits_figure(a, tca, opt, render_warnings);
+    // One GL context for both 3-D views.
+    const std::unique_ptr<render::GlContext> gl = render::create_offscreen_context(opt.gl);
+    b.figures["orbits"] = orbits_figure(*gl, a, tca, opt, render_warnings);
+    b.figures["encounter"] = encounter_figure(*gl, a, opt);
     json with_render = d;
     for (const auto& w : render_warnings) {
       b.warnings.push_back(w);

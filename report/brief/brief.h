@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compute/decision/decision.h"
+#include "render/context/gl_context.h"
 #include "report/template/markdown_layout.h"
 
 namespace apsis::report {
@@ -13,6 +14,13 @@ namespace apsis::report {
 struct BriefOptions {
   std::string template_dir;  // holds brief.md; empty = the bundled templates/brief
   int render_width = 800, render_height = 800;  // the orbits view [px], 230 dpi at 250 pt
+  // The encounter close-up [px]: 4:3 beside the encounter-plane plot.
+  int encounter_width = 800, encounter_height = 600;
+  // The GL backend of both 3-D views (one context for the briefing, so each view is rendered
+  // once and the Earth's mipmaps are built once).
+  render::GlBackend gl = render::GlBackend::automatic;
+  // Model files of the close-up; empty: the bundled models of the objects' OBJECT_TYPE.
+  std::string model_primary, model_secondary;
 };
 
 struct Brief {

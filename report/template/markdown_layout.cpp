@@ -288,7 +288,12 @@ bool Layout::image_row(cmark_node* para) {
   if (images.empty()) return false;
   const double gap = 12;
   const double row_width = content_width() * std::max(st_.scale, st_.min_figure_scale);
-  const double w = (row_width - gap * (images.size() - 1)) / images.size();
+  double weights = 0;
+  for (const auto& [name, caption] : images) {
+    auto it = figs_.find(name);
+    weights += it == figs_.end() ? 1.0 : it->second.width_weight;
+  }
+  const double unit_w = (row_width - gap * (images.size() - 1)) / weights;
   double h = 0;
   for (const auto& [name, caption] : images) {
     auto it = figs_.find(name);
@@ -301,7 +306,7 @@ bool Layout::image_row(cmark_node* para) {
             return s;
           }() + ")");
     }
-    h = std::max(h, w * it->second.aspect);
+    h = std::max(h, unit_w * it->second.width_weight * it->second.aspect);
   }
   const double caption_size = 7.8 * st_.scale;
   space(4);
@@ -309,6 +314,7 @@ bool Layout::image_row(cmark_node* para) {
   double x = left() + 0.5 * (content_width() - row_width);
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
+    const double w = unit_w * f.width_weight;
     const double ih = w * f.aspect;
     if (!f.jpeg.empty()) {
       doc_.image_jpeg(doc_.page(), f.jpeg, x, y_, w, ih);

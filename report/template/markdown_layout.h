@@ -25,6 +25,9 @@ struct FigureImage {
   // JPEG bytes (photographic views): embedded as they are, no recompression. Used first when
   // not empty.
   std::string jpeg;
+  // Its share of an image row's width against the others' (1 each by default): the briefing's
+  // globe is the smaller picture beside the encounter plots.
+  double width_weight = 1.0;
 };
 
 // The figure's pixels, for the layout (no PNG round trip).

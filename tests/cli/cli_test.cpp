@@ -196,6 +196,34 @@ TEST(Cli, BadInputExitsTwoWithFileLineKeyword) {
   EXPECT_EQ(r.code, 2) << r.out;
 }
 
+// The encounter view on each backend, with --gl and $APSIS_GL; a model file assimp cannot read
+// is exit 2 naming the file, on render and brief alike.
+TEST(Cli, RenderEncounterBackendsAndModels) {
+  const fs::path egl = scratch("encounter_egl.png"), env = scratch("encounter_env.png");
+  auto r = run(kApsis + " render " + event() + " --view encounter --gl egl --size 320x240 -o " +
+               quote(egl.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("APSIS_GL=auto " + kApsis + " render " + event() +
+          " --view encounter --size 320x240 -o " + quote(env.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(egl), slurp(env));  // auto is EGL here
+  EXPECT_EQ(run(kApsis + " render " + event() + " --view encounter --gl vulkan -o x.png").code, 2);
+  EXPECT_EQ(run("APSIS_GL=glx " + kApsis + " render " + event() + " -o x.png").code, 2);
+  const fs::path bad = scratch("not_a_model.obj");
+  std::ofstream(bad) << "this is not a model\n";
+  for (const std::string cmd :
+       {" render " + event() + " --view encounter -o x.png", " brief " + event() + " -o x.pdf"}) {
+    r = run(kApsis + cmd + " --model-secondary " + quote(bad.string()));
+    EXPECT_EQ(r.code, 2) << cmd << r.out;
+    EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
+  }
+  const fs::path sat = source_dir() / "data/models/satellite.obj";
+  r = run(kApsis + " render " + event() + " --view encounter --size 320x240 -o " +
+          quote(egl.string()) + " --model-secondary " + quote(sat.string()));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(slurp(egl), slurp(env));  // the debris became a satellite
+}
+
 TEST(Cli, RenderAndBriefWriteTheirOutputs) {
   const fs::path png = scratch("orbits.png");
   fs::remove(png);

@@ -45,12 +45,12 @@ TEST_P(EncounterTest, EllipsoidSilhouetteMatchesProjectedEllipse) {
   const int w = 400, h = 300;
   // An ellipsoid with unequal axes, turned about all three axes; some have eigenvectors of
   // determinant -1 (the mirror case of ellipsoid_model).
-  const Matrix3d rot = (Eigen::AngleAxisd(0.7, Vector3d::UnitZ()) *
-                        Eigen::AngleAxisd(-0.4, Vector3d::UnitY()) *
-                        Eigen::AngleAxisd(1.1, Vector3d::UnitX()))
-                           .toRotationMatrix();
-  for (const auto& [sigmas, k] : {std::pair{Vector3d(2.0, 1.0, 0.5), 3.0},
-                                  std::pair{Vector3d(0.3, 1.6, 0.9), 1.0}}) {
+  const Matrix3d rot =
+      (Eigen::AngleAxisd(0.7, Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.4, Vector3d::UnitY()) *
+       Eigen::AngleAxisd(1.1, Vector3d::UnitX()))
+          .toRotationMatrix();
+  for (const auto& [sigmas, k] :
+       {std::pair{Vector3d(2.0, 1.0, 0.5), 3.0}, std::pair{Vector3d(0.3, 1.6, 0.9), 1.0}}) {
     const Matrix3d cov = rot * sigmas.cwiseAbs2().asDiagonal() * rot.transpose();
     const Vector3d c(0.3, -0.2, 0.1);
     Camera cam;
@@ -198,7 +198,8 @@ TEST(Models, ReadsGltf) {
   }
   const std::string gltf = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
     "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1}}]}],
-    "buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" + enc + R"("}],
+    "buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" +
+                           enc + R"("}],
     "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":36}],
     "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,2,0]},
                  {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}]})";

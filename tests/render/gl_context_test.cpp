@@ -84,8 +84,8 @@ TEST(GlFunctions, ListCoversEveryCallInRender) {
     const std::string text = ss.str();
     for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) {
       ++calls;
-      EXPECT_TRUE(listed.count((*it)[1])) << (*it)[1] << " in " << entry.path()
-                                          << " is not in APSIS_GL_FUNCTIONS";
+      EXPECT_TRUE(listed.count((*it)[1]))
+          << (*it)[1] << " in " << entry.path() << " is not in APSIS_GL_FUNCTIONS";
     }
   }
   EXPECT_GT(calls, 100);

@@ -15,7 +15,7 @@ inline std::string gl_backend_test_name(const testing::TestParamInfo<render::GlB
 
 }  // namespace apsis::test
 
-#define APSIS_ALL_GL_BACKENDS(suite)                                                          \
-  INSTANTIATE_TEST_SUITE_P(Backends, suite,                                                   \
-                           testing::ValuesIn(apsis::render::compiled_gl_backends()),          \
+#define APSIS_ALL_GL_BACKENDS(suite)                                                 \
+  INSTANTIATE_TEST_SUITE_P(Backends, suite,                                          \
+                           testing::ValuesIn(apsis::render::compiled_gl_backends()), \
                            apsis::test::gl_backend_test_name)

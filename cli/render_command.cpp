@@ -11,6 +11,7 @@
 #include "render/image/rgb_image.h"
 #include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
+#include "render/views/ric_view.h"
 #include "report/plot/encounter_labels.h"
 #include "report/plot/orbits_labels.h"
 
@@ -45,7 +46,7 @@ std::function<int()> add_render_command(CLI::App& app) {
   a->event.add_to(*sub, false);
   sub->add_option("--view", a->view, "the view to draw")
       ->capture_default_str()
-      ->check(CLI::IsMember({"orbits", "encounter"}));
+      ->check(CLI::IsMember({"orbits", "encounter", "ric"}));
   sub->add_option("-o,--output", a->out, "output PNG file")->required();
   sub->add_option("--size", a->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   sub->add_flag("--plain", a->plain, "the view alone, without the title and legend");
@@ -61,21 +62,26 @@ std::function<int()> add_render_command(CLI::App& app) {
     vo.height = h;
     const std::unique_ptr<render::GlContext> ctx = render::create_offscreen_context(
         a->gl.empty() ? render::gl_backend_from_environment() : render::parse_gl_backend(a->gl));
-    if (a->view == "encounter") {
+    if (a->view == "encounter" || a->view == "ric") {
+      const bool ric = a->view == "ric";
       render::EncounterViewInput in = render::encounter_input(c);
       in.primary_model = a->model_primary;
       in.secondary_model = a->model_secondary;
-      const render::ViewResult r = render::render_encounter_view(*ctx, in, vo);
+      const render::ViewResult r =
+          ric ? render::render_ric_view(*ctx, in, vo) : render::render_encounter_view(*ctx, in, vo);
       if (a->plain) {
         render::write_png(a->out, r.image);
       } else {
-        render::write_png(
-            a->out, report::label_encounter_view(
-                        r,
-                        {"Close approach at TCA: " + c.primary.name + " and " + c.secondary.name,
-                         c.primary.name, c.secondary.name},
-                        std::max(250.0, w / 2.0))
-                        .image);
+        render::write_png(a->out,
+                          report::label_encounter_view(
+                              r,
+                              {(ric ? "Relative motion around TCA: " : "Close approach at TCA: ") +
+                                   c.primary.name + " and " + c.secondary.name,
+                               c.primary.name, c.secondary.name,
+                               ric ? report::EncounterLabels::Kind::ric
+                                   : report::EncounterLabels::Kind::encounter},
+                              std::max(250.0, w / 2.0))
+                              .image);
       }
       std::printf("%s\n", a->out.c_str());
       return 0;

@@ -20,4 +20,5 @@
 #include "render/views/encounter_view.h"   // the "encounter" close-up at TCA
 #include "render/views/mav_ascent_view.h"  // the "mav_ascent" view (a fan of ascents over Mars)
 #include "render/views/orbits_view.h"      // the "orbits" view
+#include "render/views/ric_view.h"         // the "ric" view: relative track, 3-sigma tube
 #include "render/views/view.h"             // view options, results, labels, object colours

@@ -10,8 +10,11 @@
 #define APSIS_GL_FUNCTIONS(X)                                                                      \
   X(glActiveTexture)                                                                               \
   X(glAttachShader)                                                                                \
-  X(glBindBuffer) X(glBindFramebuffer) X(glBindRenderbuffer) X(glBindTexture) X(                   \
-      glBindVertexArray) X(glBlendFuncSeparate) X(glBlitFramebuffer) X(glBufferData)               \
+  X(glBindBuffer)                                                                                  \
+  X(glBindFramebuffer)                                                                             \
+  X(glBindRenderbuffer)                                                                            \
+  X(glBindTexture)                                                                                 \
+  X(glBindVertexArray) X(glBlendFuncSeparate) X(glBlitFramebuffer) X(glBufferData)                 \
       X(glCheckFramebufferStatus) X(glClear) X(glClearColor) X(glClearDepth) X(glCompileShader) X( \
           glCreateProgram) X(glCreateShader) X(glCullFace) X(glDeleteBuffers)                      \
           X(glDeleteFramebuffers) X(glDeleteProgram) X(glDeleteRenderbuffers) X(glDeleteShader) X( \

@@ -46,11 +46,18 @@ LabelledOrbits label_encounter_view(const render::ViewResult& view, const Encoun
   };
   TextStyle legend_style = ts;
   legend_style.size_pt = 6.4;
-  const std::vector<LegendRow> rows = {
-      {render::kPrimaryColor,
-       escape_markup(shortened(labels.primary_name)) + ": 1\u03c3, 3\u03c3 ellipsoids"},
-      {render::kSecondaryColor,
-       escape_markup(shortened(labels.secondary_name)) + ": 1\u03c3, 3\u03c3 ellipsoids"}};
+  const bool ric = labels.kind == EncounterLabels::Kind::ric;
+  const std::vector<LegendRow> rows =
+      ric ? std::vector<LegendRow>{{render::kPrimaryColor,
+                                    escape_markup(shortened(labels.primary_name)) + " (origin)"},
+                                   {render::kSecondaryColor,
+                                    escape_markup(shortened(labels.secondary_name)) +
+                                        ": relative track, combined 3\u03c3 tube"}}
+          : std::vector<LegendRow>{
+                {render::kPrimaryColor,
+                 escape_markup(shortened(labels.primary_name)) + ": 1\u03c3, 3\u03c3 ellipsoids"},
+                {render::kSecondaryColor, escape_markup(shortened(labels.secondary_name)) +
+                                              ": 1\u03c3, 3\u03c3 ellipsoids"}};
   LegendLayout at;
   at.y = top + 4;
   draw_legend(fig, rows, legend_style, at);
@@ -79,7 +86,10 @@ LabelledOrbits label_encounter_view(const render::ViewResult& view, const Encoun
   note.valign = VAlign::bottom;
   note.align = Align::right;
   fig.text(fig.width() - 6, fig.height() - 5,
-           "primary's RTN frame at TCA; white sphere: hard-body radius", note);
+           ric ? "primary's rotating RIC frame, two-body; tube: covariance at TCA; white sphere: "
+                 "hard-body radius"
+               : "primary's RTN frame at TCA; white sphere: hard-body radius",
+           note);
   LabelledOrbits out;
   out.width_pt = fig.width();
   out.height_pt = fig.height();

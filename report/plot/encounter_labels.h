@@ -15,6 +15,8 @@ namespace apsis::report {
 struct EncounterLabels {
   std::string title;                         // plain text; "" draws none
   std::string primary_name, secondary_name;  // plain text, as in the CDM
+  // The close-up (ellipsoids in the RTN frame) or the RIC view (relative track and tube).
+  enum class Kind { encounter, ric } kind = Kind::encounter;
 };
 
 // The canvas is `width_pt` wide (text sizes in its points, as label_orbits_view).

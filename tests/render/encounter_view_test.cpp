@@ -12,10 +12,13 @@
 #include <sstream>
 
 #include "compute/ccsds/cdm_reader.h"
+#include "compute/core/constants.h"
 #include "compute/core/input_error.h"
+#include "compute/frames/rtn.h"
 #include "render/assets/model.h"
 #include "render/context/framebuffer.h"
 #include "render/scene/lit_program.h"
+#include "render/views/ric_view.h"
 #include "tests/support/gl_backends.h"
 #include "tests/support/golden.h"
 
@@ -151,7 +154,42 @@ TEST_P(EncounterTest, UnreadableModelIsAnInputErrorNamingTheFile) {
   in.secondary_model = "/nonexistent/model.glb";
   EXPECT_THROW(render_encounter_view(*ctx, in, {160, 120}), InputError);
 }
+// The RIC view of the default event (a fast LEO encounter, a short window) and of a GEO event
+// (hours), golden on every backend.
+TEST_P(EncounterTest, RicViewGoldens) {
+  const auto ctx = create_offscreen_context(GetParam());
+  ViewOptions vo;
+  vo.width = 640;
+  vo.height = 480;
+  const ViewResult a = render_ric_view(*ctx, encounter_input(default_event()), vo);
+  EXPECT_EQ(a.labels.at(1).text, "I");
+  test::expect_golden(a.image, "render", "ric_default", report::scene_tolerance(), a.fingerprint);
+  const compute::Conjunction geo = compute::conjunction_from_cdm(
+      compute::read_cdm_file((test::source_dir() / "data/events/casi/geo/geo000001.cdm").string()));
+  const ViewResult g = render_ric_view(*ctx, encounter_input(geo), vo);
+  test::expect_golden(g.image, "render", "ric_geo000001", report::scene_tolerance(), g.fingerprint);
+}
+
 APSIS_ALL_GL_BACKENDS(EncounterTest);
+
+// Two objects on one circular orbit, the secondary an angle d ahead: in the primary's rotating
+// RIC frame it stays at (a (cos d - 1), a sin d, 0) for all time (closed form). And at TCA the
+// track is the miss vector.
+TEST(RicTrack, CoOrbitalObjectStandsStill) {
+  const double a = 7.0e6, mu = compute::kMuEarth, v = std::sqrt(mu / a), d = 1e-3;
+  const compute::CartesianState p{{a, 0, 0}, {0, v, 0}};
+  const compute::CartesianState s{{a * std::cos(d), a * std::sin(d), 0},
+                                  {-v * std::sin(d), v * std::cos(d), 0}};
+  const RicTrack t = relative_track_ric(p, s, 3000.0, 31);
+  const Vector3d expected(a * (std::cos(d) - 1), a * std::sin(d), 0);
+  for (const Vector3d& q : t.position) EXPECT_LT((q - expected).norm(), 1e-4) << q.transpose();
+  const compute::Conjunction c = default_event();
+  const RicTrack at_tca = relative_track_ric({c.primary.r_eci, c.primary.v_eci},
+                                             {c.secondary.r_eci, c.secondary.v_eci}, 10.0, 3);
+  const Matrix3d rtn = compute::rtn_to_inertial(c.primary.r_eci, c.primary.v_eci);
+  EXPECT_LT((at_tca.position[1] - rtn.transpose() * (c.secondary.r_eci - c.primary.r_eci)).norm(),
+            1e-6);
+}
 
 TEST(NiceLength, OneTwoFive) {
   EXPECT_DOUBLE_EQ(nice_length_at_most(730), 500);

@@ -1,0 +1,222 @@
+#include "render/views/ric_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "compute/frames/rtn.h"
+#include "render/context/framebuffer.h"
+#include "render/scene/background.h"
+#include "render/scene/camera.h"
+#include "render/scene/flat_batch.h"
+#include "render/scene/lit_program.h"
+#include "render/scene/mesh.h"
+
+namespace apsis::render {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::array<float, 3> kAxisR{0.835f, 0.369f, 0.0f};
+constexpr std::array<float, 3> kAxisI{0.941f, 0.894f, 0.259f};
+constexpr std::array<float, 3> kAxisC{0.800f, 0.475f, 0.655f};
+
+// A tube around the polyline whose section at each point is the k-sigma ellipse of `cov`'s
+// marginal in the plane normal to the path there.
+MeshData make_tube(const std::vector<Vector3d>& path, const Matrix3d& cov, double k, int sides) {
+  MeshData m;
+  const size_t n = path.size();
+  Vector3d prev_u = Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Vector3d t = (path[std::min(i + 1, n - 1)] - path[i == 0 ? 0 : i - 1]).normalized();
+    // A section frame carried along the path without twisting.
+    Vector3d u = prev_u - prev_u.dot(t) * t;
+    if (u.norm() < 1e-6) {
+      u = t.cross(std::fabs(t.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY());
+    }
+    u.normalize();
+    prev_u = u;
+    const Vector3d v = t.cross(u);
+    Eigen::Matrix<double, 3, 2> basis;
+    basis << u, v;
+    const Eigen::Matrix2d marginal = basis.transpose() * cov * basis;
+    const Eigen::LLT<Eigen::Matrix2d> llt(marginal + 1e-12 * Eigen::Matrix2d::Identity());
+    const Eigen::Matrix2d l = llt.matrixL();
+    const Eigen::Matrix2d l_inv_t = l.inverse().transpose();
+    for (int s = 0; s < sides; ++s) {
+      const double a = 2 * kPi * s / sides;
+      const Eigen::Vector2d unit(std::cos(a), std::sin(a));
+      const Eigen::Vector2d q = k * l * unit;
+      const Eigen::Vector2d nrm = l_inv_t * unit;  // the ellipse's normal at q
+      m.positions.push_back((path[i] + basis * q).cast<float>());
+      m.normals.push_back((basis * nrm).normalized().cast<float>());
+    }
+  }
+  for (size_t i = 0; i + 1 < n; ++i) {
+    for (int s = 0; s < sides; ++s) {
+      const auto a = static_cast<uint32_t>(i * sides + s);
+      const auto b = static_cast<uint32_t>(i * sides + (s + 1) % sides);
+      const uint32_t c = a + sides, d = b + sides;
+      m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+    }
+  }
+  return m;
+}
+
+std::string metres_text(double m) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, m >= 1000 ? "%g km" : "%g m", m >= 1000 ? m / 1000 : m);
+  return buf;
+}
+
+}  // namespace
+
+RicTrack relative_track_ric(const compute::CartesianState& p, const compute::CartesianState& s,
+                            double window_s, int samples) {
+  RicTrack track;
+  for (int k = 0; k < samples; ++k) {
+    const double t = window_s * (2.0 * k / (samples - 1) - 1.0);
+    const compute::CartesianState pk = compute::propagate_two_body(p, t);
+    const compute::CartesianState sk = compute::propagate_two_body(s, t);
+    const Matrix3d ric = compute::rtn_to_inertial(pk.r, pk.v);
+    track.t_s.push_back(t);
+    track.position.push_back(ric.transpose() * (sk.r - pk.r));
+  }
+  return track;
+}
+
+double ric_window_s(const EncounterViewInput& in) {
+  const Matrix3d combined = in.primary_cov + in.secondary_cov;
+  const double extent = 3 * std::sqrt(std::max(combined.eigenvalues().real().maxCoeff(), 0.0));
+  const double speed = (in.secondary.v - in.primary.v).norm();
+  double period = compute::orbital_period(in.primary);
+  if (!std::isfinite(period)) period = 4 * 3600.0;
+  const double w = speed > 0 ? 4 * std::max(extent, in.hbr_m) / speed : 0.5 * period;
+  return std::clamp(w, 1.0, 0.5 * period);
+}
+
+ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const ViewOptions& opt) {
+  ctx.make_current();
+  ViewResult out;
+  out.fingerprint = ctx.fingerprint();
+  const double window = ric_window_s(in);
+  const RicTrack track = relative_track_ric(in.primary, in.secondary, window);
+  const Matrix3d ric = compute::rtn_to_inertial(in.primary.r, in.primary.v);
+  const Matrix3d combined = ric.transpose() * (in.primary_cov + in.secondary_cov) * ric;
+
+  Framebuffer fb(opt.width, opt.height, 4);
+  fb.bind();
+  glDisable(GL_DITHER);
+
+  const MeshData tube_data = make_tube(track.position, combined, 3.0, 40);
+  std::vector<Vector3d> framed = track.position;
+  for (const auto& p : tube_data.positions) framed.push_back(p.cast<double>());
+  framed.push_back(Vector3d::Zero());
+  {
+    // The axes are 18 % of the scene's size: frame their tips too.
+    Vector3d l0 = framed.front(), h0 = framed.front();
+    for (const Vector3d& p : framed) l0 = l0.cwiseMin(p), h0 = h0.cwiseMax(p);
+    const double size = std::max((h0 - l0).norm(), 1.0);
+    for (int k = 0; k < 3; ++k) framed.push_back(0.2 * size * Vector3d::Unit(k));
+  }
+  Vector3d lo = framed.front(), hi = framed.front();
+  for (const Vector3d& p : framed) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double extent = std::max((hi - lo).norm(), 1.0);
+
+  Camera cam;
+  cam.fov_y_rad = 30.0 * kPi / 180.0;
+  cam.aspect = static_cast<double>(opt.width) / opt.height;
+  const Vector3d dir = Vector3d(0.45, -0.55, 0.70).normalized();  // R, I, C
+  cam.target = 0.5 * (lo + hi);
+  cam.eye = cam.target + 3 * extent * dir;
+  cam.up = (Vector3d::UnitX() - Vector3d::UnitX().dot(dir) * dir).normalized();
+  frame_points(cam, framed, 0.86);
+
+  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
+  draw_background_gradient(*flat);
+  const Vector3d forward = (cam.target - cam.eye).normalized();
+  const Vector3d right = forward.cross(cam.up).normalized();
+  const Vector3d light = (-0.7 * forward + 0.5 * cam.up - 0.45 * right).normalized();
+
+  const Mesh tube(tube_data);
+  const Mesh& sphere = ctx.resource<Mesh>(
+      "sphere:128x64", [] { return std::make_unique<Mesh>(make_sphere(128, 64)); });
+  const Mesh& arrow = ctx.resource<Mesh>(
+      "arrow", [] { return std::make_unique<Mesh>(make_arrow(0.02, 0.06, 0.2)); });
+  Scene scene;
+  {
+    Material m;
+    m.color = {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2]};
+    m.opacity = 0.16f;
+    m.rim = 0.8f;
+    m.specular = 0.1f;
+    m.two_sided = true;
+    scene.add({&tube, Eigen::Matrix4d::Identity(), m, 0, extent});
+  }
+  if (in.hbr_m > 0) {
+    Material hbr;
+    hbr.color = {0.95f, 0.95f, 0.97f};
+    hbr.opacity = 0.5f;
+    hbr.rim = 0.6f;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topLeftCorner<3, 3>() *= in.hbr_m;
+    scene.add({&sphere, m, hbr, 1, in.hbr_m});
+  }
+  const double axis_len = 0.18 * extent;
+  const auto add_axis = [&](const Vector3d& to, const std::array<float, 3>& c) {
+    Material m;
+    m.color = c;
+    m.ambient = 0.45f;
+    scene.add({&arrow, segment_model(Vector3d::Zero(), to, 0.2 * extent), m});
+  };
+  add_axis(axis_len * Vector3d::UnitX(), kAxisR);
+  add_axis(axis_len * Vector3d::UnitY(), kAxisI);
+  add_axis(axis_len * Vector3d::UnitZ(), kAxisC);
+  scene.draw(LitProgram(), cam, light);
+
+  // The track over the tube, and the secondary's place at TCA.
+  const double line_px = std::max(1.5, opt.width / 450.0);
+  FlatBatch marks(cam, opt.width, opt.height);
+  marks.polyline(track.position, line_px,
+                 {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
+  const Vector3d at_tca = track.position[track.position.size() / 2];
+  marks.disk(at_tca, 3.5, {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
+  marks.disk(Vector3d::Zero(), 3, {kPrimaryColor[0], kPrimaryColor[1], kPrimaryColor[2], 1.0f});
+  const double px_per_m =
+      opt.height / (2.0 * (cam.target - cam.eye).norm() * std::tan(0.5 * cam.fov_y_rad));
+  const double bar_m = nice_length_at_most(0.25 * opt.width / px_per_m);
+  const Vector3d cam_up = right.cross(forward);
+  const Vector3d bar0 = cam.target - (0.5 * opt.width - 22) / px_per_m * right -
+                        (0.5 * opt.height - 18) / px_per_m * cam_up;
+  const Vector3d bar1 = bar0 + bar_m * right;
+  const Vector3d tick = 5 / px_per_m * cam_up;
+  marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
+  marks.draw(*flat, false);
+
+  const auto at = [&](const Vector3d& p) { return cam.to_pixels(p, opt.width, opt.height); };
+  const auto label = [&](const std::string& text, const Vector3d& p, std::array<float, 3> c) {
+    const Eigen::Vector2d q = at(p);
+    out.labels.push_back({text, q.x(), q.y(), c});
+  };
+  label("R", 1.12 * axis_len * Vector3d::UnitX(), kAxisR);
+  label("I", 1.12 * axis_len * Vector3d::UnitY(), kAxisI);
+  label("C", 1.12 * axis_len * Vector3d::UnitZ(), kAxisC);
+  {
+    const Eigen::Vector2d b0 = at(bar0), b1 = at(bar1);
+    out.labels.push_back({metres_text(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}});
+  }
+  char span[64];
+  std::snprintf(span, sizeof span, "TCA \u00b1 %.0f s", window);
+  label(span, track.position.back(), {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2]});
+  const Eigen::Vector2d px = at(at_tca);
+  out.tca_x = px.x();
+  out.tca_y = px.y();
+  out.image = fb.read_rgb();
+  return out;
+}
+
+}  // namespace apsis::render

@@ -65,6 +65,18 @@ std::optional<std::string> find_earth_texture() {
   return std::nullopt;
 }
 
+std::optional<std::string> find_earth_night_texture() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("APSIS_EARTH_NIGHT_TEXTURE")) {
+    if (fs::exists(env)) return std::string(env);
+    return std::nullopt;
+  }
+  if (fs::exists("/usr/share/xplanet/images/night.jpg")) {
+    return std::string("/usr/share/xplanet/images/night.jpg");
+  }
+  return std::nullopt;
+}
+
 Texture2D::Texture2D(const RgbImage& img) {
   glGenTextures(1, &id_);
   glBindTexture(GL_TEXTURE_2D, id_);

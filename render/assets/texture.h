@@ -15,6 +15,9 @@ RgbImage read_jpeg(const std::string& path);
 // Where the Earth texture is: $APSIS_EARTH_TEXTURE, else Debian's xplanet-images map
 // (an equirectangular day map, longitude -180..180 left to right). nullopt when neither exists.
 std::optional<std::string> find_earth_texture();
+// The Earth's night side (city lights, same projection): $APSIS_EARTH_NIGHT_TEXTURE, else
+// xplanet-images' night.jpg. nullopt when neither exists.
+std::optional<std::string> find_earth_night_texture();
 
 class Texture2D {
  public:

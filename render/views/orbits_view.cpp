@@ -35,13 +35,16 @@ void main() {
   gl_Position = mvp * vec4(position, 1.0);
 })";
 
-// Day side lit by the Sun, a dim night side, and a thin blue limb so that the globe reads as a
-// sphere against the dark background.
+// Day side lit by the Sun, the night side with its city lights (xplanet's night map) through a
+// twilight band about 6 degrees wide each side of the terminator, and a thin blue limb so that
+// the globe reads as a sphere against the dark background.
 const char* kEarthFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec2 v_uv;
 uniform sampler2D day;
+uniform sampler2D night;
 uniform bool textured;
+uniform bool night_textured;
 uniform vec3 sun;
 uniform vec3 eye;
 out vec4 frag;
@@ -49,7 +52,9 @@ void main() {
   vec3 n = normalize(v_normal);
   float diffuse = max(dot(n, sun), 0.0);
   vec3 base = textured ? texture(day, v_uv).rgb : vec3(0.20, 0.33, 0.52);
-  vec3 color = base * (0.16 + 0.92 * diffuse);
+  vec3 lit = base * (0.16 + 0.92 * diffuse);
+  vec3 dark = night_textured ? base * 0.07 + 0.9 * texture(night, v_uv).rgb : base * 0.16;
+  vec3 color = mix(dark, lit, smoothstep(-0.1, 0.1, dot(n, sun)));
   float facing = max(dot(n, normalize(eye - n)), 0.0);
   float rim = pow(1.0 - facing, 3.0);
   color += rim * vec3(0.22, 0.42, 0.85) * (0.35 + 0.65 * diffuse);
@@ -144,6 +149,17 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
           "Earth texture not found (install xplanet-images or set APSIS_EARTH_TEXTURE): the "
           "Earth is drawn as a plain sphere");
     }
+    const Texture2D* night = nullptr;
+    if (tex) {
+      if (const auto path = find_earth_night_texture()) {
+        night = &ctx.resource<Texture2D>(
+            "earth-night:" + *path, [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
+      } else {
+        out.warnings.push_back(
+            "Earth night texture not found (xplanet-images' night.jpg or "
+            "APSIS_EARTH_NIGHT_TEXTURE): the night side is drawn dim");
+      }
+    }
     const Eigen::Matrix3d rot =
         Eigen::AngleAxisd(compute::gmst_rad(in.tca), Vector3d::UnitZ()).toRotationMatrix();
     Mat4 model = Mat4::Identity();
@@ -159,7 +175,10 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
     glUniform3fv(earth.uniform("eye"), 1, eye.data());
     glUniform1i(earth.uniform("textured"), tex ? 1 : 0);
     glUniform1i(earth.uniform("day"), 0);
+    glUniform1i(earth.uniform("night"), 1);
+    glUniform1i(earth.uniform("night_textured"), night ? 1 : 0);
     if (tex) tex->bind(0);
+    if (night) night->bind(1);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);

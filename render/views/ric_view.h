@@ -17,8 +17,8 @@
 namespace apsis::render {
 
 struct RicTrack {
-  std::vector<double> t_s;                 // time from TCA [s]
-  std::vector<Eigen::Vector3d> position;   // secondary minus primary in the primary's RIC [m]
+  std::vector<double> t_s;                // time from TCA [s]
+  std::vector<Eigen::Vector3d> position;  // secondary minus primary in the primary's RIC [m]
 };
 
 // The secondary's relative track over [-window_s, window_s] around TCA, `samples` points.

@@ -133,7 +133,11 @@ void Scene::draw(const LitProgram& program, const Camera& camera,
 Eigen::Matrix4d ellipsoid_model(const Eigen::Vector3d& center, const Eigen::Matrix3d& cov,
                                 double k) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (cov + cov.transpose()));
-  const Eigen::Vector3d semi_axes = k * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  // A zero variance (a covariance of rank 2 or less) would make a flat ellipsoid whose normals
+  // (the inverse transpose) are infinite: its axis is kept at a millionth of the longest, and
+  // of a millimetre when all are zero.
+  Eigen::Vector3d semi_axes = k * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  semi_axes = semi_axes.cwiseMax(1e-6 * std::max(semi_axes.maxCoeff(), 1e-3));
   // A proper rotation: an eigenvector basis with determinant -1 would mirror the sphere and turn
   // its triangles' winding, and back-face culling would then keep the wrong half.
   Eigen::Matrix3d axes = eig.eigenvectors();

@@ -191,6 +191,24 @@ TEST(RicTrack, CoOrbitalObjectStandsStill) {
             1e-6);
 }
 
+// A covariance of rank 2 (or 0: a CDM with a zero block) still gives an invertible model
+// transform, so the lit shader's normals (its inverse transpose) stay finite; the kept axis is
+// a millionth of the longest. The axes of a full-rank one are k sqrt(eigenvalue), closed form.
+TEST(Ellipsoid, DegenerateCovarianceKeepsFiniteNormals) {
+  Matrix3d flat = Matrix3d::Zero();
+  flat(0, 0) = 4;
+  flat(1, 1) = 9;
+  for (const Matrix3d& cov : {flat, Matrix3d::Zero().eval()}) {
+    const Matrix3d m = ellipsoid_model(Vector3d::Zero(), cov, 3).topLeftCorner<3, 3>();
+    EXPECT_TRUE(m.inverse().allFinite()) << m;
+  }
+  const Matrix3d m = ellipsoid_model(Vector3d::Zero(), flat, 3).topLeftCorner<3, 3>();
+  const Eigen::JacobiSVD<Matrix3d> svd(m);
+  EXPECT_NEAR(svd.singularValues()(0), 9.0, 1e-12);  // 3 x sqrt(9)
+  EXPECT_NEAR(svd.singularValues()(1), 6.0, 1e-12);  // 3 x sqrt(4)
+  EXPECT_NEAR(svd.singularValues()(2), 9e-6, 1e-12);
+}
+
 TEST(NiceLength, OneTwoFive) {
   EXPECT_DOUBLE_EQ(nice_length_at_most(730), 500);
   EXPECT_DOUBLE_EQ(nice_length_at_most(230), 200);

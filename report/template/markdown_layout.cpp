@@ -302,11 +302,18 @@ bool Layout::image_row(cmark_node* para) {
   if (images.empty()) return false;
   const double gap = 12;
   const double full_width = content_width() * std::max(st_.scale, st_.min_figure_scale);
-  // A row laid out on more columns than it has images (an image titled "columns=N") keeps its
-  // images at that column's width, centred.
+  // Each figure takes a share of the row by its width weight (1 unless the report says, e.g.
+  // a smaller globe). A row laid out on more columns than it has images (an image titled
+  // "columns=N") counts the missing columns as weight 1 each and is centred.
+  double weights = 0;
+  for (const auto& [name, caption] : images) {
+    auto it = figs_.find(name);
+    weights += it == figs_.end() ? 1.0 : it->second.width_weight;
+  }
   const size_t columns = std::max(images.size(), columns_hint);
-  const double w = (full_width - gap * (columns - 1)) / columns;
-  const double row_width = w * images.size() + gap * (images.size() - 1);
+  const double unit_w = (full_width - gap * (columns - 1)) /
+                        (weights + static_cast<double>(columns - images.size()));
+  const double row_width = unit_w * weights + gap * (images.size() - 1);
   double h = 0;
   for (const auto& [name, caption] : images) {
     auto it = figs_.find(name);
@@ -319,7 +326,7 @@ bool Layout::image_row(cmark_node* para) {
             return s;
           }() + ")");
     }
-    h = std::max(h, w * it->second.aspect);
+    h = std::max(h, unit_w * it->second.width_weight * it->second.aspect);
   }
   const double caption_size = 7.8 * st_.scale;
   space(4);
@@ -327,6 +334,7 @@ bool Layout::image_row(cmark_node* para) {
   double x = left() + 0.5 * (content_width() - row_width);
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
+    const double w = unit_w * f.width_weight;
     const double ih = w * f.aspect;
     if (!f.jpeg.empty()) {
       doc_.image_jpeg(doc_.page(), f.jpeg, x, y_, w, ih);

@@ -21,11 +21,13 @@
 #include "compute/core/atomic_file.h"               // write outputs through a rename
 #include "compute/core/constants.h"                 // physical constants
 #include "compute/core/covariance_bounds.h"         // the largest sigmas a covariance may have
+#include "compute/core/hard_body_radius.h"          // the largest hard-body radius accepted
 #include "compute/core/input_error.h"               // apsis::InputError
 #include "compute/core/number_format.h"             // numbers as people read them (one formatter)
 #include "compute/core/read_file.h"                 // read an input file whole, regular files only
 #include "compute/core/toml_fields.h"               // TOML field readers with FILE:LINE errors
 #include "compute/core/types.h"                     // Eigen typedefs
+#include "compute/core/utf8_text.h"                 // input text as UTF-8 (U+FFFD and a warning)
 #include "compute/decision/decision.h"      // the decision: verdict, reasons, scaled Pc, JSON
 #include "compute/frames/earth_rotation.h"  // ITRF -> inertial
 #include "compute/frames/rtn.h"             // RTN frame, covariance rotation

@@ -17,12 +17,13 @@
   X(glBindVertexArray)                                                                            \
   X(glBlendFuncSeparate)                                                                          \
   X(glBlitFramebuffer)                                                                            \
-  X(glBufferData) X(glCheckFramebufferStatus) X(glClear) X(glClearColor) X(glClearDepth) X(       \
-      glCompileShader) X(glCreateProgram) X(glCreateShader) X(glCullFace) X(glDeleteBuffers)      \
-      X(glDeleteFramebuffers) X(glDeleteProgram) X(glDeleteRenderbuffers) X(glDeleteShader) X(    \
-          glDeleteTextures) X(glDeleteVertexArrays) X(glDepthFunc) X(glDepthMask) X(glDisable)    \
-          X(glDrawArrays) X(glDrawElements) X(glEnable) X(glEnableVertexAttribArray) X(glFinish)  \
-              X(glFramebufferRenderbuffer) X(glFrontFace) X(glGenBuffers) X(glGenFramebuffers)    \
+  X(glBufferData)                                                                                 \
+  X(glCheckFramebufferStatus) X(glClear) X(glClearColor) X(glClearDepth) X(glCompileShader) X(    \
+      glCreateProgram) X(glCreateShader) X(glCullFace) X(glDeleteBuffers) X(glDeleteFramebuffers) \
+      X(glDeleteProgram) X(glDeleteRenderbuffers) X(glDeleteShader) X(glDeleteTextures)           \
+          X(glDeleteVertexArrays) X(glDepthFunc) X(glDepthMask) X(glDisable) X(glDrawArrays)      \
+              X(glDrawElements) X(glEnable) X(glEnableVertexAttribArray) X(glFinish) X(           \
+                  glFramebufferRenderbuffer) X(glFrontFace) X(glGenBuffers) X(glGenFramebuffers)  \
                   X(glGenRenderbuffers) X(glGenTextures) X(glGenVertexArrays) X(glGenerateMipmap) \
                       X(glGetError) X(glGetIntegerv) X(glGetProgramInfoLog) X(glGetProgramiv)     \
                           X(glGetShaderInfoLog) X(glGetShaderiv) X(glGetString)                   \

@@ -311,8 +311,8 @@ bool Layout::image_row(cmark_node* para) {
     weights += it == figs_.end() ? 1.0 : it->second.width_weight;
   }
   const size_t columns = std::max(images.size(), columns_hint);
-  const double unit_w = (full_width - gap * (columns - 1)) /
-                        (weights + static_cast<double>(columns - images.size()));
+  const double unit_w =
+      (full_width - gap * (columns - 1)) / (weights + static_cast<double>(columns - images.size()));
   const double row_width = unit_w * weights + gap * (images.size() - 1);
   double h = 0;
   for (const auto& [name, caption] : images) {

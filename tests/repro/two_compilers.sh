@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "clang++ not installed (scripts/setup installs clang): skipped"
   exit 77
 fi
-sources="tests/repro/mav_repro_main.cpp compute/core/input_error.cpp compute/core/atomic_file.cpp compute/core/toml_fields.cpp
+sources="tests/repro/mav_repro_main.cpp compute/core/input_error.cpp compute/core/atomic_file.cpp compute/core/toml_fields.cpp compute/core/read_file.cpp
   compute/stats/normal.cpp compute/stats/random.cpp
   compute/uq/distribution.cpp compute/uq/design.cpp compute/uq/runner.cpp compute/uq/sobol.cpp"
 for f in "$src"/compute/mav/*.cpp; do

@@ -211,7 +211,7 @@ TEST(Cli, RenderEncounterBackendsAndModels) {
   EXPECT_EQ(run("APSIS_GL=glx " + kApsis + " render " + event() + " -o x.png").code, 2);
   const fs::path bad = scratch("not_a_model.obj");
   std::ofstream(bad) << "this is not a model\n";
-  for (const std::string cmd :
+  for (const std::string& cmd :
        {" render " + event() + " --view encounter -o x.png", " brief " + event() + " -o x.pdf"}) {
     r = run(kApsis + cmd + " --model-secondary " + quote(bad.string()));
     EXPECT_EQ(r.code, 2) << cmd << r.out;

@@ -128,12 +128,12 @@ void BM_Frame1600x1000(benchmark::State& state) {
   {
     render::Framebuffer fb(1600, 1000, 4);
     fb.bind();
-    const auto flat = render::make_flat_program();
-    render::draw_background_gradient(*flat);
+    const render::ShaderProgram& flat = render::flat_program(*ctx);
+    render::draw_background_gradient(flat);
     glFinish();
     const auto t0 = std::chrono::steady_clock::now();
     constexpr int kFills = 20;
-    for (int k = 0; k < kFills; ++k) render::draw_background_gradient(*flat);
+    for (int k = 0; k < kFills; ++k) render::draw_background_gradient(flat);
     glFinish();
     fill_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kFills;
   }

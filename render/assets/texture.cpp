@@ -2,6 +2,7 @@
 
 #include <jpeglib.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
@@ -77,13 +78,43 @@ std::optional<std::string> find_earth_night_texture() {
   return std::nullopt;
 }
 
+namespace {
+// The next level of a mipmap chain: each texel the mean of (up to) 2 x 2 texels of `img`, with
+// rounding; a dimension of 1 stays 1. Done on the CPU because glGenerateMipmap on llvmpipe
+// renders every level through a blit shader that it JIT-compiles first: about 60 ms of a 1.4 s
+// briefing for the two 2048 x 1024 Earth maps (bench/brief_bench), against about 5 ms here.
+RgbImage half_size(const RgbImage& img) {
+  RgbImage out(std::max(1, img.width / 2), std::max(1, img.height / 2));
+  const int sx = img.width > 1 ? 2 : 1, sy = img.height > 1 ? 2 : 1;
+  for (int y = 0; y < out.height; ++y) {
+    const uint8_t* r0 = img.row(y * sy);
+    const uint8_t* r1 = img.row(y * sy + sy - 1);
+    uint8_t* o = out.row(y);
+    for (int x = 0; x < out.width; ++x) {
+      const int a = 3 * x * sx, b = a + 3 * (sx - 1);
+      for (int c = 0; c < 3; ++c) {
+        o[3 * x + c] =
+            static_cast<uint8_t>((r0[a + c] + r0[b + c] + r1[a + c] + r1[b + c] + 2) / 4);
+      }
+    }
+  }
+  return out;
+}
+}  // namespace
+
 Texture2D::Texture2D(const RgbImage& img) {
   glGenTextures(1, &id_);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.width, img.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
                img.pixels.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
+  // The full chain down to 1 x 1, as glGenerateMipmap would make it (a 2 x 2 box filter).
+  RgbImage level = img;
+  for (int l = 1; level.width > 1 || level.height > 1; ++l) {
+    level = half_size(level);
+    glTexImage2D(GL_TEXTURE_2D, l, GL_RGB8, level.width, level.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 level.pixels.data());
+  }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);

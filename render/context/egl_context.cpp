@@ -61,6 +61,7 @@ EGLDisplay open_display(std::string& platform) {
 
 EglContext::EglContext() {
   use_apsis_shader_cache();
+  use_unoptimised_shader_jit();
   EGLDisplay dpy = open_display(platform_);
   EGLint major = 0, minor = 0;
   if (!eglInitialize(dpy, &major, &minor)) throw std::runtime_error("EGL: eglInitialize failed");

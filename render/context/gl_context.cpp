@@ -33,6 +33,8 @@ void use_apsis_shader_cache() {
   setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), 0);
 }
 
+void use_unoptimised_shader_jit() { setenv("GALLIVM_PERF", "nopt", 0); }
+
 GlBackend parse_gl_backend(const std::string& name, const std::string& field) {
   if (name == "osmesa") return GlBackend::osmesa;
   if (name == "egl") return GlBackend::egl;
@@ -91,6 +93,19 @@ std::unique_ptr<GlContext> create_offscreen_context(GlBackend backend) {
 
 std::unique_ptr<GlContext> create_offscreen_context() {
   return create_offscreen_context(gl_backend_from_environment());
+}
+
+GlContext& thread_offscreen_context(GlBackend backend) {
+  // Destroyed at thread exit (for the main thread: in exit(), before static destructors and
+  // atexit handlers, so while Mesa is still whole).
+  thread_local std::map<GlBackend, std::unique_ptr<GlContext>> contexts;
+  std::unique_ptr<GlContext>& ctx = contexts[backend];
+  if (ctx) {
+    ctx->make_current();
+  } else {
+    ctx = create_offscreen_context(backend);
+  }
+  return *ctx;
 }
 
 }  // namespace apsis::render

@@ -61,4 +61,12 @@ std::unique_ptr<GlContext> create_offscreen_context(GlBackend backend);
 // The backend of $APSIS_GL (auto when unset).
 std::unique_ptr<GlContext> create_offscreen_context();
 
+// This thread's off-screen context for `backend`, made on first use and kept (with its cached
+// resources: compiled programs, the Earth textures, meshes) until the thread ends; current on
+// return. A process that briefs many events (the nightly job, a benchmark) then creates the
+// context, compiles the shaders (llvmpipe JIT-compiles each program's variants on first draw)
+// and uploads the Earth maps once a thread instead of once an event. Views must therefore set
+// every GL state they rely on, as they already do for the second view of a briefing.
+GlContext& thread_offscreen_context(GlBackend backend);
+
 }  // namespace apsis::render

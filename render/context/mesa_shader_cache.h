@@ -11,4 +11,11 @@ namespace apsis::render {
 // Call before creating a context (both backends do).
 void use_apsis_shader_cache();
 
+// llvmpipe runs LLVM's IR optimisation passes on every shader variant it JIT-compiles; our
+// shaders are a few lines each and the frames small, so the passes cost more than they save:
+// GALLIVM_PERF=nopt (a documented Mesa setting) cut a default briefing from 1.07 to 0.91 s of
+// CPU with the PDF byte-identical (the pixels do not change). Set unless the user set
+// GALLIVM_PERF. Call before creating a context (both backends do).
+void use_unoptimised_shader_jit();
+
 }  // namespace apsis::render

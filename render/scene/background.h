@@ -5,7 +5,7 @@
 
 namespace apsis::render {
 
-// Clears colour and depth, then draws the gradient with a program from make_flat_program().
+// Clears colour and depth, then draws the gradient with flat_program(ctx).
 void draw_background_gradient(const ShaderProgram& flat_program);
 
 }  // namespace apsis::render

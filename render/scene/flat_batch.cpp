@@ -17,8 +17,9 @@ out vec4 frag;
 void main() { frag = v_color; })";
 }  // namespace
 
-std::unique_ptr<ShaderProgram> make_flat_program() {
-  return std::make_unique<ShaderProgram>(kVertex, kFragment);
+const ShaderProgram& flat_program(GlContext& ctx) {
+  return ctx.resource<ShaderProgram>(
+      "program:flat", [] { return std::make_unique<ShaderProgram>(kVertex, kFragment); });
 }
 
 FlatBatch::FlatBatch(const Camera& camera, int width, int height)

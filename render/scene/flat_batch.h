@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/context/gl.h"
+#include "render/context/gl_context.h"
 #include "render/scene/camera.h"
 #include "render/scene/shader.h"
 
@@ -26,7 +27,7 @@ class FlatBatch {
   void ring(const Eigen::Vector3d& center, double radius_px, double width_px, const Rgba& color);
 
   // Draws everything added so far with alpha blending, with a program from
-  // make_flat_program() (one per context); clears the batch.
+  // flat_program(ctx); clears the batch.
   void draw(const ShaderProgram& program, bool depth_test);
 
  private:
@@ -42,7 +43,8 @@ class FlatBatch {
   std::vector<Vertex> vertices_;
 };
 
-// The program FlatBatch draws with; create it once per GL context.
-std::unique_ptr<ShaderProgram> make_flat_program();
+// The program FlatBatch draws with, compiled once per GL context and kept with it (llvmpipe
+// JIT-compiles each program's variants on first draw: tens of milliseconds each).
+const ShaderProgram& flat_program(GlContext& ctx);
 
 }  // namespace apsis::render

@@ -49,6 +49,10 @@ void main() {
 
 LitProgram::LitProgram() : program_(kLitVertex, kLitFragment) {}
 
+const LitProgram& lit_program(GlContext& ctx) {
+  return ctx.resource<LitProgram>("program:lit", [] { return std::make_unique<LitProgram>(); });
+}
+
 void LitProgram::draw(const Mesh& mesh, const Eigen::Matrix4d& model, const Material& m,
                       const Camera& camera, const Eigen::Vector3d& light_dir) const {
   const Eigen::Matrix4f mvp = (camera.view_projection() * model).cast<float>();

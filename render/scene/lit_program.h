@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "render/context/gl_context.h"
 #include "render/scene/camera.h"
 #include "render/scene/mesh.h"
 #include "render/scene/shader.h"
@@ -25,7 +26,7 @@ struct Material {
 
 class LitProgram {
  public:
-  LitProgram();
+  LitProgram();  // compiles the program: use lit_program(ctx), which keeps one per context
   // Draws `mesh` with the model transform [mesh units to scene units], for the camera, lit by a
   // directional light towards `light_dir` (scene frame, unit), with the material's opacity.
   // Leaves the blend and cull state as it found it except GL_CULL_FACE's face.
@@ -35,6 +36,9 @@ class LitProgram {
  private:
   ShaderProgram program_;
 };
+
+// The lit program of `ctx`, compiled on first use and kept with the context (as flat_program).
+const LitProgram& lit_program(GlContext& ctx);
 
 struct SceneItem {
   const Mesh* mesh = nullptr;

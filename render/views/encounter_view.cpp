@@ -169,8 +169,8 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   cam.up = up.normalized();
   frame_points(cam, framed, 0.84);
 
-  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
-  draw_background_gradient(*flat);
+  const ShaderProgram& flat = flat_program(ctx);
+  draw_background_gradient(flat);
 
   // Light from over the camera's left shoulder.
   const Vector3d forward = (cam.target - cam.eye).normalized();
@@ -253,8 +253,7 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
         {&primary_model, model_pose(Matrix3d::Identity(), Vector3d::Zero(), model_scale), mp});
     scene.add({&secondary_model, model_pose(secondary_rtn, miss, model_scale), ms});
   }
-  LitProgram lit = LitProgram();
-  scene.draw(lit, cam, light);
+  scene.draw(lit_program(ctx), cam, light);
 
   // Screen-space marks on top: a ring where the hard-body sphere is under 4 px, the scale bar.
   const double px_per_m_at_target =
@@ -278,7 +277,7 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   const Vector3d bar1 = bar0 + bar_m * right;
   const Vector3d tick = 5 / px_per_m_at_target * cam_up;
   marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
-  marks.draw(*flat, false);
+  marks.draw(flat, false);
 
   const auto at = [&](const Vector3d& p) { return cam.to_pixels(p, opt.width, opt.height); };
   const auto label = [&](const std::string& text, const Vector3d& p, std::array<float, 3> c) {

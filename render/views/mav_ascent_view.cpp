@@ -156,11 +156,12 @@ ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
   cam.near_plane = std::max(1e-4, distance - 3.0);
   cam.far_plane = distance + 3.0;
 
-  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
-  draw_background_gradient(*flat);
+  const ShaderProgram& flat = flat_program(ctx);
+  draw_background_gradient(flat);
 
   {
-    ShaderProgram mars(kMarsVertex, kMarsFragment);
+    const ShaderProgram& mars = ctx.resource<ShaderProgram>(
+        "program:mars", [] { return std::make_unique<ShaderProgram>(kMarsVertex, kMarsFragment); });
     SphereMesh sphere(burn1 ? 720 : 192, burn1 ? 360 : 96);
     const Eigen::Matrix4f mvp = cam.view_projection().cast<float>();
     // Light from behind the camera's left shoulder and above, so the arc's ground track is lit.
@@ -195,25 +196,25 @@ ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
     for (const Vector3d& p : in.target_orbit) pts.push_back(p * scale);
     FlatBatch target(cam, opt.width, opt.height);
     target.polyline(pts, line_px, {1.0f, 1.0f, 1.0f, 0.18f});
-    target.draw(*flat, false);
+    target.draw(flat, false);
     target.polyline(pts, line_px, {1.0f, 1.0f, 1.0f, 0.55f});
-    target.draw(*flat, true);
+    target.draw(flat, true);
   }
   // The fan: many thin translucent lines so that density shows where most runs went.
   FlatBatch fan(cam, opt.width, opt.height);
   for (const AscentTrack& t : in.tracks)
     add_track(fan, t, scale, 1.3 * line_px, t.failed ? 0.95f : 0.45f);
-  fan.draw(*flat, true);
+  fan.draw(flat, true);
   if (!in.nominal.r.empty()) {
     FlatBatch nominal(cam, opt.width, opt.height);
     add_track(nominal, in.nominal, scale, 2.6 * line_px, 1.0f);
-    nominal.draw(*flat, true);
+    nominal.draw(flat, true);
   }
   FlatBatch marks(cam, opt.width, opt.height);
   const double ring_px = std::max(6.0, opt.width / 110.0);
   marks.disk(site, ring_px * 0.35, {1.0f, 1.0f, 1.0f, 1.0f});
   marks.ring(site, ring_px, std::max(1.5, line_px), {1.0f, 1.0f, 1.0f, 0.95f});
-  marks.draw(*flat, false);
+  marks.draw(flat, false);
 
   const Eigen::Vector2d px = cam.to_pixels(site, opt.width, opt.height);
   out.tca_x = px.x();

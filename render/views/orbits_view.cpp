@@ -130,13 +130,15 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
     frame_points(cam, framed, 0.92);
   }
 
-  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
+  const ShaderProgram& flat = flat_program(ctx);
 
-  draw_background_gradient(*flat);
+  draw_background_gradient(flat);
 
   // The Earth, rotated to TCA (GMST) and lit by the Sun of TCA.
   {
-    ShaderProgram earth(kEarthVertex, kEarthFragment);
+    const ShaderProgram& earth = ctx.resource<ShaderProgram>("program:earth", [] {
+      return std::make_unique<ShaderProgram>(kEarthVertex, kEarthFragment);
+    });
     SphereMesh sphere(160, 80);
     // The texture and its mipmaps once per context (and file): the briefing draws several
     // views with one context.
@@ -193,10 +195,10 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
   FlatBatch lines(cam, opt.width, opt.height);
   lines.polyline(o1, line_px, rgba(kPrimaryColor, 0.28f));
   lines.polyline(o2, line_px, rgba(kSecondaryColor, 0.28f));
-  lines.draw(*flat, false);
+  lines.draw(flat, false);
   lines.polyline(o1, line_px, rgba(kPrimaryColor, 1.0f));
   lines.polyline(o2, line_px, rgba(kSecondaryColor, 1.0f));
-  lines.draw(*flat, true);
+  lines.draw(flat, true);
 
   // TCA: both objects' dots and a white ring, always on top.
   FlatBatch marks(cam, opt.width, opt.height);
@@ -204,7 +206,7 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
   marks.disk(tca, ring_px * 0.42, rgba(kPrimaryColor, 1.0f));
   marks.disk(in.secondary.r * scale, ring_px * 0.25, rgba(kSecondaryColor, 1.0f));
   marks.ring(tca, ring_px, std::max(1.5, line_px * 0.8), {1.0f, 1.0f, 1.0f, 0.95f});
-  marks.draw(*flat, false);
+  marks.draw(flat, false);
 
   // Coincident orbits: every point of the primary's within 2 line widths of the secondary's
   // polyline on the picture (both sampled at 720 points a revolution: nearest vertex is enough).

@@ -136,8 +136,8 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   cam.up = (Vector3d::UnitX() - Vector3d::UnitX().dot(dir) * dir).normalized();
   frame_points(cam, framed, 0.86);
 
-  const std::unique_ptr<ShaderProgram> flat = make_flat_program();
-  draw_background_gradient(*flat);
+  const ShaderProgram& flat = flat_program(ctx);
+  draw_background_gradient(flat);
   const Vector3d forward = (cam.target - cam.eye).normalized();
   const Vector3d right = forward.cross(cam.up).normalized();
   const Vector3d light = (-0.7 * forward + 0.5 * cam.up - 0.45 * right).normalized();
@@ -176,7 +176,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   add_axis(axis_len * Vector3d::UnitX(), kAxisR);
   add_axis(axis_len * Vector3d::UnitY(), kAxisI);
   add_axis(axis_len * Vector3d::UnitZ(), kAxisC);
-  scene.draw(LitProgram(), cam, light);
+  scene.draw(lit_program(ctx), cam, light);
 
   // The track over the tube, and the secondary's place at TCA.
   const double line_px = std::max(1.5, opt.width / 450.0);
@@ -195,7 +195,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   const Vector3d bar1 = bar0 + bar_m * right;
   const Vector3d tick = 5 / px_per_m * cam_up;
   marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
-  marks.draw(*flat, false);
+  marks.draw(flat, false);
 
   const auto at = [&](const Vector3d& p) { return cam.to_pixels(p, opt.width, opt.height); };
   const auto label = [&](const std::string& text, const Vector3d& p, std::array<float, 3> c) {

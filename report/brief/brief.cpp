@@ -699,10 +699,10 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     const double red = number_at(verdict.at("thresholds"), "red");
     for (const auto& w : d.at("warnings")) b.warnings.push_back(w.get<std::string>());
     std::vector<std::string> render_warnings;
-    // One GL context for both 3-D views.
-    const std::unique_ptr<render::GlContext> gl = render::create_offscreen_context(opt.gl);
-    b.figures["orbits"] = orbits_figure(*gl, a, tca, opt, render_warnings);
-    b.figures["encounter"] = encounter_figure(*gl, a, opt);
+    // One GL context for both 3-D views, kept for the thread's next briefing.
+    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
+    b.figures["orbits"] = orbits_figure(gl, a, tca, opt, render_warnings);
+    b.figures["encounter"] = encounter_figure(gl, a, opt);
     json with_render = d;
     for (const auto& w : render_warnings) {
       b.warnings.push_back(w);

@@ -49,8 +49,10 @@ TEST(Mustache, EscapesMarkdownAndFillsSections) {
 TEST(Brief, DefaultEventPdf) {
   const compute::Decision a = default_decision();
   const Brief b = make_brief(a);
+  // The second briefing reuses this thread's GL context (its programs, textures and meshes, and
+  // whatever GL state the first briefing's last view left): it must not show.
   const Brief again = make_brief(a);
-  EXPECT_EQ(b.pdf, again.pdf) << "same input, same bytes";
+  EXPECT_EQ(b.pdf, again.pdf) << "same input, same bytes, on a fresh or a kept GL context";
   // A stored decision (its JSON text, as `apsis decide --json` writes it) lays out the same bytes.
   const Brief stored = make_brief(nlohmann::json::parse(compute::to_json(a).dump(1)), {}, "d.json");
   EXPECT_EQ(b.pdf, stored.pdf) << "brief --decision must give the same bytes as brief EVENT";

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
@@ -105,13 +106,33 @@ void BM_RenderEncounter(benchmark::State& state) {
   }
 }
 
+// A briefing as the nightly job makes them: on a thread that has briefed before, so the GL
+// context, the compiled programs, the Earth maps and the models are kept (one warm-up brief
+// outside the timing).
 void BM_Brief(benchmark::State& state) {
   const Event& e = events()[state.range(0)];
   state.SetLabel(e.name + " " + render::gl_backend_name(backend(state)));
   report::BriefOptions bo;
   bo.gl = backend(state);
+  benchmark::DoNotOptimize(report::make_brief(compute::decide(e.conjunction, options(e)), bo));
   for (auto _ : state) {
     benchmark::DoNotOptimize(report::make_brief(compute::decide(e.conjunction, options(e)), bo));
+  }
+}
+
+// The same briefing as the first of its thread (what `apsis brief` does once a process): each
+// iteration on a new thread, so the context is made, the shaders compiled and the Earth maps
+// and models loaded again. The difference to BM_Brief is the per-thread setup the nightly saves.
+void BM_BriefFirstInThread(benchmark::State& state) {
+  const Event& e = events()[state.range(0)];
+  state.SetLabel(e.name + " " + render::gl_backend_name(backend(state)));
+  report::BriefOptions bo;
+  bo.gl = backend(state);
+  for (auto _ : state) {
+    std::thread t([&] {
+      benchmark::DoNotOptimize(report::make_brief(compute::decide(e.conjunction, options(e)), bo));
+    });
+    t.join();
   }
 }
 
@@ -164,6 +185,11 @@ BENCHMARK(BM_Decide)->Apply(events_only)->Unit(benchmark::kMillisecond)->Iterati
 BENCHMARK(BM_RenderOrbits)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RenderEncounter)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Brief)->Apply(all_events)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_BriefFirstInThread)
+    ->Apply(all_backends)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 BENCHMARK(BM_Frame1600x1000)->Apply(all_backends)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 BENCHMARK_MAIN();

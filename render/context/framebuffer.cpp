@@ -50,6 +50,13 @@ Framebuffer::~Framebuffer() {
   glDeleteFramebuffers(1, &msaa_fbo_);
 }
 
+Framebuffer& framebuffer(GlContext& ctx, int width, int height, int samples) {
+  const std::string key = "framebuffer:" + std::to_string(width) + "x" + std::to_string(height) +
+                          "x" + std::to_string(samples);
+  return ctx.resource<Framebuffer>(
+      key, [&] { return std::make_unique<Framebuffer>(width, height, samples); });
+}
+
 void Framebuffer::bind() {
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   glViewport(0, 0, width_, height_);

@@ -3,6 +3,7 @@
 // read back as RGB, top row first.
 #pragma once
 #include "render/context/gl.h"
+#include "render/context/gl_context.h"
 #include "render/image/rgb_image.h"
 
 namespace apsis::render {
@@ -26,5 +27,11 @@ class Framebuffer {
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_color_ = 0;
 };
+
+// The framebuffer of `ctx` of this size, made once and kept with the context: llvmpipe zeroes
+// each new 4x-multisampled colour and depth store (about 20 MB at 800 x 800), which was 6 % of a
+// briefing's CPU. Its contents are whatever the last view drew: views clear it first (every view
+// starts with draw_background_gradient, which clears colour and depth).
+Framebuffer& framebuffer(GlContext& ctx, int width, int height, int samples = 4);
 
 }  // namespace apsis::render

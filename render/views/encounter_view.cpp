@@ -115,7 +115,7 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
 
   ViewResult out;
   out.fingerprint = ctx.fingerprint();
-  Framebuffer fb(opt.width, opt.height, 4);
+  Framebuffer& fb = framebuffer(ctx, opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);
 

@@ -88,8 +88,7 @@ void add_track(FlatBatch& batch, const AscentTrack& t, double scale, double widt
 }  // namespace
 
 ViewResult render_mav_ascent_view(const MavAscentViewInput& in, const ViewOptions& opt) {
-  const std::unique_ptr<GlContext> ctx = create_offscreen_context();
-  return render_mav_ascent_view(*ctx, in, opt);
+  return render_mav_ascent_view(thread_offscreen_context(gl_backend_from_environment()), in, opt);
 }
 
 ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
@@ -97,7 +96,7 @@ ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
   ViewResult out;
   ctx.make_current();
   out.fingerprint = ctx.fingerprint();
-  Framebuffer fb(opt.width, opt.height, 4);
+  Framebuffer& fb = framebuffer(ctx, opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);
 

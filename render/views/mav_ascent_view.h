@@ -42,6 +42,7 @@ inline constexpr float kFailedColor[3] = {0.835f, 0.369f, 0.0f};
 // std::runtime_error when no GL context is available.
 ViewResult render_mav_ascent_view(GlContext& context, const MavAscentViewInput& input,
                                   const ViewOptions& options = {});
+// The same on this thread's kept context of $APSIS_GL's backend (thread_offscreen_context).
 ViewResult render_mav_ascent_view(const MavAscentViewInput& input, const ViewOptions& options = {});
 
 }  // namespace apsis::render

@@ -84,15 +84,14 @@ OrbitsViewInput orbits_input(const compute::Conjunction& c) {
 }
 
 ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt) {
-  const std::unique_ptr<GlContext> ctx = create_offscreen_context();
-  return render_orbits_view(*ctx, in, opt);
+  return render_orbits_view(thread_offscreen_context(gl_backend_from_environment()), in, opt);
 }
 
 ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const ViewOptions& opt) {
   ViewResult out;
   ctx.make_current();
   out.fingerprint = ctx.fingerprint();
-  Framebuffer fb(opt.width, opt.height, 4);
+  Framebuffer& fb = framebuffer(ctx, opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);  // so that a driver which honours dithering cannot shift pixels
 

@@ -23,7 +23,7 @@ OrbitsViewInput orbits_input(const compute::Conjunction& c);
 // std::runtime_error when no GL context is available.
 ViewResult render_orbits_view(GlContext& context, const OrbitsViewInput& input,
                               const ViewOptions& options = {});
-// The same with a context of its own ($APSIS_GL).
+// The same on this thread's kept context of $APSIS_GL's backend (thread_offscreen_context).
 ViewResult render_orbits_view(const OrbitsViewInput& input, const ViewOptions& options = {});
 
 }  // namespace apsis::render

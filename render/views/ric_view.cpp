@@ -108,7 +108,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   const Matrix3d ric = compute::rtn_to_inertial(in.primary.r, in.primary.v);
   const Matrix3d combined = ric.transpose() * (in.primary_cov + in.secondary_cov) * ric;
 
-  Framebuffer fb(opt.width, opt.height, 4);
+  Framebuffer& fb = framebuffer(ctx, opt.width, opt.height, 4);
   fb.bind();
   glDisable(GL_DITHER);
 

@@ -30,7 +30,7 @@ CollisionConsequence collision_consequence(const ObjectMass& primary, const Obje
                               : !primary.kg                ? "The primary's mass is not known"
                                                            : "The secondary's mass is not known";
     c.text = which +
-             " (give --mass-primary / --mass-secondary KG): the consequence of a collision is "
+             " (give --mass-primary / --mass-secondary [kg]): the consequence of a collision is "
              "not computed.";
     return c;
   }

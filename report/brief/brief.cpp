@@ -365,17 +365,24 @@ std::string duration_text(double s) {
 json facts_fields(const json& d) {
   const json& f = d.at("facts");
   const double to_tca = number_at(f, "time_to_tca_s"), age = number_at(f, "cdm_age_s");
-  json j = {{"time_to_tca", to_tca >= 0 ? duration_text(to_tca)
-                                        : "TCA passed " + duration_text(-to_tca) + " before"},
-            {"tca_passed", to_tca < 0},
+  // Without a stated instant (SOURCE_DATE_EPOCH, a later CDM of the event) the times count from
+  // this CDM's creation, and the page says so instead of "in ..." and an age of 0 min, which a
+  // reader would take as counted from now.
+  const bool stated = text_at(f, "as_of_source") != "the CDM's CREATION_DATE";
+  const std::string span = duration_text(std::fabs(to_tca));
+  const std::string when =
+      stated ? (to_tca >= 0 ? "in " + span : "passed " + span + " ago")
+             : span + (to_tca >= 0 ? " after" : " before") + " the CDM's creation";
+  json j = {{"tca_when", when},
             {"cdm_age", duration_text(age)},
             {"as_of", whole_seconds(text_at(f, "as_of"))},
             {"as_of_source", text_at(f, "as_of_source")},
             {"cdm_count", f.at("cdm_count")},
             {"maneuverable_text", text_at(f, "maneuverable_text")},
             {"both_can", text_at(f, "maneuverable_text").find("Both can") != std::string::npos},
-            // "as of" is said only when the times do not count from this CDM's creation.
-            {"as_of_stated", text_at(f, "as_of_source") != "the CDM's CREATION_DATE"},
+            // The age and "as of" are said only when the times do not count from this CDM's
+            // creation.
+            {"as_of_stated", stated},
             {"emergency", f.at("emergency_comments")},
             {"emergency_text",
              [&] {
@@ -619,7 +626,7 @@ json brief_fields(const json& d) {
   const auto cdm_pc = a.find("cdm_pc");
   const double cdm_pc_v = cdm_pc == a.end() ? NAN : number_or_nan(*cdm_pc);
   const std::string cdm_pc_method = text_at(a, "cdm_pc_method");
-  return {
+  json j = {
       {"version", APSIS_VERSION},
       {"schema_version", d.at("schema_version")},
       {"source", source},
@@ -665,6 +672,8 @@ json brief_fields(const json& d) {
       {"warnings", warnings},
       {"has_warnings", !warnings.empty()},
   };
+  j["facts"] = facts_fields(d);
+  return j;
 }
 
 json decision_json(const compute::Decision& decision) {
@@ -732,7 +741,6 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     b.fields = brief_fields(with_render);
     b.fields["scaled"] = scaled_fields(d);
     b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
-    b.fields["facts"] = facts_fields(d);
     b.fields["od"] = od_fields(d);
     b.fields["consequence"] = consequence_fields(d);
     if (d.contains("mitigation") && d.at("mitigation").is_object()) {

@@ -83,7 +83,7 @@ TEST(Brief, DefaultEventPdf) {
         "153.1 m", "7736.8 m/s", "20.0 m", "CDM comment HBR (line 18)", "3.11", "FOSTER-1992",
         "page 1 of 4", "page 2 of 4", "page 3 of 4", "page 4 of 4",
         // The CDM's dates: created 2026-12-13T06:30:00, TCA 21:35:12.25 next day.
-        "UTC, in 39 h 5 min", "age 0 min", "CDMs of this event: 1", "OD quality (CARA)",
+        "UTC, 39 h 5 min after the CDM's creation", "this event: 1", "OD quality (CARA)",
         "Data quality: orbit determination", "Collision consequence", "masses unknown",
         "Type · can manoeuvre", "Mitigation: the burn trade space", "Recommended", "Deadline",
         "Re-screen", "this event, after the burn", "Scaled Pc, dilution", "CARA D3 code",
@@ -143,6 +143,29 @@ TEST(Brief, FieldsAndVerdicts) {
   EXPECT_NE(f["verdict_reason"].get<std::string>().find("between"), std::string::npos);
   EXPECT_EQ(compute::verdict_for(1e-9, {}), compute::Verdict::green);
   EXPECT_EQ(compute::verdict_for(NAN, {}), compute::Verdict::red);
+}
+
+// The top line's times count from a stated instant or, without one, from the CDM's creation;
+// then the page must say so rather than "in 39 h" and "CDM age 0 min", which read as counted
+// from now. The default event: created 2026-12-13T06:30:00, TCA 2026-12-14T21:35:12.25 UTC.
+TEST(Brief, TimesSayWhatTheyCountFrom) {
+  const compute::Conjunction c = compute::conjunction_from_cdm(
+      compute::read_cdm_file((test::source_dir() / "data/events/default.cdm").string()));
+  const auto facts = [&](std::optional<compute::Epoch> as_of) {
+    compute::DecisionOptions opt;
+    opt.assess.methods = {"foster"};
+    opt.as_of = as_of;
+    return brief_fields(decision_json(compute::decide(c, opt)))["facts"];
+  };
+  nlohmann::json f = facts(std::nullopt);
+  EXPECT_EQ(f["tca_when"], "39 h 5 min after the CDM's creation");
+  EXPECT_FALSE(f["as_of_stated"].get<bool>());
+  f = facts(c.creation_date.plus(7200));
+  EXPECT_EQ(f["tca_when"], "in 37 h 5 min");
+  EXPECT_EQ(f["cdm_age"], "2 h 0 min");
+  EXPECT_TRUE(f["as_of_stated"].get<bool>());
+  f = facts(c.tca.plus(3 * 3600.0));
+  EXPECT_EQ(f["tca_when"], "passed 3 h 0 min ago");
 }
 
 // Issue 11: a maximum of the scaled Pc found at the edge of the K search (CARA's Omitron

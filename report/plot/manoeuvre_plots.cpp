@@ -352,7 +352,11 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
     ax.set_log(false, true);
     ax.set_limits(x0, x1, y0, y1);
     ax.draw_frame("lead time before TCA [h]", "Pc\xE2\x80\xB2 [\xE2\x88\x92]");
-    ax.title("Pc\xE2\x80\xB2 against lead time at \xCE\x94v = " + mm_per_s(d.dv_mps[col]) +
+    // The burn's dv with the table's 3 significant digits (a tick label's "5" would not match
+    // the table's 5.48).
+    const double dv_mm = d.dv_mps[col] * 1e3;
+    ax.title("Pc\xE2\x80\xB2 against lead time at \xCE\x94v = " +
+             (dv_mm < 0 ? std::string(kMinus) : std::string()) + format_number(std::abs(dv_mm), 3) +
              " mm/s" + (d.recommended_dv ? " (the recommended burn)" : " (no feasible burn)"));
     ax.clip();
     ax.polyline({{x0, d.red}, {x1, d.red}}, kRed, 0.9, false);

@@ -9,6 +9,7 @@
 #include "report/plot/axes.h"
 #include "report/plot/encounter_plane_plot.h"
 #include "report/plot/figure.h"
+#include "report/plot/manoeuvre_plots.h"
 #include "report/plot/orbits_labels.h"
 #include "report/plot/ticks.h"
 #include "tests/support/golden.h"
@@ -205,6 +206,32 @@ TEST(OrbitsLabels, TitleAndLegendNeitherOverlapNorLeave) {
   ASSERT_EQ(plain.texts.size(), 5u);
   EXPECT_EQ(plain.texts[0].markup, "A (primary)");
   EXPECT_LT(plain.texts[0].y0, 12);
+}
+
+// The curve under the trade-space maps names the recommended burn's delta-v as the table beside
+// it does (3 significant digits): the TERRA briefing's title said "-5 mm/s" for a 5.48 mm/s burn.
+TEST(ManoeuvrePlot, CurveTitleGivesTheBurnsDeltaVAsTheTable) {
+  ManoeuvrePlotData d;
+  d.lead_h = {0.5, 1.0, 2.0, 4.0};
+  d.dv_mps = {-0.0548, -0.00548, 0.00548, 0.0548};
+  d.pc = Eigen::MatrixXd::Constant(4, 4, 1e-4);
+  d.pc(1, 2) = 5e-6;
+  d.pc_box = d.pc;
+  d.miss_m = Eigen::MatrixXd::Constant(4, 4, 100.0);
+  d.period_h = 1.6;
+  d.recommended_lead = 2;
+  d.recommended_dv = 1;
+  const auto fig = manoeuvre_trade_plot(d);
+  bool found = false;
+  for (const auto& t : fig->texts()) {
+    if (t.markup.find("against lead time") == std::string::npos) continue;
+    found = true;
+    EXPECT_NE(t.markup.find("\xCE\x94v = \xE2\x88\x92"
+                            "5.48 mm/s (the recommended burn)"),
+              std::string::npos)
+        << t.markup;
+  }
+  EXPECT_TRUE(found) << "no curve title drawn";
 }
 
 }  // namespace

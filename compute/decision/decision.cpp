@@ -113,9 +113,28 @@ void add_mitigation(Decision& d, const Conjunction& event, const DecisionOptions
         d.assessment.decision_method + ".");
   }
   const double value = t.recommended ? t.recommended->pc_box : kNaN;
+  std::string summary = t.summary;
+  if (!d.scaled_decides) {
+    // The trade space's sentence speaks of the 2-D Pc; the verdict's reason must not let it pass
+    // for the deciding method's (TROPICS: "No burn needed: Pc' box is already 0" under a
+    // hall3d Pc of 1.3e-6).
+    const std::string& m = d.assessment.decision_method;
+    const PcResult& deciding = d.assessment.pc.at(m);
+    if (t.nominal_pc_box <= t.t_post) {
+      summary = "No burn sized: the 2-D Pc (foster) the trade space is built on is already " +
+                format_probability(t.nominal_pc_box) +
+                " at most, at or below the post-manoeuvre threshold " +
+                format_probability(t.t_post) + ", but it does not decide this event; the " + m +
+                " Pc " + format_probability(deciding.pc, deciding.log10_pc) +
+                (deciding.pc <= t.t_post ? " is at or below it too."
+                                         : " is above it: size a burn on " + m + ".");
+    } else {
+      summary += " Sized on the 2-D Pc (foster), which does not decide this event (" + m + ").";
+    }
+  }
   // A yellow event is watched, not manoeuvred: its trade space is what a red one would need.
   d.reasons.push_back({"mitigation", value, t.t_post, "informs",
-                       d.verdict == Verdict::red ? t.summary : "Should it turn red: " + t.summary});
+                       d.verdict == Verdict::red ? summary : "Should it turn red: " + summary});
 }
 
 nlohmann::json realism_json(const RealisticBoxResult& r) {

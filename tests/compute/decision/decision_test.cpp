@@ -284,5 +284,37 @@ TEST(Decision, ScreeningVolumeAndEmergencyCommentsFromTheCdm) {
   EXPECT_EQ(e.facts.emergency_comments[0], "line 3: MEETS EMERGENCY CRITERIA");
 }
 
+// Where the 2-D Pc does not decide (hall3d does), the manoeuvre reason must not let the trade
+// space's 2-D Pc pass for the deciding one. CARA's TROPICS PATHFINDER CDM (relative speed
+// 0.33 m/s): hall3d 1.3e-6, foster ~1e-95; the reason said "No burn needed: Pc' box is already
+// 0". CASI geo000003 (red by hall3d): the burn sized on the 2-D Pc must say so.
+TEST(Decision, MitigationReasonNamesTheDecidingMethodWhenTheTwoDPcDoesNotDecide) {
+  const auto mitigation_text = [](const Decision& d) {
+    for (const auto& r : d.reasons) {
+      if (r.metric == "mitigation") return r.text;
+    }
+    return std::string();
+  };
+  const Decision geo = decide(load("data/events/casi/geo/geo000003.cdm"), {});
+  ASSERT_FALSE(geo.scaled_decides);
+  ASSERT_EQ(geo.assessment.decision_method, "hall3d");
+  EXPECT_NE(mitigation_text(geo).find("Sized on the 2-D Pc (foster), which does not decide this "
+                                      "event (hall3d)."),
+            std::string::npos)
+      << mitigation_text(geo);
+
+  APSIS_REQUIRE_SHARED();
+  const fs::path tropics = test::shared_dir() /
+                           "cdm-samples/nasa-cara/pc-test-cases/"
+                           "000048901_conj_000048903_20211219_182317_20211217_232706.cdm";
+  const Decision d = decide(conjunction_from_cdm(read_cdm_file(tropics.string())), {});
+  ASSERT_FALSE(d.scaled_decides);
+  const std::string text = mitigation_text(d);
+  EXPECT_EQ(text.find("No burn needed"), std::string::npos) << text;
+  EXPECT_NE(text.find("but it does not decide this event; the hall3d Pc 1.31"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("is at or below it too."), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace apsis::compute

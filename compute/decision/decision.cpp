@@ -121,9 +121,9 @@ void add_mitigation(Decision& d, const Conjunction& event, const DecisionOptions
     const std::string& m = d.assessment.decision_method;
     const PcResult& deciding = d.assessment.pc.at(m);
     if (t.nominal_pc_box <= t.t_post) {
-      summary = "No burn sized: the 2-D Pc (foster) the trade space is built on is already " +
+      summary = "No burn sized: the trade space's 2-D Pc (foster), box maximum " +
                 format_probability(t.nominal_pc_box) +
-                " at most, at or below the post-manoeuvre threshold " +
+                ", is already at or below the post-manoeuvre threshold " +
                 format_probability(t.t_post) + ", but it does not decide this event; the " + m +
                 " Pc " + format_probability(deciding.pc, deciding.log10_pc) +
                 (deciding.pc <= t.t_post ? " is at or below it too."
@@ -131,6 +131,7 @@ void add_mitigation(Decision& d, const Conjunction& event, const DecisionOptions
     } else {
       summary += " Sized on the 2-D Pc (foster), which does not decide this event (" + m + ").";
     }
+    t.summary = summary;  // the briefing's mitigation page says the same
   }
   // A yellow event is watched, not manoeuvred: its trade space is what a red one would need.
   d.reasons.push_back({"mitigation", value, t.t_post, "informs",

@@ -631,8 +631,12 @@ TradeSpace manoeuvre_trade_space(const Conjunction& event, const TradeSpaceOptio
     for (const Also& a : also) survive *= 1 - a.nominal_box;
     return 1 - survive;
   }();
-  if (rec) t.recommended = solution(*rec);
-  if (dead) t.deadline = solution(*dead);
+  // No burn is recommended, and no deadline given, when the event is already at or below the
+  // target without one: the smallest grid burn would otherwise be listed as "recommended"
+  // under "No burn needed" (TROPICS: 0.100 mm/s).
+  const bool burn_needed = !(nominal_metric <= t.t_post);
+  if (rec && burn_needed) t.recommended = solution(*rec);
+  if (dead && burn_needed) t.deadline = solution(*dead);
 
   if (t.recommended && opt.rescreen) {
     // Re-screen: the primary nominal before the burn, manoeuvred after, against the secondary

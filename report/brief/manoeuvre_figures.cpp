@@ -40,6 +40,9 @@ std::unique_ptr<Figure> manoeuvre_figure(const nlohmann::json& t, double yellow,
     d.recommended_lead = rec.at("i_lead").get<size_t>();
     d.recommended_dv = rec.at("i_dv").get<size_t>();
   }
+  // The brief's trade space has no --also secondaries, so the nominal box is the metric.
+  const auto& nominal_box = t.at("nominal").at("pc_box");
+  d.burn_needed = !(nominal_box.is_number() && nominal_box.get<double>() <= d.post);
   const auto& dead = t.at("deadline");
   if (dead.is_object()) d.deadline_lead_h = dead.at("lead_s").get<double>() / 3600;
   const auto& box = t.at("box");

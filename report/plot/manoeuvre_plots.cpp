@@ -321,14 +321,16 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
   colour_bar(*fig, Rect{left + 2 * aw + gap + bar_gap, top, bar_w, ah}, c_lo, c_hi,
              "log\xE2\x82\x81\xE2\x82\x80 Pc\xE2\x80\xB2 [\xE2\x88\x92]", clipped);
 
-  // Pc' and Pc'_box against lead time for the recommended dv (or, with none, the largest |dv|).
+  // Pc' and Pc'_box against lead time for the recommended dv; with none, the largest |dv| when
+  // no burn reaches the target, the smallest when none is needed.
   {
     size_t col = 0;
     if (d.recommended_dv) {
       col = *d.recommended_dv;
     } else {
       for (size_t i = 0; i < d.dv_mps.size(); ++i) {
-        if (std::abs(d.dv_mps[i]) > std::abs(d.dv_mps[col])) col = i;
+        const double a = std::abs(d.dv_mps[i]), b = std::abs(d.dv_mps[col]);
+        if (d.burn_needed ? a > b : a < b) col = i;
       }
     }
     std::vector<Eigen::Vector2d> c_pc, c_box;
@@ -357,7 +359,10 @@ std::unique_ptr<Figure> manoeuvre_trade_plot(const ManoeuvrePlotData& d, double 
     const double dv_mm = d.dv_mps[col] * 1e3;
     ax.title("Pc\xE2\x80\xB2 against lead time at \xCE\x94v = " +
              (dv_mm < 0 ? std::string(kMinus) : std::string()) + format_number(std::abs(dv_mm), 3) +
-             " mm/s" + (d.recommended_dv ? " (the recommended burn)" : " (no feasible burn)"));
+             " mm/s" +
+             (d.recommended_dv ? " (the recommended burn)"
+              : d.burn_needed  ? " (no feasible burn)"
+                               : " (the grid's smallest burn: none is needed)"));
     ax.clip();
     ax.polyline({{x0, d.red}, {x1, d.red}}, kRed, 0.9, false);
     ax.polyline({{x0, d.post}, {x1, d.post}}, kInk, 0.9, true);

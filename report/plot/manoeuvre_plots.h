@@ -23,7 +23,8 @@ struct ManoeuvrePlotData {
   double yellow = 1e-7, red = 1e-4, post = 1e-5;           // contour levels [-]
   std::optional<size_t> recommended_lead, recommended_dv;  // grid node of the recommended burn
   std::optional<double> deadline_lead_h;                   // the latest feasible burn [h]
-  std::string box_label;  // "box Kp 0.7-1.4, Ks 0.8-1.9" or "no box: nominal covariances"
+  bool burn_needed = true;  // false: the event is at or below the target without a burn
+  std::string box_label;    // "box Kp 0.7-1.4, Ks 0.8-1.9" or "no box: nominal covariances"
 };
 
 // A figure `width_pt` wide.

@@ -232,6 +232,20 @@ TEST(ManoeuvrePlot, CurveTitleGivesTheBurnsDeltaVAsTheTable) {
         << t.markup;
   }
   EXPECT_TRUE(found) << "no curve title drawn";
+  // No burn needed (TROPICS): not "no feasible burn", and the curve of the smallest burn.
+  d.recommended_lead.reset();
+  d.recommended_dv.reset();
+  d.burn_needed = false;
+  const auto clear = manoeuvre_trade_plot(d);
+  found = false;
+  for (const auto& t : clear->texts()) {
+    if (t.markup.find("against lead time") == std::string::npos) continue;
+    found = true;
+    EXPECT_NE(t.markup.find("5.48 mm/s (the grid's smallest burn: none is needed)"),
+              std::string::npos)
+        << t.markup;
+  }
+  EXPECT_TRUE(found) << "no curve title drawn";
 }
 
 }  // namespace

@@ -276,6 +276,14 @@ TEST(TradeSpace, SelectionRuleAndDeadline) {
   const TradeSpace none = manoeuvre_trade_space(c, o);
   EXPECT_FALSE(none.recommended.has_value());
   EXPECT_NE(none.summary.find("No feasible burn"), std::string::npos) << none.summary;
+  // Already at or below T_post without a burn: no burn is recommended and no deadline given
+  // (the smallest grid burn was listed as "recommended" under "No burn needed").
+  o.max_dv_mps = 1.0;
+  o.t_post = 2 * t.nominal_pc_box;
+  const TradeSpace clear = manoeuvre_trade_space(c, o);
+  EXPECT_FALSE(clear.recommended.has_value());
+  EXPECT_FALSE(clear.deadline.has_value());
+  EXPECT_NE(clear.summary.find("No burn needed"), std::string::npos) << clear.summary;
 }
 
 // The best direction's Mahalanobis miss is at least that of T, R, N and of 2,000 random

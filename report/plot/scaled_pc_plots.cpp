@@ -305,10 +305,15 @@ std::unique_ptr<Figure> ks_plot(const KsPlotData& d, double width, double scale)
   return fig;
 }
 
-std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, double scale) {
-  double t0 = 0, t1 = 1;
+// The ranges of a Pc history plot: days to TCA from 0 to the earliest CDM (whole days, at least
+// 1), and Pc decades covering the positive values and both thresholds (at most 12 decades).
+namespace {
+struct HistoryRanges {
+  double t1, y0, y1;
+};
+HistoryRanges history_ranges(const HistoryPlotData& d) {
+  double t1 = 1;
   for (double t : d.days_to_tca) t1 = std::max(t1, t);
-  t1 = std::ceil(t1);
   double p_hi = d.red, p_lo = d.yellow;
   for (const auto* v : {&d.pc, &d.pc_box_max}) {
     for (double p : *v) {
@@ -320,6 +325,14 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
   }
   const double y1 = std::pow(10.0, std::ceil(std::log10(p_hi) + 0.05));
   const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
+  return {std::ceil(t1), y0, y1};
+}
+}  // namespace
+
+std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, double scale) {
+  double t0 = 0;
+  const HistoryRanges r = history_ranges(d);
+  const double t1 = r.t1, y0 = r.y0, y1 = r.y1;
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::line, "nominal Pc", hex("#3b528b")},
       {LegendEntry::Kind::line, "red " + format_number(d.red, 2), kBox},
@@ -387,20 +400,8 @@ std::unique_ptr<Figure> history_plot(const HistoryPlotData& d, double width, dou
 
 std::unique_ptr<Figure> pc_trend_sparkline(const HistoryPlotData& d, const std::string& title,
                                            double width, double scale) {
-  double t1 = 1;
-  for (double t : d.days_to_tca) t1 = std::max(t1, t);
-  t1 = std::ceil(t1);
-  double p_hi = d.red, p_lo = d.yellow;
-  for (const auto* v : {&d.pc, &d.pc_box_max}) {
-    for (double p : *v) {
-      if (p > 0) {
-        p_hi = std::max(p_hi, p);
-        p_lo = std::min(p_lo, p);
-      }
-    }
-  }
-  const double y1 = std::pow(10.0, std::ceil(std::log10(p_hi) + 0.05));
-  const double y0 = std::max(std::pow(10.0, std::floor(std::log10(p_lo) - 0.05)), y1 * 1e-12);
+  const HistoryRanges r = history_ranges(d);
+  const double t1 = r.t1, y0 = r.y0, y1 = r.y1;
   // Short: the trend and where it stands against the thresholds, not the values (the history
   // page has the full plot). The x axis is named in the title to save a line.
   const double left = 46, top = 12, right = 34, below = 13, ah = 20;

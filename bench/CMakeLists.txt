@@ -37,3 +37,6 @@ target_link_libraries(apsis_bench_nightly PRIVATE nlohmann_json::nlohmann_json b
 target_include_directories(apsis_bench_nightly PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis_bench_nightly PRIVATE APSIS_CLI="$<TARGET_FILE:apsis>")
 add_dependencies(apsis_bench_nightly apsis)
+add_executable(apsis_bench_hall3d hall3d_bench.cpp)
+target_link_libraries(apsis_bench_hall3d PRIVATE apsis_compute benchmark::benchmark)
+target_compile_definitions(apsis_bench_hall3d PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

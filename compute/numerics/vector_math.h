@@ -5,6 +5,19 @@
 #pragma once
 #include <cstddef>
 
+// A function compiled three times, for AVX-512, AVX2 and the baseline x86-64, the best the CPU
+// has chosen when the program loads (gcc's and clang's target_clones): for plain loops that the
+// compiler vectorises, which then run on the wide registers without -march flags. None of the
+// three enables FMA, so they round alike and give the same bits.
+#if defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define APSIS_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+#endif
+#ifndef APSIS_VECTOR_CLONES
+#define APSIS_VECTOR_CLONES
+#endif
+
 namespace apsis::compute {
 
 // out[i] = f(in[i]) for i < n; out may alias in. libmvec's vector variants are accurate to a few

@@ -1,5 +1,6 @@
 #include "compute/pc/hall3d.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "compute/numerics/vector_math.h"
 #include "compute/pc/hall3d_elements.h"
 #include "compute/pc/lebedev.h"
 
@@ -143,7 +145,19 @@ struct ClippedInverse {
 // Inverse and determinant of a position covariance with its eigenvalues raised to >= clip, as
 // CARA's CovRemEigValClip does (the eigenvectors of the raw matrix are kept).
 ClippedInverse clipped_inverse(const Matrix3d& a, double clip) {
-  Eigen::SelfAdjointEigenSolver<Matrix3d> es(0.5 * (a + a.transpose()));
+  const Matrix3d sym = 0.5 * (a + a.transpose());
+  // Every eigenvalue above the clip (a - clip I positive definite, the usual case: the clip is
+  // (1e-4 HBR)^2) leaves nothing to clip, and the Cholesky factor gives the inverse and the
+  // determinant directly: the iterative eigensolver it saves was a quarter of hall3d's time on
+  // the slow peak-overlap searches (CASI series-leo leo000000_005, 40 iterations a time).
+  if (Eigen::LLT<Matrix3d>(sym - clip * Matrix3d::Identity()).info() == Eigen::Success) {
+    const Eigen::LLT<Matrix3d> llt(sym);
+    if (llt.info() == Eigen::Success) {
+      const double d = Matrix3d(llt.matrixL()).diagonal().prod();
+      return {llt.solve(Matrix3d::Identity()), d * d};
+    }
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(sym);
   Vector3d l = es.eigenvalues();
   for (int k = 0; k < 3; ++k) l(k) = std::max(l(k), clip);
   const Matrix3d& v = es.eigenvectors();
@@ -152,19 +166,63 @@ ClippedInverse clipped_inverse(const Matrix3d& a, double clip) {
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-// Expected inward speed E[max(0, -s)] for s ~ N(nu0, sig^2) [m/s] (C12a eqs. 31-37): the flux
-// factor through the sphere's surface element.
-double inward_speed(double nu0, double sig) {
-  constexpr double kInvSqrt2Pi = 0.39894228040143267794;
-  constexpr double kInvSqrt2 = 0.70710678118654752440;
-  const double x = nu0 * kInvSqrt2 / sig;
-  // Beyond |x| = 27 exp(-x^2) and erfc(|x|) are below 1e-316: the speed is -nu0 (inward) or 0
-  // (outward) to the last bit. Most nodes of a fast encounter are there, and the underflowing
-  // exp and erfc calls (libm's slow path) were a third of hall3d's time.
-  if (x < -27) return -nu0;
-  if (x > 27) return 0;
-  const double v = sig * kInvSqrt2Pi * std::exp(-x * x) - 0.5 * nu0 * std::erfc(x);
-  return v > 0 ? v : 0;  // rounding in the far tail
+// The expected inward speed E[max(0, -s)] for s ~ N(nu0, sig^2) [m/s] (C12a eqs. 31-37), the
+// flux factor through the sphere's surface element, is sig exp(-x^2) / sqrt(2 pi) -
+// nu0 erfc(x) / 2 with x = nu0 / (sqrt(2) sig). Beyond |x| = 27 exp(-x^2) and erfc(|x|) are
+// below 1e-316: the speed is -nu0 (inward) or 0 (outward) to the last bit. Most nodes of a fast
+// encounter are there, and the underflowing exp and erfc calls (libm's slow path) were a third
+// of hall3d's time. Hall3dModel::at evaluates it on arrays of nodes.
+constexpr double kInvSqrt2Pi = 0.39894228040143267794;  // 1 / sqrt(2 pi)
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+
+// Per node k of the rule: the exponent ex (without its constant), the inward-speed mean nu0 and
+// variance sig2, and the speed in its limits (see Hall3dModel::at): -nu0 or 0 where sig2 > 0
+// (right beyond |x| = 27, replaced below inside), max(0, -u.mv) where sig2 <= 0 (the
+// zero-dispersion limit without the position regression, as CARA: a non-positive-definite
+// covariance, or rounding; on Alfano's case 6 about 0.5 % of the nodes fall here, and other
+// treatments of them move Nc at the 1e-4 level). Compiled for AVX-512 and AVX2 as well as the
+// baseline (compute/numerics/vector_math.h): the passes were half of hall3d's time on a fast
+// encounter.
+APSIS_VECTOR_CLONES void node_terms(const SphereTable& rule, const double* qa, const double* la,
+                                    const double* lin, const double* sb, const double* sc,
+                                    const double* mv, double* __restrict ex, double* __restrict nu0,
+                                    double* __restrict sig2, double* __restrict speed) {
+  const size_t n = rule.w.size();
+  const double *__restrict x = rule.x.data(), *__restrict y = rule.y.data(),
+                           *__restrict z = rule.z.data();
+  const double *__restrict xx = rule.xx.data(), *__restrict yy = rule.yy.data(),
+                           *__restrict zz = rule.zz.data();
+  const double *__restrict xy = rule.xy.data(), *__restrict xz = rule.xz.data(),
+                           *__restrict yz = rule.yz.data();
+  const double qa0 = qa[0], qa1 = qa[1], qa2 = qa[2], qa3 = qa[3], qa4 = qa[4], qa5 = qa[5];
+  const double la0 = la[0], la1 = la[1], la2 = la[2], li0 = lin[0], li1 = lin[1], li2 = lin[2];
+  const double sb0 = sb[0], sb1 = sb[1], sb2 = sb[2], sb3 = sb[3], sb4 = sb[4], sb5 = sb[5];
+  const double sc0 = sc[0], sc1 = sc[1], sc2 = sc[2], sc3 = sc[3], sc4 = sc[4], sc5 = sc[5];
+  const double mv0 = mv[0], mv1 = mv[1], mv2 = mv[2];
+  for (size_t k = 0; k < n; ++k) {
+    ex[k] = qa0 * xx[k] + qa1 * yy[k] + qa2 * zz[k] + qa3 * xy[k] + qa4 * xz[k] + qa5 * yz[k] +
+            la0 * x[k] + la1 * y[k] + la2 * z[k];
+    const double m0 = li0 * x[k] + li1 * y[k] + li2 * z[k] + sb0 * xx[k] + sb1 * yy[k] +
+                      sb2 * zz[k] + sb3 * xy[k] + sb4 * xz[k] + sb5 * yz[k];
+    const double v2 =
+        sc0 * xx[k] + sc1 * yy[k] + sc2 * zz[k] + sc3 * xy[k] + sc4 * xz[k] + sc5 * yz[k];
+    nu0[k] = m0;
+    sig2[k] = v2;
+    const double tail = -m0 > 0 ? -m0 : 0;
+    const double zero_dispersion = -(mv0 * x[k] + mv1 * y[k] + mv2 * z[k]);
+    speed[k] = v2 > 0 ? tail : (zero_dispersion > 0 ? zero_dispersion : 0);
+  }
+}
+
+// term[k] = w[k] speed[k] term[k] (term: exp(ex - top) on entry), 0 where ex - top < -50 (exp(-50)
+// = 2e-22: below the last bit of the sum even if all 5810 nodes were there).
+APSIS_VECTOR_CLONES void node_sum_terms(const double* __restrict w, const double* __restrict speed,
+                                        const double* __restrict ex, double top,
+                                        double* __restrict term, size_t n) {
+  for (size_t k = 0; k < n; ++k) {
+    const double t = w[k] * speed[k] * term[k];
+    term[k] = ex[k] - top < -50 ? 0.0 : t;
+  }
 }
 
 // ---- the collision rate at one time ---------------------------------------------------------
@@ -344,58 +402,51 @@ Ncdot Hall3dModel::at(double t, bool with_rate) const {
   const double qa[6] = {-0.5 * hbr2 * ai(0, 0), -0.5 * hbr2 * ai(1, 1), -0.5 * hbr2 * ai(2, 2),
                         -0.5 * hbr2 * ai(0, 1), -0.5 * hbr2 * ai(0, 2), -0.5 * hbr2 * ai(1, 2)};
   const double la[3] = {hbr_ * am(0), hbr_ * am(1), hbr_ * am(2)};
-  // Three passes over contiguous arrays, the first two free of branches (so vectorised): the
-  // exponents, then the inward-speed means and variances, then the sum.
-  thread_local std::vector<double> expo, nu0s, sig2s;
-  expo.resize(n);
-  nu0s.resize(n);
-  sig2s.resize(n);
-  const double *x = rule.x.data(), *y = rule.y.data(), *z = rule.z.data();
-  const double *xx = rule.xx.data(), *yy = rule.yy.data(), *zz = rule.zz.data();
-  const double *xy = rule.xy.data(), *xz = rule.xz.data(), *yz = rule.yz.data();
-  double *ex = expo.data(), *nu0 = nu0s.data(), *sig2 = sig2s.data();
-  // Two running maxima: one would be a loop-carried chain (a quarter of the time when spilled).
-  double top0 = -kInf, top1 = -kInf;
-  for (size_t k = 0; k < n; ++k) {
-    ex[k] = qa[0] * xx[k] + qa[1] * yy[k] + qa[2] * zz[k] + qa[3] * xy[k] + qa[4] * xz[k] +
-            qa[5] * yz[k] + la[0] * x[k] + la[1] * y[k] + la[2] * z[k];
-  }
-  size_t k2 = 0;
-  for (; k2 + 1 < n; k2 += 2) {
-    top0 = ex[k2] > top0 ? ex[k2] : top0;
-    top1 = ex[k2 + 1] > top1 ? ex[k2 + 1] : top1;
-  }
-  if (k2 < n) top0 = ex[k2] > top0 ? ex[k2] : top0;
-  double top = std::max(top0, top1);
   const double sb[6] = {hbr_ * s1(0, 0), hbr_ * s1(1, 1), hbr_ * s1(2, 2),
                         hbr_ * s1(0, 1), hbr_ * s1(0, 2), hbr_ * s1(1, 2)};
   const double sc[6] = {s2(0, 0), s2(1, 1), s2(2, 2), s2(0, 1), s2(0, 2), s2(1, 2)};
+  // Whole-array passes over the rule's columns, no branch a node: the exponents, the
+  // inward-speed means and variances and the speeds in the two limits (node_terms, compiled for
+  // AVX-512 and AVX2 too), their largest exponent, exp over every node and erfc over the nodes
+  // that need it (libmvec through compute/numerics/vector_math.h, a few ulps), then a vectorised
+  // sum. The node-by-node loop with one scalar exp and erfc call a node and a serial sum took
+  // 55 % of hall3d's time on a slow encounter (CASI geo000001), and its running maximum, spilled
+  // to memory, a fifth on a fast one (data/events/default.cdm).
+  thread_local Eigen::ArrayXd ex, nu0, sig2, speed, wexp;
+  ex.resize(n);
+  nu0.resize(n);
+  sig2.resize(n);
+  speed.resize(n);
+  const double mvs[3] = {mv(0), mv(1), mv(2)}, lins[3] = {lin(0), lin(1), lin(2)};
+  node_terms(rule, qa, la, lins, sb, sc, mvs, ex.data(), nu0.data(), sig2.data(), speed.data());
+  double top = ex.maxCoeff();
+  thread_local std::vector<uint32_t> dispersed;
+  thread_local std::vector<double> xarg, xexp, xerfc;
+  dispersed.resize(n);
+  size_t n_dispersed = 0;
   for (size_t k = 0; k < n; ++k) {
-    nu0[k] = lin(0) * x[k] + lin(1) * y[k] + lin(2) * z[k] + sb[0] * xx[k] + sb[1] * yy[k] +
-             sb[2] * zz[k] + sb[3] * xy[k] + sb[4] * xz[k] + sb[5] * yz[k];
-    sig2[k] = sc[0] * xx[k] + sc[1] * yy[k] + sc[2] * zz[k] + sc[3] * xy[k] + sc[4] * xz[k] +
-              sc[5] * yz[k];
+    dispersed[n_dispersed] = static_cast<uint32_t>(k);
+    n_dispersed += (sig2[k] > 0) & !(nu0[k] * nu0[k] > 1458 * sig2[k]);  // no branch
   }
-  double sum = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const double e = ex[k] - top;
-    // exp(-50) = 2e-22: below the last bit of the sum even if all 5810 nodes were there.
-    if (e < -50) continue;
-    // A conditional velocity variance <= 0 (a non-positive-definite covariance, or rounding):
-    // the zero-dispersion limit without the position regression, as CARA. The choice matters:
-    // on Alfano's case 6 about 0.5 % of the nodes fall here, and other treatments of them move
-    // Nc at the 1e-4 level. Otherwise |x| > 27 in inward_speed (nu0^2 > 2 27^2 sig2) without
-    // its square root and division: -nu0 or 0.
-    double nu;
-    if (!(sig2[k] > 0)) {
-      nu = std::max(0.0, -(x[k] * mv(0) + y[k] * mv(1) + z[k] * mv(2)));
-    } else if (nu0[k] * nu0[k] > 1458 * sig2[k]) {
-      nu = nu0[k] < 0 ? -nu0[k] : 0;
-    } else {
-      nu = inward_speed(nu0[k], std::sqrt(sig2[k]));
-    }
-    if (nu > 0) sum += rule.w[k] * nu * std::exp(e);
+  xarg.resize(n_dispersed);
+  xexp.resize(n_dispersed);
+  xerfc.resize(n_dispersed);
+  for (size_t i = 0; i < n_dispersed; ++i) {
+    const size_t k = dispersed[i];
+    xarg[i] = nu0[k] * kInvSqrt2 / std::sqrt(sig2[k]);
+    xexp[i] = -xarg[i] * xarg[i];
   }
+  exp_array(xexp.data(), xexp.data(), n_dispersed);
+  erfc_array(xarg.data(), xerfc.data(), n_dispersed);
+  for (size_t i = 0; i < n_dispersed; ++i) {
+    const size_t k = dispersed[i];
+    const double v = std::sqrt(sig2[k]) * kInvSqrt2Pi * xexp[i] - 0.5 * nu0[k] * xerfc[i];
+    speed[k] = v > 0 ? v : 0;  // rounding in the far tail
+  }
+  wexp = ex - top;
+  exp_array(wexp.data(), wexp.data(), n);
+  node_sum_terms(rule.w.data(), speed.data(), ex.data(), top, wexp.data(), n);
+  const double sum = wexp.sum();
   top -= 0.5 * m.dot(am);
   const double logv = std::log(hbr2) + log_norm + top;
   out.value = sum > 0 ? sum * std::exp(logv) : 0;

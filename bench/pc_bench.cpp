@@ -3,7 +3,8 @@
 // batched; Monte Carlo throughput in samples per second on 1 and 2 threads; and, in the same
 // run, the 2-D Pc as a user would script it with scipy's dblquad and as a vectorised numpy
 // Gauss-Legendre rule (bench/numpy_pc.py), with the time ratios.
-// Run: build/bench/apsis_bench_pc [--benchmark_filter=...] [--no-scipy]
+// Run: build/bench/apsis_bench_pc [--benchmark_filter=...] [--no-scipy]; --mc-legacy-only runs
+// only the comparison of "mc" with its legacy kernel.
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -23,8 +24,11 @@
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/conjunction/encounter.h"
 #include "compute/pc/foster.h"
+#include "compute/pc/monte_carlo.h"
+#include "compute/pc/monte_carlo_shared.h"
 #include "compute/pc/pc_method.h"
 #include "compute/pc/principal_plane.h"
+#include "compute/stats/random.h"
 
 using namespace apsis::compute;
 namespace fs = std::filesystem;
@@ -245,6 +249,74 @@ void compare_with_numpy() {
       many_s * 1e6, many_s * 40000 * 310);
 }
 
+// The linear Monte Carlo ("mc") as it was before its batches (compute/pc/monte_carlo_linear.cpp
+// up to this branch: one generator a block of 65536 trials, three standard_normal_pair calls and
+// the hit test a trial), kept here as the baseline of the same run, one thread.
+int64_t legacy_linear_hits(const Vector6d& m, const Matrix6d& l, double hbr2, Xoshiro256pp& g,
+                           const ZigguratTables& t, int64_t n) {
+  const double m0 = m(0), m1 = m(1), m2 = m(2), m3 = m(3), m4 = m(4), m5 = m(5);
+  const double l00 = l(0, 0);
+  const double l10 = l(1, 0), l11 = l(1, 1);
+  const double l20 = l(2, 0), l21 = l(2, 1), l22 = l(2, 2);
+  const double l30 = l(3, 0), l31 = l(3, 1), l32 = l(3, 2), l33 = l(3, 3);
+  const double l40 = l(4, 0), l41 = l(4, 1), l42 = l(4, 2), l43 = l(4, 3), l44 = l(4, 4);
+  const double l50 = l(5, 0), l51 = l(5, 1), l52 = l(5, 2), l53 = l(5, 3), l54 = l(5, 4),
+               l55 = l(5, 5);
+  int64_t hits = 0;
+  for (int64_t i = 0; i < n; ++i) {
+    double z0, z1, z2, z3, z4, z5;
+    standard_normal_pair(g, t, z0, z1);
+    standard_normal_pair(g, t, z2, z3);
+    standard_normal_pair(g, t, z4, z5);
+    const double x = m0 + l00 * z0;
+    const double y = m1 + l10 * z0 + l11 * z1;
+    const double z = m2 + l20 * z0 + l21 * z1 + l22 * z2;
+    const double vx = m3 + l30 * z0 + l31 * z1 + l32 * z2 + l33 * z3;
+    const double vy = m4 + l40 * z0 + l41 * z1 + l42 * z2 + l43 * z3 + l44 * z4;
+    const double vz = m5 + l50 * z0 + l51 * z1 + l52 * z2 + l53 * z3 + l54 * z4 + l55 * z5;
+    const double cx = y * vz - z * vy, cy = z * vx - x * vz, cz = x * vy - y * vx;
+    hits += (cx * cx + cy * cy + cz * cz < hbr2 * (vx * vx + vy * vy + vz * vz)) ? 1 : 0;
+  }
+  return hits;
+}
+
+int64_t legacy_mc_hits(const PcInput& in, int64_t n, uint64_t seed) {
+  using namespace mc_detail;
+  constexpr int64_t kBlock = 1 << 16;
+  const RelativeGaussian rg = relative_gaussian(in);
+  const Matrix6d l = psd_factor<6>(rg.cov, nullptr);
+  const ZigguratTables& t = ziggurat_tables();
+  int64_t hits = 0;
+  for (int64_t b = 0; b * kBlock < n; ++b) {
+    Xoshiro256pp g(seed, stream_id(kTagMc, b));
+    hits += legacy_linear_hits(rg.mean, l, in.hbr * in.hbr, g, t, std::min(kBlock, n - b * kBlock));
+  }
+  return hits;
+}
+
+// "mc" on one thread against its legacy kernel, same run, same event (the first encounter),
+// CPU time, best of 5: samples per second and the ratio; both estimates with their intervals.
+void compare_mc_with_legacy() {
+  const PcInput& in = encounters().front();
+  constexpr int64_t kN = 4'000'000;
+  PcOptions opt;
+  opt.samples = kN;
+  opt.threads = 1;
+  int64_t legacy_hits = 0, hits = 0;
+  const double legacy_s =
+      seconds_per_eval([&] { legacy_hits = legacy_mc_hits(in, kN, opt.seed); }, kN, 0.3);
+  const double new_s = seconds_per_eval([&] { hits = pc_mc(in, opt).hits; }, kN, 0.3);
+  const PcInterval a = mc_detail::clopper_pearson(legacy_hits, kN);
+  const PcInterval b = mc_detail::clopper_pearson(hits, kN);
+  std::printf(
+      "\nmc (linear motion), one thread, %lld trials, same run (CPU time, best of 5):\n"
+      "  legacy kernel %7.1f M samples/s; Pc %.5e [%.5e, %.5e]\n"
+      "  batches       %7.1f M samples/s; Pc %.5e [%.5e, %.5e]\n"
+      "  ratio         %7.2f x\n",
+      static_cast<long long>(kN), 1e-6 / legacy_s, double(legacy_hits) / kN, a.lo, a.hi,
+      1e-6 / new_s, double(hits) / kN, b.lo, b.hi, legacy_s / new_s);
+}
+
 // Foster against scipy's dblquad on the same 200 encounters, timed in this process.
 void compare_with_scipy() {
   const auto& cases = encounters();
@@ -298,8 +370,14 @@ void compare_with_scipy() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool no_scipy = false;
-  std::vector<char*> args = apsis::bench::take_flag(argc, argv, "--no-scipy", &no_scipy);
+  bool no_scipy = false, mc_legacy_only = false;
+  std::vector<char*> args0 = apsis::bench::take_flag(argc, argv, "--no-scipy", &no_scipy);
+  std::vector<char*> args = apsis::bench::take_flag(static_cast<int>(args0.size()), args0.data(),
+                                                    "--mc-legacy-only", &mc_legacy_only);
+  if (mc_legacy_only) {
+    compare_mc_with_legacy();
+    return 0;
+  }
   const bool scipy = !no_scipy;
   int n = static_cast<int>(args.size());
   for (const PcMethod* m : pc_methods()) {
@@ -321,6 +399,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  compare_mc_with_legacy();
   foster_distribution();
   compare_with_numpy();
   if (scipy) compare_with_scipy();

@@ -1,6 +1,8 @@
 // The "mc" method of compute/pc/monte_carlo.h: linear relative motion, plain sampling.
+#include <algorithm>
 #include <vector>
 
+#include "compute/numerics/vector_math.h"
 #include "compute/pc/monte_carlo.h"
 #include "compute/pc/monte_carlo_shared.h"
 #include "compute/pc/pc_methods.h"
@@ -12,13 +14,23 @@ namespace {
 using namespace mc_detail;
 
 constexpr int64_t kMcBlock = 1 << 16;
+// Trials a batch: their 6 x 1024 normals (48 KB) stay in the L1 and L2 caches between the
+// generator and the hit test.
+constexpr int64_t kBatch = 1024;
 
-// Hits among n trials of the linear model. The 21 factor entries and the mean live in locals so
-// the loop runs from registers; no allocation, no branch but the hit count and the rare slow
-// ziggurat path.
-int64_t linear_hits(const Vector6d& m, const Matrix6d& l, double hbr2, Xoshiro256pp& g,
-                    const ZigguratTables& t, int64_t n) {
-  const double m0 = m(0), m1 = m(1), m2 = m(2), m3 = m(3), m4 = m(4), m5 = m(5);
+// Hits among n trials of the linear model whose standard normals are z[j n + i] (coordinate j of
+// trial i, n values a coordinate). A plain loop over structure-of-arrays input with no branch,
+// compiled for AVX-512 and AVX2 too (compute/numerics/vector_math.h): each trial is the same
+// arithmetic, in the same order, as one trial of the scalar loop it replaced, so the test
+// |r x v|^2 < HBR^2 |v|^2 rounds alike on every path. The 21 factor entries and the mean are
+// locals so the loop runs from registers.
+APSIS_VECTOR_CLONES int64_t linear_hits_batch(const double* __restrict z, int64_t n,
+                                              const double* mean, const double* factor,
+                                              double hbr2) {
+  const double* __restrict z0 = z, * __restrict z1 = z + n, * __restrict z2 = z + 2 * n;
+  const double* __restrict z3 = z + 3 * n, * __restrict z4 = z + 4 * n, * __restrict z5 = z + 5 * n;
+  const double m0 = mean[0], m1 = mean[1], m2 = mean[2], m3 = mean[3], m4 = mean[4], m5 = mean[5];
+  const auto l = [factor](int r, int c) { return factor[6 * c + r]; };  // column-major 6x6
   const double l00 = l(0, 0);
   const double l10 = l(1, 0), l11 = l(1, 1);
   const double l20 = l(2, 0), l21 = l(2, 1), l22 = l(2, 2);
@@ -28,18 +40,28 @@ int64_t linear_hits(const Vector6d& m, const Matrix6d& l, double hbr2, Xoshiro25
                l55 = l(5, 5);
   int64_t hits = 0;
   for (int64_t i = 0; i < n; ++i) {
-    double z0, z1, z2, z3, z4, z5;
-    standard_normal_pair(g, t, z0, z1);
-    standard_normal_pair(g, t, z2, z3);
-    standard_normal_pair(g, t, z4, z5);
-    const double x = m0 + l00 * z0;
-    const double y = m1 + l10 * z0 + l11 * z1;
-    const double z = m2 + l20 * z0 + l21 * z1 + l22 * z2;
-    const double vx = m3 + l30 * z0 + l31 * z1 + l32 * z2 + l33 * z3;
-    const double vy = m4 + l40 * z0 + l41 * z1 + l42 * z2 + l43 * z3 + l44 * z4;
-    const double vz = m5 + l50 * z0 + l51 * z1 + l52 * z2 + l53 * z3 + l54 * z4 + l55 * z5;
+    const double x = m0 + l00 * z0[i];
+    const double y = m1 + l10 * z0[i] + l11 * z1[i];
+    const double z = m2 + l20 * z0[i] + l21 * z1[i] + l22 * z2[i];
+    const double vx = m3 + l30 * z0[i] + l31 * z1[i] + l32 * z2[i] + l33 * z3[i];
+    const double vy = m4 + l40 * z0[i] + l41 * z1[i] + l42 * z2[i] + l43 * z3[i] + l44 * z4[i];
+    const double vz =
+        m5 + l50 * z0[i] + l51 * z1[i] + l52 * z2[i] + l53 * z3[i] + l54 * z4[i] + l55 * z5[i];
     const double cx = y * vz - z * vy, cy = z * vx - x * vz, cz = x * vy - y * vx;
     hits += (cx * cx + cy * cy + cz * cz < hbr2 * (vx * vx + vy * vy + vz * vz)) ? 1 : 0;
+  }
+  return hits;
+}
+
+// Hits among n trials drawn from g, a batch at a time.
+int64_t linear_hits(const Vector6d& m, const Matrix6d& l, double hbr2, NormalBatches& g,
+                    int64_t n) {
+  alignas(64) double z[6 * kBatch];
+  int64_t hits = 0;
+  for (int64_t done = 0; done < n; done += kBatch) {
+    const int64_t b = std::min(kBatch, n - done);
+    g.fill(z, static_cast<size_t>((6 * b + 15) / 16 * 16));  // the generator fills 16 at a time
+    hits += linear_hits_batch(z, b, m.data(), l.data(), hbr2);
   }
   return hits;
 }
@@ -53,12 +75,11 @@ PcResult pc_mc(const PcInput& in, const PcOptions& opt) {
   const Matrix6d l = psd_factor<6>(rg.cov, &clipped);
   const int64_t n = opt.samples > 0 ? opt.samples : default_trials(in, opt, 1e6, 2e7);
   const int64_t n_blocks = block_count(n, kMcBlock);
-  const ZigguratTables& tables = ziggurat_tables();
   const double hbr2 = in.hbr > 0 ? in.hbr * in.hbr : 0.0;
   std::vector<int64_t> hits(n_blocks, 0);
   for_each_block(n_blocks, opt.threads, [&](int64_t b) {
-    Xoshiro256pp g(opt.seed, stream_id(kTagMc, b));
-    hits[b] = linear_hits(rg.mean, l, hbr2, g, tables, std::min(kMcBlock, n - b * kMcBlock));
+    NormalBatches g(opt.seed, stream_id(kTagMc, b));
+    hits[b] = linear_hits(rg.mean, l, hbr2, g, std::min(kMcBlock, n - b * kMcBlock));
   });
   int64_t total = 0;
   for (const int64_t h : hits) total += h;

@@ -2,6 +2,7 @@
 // seed, xoshiro256++ to draw, a 256-layer ziggurat for standard normals.
 #pragma once
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace apsis::compute {
@@ -48,6 +49,13 @@ class Xoshiro256pp {
 
   // Uniform on (0, 1) with 53 random bits, never 0 (safe under log) [-].
   double uniform_open() { return (static_cast<double>((*this)() >> 11) + 0.5) * 0x1.0p-53; }
+
+  // Advances the state by 2^128 draws (Blackman and Vigna's jump polynomial): the generator
+  // before and after a jump give non-overlapping sequences of 2^128 draws, so one stream splits
+  // into independent lanes.
+  void jump();
+
+  const uint64_t* state() const { return s_; }
 
  private:
   static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -112,5 +120,39 @@ inline void standard_normal_pair(Xoshiro256pp& g, const ZigguratTables& t, doubl
     b = ziggurat_slow(g, t, lb, static_cast<double>(ub) * 0x1.0p-23);
   }
 }
+
+}  // namespace apsis::compute
+
+namespace apsis::compute {
+
+// ---- standard normals in batches -----------------------------------------------------------
+//
+// The same ziggurat as standard_normal_pair (two normals from each 64-bit draw, 8 bits of layer
+// and 23 bits of magnitude and a sign a half, the wedges and the tail at full precision), drawn
+// a batch at a time so that the work vectorises: eight xoshiro256++ lanes side by side (lane k
+// is the seed stream jumped k times by 2^128), the fast path on whole vectors of halves (its
+// table look-ups as AVX-512 or AVX2 gathers where the CPU has them, chosen at run time, a plain
+// loop elsewhere), and the rare draws outside the fast path (1.5 %) finished afterwards, in
+// index order, from a ninth lane. Every path does the same integer tests and the same one
+// multiplication a value, so the same seed gives the same bits on any x86-64 CPU. Why not one
+// generator a trial as before: its fast path, a table look-up and a branch a normal after a
+// serial generator step, was 85 % of the linear Monte Carlo's time and cannot vectorise.
+class NormalBatches {
+ public:
+  static constexpr int kLanes = 8;
+  // The lanes of stream `stream` of seed `seed` (Xoshiro256pp(seed, stream) and its jumps).
+  NormalBatches(uint64_t seed, uint64_t stream);
+  // Standard normals into z[0, n), n a multiple of 16 [-].
+  void fill(double* z, size_t n);
+
+  // The instruction sets of the fast path; fill uses the best the CPU has. For the tests.
+  enum class Isa { kBaseline, kAvx2, kAvx512 };
+  static bool supported(Isa isa);
+  void fill_with(Isa isa, double* z, size_t n);
+
+ private:
+  alignas(64) uint64_t lanes_[4][kLanes];  // lanes_[j][k]: word j of lane k's state
+  Xoshiro256pp finish_;                    // the wedge and tail draws
+};
 
 }  // namespace apsis::compute

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -88,14 +89,25 @@ TEST(MonteCarloRandom, ZigguratNormalMomentsAndTails) {
   EXPECT_NEAR(t.v, 4.92867323399e-3, 1e-13);
   EXPECT_GT(t.x[255], 0.0);
   EXPECT_NEAR(t.x[255] * (std::exp(-0.5 * t.x[255] * t.x[255]) - 1.0) + t.v, 0.0, 1e-14);
-  for (const bool pairs : {false, true}) {
-    Xoshiro256pp g(12345, pairs ? 1 : 0);
+  // Three forms: one normal a draw, two a draw, and the batches of the linear Monte Carlo.
+  for (const int form : {0, 1, 2}) {
+    Xoshiro256pp g(12345, form);
+    NormalBatches batches(12345, form);
     constexpr int kN = 4000000;
+    std::vector<double> batch;
+    if (form == 2) {
+      batch.resize(kN);
+      batches.fill(batch.data(), kN);
+    }
+    const bool pairs = form != 0;
     double m1 = 0, m2 = 0, m3 = 0, m4 = 0;
     int64_t tail = 0, central = 0;
     for (int i = 0; i < kN; i += 2) {
       double a, b;
-      if (pairs) {
+      if (form == 2) {
+        a = batch[i];
+        b = batch[i + 1];
+      } else if (pairs) {
         standard_normal_pair(g, t, a, b);
       } else {
         a = standard_normal(g, t);
@@ -112,20 +124,79 @@ TEST(MonteCarloRandom, ZigguratNormalMomentsAndTails) {
     }
     m1 /= kN, m2 /= kN, m3 /= kN, m4 /= kN;
     const double sn = 5.0 / std::sqrt(double(kN));
-    EXPECT_NEAR(m1, 0.0, sn) << pairs;
-    EXPECT_NEAR(m2, 1.0, sn * std::sqrt(2.0)) << pairs;
-    EXPECT_NEAR(m3, 0.0, sn * std::sqrt(15.0)) << pairs;
-    EXPECT_NEAR(m4, 3.0, sn * std::sqrt(96.0)) << pairs;
+    EXPECT_NEAR(m1, 0.0, sn) << form;
+    EXPECT_NEAR(m2, 1.0, sn * std::sqrt(2.0)) << form;
+    EXPECT_NEAR(m3, 0.0, sn * std::sqrt(15.0)) << form;
+    EXPECT_NEAR(m4, 3.0, sn * std::sqrt(96.0)) << form;
     const double p_tail = std::erfc(ZigguratTables::kR / std::sqrt(2.0));  // 2.6e-4
     const double p_central = std::erf(0.5 / std::sqrt(2.0));
-    EXPECT_NEAR(double(tail) / kN, p_tail, 5 * std::sqrt(p_tail / kN)) << pairs;
-    EXPECT_NEAR(double(central) / kN, p_central, 5 * std::sqrt(0.25 / kN)) << pairs;
+    EXPECT_NEAR(double(tail) / kN, p_tail, 5 * std::sqrt(p_tail / kN)) << form;
+    EXPECT_NEAR(double(central) / kN, p_central, 5 * std::sqrt(0.25 / kN)) << form;
   }
   // Streams of one seed differ from the first draw on.
   Xoshiro256pp s0(7, 0), s1(7, 1), t0(8, 0);
   const uint64_t a = s0(), b = s1(), c = t0();
   EXPECT_NE(a, b);
   EXPECT_NE(a, c);
+}
+
+TEST(MonteCarloRandom, BatchNormalsAreTheLanesOfTheJumpedStream) {
+  // Expected values from the scalar pieces of compute/stats/random.h, not from the batch code:
+  // lane k of NormalBatches(seed, stream) is Xoshiro256pp(seed, stream) jumped k times, its
+  // words interleaved lane by lane (word i from lane i mod 8), each word's low and high halves
+  // giving normals 2i and 2i + 1 by the ziggurat's 24-bit fast path where that accepts (the
+  // other 1.5 % are drawn afresh by the wedge and tail, from the stream jumped 8 times). Every
+  // instruction set the CPU has must give the same bits.
+  const ZigguratTables& t = ziggurat_tables();
+  constexpr int kWords = 4096;
+  std::vector<Xoshiro256pp> lanes;
+  Xoshiro256pp g(77, 5);
+  for (int k = 0; k < NormalBatches::kLanes; ++k) {
+    lanes.push_back(g);
+    g.jump();
+  }
+  std::vector<double> expected(2 * kWords, std::nan(""));
+  for (int i = 0; i < kWords; ++i) {
+    const uint64_t bits = lanes[i % NormalBatches::kLanes]();
+    for (int h = 0; h < 2; ++h) {
+      const uint32_t half = static_cast<uint32_t>(bits >> (32 * h));
+      const int layer = static_cast<int>(half & 0xFF);
+      const int32_t u = static_cast<int32_t>(half) >> 8;
+      if (std::abs(u) < t.limit24[layer]) expected[2 * i + h] = u * t.scale24[layer];
+    }
+  }
+  std::vector<double> baseline;
+  for (const auto isa :
+       {NormalBatches::Isa::kBaseline, NormalBatches::Isa::kAvx2, NormalBatches::Isa::kAvx512}) {
+    if (!NormalBatches::supported(isa)) {
+      std::printf("  instruction set %d not on this CPU: skipped\n", static_cast<int>(isa));
+      continue;
+    }
+    NormalBatches b(77, 5);
+    std::vector<double> z(2 * kWords);
+    // In two calls, the second not a whole piece of 1024: the lanes carry over.
+    b.fill_with(isa, z.data(), 2 * kWords - 1008);
+    b.fill_with(isa, z.data() + 2 * kWords - 1008, 1008);
+    int fast = 0;
+    for (int i = 0; i < 2 * kWords; ++i) {
+      if (std::isnan(expected[i])) {
+        EXPECT_TRUE(std::isfinite(z[i])) << i;
+        continue;
+      }
+      ++fast;
+      ASSERT_EQ(z[i], expected[i]) << "isa " << static_cast<int>(isa) << " normal " << i;
+    }
+    EXPECT_GT(fast, 0.98 * 2 * kWords);
+    if (baseline.empty()) {
+      baseline = z;
+    } else {
+      for (int i = 0; i < 2 * kWords; ++i) ASSERT_EQ(z[i], baseline[i]) << i;
+    }
+  }
+  // A jump moves the state: the lanes differ from their first word on.
+  Xoshiro256pp a(77, 5), jumped = a;
+  jumped.jump();
+  EXPECT_NE(a(), jumped());
 }
 
 // ---- "mc" -----------------------------------------------------------------------------------

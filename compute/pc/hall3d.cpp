@@ -426,7 +426,9 @@ Ncdot Hall3dModel::at(double t, bool with_rate) const {
   size_t n_dispersed = 0;
   for (size_t k = 0; k < n; ++k) {
     dispersed[n_dispersed] = static_cast<uint32_t>(k);
-    n_dispersed += (sig2[k] > 0) & !(nu0[k] * nu0[k] > 1458 * sig2[k]);  // no branch
+    // No branch: & of the two tests as integers.
+    n_dispersed +=
+        static_cast<int>(sig2[k] > 0) & static_cast<int>(!(nu0[k] * nu0[k] > 1458 * sig2[k]));
   }
   xarg.resize(n_dispersed);
   xexp.resize(n_dispersed);

@@ -9,10 +9,14 @@
 #if defined(__x86_64__) && defined(__GNUC__)
 // gcc 12 warns of _mm512_undefined_epi32's deliberately uninitialised value inside the AVX-512
 // intrinsics (GCC PR 105593, fixed in gcc 13); the warning is about the header, not this file.
+#if !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
+#if !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #endif
 
 namespace apsis::compute {

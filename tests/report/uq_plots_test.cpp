@@ -95,8 +95,11 @@ TEST(UqPlots, OffScaleNoteClearsTheOtherLabels) {
       EXPECT_TRUE(noted) << title;
       // The marker at the left edge keeps its label inside the frame (left margin 40 pt for the
       // CDF, 44 pt for the histogram): left of its line it was clipped away.
-      for (const DrawnText& t : texts)
-        if (t.markup == "0.135 %") EXPECT_GE(t.x0, 40.0) << title;
+      for (const DrawnText& t : texts) {
+        if (t.markup == "0.135 %") {
+          EXPECT_GE(t.x0, 40.0) << title;
+        }
+      }
       for (size_t i = 0; i < texts.size(); ++i)
         for (size_t j = i + 1; j < texts.size(); ++j)
           EXPECT_FALSE(overlaps(texts[i], texts[j])) << "'" << texts[i].markup << "' overlaps '"

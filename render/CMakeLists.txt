@@ -15,7 +15,6 @@ add_library(apsis_render STATIC
   image/rgb_image.cpp
   scene/shader.cpp
   scene/camera.cpp
-  scene/sphere_mesh.cpp
   scene/flat_batch.cpp
   scene/background.cpp
   scene/mesh.cpp

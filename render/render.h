@@ -16,7 +16,6 @@
 #include "render/scene/lit_program.h"      // the shared lit shader, materials, depth-sorted scenes
 #include "render/scene/mesh.h"             // meshes and primitive shapes
 #include "render/scene/shader.h"           // GLSL programs
-#include "render/scene/sphere_mesh.h"      // UV sphere
 #include "render/views/encounter_view.h"   // the "encounter" close-up at TCA
 #include "render/views/mav_ascent_view.h"  // the "mav_ascent" view (a fan of ascents over Mars)
 #include "render/views/orbits_view.h"      // the "orbits" view

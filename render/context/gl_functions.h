@@ -70,6 +70,7 @@
   X(glTexParameteri) \
   X(glUniform1f) \
   X(glUniform1i) \
+  X(glUniform2fv) \
   X(glUniform3fv) \
   X(glUniform4fv) \
   X(glUniformMatrix3fv) \

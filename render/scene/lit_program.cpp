@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+
+#include "render/assets/texture.h"
+#include "render/context/gl_context.h"
 
 namespace apsis::render {
 
@@ -10,44 +14,86 @@ namespace {
 const char* kLitVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
 uniform mat4 mvp;
 uniform mat4 model;
 uniform mat3 normal_matrix;
 out vec3 v_world;
 out vec3 v_normal;
+out vec3 v_local;
+out vec2 v_uv;
 void main() {
   v_world = (model * vec4(position, 1.0)).xyz;
   v_normal = normal_matrix * normal;
+  v_local = position;
+  v_uv = uv;
   gl_Position = mvp * vec4(position, 1.0);
 })";
 
 const char* kLitFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
+in vec3 v_local;
+in vec2 v_uv;
 uniform vec3 color;
 uniform float opacity;
-uniform vec4 terms;  // ambient, diffuse, specular, shininess
-uniform float rim;
+uniform vec4 terms;      // ambient, diffuse, specular, shininess
+uniform vec3 rim_terms;  // strength, exponent, share that follows the light
+uniform vec3 rim_color;
 uniform bool unlit;
 uniform vec3 light_dir;
 uniform vec3 eye;
+uniform bool textured;
+uniform sampler2D surface;
+uniform float twilight;
+uniform bool night_textured;
+uniform sampler2D night;
+uniform vec2 night_terms;  // base share, map gain
+uniform float graticule_step;
+uniform vec3 graticule_color;
 out vec4 frag;
+float grid_line(float angle_deg, float step_deg) {
+  float f = angle_deg / step_deg;
+  float d = abs(f - floor(f + 0.5));
+  float w = fwidth(f);
+  return 1.0 - smoothstep(0.5 * w, 1.5 * w, d);
+}
 void main() {
   if (unlit) { frag = vec4(color, opacity); return; }
   vec3 n = normalize(v_normal);
   vec3 v = normalize(eye - v_world);
   if (!gl_FrontFacing) n = -n;
-  float diffuse = max(dot(n, light_dir), 0.0);
+  vec3 base = textured ? texture(surface, v_uv).rgb : color;
+  if (graticule_step > 0.0) {
+    vec3 p = normalize(v_local);
+    float lat = degrees(asin(clamp(p.z, -1.0, 1.0)));
+    float lon = degrees(atan(p.y, p.x));
+    float g = max(0.55 * grid_line(lat, graticule_step), 0.55 * grid_line(lon, graticule_step));
+    g = max(g, 0.9 * max(grid_line(lat, 3.0 * graticule_step),
+                         grid_line(lon, 3.0 * graticule_step)));
+    base = mix(base, graticule_color, 0.45 * g);
+  }
+  float cos_light = dot(n, light_dir);
+  float diffuse = max(cos_light, 0.0);
   vec3 h = normalize(light_dir + v);
   float spec = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), terms.w) : 0.0;
-  vec3 c = color * (terms.x + terms.y * diffuse) + terms.z * spec * vec3(1.0);
-  float limb = pow(1.0 - max(dot(n, v), 0.0), 2.0);
-  c += rim * limb * color;
-  frag = vec4(min(c, vec3(1.0)), min(1.0, opacity * (1.0 + rim * limb)));
+  vec3 c = base * (terms.x + terms.y * diffuse) + terms.z * spec * vec3(1.0);
+  if (twilight > 0.0) {
+    vec3 dark = night_textured ? base * night_terms.x + night_terms.y * texture(night, v_uv).rgb
+                               : base * terms.x;
+    c = mix(dark, c, smoothstep(-twilight, twilight, cos_light));
+  }
+  float limb = pow(1.0 - max(dot(n, v), 0.0), rim_terms.y);
+  c += rim_terms.x * limb * rim_color * (1.0 - rim_terms.z + rim_terms.z * diffuse);
+  frag = vec4(min(c, vec3(1.0)), min(1.0, opacity * (1.0 + rim_terms.x * limb)));
 })";
 }  // namespace
 
-LitProgram::LitProgram() : program_(kLitVertex, kLitFragment) {}
+LitProgram::LitProgram() : program_(kLitVertex, kLitFragment) {
+  program_.use();
+  glUniform1i(program_.uniform("surface"), 0);
+  glUniform1i(program_.uniform("night"), 1);
+}
 
 const LitProgram& lit_program(GlContext& ctx) {
   return ctx.resource<LitProgram>("program:lit", [] { return std::make_unique<LitProgram>(); });
@@ -62,6 +108,9 @@ void LitProgram::draw(const Mesh& mesh, const Eigen::Matrix4d& model, const Mate
   const Eigen::Vector3f light = light_dir.normalized().cast<float>();
   const Eigen::Vector3f eye = camera.eye.cast<float>();
   const float terms[4] = {m.ambient, m.diffuse, m.specular, m.shininess};
+  const float rim_terms[3] = {m.rim, m.rim_power, m.rim_lit};
+  const std::array<float, 3> rim_color = m.rim_color.value_or(m.color);
+  const float night_terms[2] = {m.night_base, m.night_gain};
   program_.use();
   glUniformMatrix4fv(program_.uniform("mvp"), 1, GL_FALSE, mvp.data());
   glUniformMatrix4fv(program_.uniform("model"), 1, GL_FALSE, model_f.data());
@@ -69,10 +118,19 @@ void LitProgram::draw(const Mesh& mesh, const Eigen::Matrix4d& model, const Mate
   glUniform3fv(program_.uniform("color"), 1, m.color.data());
   glUniform1f(program_.uniform("opacity"), m.opacity);
   glUniform4fv(program_.uniform("terms"), 1, terms);
-  glUniform1f(program_.uniform("rim"), m.rim);
+  glUniform3fv(program_.uniform("rim_terms"), 1, rim_terms);
+  glUniform3fv(program_.uniform("rim_color"), 1, rim_color.data());
   glUniform1i(program_.uniform("unlit"), m.unlit ? 1 : 0);
   glUniform3fv(program_.uniform("light_dir"), 1, light.data());
   glUniform3fv(program_.uniform("eye"), 1, eye.data());
+  glUniform1i(program_.uniform("textured"), m.texture ? 1 : 0);
+  glUniform1f(program_.uniform("twilight"), m.twilight);
+  glUniform1i(program_.uniform("night_textured"), m.night_texture ? 1 : 0);
+  glUniform2fv(program_.uniform("night_terms"), 1, night_terms);
+  glUniform1f(program_.uniform("graticule_step"), m.graticule_step_deg);
+  glUniform3fv(program_.uniform("graticule_color"), 1, m.graticule_color.data());
+  if (m.texture) m.texture->bind(0);
+  if (m.night_texture) m.night_texture->bind(1);
   mesh.draw();
 }
 

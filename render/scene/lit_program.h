@@ -1,10 +1,12 @@
 // render/scene/lit_program.h: the one lit shader program every view's meshes are drawn with
-// (Blinn-Phong with a key light, ambient and a limb term), their materials, and a scene: a
-// list of meshes with transforms and materials, drawn opaque first, then the translucent ones
+// (Blinn-Phong with a key light, ambient and a limb term; the globes' day and night maps and
+// graticule are material terms of the same program), their materials, and a scene: a list of
+// meshes with transforms and materials, drawn opaque first, then the translucent ones
 // depth-sorted back to front.
 #pragma once
 #include <Eigen/Dense>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "render/context/gl_context.h"
@@ -14,14 +16,34 @@
 
 namespace apsis::render {
 
+class Texture2D;
+
 struct Material {
   std::array<float, 3> color{0.8f, 0.8f, 0.8f};  // linear 0..1 RGB
   float opacity = 1.0f;                          // 1 opaque; below 1 blended, depth-sorted
   float ambient = 0.28f, diffuse = 0.75f;        // fractions of the colour
   float specular = 0.25f, shininess = 32.0f;     // white highlight
-  float rim = 0.0f;        // limb brightening (silhouettes of translucent shells read better)
+  // Limb brightening rim * (1 - cos(view angle))^rim_power in rim_color (the colour when
+  // unset), of which the share rim_lit follows the light (silhouettes of translucent shells
+  // read better; a globe's atmosphere is brighter on its day side).
+  float rim = 0.0f, rim_power = 2.0f, rim_lit = 0.0f;
+  std::optional<std::array<float, 3>> rim_color;
   bool unlit = false;      // the colour as given (tests of silhouettes, marks)
   bool two_sided = false;  // draw back faces too (disks, open models)
+  // The colour from a map at the mesh's texture coordinates instead of `color` (the Earth's
+  // day map); not owned.
+  const Texture2D* texture = nullptr;
+  // Day and night: the lit colour fades into the dark side's over a band of cos(sun angle)
+  // -twilight..twilight (0: no band, plain diffuse). The dark side is ambient * colour, or with
+  // a night map night_base * colour + night_gain * map (city lights); not owned.
+  float twilight = 0.0f;
+  const Texture2D* night_texture = nullptr;
+  float night_base = 0.07f, night_gain = 0.9f;
+  // A latitude-longitude grid on a unit sphere (the mesh's own z is the pole, x the prime
+  // meridian): lines every graticule_step_deg, stronger every third, one pixel wide at any
+  // zoom, mixed towards graticule_color (0: no grid) [deg].
+  float graticule_step_deg = 0.0f;
+  std::array<float, 3> graticule_color{0.36f, 0.20f, 0.12f};
 };
 
 class LitProgram {

@@ -35,6 +35,15 @@ void add_cap(MeshData& m, int segments, double z, double normal_z) {
 
 void MeshData::append(const MeshData& o, const Eigen::Affine3d& t) {
   const auto base = static_cast<uint32_t>(positions.size());
+  // Texture coordinates stay paired with their vertices: a part without them gets (0, 0).
+  if (!o.uvs.empty() || !uvs.empty()) {
+    uvs.resize(base, Eigen::Vector2f::Zero());
+    if (o.uvs.size() == o.positions.size()) {
+      uvs.insert(uvs.end(), o.uvs.begin(), o.uvs.end());
+    } else {
+      uvs.resize(base + o.positions.size(), Eigen::Vector2f::Zero());
+    }
+  }
   const Eigen::Matrix3d normal_matrix = t.linear().inverse().transpose();
   for (size_t i = 0; i < o.positions.size(); ++i) {
     positions.push_back((t * o.positions[i].cast<double>()).cast<float>());
@@ -59,6 +68,8 @@ MeshData make_sphere(int slices, int stacks) {
           f3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
       m.positions.push_back(p);
       m.normals.push_back(p);
+      m.uvs.emplace_back(static_cast<float>(static_cast<double>(i) / slices),
+                         static_cast<float>(static_cast<double>(j) / stacks));
     }
   }
   for (int j = 0; j < stacks; ++j) {
@@ -147,12 +158,15 @@ Mesh::Mesh(const MeshData& data) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   lower_ = Vector3f::Constant(kInf);
   upper_ = Vector3f::Constant(-kInf);
+  constexpr int kFloats = 8;  // position, normal, texture coordinate
+  const bool has_uv = data.uvs.size() == data.positions.size();
   std::vector<float> v;
-  v.reserve(data.positions.size() * 6);
+  v.reserve(data.positions.size() * kFloats);
   for (size_t i = 0; i < data.positions.size(); ++i) {
     const Vector3f& p = data.positions[i];
     const Vector3f& n = data.normals[i];
-    v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+    const Eigen::Vector2f uv = has_uv ? data.uvs[i] : Eigen::Vector2f::Zero();
+    v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
     lower_ = lower_.cwiseMin(p);
     upper_ = upper_.cwiseMax(p);
   }
@@ -169,10 +183,13 @@ Mesh::Mesh(const MeshData& data) {
                static_cast<GLsizeiptr>(data.indices.size() * sizeof(uint32_t)), data.indices.data(),
                GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kFloats * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kFloats * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kFloats * sizeof(float),
+                        reinterpret_cast<void*>(6 * sizeof(float)));
   glBindVertexArray(0);
 }
 

@@ -12,13 +12,16 @@ namespace apsis::render {
 
 struct MeshData {
   std::vector<Eigen::Vector3f> positions, normals;  // one normal a vertex, unit length
-  std::vector<uint32_t> indices;                    // triangles, counter-clockwise from outside
+  // Texture coordinates, one a vertex, or none (the GPU mesh then gets (0, 0)) [0..1].
+  std::vector<Eigen::Vector2f> uvs;
+  std::vector<uint32_t> indices;  // triangles, counter-clockwise from outside
   // Appends `other`, transformed by the affine `transform` (normals by its inverse transpose).
   void append(const MeshData& other,
               const Eigen::Affine3d& transform = Eigen::Affine3d::Identity());
 };
 
-// Unit sphere at the origin: `slices` around z, `stacks` pole to pole.
+// Unit sphere at the origin: `slices` around z, `stacks` pole to pole, with texture coordinates
+// of an equirectangular map (u east from longitude -180 deg, v south from the north pole).
 MeshData make_sphere(int slices = 96, int stacks = 48);
 // Cylinder of radius 1 from z = 0 to z = 1, capped at both ends.
 MeshData make_cylinder(int segments = 32);
@@ -33,7 +36,7 @@ MeshData make_disk(int segments = 96);
 MeshData make_arrow(double shaft_radius = 0.02, double head_radius = 0.06,
                     double head_length = 0.2);
 
-// A mesh on the GPU: attribute 0 position, 1 normal.
+// A mesh on the GPU: attribute 0 position, 1 normal, 2 texture coordinate.
 class Mesh {
  public:
   explicit Mesh(const MeshData& data);

@@ -9,59 +9,14 @@
 #include "render/scene/background.h"
 #include "render/scene/camera.h"
 #include "render/scene/flat_batch.h"
-#include "render/scene/shader.h"
-#include "render/scene/sphere_mesh.h"
+#include "render/scene/lit_program.h"
+#include "render/scene/mesh.h"
 
 namespace apsis::render {
 
 namespace {
 
 using Eigen::Vector3d;
-
-const char* kMarsVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec2 uv;
-uniform mat4 mvp;
-out vec3 v_normal;
-void main() {
-  v_normal = position;
-  gl_Position = mvp * vec4(position, 1.0);
-})";
-
-// A butterscotch globe lit from the camera's upper left, a graticule every 15 deg (darker every
-// 45 deg; every 1 deg when `fine`, for close-ups) computed per fragment so it stays one pixel
-// wide at any zoom, and a thin warm limb. No surface features: none ships with Debian, and
-// invented ones would read as data.
-const char* kMarsFragment = R"(#version 330 core
-in vec3 v_normal;
-uniform vec3 sun;
-uniform vec3 eye;
-uniform vec3 pole;
-uniform vec3 meridian;
-uniform float step_deg;
-out vec4 frag;
-const float PI = 3.14159265358979;
-float grid_line(float angle_deg, float step_deg) {
-  float f = angle_deg / step_deg;
-  float d = abs(f - floor(f + 0.5));
-  float w = fwidth(f);
-  return 1.0 - smoothstep(0.5 * w, 1.5 * w, d);
-}
-void main() {
-  vec3 n = normalize(v_normal);
-  vec3 east0 = normalize(cross(pole, meridian));
-  float lat = degrees(asin(clamp(dot(n, pole), -1.0, 1.0)));
-  float lon = degrees(atan(dot(n, east0), dot(n, meridian)));
-  vec3 base = vec3(0.74, 0.46, 0.30);
-  float g = max(0.55 * grid_line(lat, step_deg), 0.55 * grid_line(lon, step_deg));
-  g = max(g, 0.9 * max(grid_line(lat, 3.0 * step_deg), grid_line(lon, 3.0 * step_deg)));
-  base = mix(base, vec3(0.36, 0.20, 0.12), 0.45 * g);
-  float diffuse = max(dot(n, sun), 0.0);
-  vec3 color = base * (0.22 + 0.85 * diffuse);
-  float facing = max(dot(n, normalize(eye - n)), 0.0);
-  color += pow(1.0 - facing, 3.0) * vec3(0.55, 0.30, 0.18) * (0.3 + 0.7 * diffuse);
-  frag = vec4(color, 1.0);
-})";
 
 Rgba rgba(const float c[3], float a) { return {c[0], c[1], c[2], a}; }
 
@@ -159,33 +114,39 @@ ViewResult render_mav_ascent_view(GlContext& ctx, const MavAscentViewInput& in,
   draw_background_gradient(flat);
 
   {
-    const ShaderProgram& mars = ctx.resource<ShaderProgram>(
-        "program:mars", [] { return std::make_unique<ShaderProgram>(kMarsVertex, kMarsFragment); });
-    SphereMesh sphere(burn1 ? 720 : 192, burn1 ? 360 : 96);
-    const Eigen::Matrix4f mvp = cam.view_projection().cast<float>();
+    const int slices = burn1 ? 720 : 192, stacks = burn1 ? 360 : 96;
+    const Mesh& sphere =
+        ctx.resource<Mesh>("sphere:" + std::to_string(slices) + "x" + std::to_string(stacks),
+                           [&] { return std::make_unique<Mesh>(make_sphere(slices, stacks)); });
     // Light from behind the camera's left shoulder and above, so the arc's ground track is lit.
     const Vector3d right = dir.cross(cam.up).normalized();
-    const Eigen::Vector3f sun =
-        (0.75 * dir - 0.45 * right + 0.5 * cam.up).normalized().cast<float>();
-    const Eigen::Vector3f eye = cam.eye.cast<float>();
-    const Eigen::Vector3f pole = in.spin_axis.normalized().cast<float>();
-    Vector3d meridian = site - site.dot(in.spin_axis.normalized()) * in.spin_axis.normalized();
+    const Vector3d sun = (0.75 * dir - 0.45 * right + 0.5 * cam.up).normalized();
+    // The globe's own axes: z the spin axis, x the launch site's meridian (the graticule's).
+    const Vector3d pole = in.spin_axis.normalized();
+    Vector3d meridian = site - site.dot(pole) * pole;
     if (meridian.norm() < 1e-6) meridian = Vector3d::UnitX();
-    const Eigen::Vector3f mer = meridian.normalized().cast<float>();
-    mars.use();
-    glUniformMatrix4fv(mars.uniform("mvp"), 1, GL_FALSE, mvp.data());
-    glUniform3fv(mars.uniform("sun"), 1, sun.data());
-    glUniform3fv(mars.uniform("eye"), 1, eye.data());
-    glUniform3fv(mars.uniform("pole"), 1, pole.data());
-    glUniform3fv(mars.uniform("meridian"), 1, mer.data());
-    glUniform1f(mars.uniform("step_deg"), burn1 ? 1.0f : 15.0f);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    sphere.draw();
-    glDisable(GL_CULL_FACE);
+    meridian.normalize();
+    Mat4 model = Mat4::Identity();
+    model.block<3, 1>(0, 0) = meridian;
+    model.block<3, 1>(0, 1) = pole.cross(meridian).normalized();
+    model.block<3, 1>(0, 2) = pole;
+    // A butterscotch globe with a graticule every 15 deg (darker every 45 deg; every 1 deg for
+    // the burn-1 close-up) and a thin warm limb. No surface features: none ships with Debian,
+    // and invented ones would read as data.
+    Material mars;
+    mars.color = {0.74f, 0.46f, 0.30f};
+    mars.ambient = 0.22f;
+    mars.diffuse = 0.85f;
+    mars.specular = 0.0f;
+    mars.rim = 1.0f;
+    mars.rim_power = 3.0f;
+    mars.rim_lit = 0.7f;
+    mars.rim_color = {0.55f, 0.30f, 0.18f};
+    mars.graticule_step_deg = burn1 ? 1.0f : 15.0f;
+    mars.graticule_color = {0.36f, 0.20f, 0.12f};
+    Scene scene;
+    scene.add({&sphere, model, mars});
+    scene.draw(lit_program(ctx), cam, sun);
   }
 
   const double line_px = std::max(1.0, opt.width / 900.0);

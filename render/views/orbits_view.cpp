@@ -13,53 +13,14 @@
 #include "render/scene/background.h"
 #include "render/scene/camera.h"
 #include "render/scene/flat_batch.h"
-#include "render/scene/shader.h"
-#include "render/scene/sphere_mesh.h"
+#include "render/scene/lit_program.h"
+#include "render/scene/mesh.h"
 
 namespace apsis::render {
 
 namespace {
 
 using Eigen::Vector3d;
-
-const char* kEarthVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec2 uv;
-uniform mat4 mvp;
-uniform mat3 earth_to_inertial;
-out vec3 v_normal;
-out vec2 v_uv;
-void main() {
-  v_normal = earth_to_inertial * position;
-  v_uv = uv;
-  gl_Position = mvp * vec4(position, 1.0);
-})";
-
-// Day side lit by the Sun, the night side with its city lights (xplanet's night map) through a
-// twilight band about 6 degrees wide each side of the terminator, and a thin blue limb so that
-// the globe reads as a sphere against the dark background.
-const char* kEarthFragment = R"(#version 330 core
-in vec3 v_normal;
-in vec2 v_uv;
-uniform sampler2D day;
-uniform sampler2D night;
-uniform bool textured;
-uniform bool night_textured;
-uniform vec3 sun;
-uniform vec3 eye;
-out vec4 frag;
-void main() {
-  vec3 n = normalize(v_normal);
-  float diffuse = max(dot(n, sun), 0.0);
-  vec3 base = textured ? texture(day, v_uv).rgb : vec3(0.20, 0.33, 0.52);
-  vec3 lit = base * (0.16 + 0.92 * diffuse);
-  vec3 dark = night_textured ? base * 0.07 + 0.9 * texture(night, v_uv).rgb : base * 0.16;
-  vec3 color = mix(dark, lit, smoothstep(-0.1, 0.1, dot(n, sun)));
-  float facing = max(dot(n, normalize(eye - n)), 0.0);
-  float rim = pow(1.0 - facing, 3.0);
-  color += rim * vec3(0.22, 0.42, 0.85) * (0.35 + 0.65 * diffuse);
-  frag = vec4(color, 1.0);
-})";
 
 std::vector<Vector3d> orbit_points(const compute::CartesianState& s, double scale) {
   // One revolution centred on TCA; hyperbolic states get +/- 2 hours.
@@ -135,10 +96,8 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
 
   // The Earth, rotated to TCA (GMST) and lit by the Sun of TCA.
   {
-    const ShaderProgram& earth = ctx.resource<ShaderProgram>("program:earth", [] {
-      return std::make_unique<ShaderProgram>(kEarthVertex, kEarthFragment);
-    });
-    SphereMesh sphere(160, 80);
+    const Mesh& sphere = ctx.resource<Mesh>(
+        "sphere:160x80", [] { return std::make_unique<Mesh>(make_sphere(160, 80)); });
     // The texture and its mipmaps once per context (and file): the briefing draws several
     // views with one context.
     const Texture2D* tex = nullptr;
@@ -161,32 +120,28 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
             "APSIS_EARTH_NIGHT_TEXTURE): the night side is drawn dim");
       }
     }
-    const Eigen::Matrix3d rot =
-        Eigen::AngleAxisd(compute::gmst_rad(in.tca), Vector3d::UnitZ()).toRotationMatrix();
+    // Day side lit by the Sun, the night side with its city lights (xplanet's night map)
+    // through a twilight band about 6 degrees wide each side of the terminator (cos 84 deg =
+    // 0.1), and a thin blue limb, brighter on the day side, so that the globe reads as a
+    // sphere against the dark background. No highlight: the maps already hold the oceans'.
+    Material earth;
+    earth.color = {0.20f, 0.33f, 0.52f};  // a plain ocean blue without the map
+    earth.texture = tex;
+    earth.night_texture = night;
+    earth.ambient = 0.16f;
+    earth.diffuse = 0.92f;
+    earth.specular = 0.0f;
+    earth.twilight = 0.1f;
+    earth.rim = 1.0f;
+    earth.rim_power = 3.0f;
+    earth.rim_lit = 0.65f;
+    earth.rim_color = {0.22f, 0.42f, 0.85f};
     Mat4 model = Mat4::Identity();
-    model.topLeftCorner<3, 3>() = rot;
-    const Eigen::Matrix4f mvp = (cam.view_projection() * model).cast<float>();
-    const Eigen::Matrix3f m3 = rot.cast<float>();
-    const Eigen::Vector3f sun = compute::sun_direction_eci(in.tca).cast<float>();
-    const Eigen::Vector3f eye = cam.eye.cast<float>();
-    earth.use();
-    glUniformMatrix4fv(earth.uniform("mvp"), 1, GL_FALSE, mvp.data());
-    glUniformMatrix3fv(earth.uniform("earth_to_inertial"), 1, GL_FALSE, m3.data());
-    glUniform3fv(earth.uniform("sun"), 1, sun.data());
-    glUniform3fv(earth.uniform("eye"), 1, eye.data());
-    glUniform1i(earth.uniform("textured"), tex ? 1 : 0);
-    glUniform1i(earth.uniform("day"), 0);
-    glUniform1i(earth.uniform("night"), 1);
-    glUniform1i(earth.uniform("night_textured"), night ? 1 : 0);
-    if (tex) tex->bind(0);
-    if (night) night->bind(1);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    sphere.draw();
-    glDisable(GL_CULL_FACE);
+    model.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(compute::gmst_rad(in.tca), Vector3d::UnitZ()).toRotationMatrix();
+    Scene scene;
+    scene.add({&sphere, model, earth});
+    scene.draw(lit_program(ctx), cam, compute::sun_direction_eci(in.tca));
   }
 
   // Orbits: the part hidden by the Earth faint, the visible part solid.

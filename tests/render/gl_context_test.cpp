@@ -91,5 +91,29 @@ TEST(GlFunctions, ListCoversEveryCallInRender) {
   EXPECT_GT(calls, 100);
 }
 
+// Every lit surface (the globes, the ellipsoids, the models, the tube) goes through the one lit
+// program of render/scene/lit_program (shared per context through GlContext::resource): no
+// view compiles a GLSL program of its own (before, the orbits and MAV views each had one).
+TEST(LitProgram, NoViewHasItsOwnShader) {
+  int views = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test::source_dir() / "render" / "views")) {
+    if (entry.path().extension() != ".cpp") continue;
+    ++views;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    EXPECT_EQ(text.find("#version"), std::string::npos) << entry.path() << " has a GLSL source";
+    EXPECT_EQ(text.find("ShaderProgram "), std::string::npos)
+        << entry.path() << " compiles a program";
+    if (text.find("scene.draw(") != std::string::npos) {
+      EXPECT_NE(text.find("lit_program(ctx)"), std::string::npos)
+          << entry.path() << " draws a scene without the context's lit program";
+    }
+  }
+  EXPECT_GE(views, 4);
+}
+
 }  // namespace
 }  // namespace apsis::render

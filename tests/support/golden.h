@@ -15,6 +15,11 @@ inline void expect_golden(const render::RgbImage& img, const std::string& suite,
                                   (build_dir() / "test-artifacts").string(), fingerprint);
   EXPECT_TRUE(r.passed) << "golden " << suite << "/" << name << ": " << r.message;
   if (r.updated) std::printf("%s\n", r.message.c_str());
+  // A pass that is not exact says by how much, so a change of the picture is seen and stated.
+  if (r.passed && !r.exact && !r.updated) {
+    std::printf("golden %s/%s: within tolerance, %.4f %% of pixels over, max delta %d, rms %.4f\n",
+                suite.c_str(), name.c_str(), 100 * r.differing_fraction, r.max_delta, r.rms);
+  }
 }
 
 }  // namespace apsis::test

@@ -93,7 +93,7 @@ std::function<int()> add_render_command(CLI::App& app) {
     } else {
       // Labels at 2 px a point (as the briefing prints), on a canvas no narrower than the
       // briefing's 250 pt figure, so a small PNG keeps its labels readable.
-      const report::LabelledOrbits fig = report::label_orbits_view(
+      const report::LabelledView fig = report::label_orbits_view(
           r, {c.primary.name + " and " + c.secondary.name, c.primary.name, c.secondary.name, c.tca},
           std::max(250.0, w / 2.0));
       render::write_png(a->out, fig.image);

@@ -12,6 +12,7 @@ add_library(apsis_report STATIC
   plot/legend.cpp
   plot/orbits_labels.cpp
   plot/encounter_labels.cpp
+  plot/view_labels.cpp
   plot/axes.cpp
   plot/encounter_plane_plot.cpp
   plot/colormap.cpp

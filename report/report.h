@@ -19,9 +19,10 @@
 #include "report/plot/legend.h"           // the legend plate of a 3-D view
 #include "report/plot/manoeuvre_plots.h"  // the manoeuvre trade-space maps and curve
 #include "report/plot/orbits_labels.h"  // the orbits view with title, legend, TCA label              // grids as viridis images, colour bars
-#include "report/plot/scaled_pc_plots.h"      // the figures of scaled Pc and covariance realism
-#include "report/plot/ticks.h"                // nice ticks, number formatting
-#include "report/plot/uq_plots.h"             // the figures of a Monte Carlo uncertainty study
+#include "report/plot/scaled_pc_plots.h"  // the figures of scaled Pc and covariance realism
+#include "report/plot/ticks.h"            // nice ticks, number formatting
+#include "report/plot/uq_plots.h"         // the figures of a Monte Carlo uncertainty study
+#include "report/plot/view_labels.h"      // labelling a GL view: canvas, title band, plates, notes
 #include "report/template/markdown_layout.h"  // Markdown to PDF pages
 #include "report/template/mustache_fill.h"    // Mustache fields from JSON
 #include "report/template/report_pipeline.h"  // template lookup, document date, PDF fitting

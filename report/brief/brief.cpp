@@ -18,6 +18,7 @@
 #include "compute/time/epoch.h"
 #include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
+#include "render/views/ric_view.h"
 #include "report/brief/json_read.h"
 #include "report/brief/manoeuvre_figures.h"
 #include "report/brief/scaled_pc_figures.h"
@@ -107,7 +108,7 @@ FigureImage orbits_figure(render::GlContext& ctx, const json& a, const compute::
   const render::OrbitsViewInput in{tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
   const render::ViewResult view = render::render_orbits_view(ctx, in, vo);
   for (const auto& w : view.warnings) warnings.push_back(w);
-  const LabelledOrbits fig = label_orbits_view(
+  const LabelledView fig = label_orbits_view(
       view, {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"), tca}, 250);
   // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
   // took 160 ms for these 800 x 800 pixels (level 6; the plots, mostly flat colour, take 20-60).
@@ -135,8 +136,8 @@ Eigen::Matrix3d position_cov_eci(const json& o, const compute::CartesianState& s
   return m * rtn * m.transpose();
 }
 
-// The close-up at TCA (render/views/encounter_view.h) with its legend and labels.
-FigureImage encounter_figure(render::GlContext& ctx, const json& a, const BriefOptions& opt) {
+// Both objects at TCA with their covariances, as the 3-D views take them.
+render::EncounterViewInput encounter_view_input(const json& a, const BriefOptions& opt) {
   render::EncounterViewInput in;
   const json& p = a.at("primary");
   const json& s = a.at("secondary");
@@ -149,16 +150,53 @@ FigureImage encounter_figure(render::GlContext& ctx, const json& a, const BriefO
   in.secondary_type = text_at(s, "object_type");
   in.primary_model = opt.model_primary;
   in.secondary_model = opt.model_secondary;
+  return in;
+}
+
+// The 3-D view beside the encounter plane: the close-up at TCA (render/views/encounter_view.h)
+// for a short encounter, the RIC view's relative track (render/views/ric_view.h) for a slow,
+// long one (render::encounter_shape), with its legend and labels.
+FigureImage encounter_figure(render::GlContext& ctx, const json& a,
+                             const render::EncounterViewInput& in,
+                             const render::EncounterShape& shape, const BriefOptions& opt) {
   render::ViewOptions vo;
   vo.width = opt.encounter_width;
   vo.height = opt.encounter_height;
-  const render::ViewResult view = render::render_encounter_view(ctx, in, vo);
-  const LabelledOrbits fig =
-      label_encounter_view(view, {"", text_at(p, "name"), text_at(s, "name")}, 250);
+  const render::ViewResult view = shape.ric_view ? render::render_ric_view(ctx, in, vo)
+                                                 : render::render_encounter_view(ctx, in, vo);
+  const LabelledView fig = label_encounter_view(
+      view,
+      {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"),
+       shape.ric_view ? EncounterLabels::Kind::ric : EncounterLabels::Kind::encounter},
+      250);
   FigureImage out;
   out.aspect = fig.height_pt / fig.width_pt;
   out.jpeg = render::encode_jpeg(fig.image);
   return out;
+}
+
+// Which 3-D view the first page shows, and why, in one sentence with the measured bend.
+json scene_fields(const render::EncounterShape& shape) {
+  const std::string bend = format_number(shape.bend_sigma, 2, true) + " \u03c3";
+  const std::string lasts = num(shape.duration_s, 3) + " s";
+  const std::string cut = format_number(render::kRicViewBendSigma, 1, false) + " \u03c3";
+  std::string text;
+  if (shape.ric_view) {
+    text =
+        "3-D view: the relative track in the primary's RIC frame, as the encounter is slow "
+        "and long: over its " +
+        lasts + " (Coppola bounds) the track bends " + bend +
+        " away from the straight line the close-up and the 2-D Pc assume (the RIC view from " +
+        cut + ").";
+  } else {
+    text = "3-D view: the close-up at TCA, as the encounter is short: over its " + lasts +
+           " (Coppola bounds) the track seen from the primary stays within " + bend +
+           " of a straight line (the RIC view from " + cut + ").";
+  }
+  return {{"ric", shape.ric_view},
+          {"text", text},
+          {"bend_sigma", shape.bend_sigma},
+          {"duration_s", shape.duration_s}};
 }
 
 json scaled_fields(const json& d) {
@@ -711,7 +749,9 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     // One GL context for both 3-D views, kept for the thread's next briefing.
     render::GlContext& gl = render::thread_offscreen_context(opt.gl);
     b.figures["orbits"] = orbits_figure(gl, a, tca, opt, render_warnings);
-    b.figures["encounter"] = encounter_figure(gl, a, opt);
+    const render::EncounterViewInput view_input = encounter_view_input(a, opt);
+    const render::EncounterShape shape = render::encounter_shape(view_input);
+    b.figures["encounter"] = encounter_figure(gl, a, view_input, shape, opt);
     json with_render = d;
     for (const auto& w : render_warnings) {
       b.warnings.push_back(w);
@@ -743,6 +783,7 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
     b.fields["od"] = od_fields(d);
     b.fields["consequence"] = consequence_fields(d);
+    b.fields["scene"] = scene_fields(shape);
     if (d.contains("mitigation") && d.at("mitigation").is_object()) {
       auto f = manoeuvre_figure(d.at("mitigation"), yellow, red, 500, kPlotScale);
       b.figures["manoeuvre"] = figure_image(*f);

@@ -1,14 +1,14 @@
 // report/plot/encounter_labels.h: the encounter close-up (render/views/encounter_view.h) with
 // its text: the legend (each object's ellipsoids, the vectors, the hard-body sphere), the
 // view's labels (R, T, N at the axis tips, the scale bar's length, the model scale) and an
-// optional title. Like orbits_labels.h, Pango text on the report layer's Cairo canvas.
+// optional title, drawn with report/plot/view_labels.h as the orbits view's are.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "render/views/view.h"
 #include "report/plot/figure.h"
-#include "report/plot/orbits_labels.h"
+#include "report/plot/view_labels.h"
 
 namespace apsis::report {
 
@@ -20,7 +20,7 @@ struct EncounterLabels {
 };
 
 // The canvas is `width_pt` wide (text sizes in its points, as label_orbits_view).
-LabelledOrbits label_encounter_view(const render::ViewResult& view, const EncounterLabels& labels,
-                                    double width_pt = 250);
+LabelledView label_encounter_view(const render::ViewResult& view, const EncounterLabels& labels,
+                                  double width_pt = 250);
 
 }  // namespace apsis::report

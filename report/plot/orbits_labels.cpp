@@ -1,62 +1,27 @@
 #include "report/plot/orbits_labels.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 
 #include "report/plot/legend.h"
 
 namespace apsis::report {
 
-LabelledOrbits label_orbits_view(const render::ViewResult& view, const OrbitsLabels& labels,
-                                 double width_pt) {
-  const double scale = view.image.width / width_pt;  // pixels a point
-  Figure fig(width_pt, width_pt * view.image.height / view.image.width, scale);
-  cairo_t* cr = fig.cr();
-  fig.paint_raster(view.image);
-
-  TextStyle ts;
-  ts.size_pt = 7.2;
-  ts.color = {0.93, 0.94, 0.96, 1};
-  ts.valign = VAlign::middle;
+LabelledView label_orbits_view(const render::ViewResult& view, const OrbitsLabels& labels,
+                               double width_pt) {
+  ViewCanvas canvas(view, width_pt);
+  Figure& fig = canvas.figure();
+  const double scale = canvas.px_per_pt();
+  const TextStyle ts = ViewCanvas::text_style();
   const auto plate = [&](double x, double y, double w, double h, double alpha) {
-    cairo_rectangle(cr, x, y, w, h);
-    cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, alpha);
-    cairo_fill(cr);
+    canvas.plate(x, y, w, h, alpha);
   };
-
-  // Title, a band across the top.
-  double top = 0;
-  if (!labels.title.empty()) {
-    TextStyle title = ts;
-    title.size_pt = 8.4;
-    title.bold = true;
-    title.align = Align::center;
-    const std::string markup = escape_markup(labels.title);
-    double w = 0, h = 0;
-    fig.measure(markup, title, w, h);
-    if (w > fig.width() - 8) {  // long names: a smaller title rather than one cut at the edges
-      title.size_pt *= (fig.width() - 8) / w;
-      fig.measure(markup, title, w, h);
-    }
-    top = h + 6;
-    plate(0, 0, fig.width(), top, 0.72);
-    fig.text(fig.width() / 2, top / 2, markup, title);
-  }
+  const double top = canvas.title_band(labels.title);
 
   // Legend under the title, top left, or top right where the TCA marker would be under it:
   // a line in each object's colour, and the TCA marker.
   const double tx = view.tca_x / scale, ty = view.tca_y / scale;
-  // A name longer than the legend can hold is cut (with an ellipsis) on the picture: the
-  // briefing's table and the JSON keep it whole.
-  const auto shortened = [](const std::string& name) {
-    constexpr size_t kMaxChars = 32;
-    size_t chars = 0, at = 0;
-    for (; at < name.size(); ++at) {
-      if ((static_cast<unsigned char>(name[at]) & 0xC0) != 0x80 && ++chars > kMaxChars) break;
-    }
-    return at < name.size() ? name.substr(0, at) + "\u2026" : name;
-  };
+  // A name longer than the legend can hold is cut (with an ellipsis) on the picture.
+  const auto shortened = [](const std::string& name) { return shortened_name(name, 32); };
   const std::vector<LegendRow> rows = {
       {render::kPrimaryColor, escape_markup(shortened(labels.primary_name)) + " (primary)"},
       {render::kSecondaryColor, escape_markup(shortened(labels.secondary_name)) + " (secondary)"},
@@ -103,12 +68,7 @@ LabelledOrbits label_orbits_view(const render::ViewResult& view, const OrbitsLab
     fig.text(8, fig.height() - 14,
              "the orbits coincide at this scale: the secondary's hides the primary's", note);
   }
-  LabelledOrbits out;
-  out.width_pt = fig.width();
-  out.height_pt = fig.height();
-  out.texts = fig.texts();
-  out.image = fig.image();
-  return out;
+  return canvas.finish();
 }
 
 }  // namespace apsis::report

@@ -329,11 +329,38 @@ bool Layout::image_row(cmark_node* para) {
     h = std::max(h, unit_w * it->second.width_weight * it->second.aspect);
   }
   const double caption_size = 7.8 * st_.scale;
-  space(4);
-  ensure(h + caption_size * 2.6);
-  double x = left() + 0.5 * (content_width() - row_width);
+  // Each caption wrapped to its figure's width first: the row is as tall as its tallest figure
+  // with its caption (a long caption under a narrow figure takes three lines or more, and the
+  // text after the row went over its last ones). At least the room of two caption lines under
+  // the tallest figure, as rows always had.
+  std::vector<std::vector<Line>> caption_lines;
+  double row_height = h + caption_size * 3.6;
   for (const auto& [name, caption] : images) {
     const FigureImage& f = figs_.at(name);
+    const double w = unit_w * f.width_weight;
+    caption_lines.push_back(caption.empty() ? std::vector<Line>{}
+                                            : wrap(
+                                                  doc_,
+                                                  [&] {
+                                                    std::vector<Piece> p;
+                                                    bool pend = false;
+                                                    add_words(p, caption, FontFace::sans_oblique,
+                                                              st_.muted, pend);
+                                                    return p;
+                                                  }(),
+                                                  caption_size, w));
+    const size_t n = caption_lines.back().size();
+    if (n > 0) {
+      // first baseline 1.35 sizes under the figure, 1.25 a line, a size under the last
+      row_height =
+          std::max(row_height, w * f.aspect + caption_size * (1.35 + 1.25 * (n - 1) + 1.0));
+    }
+  }
+  space(4);
+  ensure(row_height - caption_size);  // the last caption line on this page
+  double x = left() + 0.5 * (content_width() - row_width);
+  for (size_t k = 0; k < images.size(); ++k) {
+    const FigureImage& f = figs_.at(images[k].first);
     const double w = unit_w * f.width_weight;
     const double ih = w * f.aspect;
     if (!f.jpeg.empty()) {
@@ -343,31 +370,20 @@ bool Layout::image_row(cmark_node* para) {
     } else {
       doc_.image(doc_.page(), f.png, x, y_, w, ih);
     }
-    if (!caption.empty()) {
-      const auto lines = wrap(
-          doc_,
-          [&] {
-            std::vector<Piece> p;
-            bool pend = false;
-            add_words(p, caption, FontFace::sans_oblique, st_.muted, pend);
-            return p;
-          }(),
-          caption_size, w);
-      double cy = y_ + ih + caption_size * 1.35;
-      for (const Line& l : lines) {
-        for (size_t i = 0; i < l.pieces.size(); ++i) {
-          doc_.text(doc_.page(), x + 0.5 * (w - l.width) + l.xs[i], cy, l.pieces[i].face,
-                    caption_size, l.pieces[i].text, l.pieces[i].color);
-        }
-        cy += caption_size * 1.25;
+    double cy = y_ + ih + caption_size * 1.35;
+    for (const Line& l : caption_lines[k]) {
+      for (size_t i = 0; i < l.pieces.size(); ++i) {
+        doc_.text(doc_.page(), x + 0.5 * (w - l.width) + l.xs[i], cy, l.pieces[i].face,
+                  caption_size, l.pieces[i].text, l.pieces[i].color);
       }
+      cy += caption_size * 1.25;
     }
     x += w + gap;
   }
   // A row without captions (a sparkline) needs no room for them.
   bool captions = false;
   for (const auto& image : images) captions |= !image.second.empty();
-  y_ += h + caption_size * (captions ? 3.6 : 1.2);
+  y_ += captions ? row_height : h + caption_size * 1.2;
   first_on_page_ = false;
   return true;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -13,6 +14,7 @@
 #include "compute/core/read_file.h"
 #include "render/image/rgb_image.h"
 #include "report/template/mustache_fill.h"
+#include "report/template/report_pipeline.h"
 #include "tests/support/golden.h"
 #include "tests/support/run.h"
 
@@ -44,6 +46,37 @@ TEST(Mustache, EscapesMarkdownAndFillsSections) {
   EXPECT_EQ(fill_template("{{#list}}- {{.}}\n{{/list}}", data, "t"), "- one\n- two\n");
   EXPECT_EQ(fill_template("{{^flag}}none{{/flag}}", data, "t"), "none");
   EXPECT_THROW(fill_template("{{#open}} never closed", data, "bad.md"), InputError);
+}
+
+// A row of figures whose narrow figure has a caption of three lines or more: the paragraph
+// after the row starts under the caption's last line (it ran over it: the briefing's
+// encounter-plane caption under the three-figure row). Word boxes from pdftotext -bbox.
+TEST(MarkdownLayout, TextAfterAFigureRowClearsItsLongestCaption) {
+  Figure tall(100, 200, 2.0), wide(300, 150, 2.0);  // the narrow one the tallest
+  std::map<std::string, FigureImage> figures = {{"tall", figure_image(tall)},
+                                                {"wide", figure_image(wide)}};
+  figures["tall"].width_weight = 0.3;  // about 115 pt wide: the caption takes 4 lines
+  const std::string md =
+      "![Firstcaption words that wrap onto three or four lines under a narrow figure beside a "
+      "wide one, more words still](figure:tall) ![Wide](figure:wide)\n\n"
+      "*Afterwards comes small print.*\n";
+  PdfInfo info;
+  const std::string pdf = markdown_to_pdf(md, figures, info, LayoutStyle{}, "row.md");
+  const fs::path path = artefacts() / "caption_row.pdf";
+  write_file_atomically(path.string(), pdf);
+  const auto xml = test::run("pdftotext -bbox " + test::quote(path.string()) + " - 2>/dev/null");
+  ASSERT_EQ(xml.code, 0);
+  const auto y_of = [&](const std::string& word, const char* attr) {
+    const size_t at = xml.out.find(">" + word + "<");
+    EXPECT_NE(at, std::string::npos) << word << " not in\n" << xml.out;
+    if (at == std::string::npos) return 0.0;
+    const size_t open = xml.out.rfind("<word", at);
+    const size_t a = xml.out.find(std::string(attr) + "=\"", open) + std::strlen(attr) + 2;
+    return std::stod(xml.out.substr(a));
+  };
+  const double caption_bottom = y_of("still", "yMax");
+  EXPECT_GT(caption_bottom, y_of("Firstcaption", "yMax") + 15) << "not three lines";
+  EXPECT_GT(y_of("Afterwards", "yMin"), caption_bottom);
 }
 
 TEST(Brief, DefaultEventPdf) {
@@ -86,9 +119,9 @@ TEST(Brief, DefaultEventPdf) {
         "UTC, 39 h 5 min after the CDM's creation", "this event: 1", "OD quality (CARA)",
         "Data quality: orbit determination", "Collision consequence", "masses unknown",
         "Type · can manoeuvre", "Mitigation: the burn trade space", "Recommended", "Deadline",
-        "Re-screen", "this event, after the burn", "Scaled Pc, dilution", "CARA D3 code",
-        "Threshold dilution (D4)", "laas2015", "hall3d", "mc_importance", "samples", "Usage checks",
-        "Recommended method"}) {
+        "Re-screen", "this event, after the burn", "3-D view: the close-up at TCA",
+        "Scaled Pc, dilution", "CARA D3 code", "Threshold dilution (D4)", "laas2015", "hall3d",
+        "mc_importance", "samples", "Usage checks", "Recommended method"}) {
     EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
   }
   // The page as a picture.
@@ -194,6 +227,37 @@ TEST(Brief, ScaledMaximumAtTheSearchEdgeIsALowerBound) {
       f, "brief.md");
   EXPECT_NE(page.find("K* at the edge of the K search, Pc still rising: a lower bound"),
             std::string::npos);
+}
+
+// Issue 13: a slow, long encounter (CARA's TROPICS-like CDM, 0.33 m/s: the track bends 132
+// sigma from the straight line over the encounter, as the primary sees it) shows the RIC view
+// beside the encounter plane, and page 1 says why; a short one (the default event) keeps the
+// close-up and says why too. Page 1 of the slow one is golden.
+TEST(Brief, SlowLongEncounterShowsTheRicView) {
+  const Brief fast = make_brief(default_decision());
+  EXPECT_FALSE(fast.fields["scene"]["ric"].get<bool>());
+  const auto tropics = test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases" /
+                       "000048901_conj_000048903_20211219_182317_20211217_232706.cdm";
+  if (!fs::exists(tropics)) GTEST_SKIP() << tropics << " absent";
+  const Brief slow = make_brief(
+      compute::decide(compute::conjunction_from_cdm(compute::read_cdm_file(tropics.string())), {}));
+  EXPECT_TRUE(slow.fields["scene"]["ric"].get<bool>());
+  EXPECT_GT(slow.fields["scene"]["bend_sigma"].get<double>(), 10.0);
+  const fs::path pdf = artefacts() / "brief_tropics.pdf";
+  write_file_atomically(pdf.string(), slow.pdf);
+  const auto text = test::run("pdftotext " + test::quote(pdf.string()) + " - 2>/dev/null");
+  ASSERT_EQ(text.code, 0);
+  for (const char* s : {"RIC view: the secondary's relative track", "3-D view: the relative track",
+                        "the RIC view from 0.1"}) {
+    EXPECT_NE(text.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text.out;
+  }
+  EXPECT_EQ(text.out.find("Close-up at TCA"), std::string::npos);
+  const fs::path stem = artefacts() / "brief_tropics_page";
+  const auto ras = test::run("pdftoppm -r 50 -png -f 1 -l 1 -singlefile " +
+                             test::quote(pdf.string()) + " " + test::quote(stem.string()));
+  ASSERT_EQ(ras.code, 0) << ras.out;
+  test::expect_golden(render::read_png(stem.string() + ".png"), "pdf", "brief_tropics",
+                      scene_tolerance());
 }
 
 TEST(Brief, UserTemplates) {

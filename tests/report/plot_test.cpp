@@ -179,7 +179,7 @@ TEST(OrbitsLabels, TitleAndLegendNeitherOverlapNorLeave) {
     view.tca_x = tx;
     view.tca_y = ty;
     compute::Epoch tca;
-    const LabelledOrbits fig = label_orbits_view(view, {"R&D <1> and B", "R&D <1>", "B", tca});
+    const LabelledView fig = label_orbits_view(view, {"R&D <1> and B", "R&D <1>", "B", tca});
     EXPECT_EQ(fig.image.width, 640);
     EXPECT_EQ(fig.image.height, 480);
     ASSERT_EQ(fig.texts.size(), 6u);  // title, 3 legend rows, TCA, note
@@ -202,7 +202,7 @@ TEST(OrbitsLabels, TitleAndLegendNeitherOverlapNorLeave) {
   // No title: the legend starts at the top, as in the briefing.
   render::ViewResult view;
   view.image = render::RgbImage(400, 400);
-  const LabelledOrbits plain = label_orbits_view(view, {"", "A", "B", compute::Epoch{}});
+  const LabelledView plain = label_orbits_view(view, {"", "A", "B", compute::Epoch{}});
   ASSERT_EQ(plain.texts.size(), 5u);
   EXPECT_EQ(plain.texts[0].markup, "A (primary)");
   EXPECT_LT(plain.texts[0].y0, 12);

@@ -1,5 +1,6 @@
 #include "render/assets/model.h"
 
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -8,6 +9,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include "compute/core/input_error.h"
 
@@ -18,7 +20,8 @@
 namespace apsis::render {
 
 namespace {
-void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, MeshData& out) {
+void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+              std::vector<MeshData>& out) {
   const aiMatrix4x4 t = parent * node.mTransformation;
   Eigen::Affine3d transform = Eigen::Affine3d::Identity();
   for (int r = 0; r < 3; ++r)
@@ -39,7 +42,7 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
       part.indices.insert(part.indices.end(),
                           {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
     }
-    out.append(part, transform);
+    out.at(mesh.mMaterialIndex).append(part, transform);
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(scene, *node.mChildren[c], t, out);
 }
@@ -50,7 +53,7 @@ std::string upper(std::string s) {
 }
 }  // namespace
 
-MeshData load_model(const std::string& path) {
+ModelData load_model(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path, 0, "", "model file not found");
   }
@@ -62,10 +65,49 @@ MeshData load_model(const std::string& path) {
     throw InputError(path, 0, "",
                      std::string("not a model assimp can read: ") + importer.GetErrorString());
   }
-  MeshData out;
-  add_node(*scene, *scene->mRootNode, aiMatrix4x4(), out);
-  if (out.indices.empty()) throw InputError(path, 0, "", "the model has no triangles");
+  std::vector<MeshData> by_material(std::max(1u, scene->mNumMaterials));
+  add_node(*scene, *scene->mRootNode, aiMatrix4x4(), by_material);
+  ModelData out;
+  for (unsigned k = 0; k < by_material.size(); ++k) {
+    if (by_material[k].indices.empty()) continue;
+    ModelPart part;
+    part.mesh = std::move(by_material[k]);
+    if (k < scene->mNumMaterials) {
+      const aiMaterial& mat = *scene->mMaterials[k];
+      aiString name;
+      if (mat.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) part.material = name.C_Str();
+      aiColor3D diffuse;
+      // The importer's own material for a file without any (OBJ: "DefaultMaterial"; glTF 2.0:
+      // an unnamed one, the format's white default) is no colour of the model's.
+      if (!part.material.empty() && part.material != AI_DEFAULT_MATERIAL_NAME &&
+          mat.Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) {
+        part.color = {diffuse.r, diffuse.g, diffuse.b};
+        part.has_color = true;
+      }
+    }
+    out.parts.push_back(std::move(part));
+  }
+  if (out.parts.empty()) throw InputError(path, 0, "", "the model has no triangles");
   return out;
+}
+
+MeshData ModelData::merged() const {
+  MeshData m;
+  for (const ModelPart& p : parts) m.append(p.mesh);
+  return m;
+}
+
+GpuModel::GpuModel(const ModelData& data) {
+  lower = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  upper = -lower;
+  for (const ModelPart& p : data.parts) {
+    meshes.push_back(std::make_unique<Mesh>(p.mesh));
+    lower = lower.cwiseMin(meshes.back()->lower());
+    upper = upper.cwiseMax(meshes.back()->upper());
+    ModelPart described = p;
+    described.mesh = {};
+    parts.push_back(std::move(described));
+  }
 }
 
 std::string model_kind(const std::string& object_type) {

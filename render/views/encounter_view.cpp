@@ -105,10 +105,12 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   const std::string secondary_file =
       in.secondary_model.empty() ? bundled_model_path(in.secondary_type) : in.secondary_model;
   ctx.make_current();
-  const Mesh& primary_model =
-      cached_mesh(ctx, "model:" + primary_file, [&] { return load_model(primary_file); });
-  const Mesh& secondary_model =
-      cached_mesh(ctx, "model:" + secondary_file, [&] { return load_model(secondary_file); });
+  const auto cached_model = [&](const std::string& file) -> const GpuModel& {
+    return ctx.resource<GpuModel>("model:" + file,
+                                  [&] { return std::make_unique<GpuModel>(load_model(file)); });
+  };
+  const GpuModel& primary_model = cached_model(primary_file);
+  const GpuModel& secondary_model = cached_model(secondary_file);
   const Mesh& sphere = cached_mesh(ctx, "sphere:128x64", [] { return make_sphere(128, 64); });
   const Mesh& arrow = cached_mesh(ctx, "arrow", [] { return make_arrow(0.02, 0.06, 0.2); });
   const Mesh& disk = cached_mesh(ctx, "disk:128", [] { return make_disk(128); });
@@ -236,23 +238,28 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
 
   // Models at a marked scale: both enlarged by the same 1-2-5 factor, so that the larger is
   // about 6 % of the scene (never shrunk).
-  const auto model_size = [](const Mesh& m) { return (m.upper() - m.lower()).maxCoeff(); };
+  const auto model_size = [](const GpuModel& m) { return (m.upper - m.lower).maxCoeff(); };
   const double native =
       std::max<double>({model_size(primary_model), model_size(secondary_model), 1e-3});
   const double model_scale = std::max(1.0, nice_length_at_most(0.06 * extent / native));
-  {
-    Material mp;
-    mp.color = {0.55f + 0.45f * kPrimaryColor[0] * 0.6f, 0.55f + 0.45f * kPrimaryColor[1] * 0.6f,
-                0.55f + 0.45f * kPrimaryColor[2] * 0.6f};
-    mp.two_sided = true;
-    Material ms = mp;
-    ms.color = {0.55f + 0.45f * kSecondaryColor[0] * 0.6f,
-                0.55f + 0.45f * kSecondaryColor[1] * 0.6f,
-                0.55f + 0.45f * kSecondaryColor[2] * 0.6f};
-    scene.add(
-        {&primary_model, model_pose(Matrix3d::Identity(), Vector3d::Zero(), model_scale), mp});
-    scene.add({&secondary_model, model_pose(secondary_rtn, miss, model_scale), ms});
-  }
+  // Each part in its material's colour (a bus and its solar wings apart) with a fifth of the
+  // object's colour, so which object is which still reads; a part without a colour of its own
+  // takes a light tint of the object's colour.
+  const auto add_model = [&](const GpuModel& model, const Matrix4d& pose, const float object[3]) {
+    for (size_t k = 0; k < model.meshes.size(); ++k) {
+      Material m;
+      m.two_sided = true;
+      const ModelPart& part = model.parts[k];
+      for (int c = 0; c < 3; ++c) {
+        m.color[c] = part.has_color ? 0.8f * part.color[c] + 0.2f * object[c]
+                                    : 0.55f + 0.45f * object[c] * 0.6f;
+      }
+      scene.add({model.meshes[k].get(), pose, m});
+    }
+  };
+  add_model(primary_model, model_pose(Matrix3d::Identity(), Vector3d::Zero(), model_scale),
+            kPrimaryColor);
+  add_model(secondary_model, model_pose(secondary_rtn, miss, model_scale), kSecondaryColor);
   scene.draw(lit_program(ctx), cam, light);
 
   // Screen-space marks on top: a ring where the hard-body sphere is under 4 px, the scale bar.

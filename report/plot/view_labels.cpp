@@ -45,8 +45,7 @@ double ViewCanvas::title_band(const std::string& title) {
   return band;
 }
 
-void ViewCanvas::bottom_note(double x, const std::string& text, Align align,
-                             double max_width_pt) {
+void ViewCanvas::bottom_note(double x, const std::string& text, Align align, double max_width_pt) {
   TextStyle note = text_style();
   note.size_pt = 6;
   note.color = {0.70, 0.73, 0.80, 1};

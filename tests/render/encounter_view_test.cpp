@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "compute/ccsds/cdm_reader.h"
@@ -296,7 +297,7 @@ TEST(Models, BundledModelsByObjectTypeAndSize) {
   // dish rim at z = -1.15, bus top at 0.6. Rocket body: nozzle rim at x = -4.2 to the dome's
   // tip at 3.5, 2.4 across.
   for (const Case& c : {Case{"PAYLOAD", 1.65, 9.4, 1.75}, Case{"ROCKET BODY", 7.7, 2.4, 2.4}}) {
-    const MeshData m = load_model(bundled_model_path(c.type));
+    const MeshData m = load_model(bundled_model_path(c.type)).merged();
     Eigen::Vector3f lo = m.positions[0], hi = m.positions[0];
     for (const auto& p : m.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const Eigen::Vector3f size = hi - lo;
@@ -308,8 +309,73 @@ TEST(Models, BundledModelsByObjectTypeAndSize) {
   EXPECT_EQ(bundled_model_path("DEBRIS"), bundled_model_path("UNKNOWN"));
   EXPECT_NE(bundled_model_path("DEBRIS"), bundled_model_path("PAYLOAD"));
   EXPECT_EQ(bundled_model_path("rocket body"), bundled_model_path("ROCKET BODY"));
-  EXPECT_GT(load_model(bundled_model_path("DEBRIS")).indices.size(), 30u);
+  EXPECT_GT(load_model(bundled_model_path("DEBRIS")).merged().indices.size(), 30u);
 }
+
+// The bundled satellite keeps its materials one mesh each (issue 13: every model had one): the
+// colours are the Kd lines of data/models/satellite.mtl, read here as text. Drawn with the lit
+// program, a wing's pixels are the cells' dark blue and the bus's the foil's gold; golden on
+// every backend.
+class ModelMaterialsTest : public testing::TestWithParam<GlBackend> {};
+
+TEST_P(ModelMaterialsTest, SatelliteKeepsAColourAPart) {
+  std::map<std::string, std::array<float, 3>> kd;
+  {
+    std::ifstream mtl(test::source_dir() / "data/models/satellite.mtl");
+    std::string line, name;
+    while (std::getline(mtl, line)) {
+      std::istringstream ls(line);
+      std::string key;
+      ls >> key;
+      if (key == "newmtl") ls >> name;
+      if (key == "Kd") ls >> kd[name][0] >> kd[name][1] >> kd[name][2];
+    }
+  }
+  ASSERT_EQ(kd.size(), 4u);
+  const ModelData model = load_model(bundled_model_path("PAYLOAD"));
+  ASSERT_EQ(model.parts.size(), 4u);
+  for (const ModelPart& part : model.parts) {
+    ASSERT_TRUE(kd.count(part.material)) << part.material;
+    EXPECT_TRUE(part.has_color) << part.material;
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(part.color[c], kd[part.material][c]);
+  }
+
+  const auto ctx = create_offscreen_context(GetParam());
+  const GpuModel gpu(model);
+  const int w = 320, h = 240;
+  Framebuffer fb(w, h, 4);
+  fb.bind();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Camera cam;
+  cam.aspect = static_cast<double>(w) / h;
+  cam.eye = Vector3d(6, -4, 9);  // above the wings' sunny face, off the bus's corner
+  cam.target = Vector3d::Zero();
+  cam.up = Vector3d::UnitZ();
+  frame_points(cam, {Vector3d(0, 4.7, 0), Vector3d(0, -4.7, 0), Vector3d(0, 0, -1.2)}, 0.9);
+  Scene scene;
+  for (size_t k = 0; k < gpu.meshes.size(); ++k) {
+    Material m;
+    m.color = gpu.parts[k].color;
+    m.two_sided = true;
+    scene.add({gpu.meshes[k].get(), Matrix4d::Identity(), m});
+  }
+  scene.draw(lit_program(*ctx), cam, Vector3d(0.3, -0.2, 1).normalized());
+  const RgbImage img = fb.read_rgb();
+  const auto pixel = [&](const Vector3d& p) {
+    const Eigen::Vector2d q = cam.to_pixels(p, w, h);
+    const size_t at = 3 * (static_cast<size_t>(q.y()) * w + static_cast<size_t>(q.x()));
+    return std::array<int, 3>{img.pixels[at], img.pixels[at + 1], img.pixels[at + 2]};
+  };
+  const auto wing = pixel(Vector3d(0, 3.2, 0.02)), bus = pixel(Vector3d(0.2, 0.1, 0.6));
+  EXPECT_GT(wing[2], wing[0] + 30)
+      << "wing not blue: " << wing[0] << " " << wing[1] << " " << wing[2];
+  EXPECT_GT(bus[0], bus[2] + 60) << "bus not gold: " << bus[0] << " " << bus[1] << " " << bus[2];
+  test::expect_golden(img, "render", "model_satellite", report::scene_tolerance(),
+                      ctx->fingerprint());
+}
+
+APSIS_ALL_GL_BACKENDS(ModelMaterialsTest);
 
 // A glTF 2.0 file (one triangle, its buffer embedded as base64) loads through assimp.
 TEST(Models, ReadsGltf) {
@@ -331,7 +397,10 @@ TEST(Models, ReadsGltf) {
   const auto path = test::build_dir() / "test-artifacts/triangle.gltf";
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << gltf;
-  const MeshData m = load_model(path.string());
+  const ModelData model = load_model(path.string());
+  ASSERT_EQ(model.parts.size(), 1u);
+  EXPECT_FALSE(model.parts[0].has_color) << "a file without materials has no colour of its own";
+  const MeshData m = model.merged();
   ASSERT_EQ(m.indices.size(), 3u);
   float ymax = 0;
   for (const auto& p : m.positions) ymax = std::max(ymax, p.y());
@@ -344,7 +413,8 @@ TEST(Models, GeneratorReproducesTheBundledFiles) {
   std::filesystem::create_directories(dir);
   const std::string cmd = std::string(APSIS_MAKE_MODELS) + " " + dir.string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (const char* f : {"satellite.obj", "rocket_body.obj", "debris.obj"}) {
+  for (const char* f : {"satellite.obj", "satellite.mtl", "rocket_body.obj", "rocket_body.mtl",
+                        "debris.obj", "debris.mtl"}) {
     const auto read = [](const std::filesystem::path& p) {
       std::ifstream in(p);
       std::stringstream ss;

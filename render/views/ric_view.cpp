@@ -103,7 +103,11 @@ double ric_window_s(const EncounterViewInput& in) {
 EncounterShape encounter_shape(const EncounterViewInput& in) {
   const Vector3d r = in.secondary.r - in.primary.r, v = in.secondary.v - in.primary.v;
   const Matrix3d cov = in.primary_cov + in.secondary_cov;
-  const compute::CoppolaBounds bounds = compute::coppola_bounds(r, v, cov, in.hbr_m);
+  // Coppola's bounds for gamma = erfc(3 / sqrt 2) = 0.0027: the span in which the secondary is
+  // within 3 sigma of reaching the sphere, where the Pc's probability lies (the departure grows
+  // as t^2: the 1e-16 bounds, 5.9 sigma each way, would weigh where nothing is left).
+  const compute::CoppolaBounds bounds =
+      compute::coppola_bounds(r, v, cov, in.hbr_m, std::erfc(3 / std::sqrt(2.0)));
   double half_period =
       0.5 * std::min(compute::orbital_period(in.primary), compute::orbital_period(in.secondary));
   if (!std::isfinite(half_period)) half_period = 2 * 3600.0;  // a hyperbolic state: 2 h
@@ -111,24 +115,16 @@ EncounterShape encounter_shape(const EncounterViewInput& in) {
   shape.tau0_s = std::isfinite(bounds.tau0) ? std::max(bounds.tau0, -half_period) : -half_period;
   shape.tau1_s = std::isfinite(bounds.tau1) ? std::min(bounds.tau1, half_period) : half_period;
   shape.duration_s = shape.tau1_s - shape.tau0_s;
-  const auto ric_at = [&](double t) {
-    return relative_track_ric(in.primary, in.secondary, std::fabs(t), 2).position[t < 0 ? 0 : 1];
-  };
-  // The tangent at TCA by central differences over a ten-thousandth of the span (its error,
-  // of order (h / span)^2 of the curvature term, is far below the 0.1-sigma cut).
-  const double h = std::max(1e-4 * shape.duration_s, 1e-3);
-  const Vector3d r_ric = ric_at(0.0), v_ric = (ric_at(h) - ric_at(-h)) / (2 * h);
-  const Matrix3d m = compute::rtn_to_inertial(in.primary.r, in.primary.v);
-  const Matrix3d cov_ric = m.transpose() * cov * m;
   // The Mahalanobis length through the covariance's Cholesky factor; a rank-deficient one is
   // kept invertible at 1e-12 of its trace (a departure along a zero variance is then large,
   // as it is).
-  const Eigen::LLT<Matrix3d> llt(cov_ric +
-                                 1e-12 * std::max(cov_ric.trace(), 1e-6) * Matrix3d::Identity());
+  const Eigen::LLT<Matrix3d> llt(cov + 1e-12 * std::max(cov.trace(), 1e-6) * Matrix3d::Identity());
   constexpr int kSamples = 201;  // the departure grows as t^2: its largest is at an end
   for (int k = 0; k < kSamples; ++k) {
     const double t = shape.tau0_s + shape.duration_s * k / (kSamples - 1);
-    const Vector3d departure = ric_at(t) - (r_ric + v_ric * t);
+    const Vector3d track = compute::propagate_two_body(in.secondary, t).r -
+                           compute::propagate_two_body(in.primary, t).r;
+    const Vector3d departure = track - (r + v * t);
     shape.bend_sigma = std::max(shape.bend_sigma, llt.matrixL().solve(departure).norm());
   }
   shape.ric_view = shape.bend_sigma >= kRicViewBendSigma;

@@ -34,23 +34,24 @@ double ric_window_s(const EncounterViewInput& input);
 ViewResult render_ric_view(GlContext& context, const EncounterViewInput& input,
                            const ViewOptions& options = {});
 
-// Which 3-D view tells an encounter's story. The close-up is a snapshot in the primary's RTN
-// frame at TCA, with the relative motion a straight line through it, as the 2-D Pc assumes. A
-// slow, long encounter (GEO, formation flying, sub-m/s approaches) curves away from that line,
-// as the primary sees it, while the secondary is still within a few sigma of the disk: the
-// RIC frame turns with the orbit (Coriolis) and the orbits bend the track. The measure: over
-// the conjunction's Coppola bounds (the span outside which the secondary cannot reach the
-// hard-body sphere, gamma 1e-16), the largest Mahalanobis length, in the combined position
-// covariance at TCA, of the relative track's departure in the primary's rotating RIC frame
-// (two-body) from its tangent line at TCA. From 0.1 sigma the RIC view is chosen: a shift of a
-// tenth of a sigma moves a Pc at Mahalanobis distance 2 by about 20 % (exp(2 x 0.1)), which a
-// straight-line picture hides.
+// Which 3-D view tells an encounter's story. The close-up and the 2-D Pc picture the relative
+// motion as a straight line through the encounter (inertial, rectilinear); a slow, long
+// encounter (formation flying, sub-m/s approaches) curves away from it while the secondary is
+// still within a few sigma of the disk, and its picture is the RIC view's curved track. The
+// measure: over the time the secondary spends within 3 sigma of reaching the hard-body sphere
+// (Coppola's bounds for gamma = erfc(3 / sqrt 2)), the largest Mahalanobis length, in the combined
+// position covariance at TCA, of the two-body relative track's departure from the straight
+// line r + v t. Inertial, not in the primary's rotating frame: the frame's turn bends every
+// track on the picture (CARA's ICESAT-2 vs SPACEBEE-114, 15 km/s with a 136 km in-track sigma,
+// bends 1800 sigma in RIC over its 29 s) without changing the encounter. From 0.1 sigma the RIC
+// view is chosen: a shift of a tenth of a sigma moves a Pc at Mahalanobis distance 2 by about 20 %
+// (exp(2 x 0.1)), which a straight-line picture hides.
 inline constexpr double kRicViewBendSigma = 0.1;
 
 struct EncounterShape {
   double tau0_s = 0, tau1_s = 0;  // the bounds measured over, relative to TCA [s]
   double duration_s = 0;          // tau1 - tau0 [s]
-  double bend_sigma = 0;          // the largest departure from the tangent line [sigma]
+  double bend_sigma = 0;          // the largest departure from the straight line [sigma]
   bool ric_view = false;          // bend_sigma >= kRicViewBendSigma
 };
 

@@ -180,17 +180,17 @@ json scene_fields(const render::EncounterShape& shape) {
   const std::string bend = format_number(shape.bend_sigma, 2, true) + " \u03c3";
   const std::string lasts = num(shape.duration_s, 3) + " s";
   const std::string cut = format_number(render::kRicViewBendSigma, 1, false) + " \u03c3";
+  // Two-body, inertial, over Coppola's 3-sigma bounds: render/views/ric_view.h.
   std::string text;
   if (shape.ric_view) {
     text =
         "3-D view: the relative track in the primary's RIC frame, as the encounter is slow "
-        "and long: over its " +
-        lasts + " (Coppola bounds) the track bends " + bend +
-        " away from the straight line the close-up and the 2-D Pc assume (the RIC view from " +
-        cut + ").";
+        "and long: over the " +
+        lasts + " the secondary spends within 3 \u03c3 of the disk its track bends " + bend +
+        " from the straight line the 2-D Pc assumes (the RIC view from " + cut + ").";
   } else {
-    text = "3-D view: the close-up at TCA, as the encounter is short: over its " + lasts +
-           " (Coppola bounds) the track seen from the primary stays within " + bend +
+    text = "3-D view: the close-up at TCA, as the encounter is short: over the " + lasts +
+           " the secondary spends within 3 \u03c3 of the disk its track stays within " + bend +
            " of a straight line (the RIC view from " + cut + ").";
   }
   return {{"ric", shape.ric_view},

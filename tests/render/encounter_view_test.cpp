@@ -192,13 +192,11 @@ TEST(RicTrack, CoOrbitalObjectStandsStill) {
             1e-6);
 }
 
-// The departure from the tangent line in the primary's RIC frame of two circular orbits,
-// closed form: the primary on radius a1 in the x-y plane (its RIC frame turns uniformly at w1
-// about z: R = (cos w1 t, sin w1 t, 0), I = (-sin w1 t, cos w1 t, 0), C = z), the secondary on a2
-// in a plane turned by i about x, both on the x axis at TCA: r_rel(t) = a2 (cos w2 t,
-// cos i sin w2 t, sin i sin w2 t) - a1 (cos w1 t, sin w1 t, 0), seen in RIC, against the tangent
-// (a2 - a1, 0, 0) + (0, a2 (w2 cos i - w1), a2 w2 sin i) t. Isotropic covariance: the Mahalanobis
-// length is |departure| / sigma. GEO radii 100 m apart and 1e-4 rad: a 4 m/s slow encounter.
+// The departure from the straight line of two circular orbits, closed form: the primary on
+// radius a1 in the x-y plane, the secondary on a2 in a plane turned by i about x, both on the x
+// axis at TCA, so r_rel(t) = a2 (cos w2 t, cos i sin w2 t, sin i sin w2 t) - a1 (cos w1 t,
+// sin w1 t, 0), against r_rel(0) + v_rel(0) t; isotropic covariance, so the Mahalanobis length
+// is |departure| / sigma. GEO radii 100 m apart and 1e-4 rad: a 4 m/s slow encounter.
 TEST(EncounterShape, BendOfCircularOrbitsMatchesTheClosedForm) {
   const double mu = compute::kMuEarth, a1 = 42164.0e3, a2 = a1 + 100.0, inc = 1e-4;
   const double w1 = std::sqrt(mu / (a1 * a1 * a1)), w2 = std::sqrt(mu / (a2 * a2 * a2));
@@ -209,34 +207,28 @@ TEST(EncounterShape, BendOfCircularOrbitsMatchesTheClosedForm) {
     return Vector3d(a2 * std::cos(w2 * t), a2 * std::cos(inc) * std::sin(w2 * t),
                     a2 * std::sin(inc) * std::sin(w2 * t));
   };
-  const auto ric = [&](double t) {
-    const Vector3d d = r2(t) - r1(t);
-    const double c = std::cos(w1 * t), s = std::sin(w1 * t);
-    return Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
-  };
   EncounterViewInput in;
   in.primary = {r1(0), {0, a1 * w1, 0}};
   in.secondary = {r2(0), {0, a2 * w2 * std::cos(inc), a2 * w2 * std::sin(inc)}};
-  const double sigma = 30.0;  // each object's, so the combined is sqrt(2) sigma [m]
+  const double sigma = 3.0;  // each object's, so the combined is sqrt(2) sigma [m]
   in.primary_cov = in.secondary_cov = sigma * sigma * Matrix3d::Identity();
   in.hbr_m = 10;
   const EncounterShape shape = encounter_shape(in);
-  ASSERT_GT(shape.duration_s, 10.0);
-  const Vector3d tangent(0, a2 * (w2 * std::cos(inc) - w1), a2 * w2 * std::sin(inc));
+  ASSERT_GT(shape.duration_s, 1.0);
   double expected = 0;
   for (int k = 0; k <= 1000; ++k) {
     const double t = shape.tau0_s + (shape.tau1_s - shape.tau0_s) * k / 1000.0;
-    const Vector3d line = Vector3d(a2 - a1, 0, 0) + tangent * t;
-    expected = std::max(expected, (ric(t) - line).norm() / (std::sqrt(2.0) * sigma));
+    const Vector3d line = (r2(0) - r1(0)) + (in.secondary.v - in.primary.v) * t;
+    expected = std::max(expected, (r2(t) - r1(t) - line).norm() / (std::sqrt(2.0) * sigma));
   }
   std::printf("circular orbits: %.4g s, bend %.4g sigma\n", shape.duration_s, expected);
-  EXPECT_GT(expected, 0.01);
-  EXPECT_NEAR(shape.bend_sigma, expected, 2e-3 * expected);
+  EXPECT_GT(expected, 1e-4);
+  EXPECT_NEAR(shape.bend_sigma, expected, 1e-2 * expected);
 }
 
 // The default LEO encounter (7.7 km/s, 0.13 s) and the GEO event geo000001 (7.5 m/s, 503 s:
-// slow, but the track bends by under 0.005 sigma of its 200 m covariance as the primary sees
-// it) keep the close-up; CARA's TROPICS-like 0.33 m/s CDM gets the RIC view.
+// slow, but its track bends by 0.01 sigma against a 5 km in-track sigma) keep the close-up;
+// CARA's TROPICS-like 0.33 m/s CDM gets the RIC view.
 TEST(EncounterShape, ChoosesTheRicViewForSlowLongEncounters) {
   const EncounterShape leo = encounter_shape(encounter_input(default_event()));
   EXPECT_FALSE(leo.ric_view) << leo.bend_sigma;
@@ -246,8 +238,9 @@ TEST(EncounterShape, ChoosesTheRicViewForSlowLongEncounters) {
           (test::source_dir() / "data/events/casi/geo/geo000001.cdm").string()))));
   EXPECT_FALSE(geo.ric_view) << geo.bend_sigma;
   // The decision's usage check says "encounter lasts 498 s" (CARA's 2 dtau of the closest
-  // approach's time sigma); Coppola's bounds, measured here, are 1 % longer.
-  EXPECT_NEAR(geo.duration_s, 498, 10);
+  // approach's time sigma, 5.87 sigma each way); the 3-sigma Coppola bounds measured here are
+  // about 3 / (sqrt 2 x 5.87) of it.
+  EXPECT_NEAR(geo.duration_s, 498 * 3 / (std::sqrt(2.0) * 5.87237), 10);
   const auto tropics = test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases" /
                        "000048901_conj_000048903_20211219_182317_20211217_232706.cdm";
   if (!std::filesystem::exists(tropics)) GTEST_SKIP() << tropics << " absent";

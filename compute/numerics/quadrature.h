@@ -37,7 +37,8 @@ QuadratureResult integrate_adaptive(F&& f, std::span<const double> breakpoints, 
   };
   // One 21-point Kronrod rule on [a, b] with QUADPACK's error estimate (qk21): the raw
   // |K21 - G10| is the error of the 10-point rule, far above K21's own; QUADPACK scales it by
-  // min(1, (200 |K - G| / resasc)^1.5), resasc the rule's integral of |f - mean|.
+  // min(1, (200 |K - G| / resasc)^1.5), resasc the rule's integral of |f - mean| (its resabs,
+  // the integral of |f| for a round-off floor of the error, is not applied here).
   auto eval = [&](double a, double b) {
     const auto& xk = Kronrod::abscissa();
     const auto& wk = Kronrod::weights();
@@ -45,14 +46,13 @@ QuadratureResult integrate_adaptive(F&& f, std::span<const double> breakpoints, 
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
     double fv1[11], fv2[11];
     const double fc = f(c);
-    double resk = wk[0] * fc, resg = 0, resabs = wk[0] * std::fabs(fc);
+    double resk = wk[0] * fc, resg = 0;
     // Boost's 21-point table: index 0 the centre, odd indices are the 10-point Gauss nodes.
     for (size_t j = 1; j < xk.size(); ++j) {
       fv1[j] = f(c - h * xk[j]);
       fv2[j] = f(c + h * xk[j]);
       const double sum = fv1[j] + fv2[j];
       resk += wk[j] * sum;
-      resabs += wk[j] * (std::fabs(fv1[j]) + std::fabs(fv2[j]));
       if (j % 2 == 1) resg += wg[(j - 1) / 2] * sum;
     }
     const double mean = 0.5 * resk;

@@ -187,7 +187,7 @@ inline bool hard_rule_setup(double mA, double sA, double mB_signed, double sB, d
   const double below = q > 0 ? toward : D + std::fabs(q);
   const double above = q < 0 ? toward : D + std::fabs(q);
   // phi of a = a* - below and a* + above, through R - a and R + a kept exact.
-  auto phi_of = [r](double a, double r_minus_a, double r_plus_a) {
+  auto phi_of = [](double a, double r_minus_a, double r_plus_a) {
     return std::atan2(a, std::sqrt(std::max(0.0, r_minus_a) * std::max(0.0, r_plus_a)));
   };
   const double lo_a = std::max(-r, a_star - below), hi_a = std::min(r, a_star + above);

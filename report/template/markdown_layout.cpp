@@ -335,7 +335,11 @@ bool Layout::image_row(cmark_node* para) {
   // the tallest figure, as rows always had.
   std::vector<std::vector<Line>> caption_lines;
   double row_height = h + caption_size * 3.6;
-  for (const auto& [name, caption] : images) {
+  for (const auto& image : images) {
+    // Not a structured binding: clang 14 (the sanitizer and fuzz builds) refuses to capture
+    // one in the caption's lambda below (allowed from C++20, implemented in clang 16).
+    const auto& name = image.first;
+    const auto& caption = image.second;
     const FigureImage& f = figs_.at(name);
     const double w = unit_w * f.width_weight;
     caption_lines.push_back(caption.empty() ? std::vector<Line>{}

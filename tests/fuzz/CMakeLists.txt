@@ -41,12 +41,26 @@ foreach(t IN LISTS apsis_fuzz_targets)
   # The seeds, one path a line, for scripts/fuzz (which copies them into its working corpus).
   list(JOIN apsis_fuzz_seeds_${t} "\n" seed_lines)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${t}.seeds "${seed_lines}\n")
-  set(inputs ${apsis_fuzz_seeds_${t}})
+  set(folders_and_files ${apsis_fuzz_seeds_${t}})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
-    list(PREPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+    list(PREPEND folders_and_files ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
   endif()
-  # -runs=0: libFuzzer runs the given inputs and stops (the replay driver ignores flags).
-  add_test(NAME Fuzz.${t}.ReplaysRegressionsAndSeeds COMMAND ${exe} -runs=0 ${inputs})
+  # Every input as a file of its own: a libFuzzer binary given folders takes them as corpora,
+  # given files runs each once, and refuses a mix of the two ("Not a directory"), which the
+  # cdm_kvn list is (its regressions and casi folders and default.cdm). CONFIGURE_DEPENDS: a new
+  # regression file is picked up by the next build.
+  set(inputs)
+  foreach(input IN LISTS folders_and_files)
+    if(IS_DIRECTORY ${input})
+      file(GLOB folder_files LIST_DIRECTORIES false CONFIGURE_DEPENDS ${input}/*)
+      list(SORT folder_files)
+      list(APPEND inputs ${folder_files})
+    else()
+      list(APPEND inputs ${input})
+    endif()
+  endforeach()
+  # libFuzzer runs each file once and stops (the replay driver ignores flags).
+  add_test(NAME Fuzz.${t}.ReplaysRegressionsAndSeeds COMMAND ${exe} -runs=1 ${inputs})
   set_tests_properties(Fuzz.${t}.ReplaysRegressionsAndSeeds PROPERTIES LABELS fuzz TIMEOUT 300
     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=1")
 endforeach()

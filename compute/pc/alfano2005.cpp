@@ -50,8 +50,11 @@ int alfano2005_terms(double xm, double ym, double sx, double sy, double hbr) {
   // miss comes out of the projection and the rotation as 1 +- 1 ulp, and int() would otherwise
   // drop a term (Orekit's equatorial-vs-polar case needs M = 5 * 10 / 1 = 50).
   const double ratio = 5 * hbr / smallest * (1 + 8 * std::numeric_limits<double>::epsilon());
-  if (!(ratio < kMaxTerms)) return kMaxTerms;  // +inf at zero miss
-  return std::clamp(static_cast<int>(ratio), kMinTerms, kMaxTerms);
+  // Clamped in double before the conversion: a double outside int's range (a negative HBR of
+  // 1e300 given to this public function) makes static_cast<int> undefined behaviour.
+  if (!(ratio < kMaxTerms)) return kMaxTerms;  // +inf at zero miss, NaN
+  if (!(ratio > kMinTerms)) return kMinTerms;
+  return static_cast<int>(ratio);
 }
 
 PcResult pc_alfano2005_principal(double xm, double ym, double sx, double sy, double hbr) {

@@ -127,8 +127,10 @@ PcResult pc_patera2005_principal(double xm, double ym, double sx, double sy, dou
   const double scale = std::exp(log_scale);
   int needed_stage = 0;
   if (opt.resolve_features && width > 0) {
-    needed_stage = static_cast<int>(std::ceil(std::log2(4 * kTwoPi / width)));
-    needed_stage = std::clamp(needed_stage, 0, 62);
+    // Clamped in double before the conversion: a width below ~1e-307 rad makes 4 pi / width
+    // overflow to +inf (and a width of +inf gives -inf), where static_cast<int> is undefined.
+    const double stages = std::ceil(std::log2(4 * kTwoPi / width));
+    needed_stage = !(stages > 0) ? 0 : stages >= 62 ? 62 : static_cast<int>(stages);
   }
   const int min_stages = std::max(opt.min_stages, 1);
 

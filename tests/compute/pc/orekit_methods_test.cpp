@@ -741,6 +741,23 @@ TEST(OrekitMethods, RepairAndInvalidInputs) {
               1e-15);
 }
 
+TEST(OrekitMethods, TermCountsOutsideIntRangeAreClampedBeforeConversion) {
+  // Issue 15: a term count computed in double was converted to int before it was clamped, which
+  // is undefined behaviour for a double outside int's range (UBSan float-cast-overflow in the
+  // sanitizer build; on x86 the conversion gave INT_MIN, so the clamp hid it in a gcc build).
+  // alfano2005_terms with a negative HBR of 1e300 (its ratio 5 R / min(sigma, miss) is -5e300):
+  // the fewest terms, Orekit's lower bound.
+  EXPECT_EQ(alfano2005_terms(0, 10, 25, 50, -1e300), 10);
+  EXPECT_EQ(alfano2005_terms(0, 10, 25, 50, std::nan("")), 100000);
+  // Patera's feature width here is sigma^2 / r_min / R = 1e-160 / 1e150 = 1e-310 rad, so the
+  // stage that resolves it, log2(4 pi / width), overflows to +inf: no stage of the trapezoid
+  // rule resolves it and the result says so. Pc itself is exp(-(1e150)^2 / 2e-160), 0 in double.
+  const PcResult far = pc_patera2005_principal(1e150, 0, 1e-80, 1e-80, 1);
+  EXPECT_EQ(far.pc, 0.0);
+  EXPECT_TRUE(has_warning(far, "narrowest feature"))
+      << (far.warnings.empty() ? "" : far.warnings[0]);
+}
+
 TEST(OrekitMethods, TermCountsFollowOrekit) {
   // Orekit's term-count rules (notes 1.4).
   EXPECT_EQ(alfano2005_terms(0, 10, 25, 50, 5), 10);  // int(1.0) -> clamped to 10

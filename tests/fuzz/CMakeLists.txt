@@ -61,6 +61,8 @@ foreach(t IN LISTS apsis_fuzz_targets)
   endforeach()
   # libFuzzer runs each file once and stops (the replay driver ignores flags).
   add_test(NAME Fuzz.${t}.ReplaysRegressionsAndSeeds COMMAND ${exe} -runs=1 ${inputs})
+  # LSAN_OPTIONS: the suppressions of tests/fuzz/lsan.supp (fontconfig's one-time
+  # configuration) also when ctest runs without scripts/sanitize's environment.
   set_tests_properties(Fuzz.${t}.ReplaysRegressionsAndSeeds PROPERTIES LABELS fuzz TIMEOUT 300
-    ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=1")
+    ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()

@@ -52,7 +52,9 @@ std::string canonical_dump(Store& store) {
       std::snprintf(pc, sizeof pc, "%.17g", d.pc);
       out << "  decision " << n++ << " verdict=" << d.verdict << " pc=" << pc
           << " method=" << d.method << " computed_at=" << d.computed_at
-          << " json=" << sha256_hex(d.decision_json) << " cdms=";
+          << " json=" << sha256_hex(d.decision_json)
+          << " row=" << (d.summary_row.empty() ? std::string("-") : sha256_hex(d.summary_row))
+          << " cdms=";
       for (std::size_t i = 0; i < d.cdm_hashes.size(); ++i)
         out << (i ? "," : "") << d.cdm_hashes[i];
       out << '\n';

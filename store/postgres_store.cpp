@@ -6,6 +6,7 @@
 #include <pqxx/pqxx>
 #include <thread>
 
+#include "compute/core/input_error.h"
 #include "store/record_checks.h"
 #include "store/schema.h"
 #include "store/sha256.h"
@@ -22,6 +23,14 @@ std::string redact_url(const std::string& url) {
 }
 
 namespace {
+
+// libpq's messages end with a newline (sometimes two lines): one line for ours.
+std::string trimmed(std::string text) {
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
 
 pqxx::binarystring bytes(const std::string& s) {
   return pqxx::binarystring(static_cast<const void*>(s.data()), s.size());
@@ -72,7 +81,8 @@ const std::string event_select =
     "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
     "tca_window_end, first_seen, last_seen FROM events";
 const std::string decision_select =
-    "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id "
+    "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id, "
+    "summary_row "
     "FROM decisions";
 const std::string run_select =
     "SELECT run_id, label, started_at, completed, completed_at FROM runs";
@@ -113,6 +123,7 @@ DecisionRecord read_decision(const pqxx::row& r, int at) {
   d.method = column_text(r[at + 5]);
   d.computed_at = column_text(r[at + 6]);
   d.run_id = column_int(r[at + 7]);
+  d.summary_row = column_bytes(r[at + 8]);
   return d;
 }
 RunRecord read_run(const pqxx::row& r) {
@@ -307,9 +318,15 @@ class PostgresStore : public Store {
     require_finite_pc(d, url());
     return write("commit the decision of event " + d.event_id, [&](pqxx::work& w) {
       const auto run = nullable(d.run_id);
-      const auto id = w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json),
-                                       d.verdict, d.pc, d.method, d.computed_at, run.param())[0]
-                          .as<std::int64_t>();
+      // summary_row: NULL when not kept (a binarystring parameter is never NULL).
+      const auto id =
+          (d.summary_row.empty()
+               ? w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json), d.verdict,
+                                  d.pc, d.method, d.computed_at, run.param(), nullptr)
+               : w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json), d.verdict,
+                                  d.pc, d.method, d.computed_at, run.param(),
+                                  bytes(d.summary_row)))[0]
+              .as<std::int64_t>();
       for (const auto& h : d.cdm_hashes) w.exec_prepared("link_decision_cdm", id, h);
       for (const auto& o : outputs)
         w.exec_prepared("upsert_output", o.event_id, o.kind, bytes(o.path), o.sha256, id);
@@ -547,7 +564,8 @@ class PostgresStore : public Store {
                                     "$2 ORDER BY tca, event_id");
     c.prepare("insert_decision",
               "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "
-              "run_id) VALUES ($1, $2, $3, $4, $5, $6, $7) RETURNING decision_id");
+              "run_id, summary_row) VALUES ($1, $2, $3, $4, $5, $6, $7, $8) RETURNING "
+              "decision_id");
     c.prepare("link_decision_cdm",
               "INSERT INTO decision_cdms (decision_id, content_hash) VALUES ($1, $2)");
     c.prepare("upsert_output",
@@ -570,7 +588,8 @@ class PostgresStore : public Store {
                             "e.last_seen, (SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = "
                             "e.event_id AND c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
                     (with_json ? "d.decision_json" : "NULL") +
-                    ", d.verdict, d.pc, d.method, d.computed_at, d.run_id FROM events e LEFT JOIN "
+                    ", d.verdict, d.pc, d.method, d.computed_at, d.run_id, d.summary_row FROM "
+                    "events e LEFT JOIN "
                     "decisions d ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x "
                     "WHERE x.event_id = e.event_id) ORDER BY e.event_id");
     }
@@ -595,6 +614,13 @@ class PostgresStore : public Store {
 std::unique_ptr<Store> open_postgres_store(const std::string& url, const StoreOptions& options) {
   try {
     return std::make_unique<PostgresStore>(url, options);
+  } catch (const pqxx::broken_connection& e) {
+    // No server there (refused, unknown host, wrong credentials): the URL given is what is
+    // wrong for this run, a bad invocation like a missing SQLite folder (exit 2), not a failure
+    // of the store.
+    throw InputError(
+        "", 0, "--db",
+        "'" + redact_url(url) + "': cannot connect to the PostgreSQL server: " + trimmed(e.what()));
   } catch (const pqxx::failure& e) {
     throw StoreError(redact_url(url) + ": cannot open the store: " + e.what());
   }

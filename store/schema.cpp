@@ -10,6 +10,8 @@ namespace {
 // Version 2: runs of the job (decisions carry their run) and the outputs written per event.
 // Version 3: a CDM's bytes may be kept (NULL when not), so an event's history can be read again
 // from the store after the inbox is emptied.
+// Version 4: a decision may keep the summary's row of it (a few hundred bytes of JSON, NULL when
+// not kept), so a summary lists 10^3-10^5 events without parsing each one's ~1 MB decision JSON.
 // Free text from the inbox (paths, originators, designators, errors, the Decision JSON) is
 // {{bytes}}; keys the program builds itself (hashes, event ids, verdicts, ISO dates) are TEXT.
 const std::vector<std::vector<std::string>>& migrations() {
@@ -68,6 +70,9 @@ const std::vector<std::vector<std::string>>& migrations() {
       },
       {
           "ALTER TABLE cdm_files ADD COLUMN content {{bytes}}",
+      },
+      {
+          "ALTER TABLE decisions ADD COLUMN summary_row {{bytes}}",
       },
   };
   return all;

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <sqlite3.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -34,17 +35,31 @@ std::string column_text(const SQLite::Column& c) {
   return c.isNull() ? std::string() : c.getString();
 }
 
+// The lock file exists only while a run holds it: the holder removes it before it lets go, so
+// a completed run leaves nothing beside the database. A waiter that then gets the flock holds
+// the removed file, not the lock: lock_run checks that the name still leads to its file and
+// otherwise tries again on a new one (the usual flock + unlink protocol). A run killed with the
+// lock leaves the file, but not the flock: the next run takes the same file.
 class FileRunLock : public RunLock {
  public:
-  explicit FileRunLock(int fd) : fd_(fd) {}
+  FileRunLock(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
   ~FileRunLock() override {
+    ::unlink(path_.c_str());
     flock(fd_, LOCK_UN);
     close(fd_);
   }
 
  private:
   int fd_;
+  std::string path_;
 };
+
+// Whether `fd` is still the file named `path` (not removed or replaced by its last holder).
+bool still_named(int fd, const std::string& path) {
+  struct stat by_fd, by_name;
+  return fstat(fd, &by_fd) == 0 && ::stat(path.c_str(), &by_name) == 0 &&
+         by_fd.st_dev == by_name.st_dev && by_fd.st_ino == by_name.st_ino;
+}
 
 class SqliteStore : public Store {
  public:
@@ -207,7 +222,7 @@ class SqliteStore : public Store {
     return write("commit the decision of event " + d.event_id, [&]() -> std::int64_t {
       auto& q = prepared(
           "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "
-          "run_id) VALUES (?, ?, ?, ?, ?, ?, ?)");
+          "run_id, summary_row) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
       q.bind(1, d.event_id);
       bind_bytes(q, 2, d.decision_json);
       q.bind(3, d.verdict);
@@ -218,6 +233,10 @@ class SqliteStore : public Store {
         q.bind(7);
       else
         q.bind(7, static_cast<int64_t>(d.run_id));
+      if (d.summary_row.empty())
+        q.bind(8);
+      else
+        bind_bytes(q, 8, d.summary_row);
       q.exec();
       const std::int64_t id = db_.getLastInsertRowid();
       auto& link = prepared("INSERT INTO decision_cdms (decision_id, content_hash) VALUES (?, ?)");
@@ -289,7 +308,8 @@ class SqliteStore : public Store {
                     "(SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND "
                     "c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
         (with_json ? "d.decision_json" : "NULL") +
-        ", d.verdict, d.pc, d.method, d.computed_at, d.run_id FROM events e LEFT JOIN decisions d "
+        ", d.verdict, d.pc, d.method, d.computed_at, d.run_id, d.summary_row FROM events e LEFT "
+        "JOIN decisions d "
         "ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x WHERE x.event_id = "
         "e.event_id) ORDER BY e.event_id");
     std::vector<EventSummary> out;
@@ -361,12 +381,19 @@ class SqliteStore : public Store {
   std::unique_ptr<RunLock> lock_run(const std::string& scope,
                                     std::chrono::milliseconds timeout) override {
     const std::string lock_file = file_ + ".lock-" + sha256_hex(scope).substr(0, 16);
-    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0)
-      throw StoreError(url() + ": cannot open the run lock " + lock_file + ": " +
-                       std::strerror(errno));
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    int fd = -1;
+    for (;;) {
+      fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd < 0)
+        throw StoreError(url() + ": cannot open the run lock " + lock_file + ": " +
+                         std::strerror(errno));
+      if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
+        if (still_named(fd, lock_file)) break;
+        // Its holder removed it on the way out: the lock is the file now under that name.
+        close(fd);
+        continue;
+      }
       if (errno != EWOULDBLOCK && errno != EINTR) {
         const int e = errno;
         close(fd);
@@ -382,6 +409,8 @@ class SqliteStore : public Store {
                         std::to_string(timeout.count()) +
                         " ms. Wait for it to finish, or run another shard.");
       }
+      // Opened again after the wait: the holder may have removed this file meanwhile.
+      close(fd);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     // Who holds it, for the message of the next one (a hint only: the flock is the lock).
@@ -389,7 +418,7 @@ class SqliteStore : public Store {
     if (ftruncate(fd, 0) == 0 && pwrite(fd, holder.data(), holder.size(), 0) < 0) {
       // The hint is optional: the lock itself is held.
     }
-    return std::make_unique<FileRunLock>(fd);
+    return std::make_unique<FileRunLock>(fd, lock_file);
   }
 
  private:
@@ -400,7 +429,8 @@ class SqliteStore : public Store {
       "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
       "tca_window_end, first_seen, last_seen FROM events";
   inline static const std::string decision_select =
-      "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id "
+      "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id, "
+      "summary_row "
       "FROM decisions";
   inline static const std::string run_select =
       "SELECT run_id, label, started_at, completed, completed_at FROM runs";
@@ -441,6 +471,7 @@ class SqliteStore : public Store {
     d.method = column_text(q.getColumn(at + 5));
     d.computed_at = column_text(q.getColumn(at + 6));
     d.run_id = q.getColumn(at + 7).isNull() ? 0 : q.getColumn(at + 7).getInt64();
+    d.summary_row = column_bytes(q.getColumn(at + 8));
     return d;
   }
   static RunRecord read_run(SQLite::Statement& q) {

@@ -59,6 +59,9 @@ struct DecisionRecord {
   std::string computed_at;    // ISO, from the CDMs (latest creation date) or SOURCE_DATE_EPOCH
   std::vector<std::string> cdm_hashes;  // content hashes of the CDMs it used (must be recorded)
   std::int64_t run_id = 0;              // the run that took it, 0 when none
+  // What the summary shows of it (report::to_json(SummaryRow) of the nightly job, briefing path
+  // left out), "" when not kept (schema version 4). Filled by the listings too, unlike the JSON.
+  std::string summary_row;
 };
 
 // One file written for an event (briefing PDF, ...). One row per (event, kind): a later

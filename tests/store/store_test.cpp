@@ -146,7 +146,7 @@ class StoreTest : public ::testing::TestWithParam<std::string> {
 
 TEST_P(StoreTest, NewStoreHasTheLatestSchemaVersion) {
   EXPECT_EQ(open()->schema_version(), latest_schema_version());
-  EXPECT_EQ(latest_schema_version(), 3);
+  EXPECT_EQ(latest_schema_version(), 4);
   // Opening again migrates nothing and keeps the version.
   EXPECT_EQ(open()->schema_version(), latest_schema_version());
 }
@@ -296,6 +296,30 @@ TEST_P(StoreTest, ACdmsBytesAreKeptWhenGivenAndAbsentWhenNot) {
   EXPECT_EQ(raw_count("SELECT COUNT(*) FROM cdm_files WHERE content IS NULL"), 1);
 }
 
+// Schema 4: the summary's row of a decision comes back with the light listing (what a summary of
+// 10^4 events reads instead of each decision's JSON); NULL when not given.
+TEST_P(StoreTest, TheSummaryRowOfADecisionComesBackWithoutItsJson) {
+  auto s = open();
+  s->upsert_event(event_record("E1", "1", "2", "2026-12-18T00:00:00.000Z"));
+  s->upsert_event(event_record("E2", "1", "3", "2026-12-18T00:00:00.000Z"));
+  s->record_cdms({good_cdm("a", "E1", "2026-12-15T00:00:00.000Z"),
+                  good_cdm("b", "E2", "2026-12-15T00:00:00.000Z")});
+  auto with_row = decision_record("E1", "yellow", 2e-6, {hash_of("a")});
+  // Any bytes (the names are free text from the CDMs).
+  with_row.summary_row =
+      std::string(R"({"verdict":"yellow","name":")") + std::string("\0\xff\"}", 4);
+  s->commit_event_decision(with_row, {});
+  s->commit_event_decision(decision_record("E2", "green", 1e-9, {hash_of("b")}), {});
+  const auto light = s->events_with_latest_verdict();
+  ASSERT_EQ(light.size(), 2u);
+  ASSERT_TRUE(light[0].latest && light[1].latest);
+  EXPECT_TRUE(light[0].latest->decision_json.empty());
+  EXPECT_EQ(light[0].latest->summary_row, with_row.summary_row);
+  EXPECT_EQ(light[1].latest->summary_row, "");
+  EXPECT_EQ(s->latest_decision("E1")->summary_row, with_row.summary_row);
+  EXPECT_EQ(raw_count("SELECT COUNT(*) FROM decisions WHERE summary_row IS NULL"), 1);
+}
+
 TEST_P(StoreTest, KnownHashesListEveryRecordedCdm) {
   auto s = open();
   EXPECT_TRUE(s->known_cdm_hashes().empty());
@@ -348,6 +372,36 @@ TEST_P(StoreTest, AKilledRunsLockIsReleased) {
   waitpid(child, nullptr, 0);
   // The operating system (flock) or the server (session advisory lock) frees it.
   EXPECT_NO_THROW(s->lock_run("nightly", std::chrono::milliseconds(5000)));
+}
+
+// SQLite: the lock file is there only while a run holds the lock (a completed run leaves nothing
+// beside the database), and removing it on release never lets two runs in: a waiter that got
+// the removed file takes the lock again on the new one.
+TEST_P(StoreTest, TheRunLockLeavesNoFileAndStaysExclusiveAcrossItsRemoval) {
+  if (GetParam() != "sqlite") GTEST_SKIP() << "an advisory lock of the server: no file";
+  auto lock_files = [&] {
+    int n = 0;
+    for (const auto& f : fs::directory_iterator(dir_))
+      n += f.path().filename().string().find(".lock-") != std::string::npos;
+    return n;
+  };
+  auto a = open();
+  auto b = open();
+  auto c = open();
+  for (int round = 0; round < 20; ++round) {
+    auto held = a->lock_run("nightly", std::chrono::milliseconds(0));
+    EXPECT_EQ(lock_files(), 1);
+    std::unique_ptr<RunLock> waited;
+    std::thread waiter([&] { waited = b->lock_run("nightly", std::chrono::milliseconds(5000)); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(round % 3 * 20));
+    held.reset();  // b takes it, on the file of a or on a new one
+    waiter.join();
+    ASSERT_TRUE(waited);
+    EXPECT_THROW(c->lock_run("nightly", std::chrono::milliseconds(0)), StoreBusy)
+        << "round " << round << ": two runs held the lock";
+    waited.reset();
+    EXPECT_EQ(lock_files(), 0) << "round " << round << ": a released lock left its file";
+  }
 }
 
 TEST_P(StoreTest, WorkersOpeningAFreshStoreAtOnceMigrateItOnce) {
@@ -692,7 +746,9 @@ TEST(OpenStore, APasswordNeverShowsInAMessage) {
     // Port 1 refuses at once: the message is about the connection, and must not leak.
     open_store("postgresql://apsis:s3cret@127.0.0.1:1/apsis?connect_timeout=2");
     FAIL() << "connected to port 1";
-  } catch (const StoreError& e) {
+  } catch (const InputError& e) {
+    // No server at that URL: a bad --db (exit 2), naming the URL.
+    EXPECT_NE(std::string(e.what()).find("cannot connect"), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).find("s3cret"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("apsis:***@127.0.0.1"), std::string::npos) << e.what();
   }

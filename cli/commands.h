@@ -74,6 +74,18 @@ compute::Decision decide_event(const EventOptions& event, const MethodOptions& m
                                const std::vector<std::string>& history,
                                const MassOptions& masses = {});
 
+// A CDM given by its bytes, and the name (its path) that messages and the decision use.
+struct CdmText {
+  std::string name;
+  std::string text;
+};
+// The same decision from CDMs already read (the nightly job decides from the bytes it stored
+// and hashed): for texts equal to the files' bytes, the decision of decide_event(event with
+// path latest.name, history's names) byte for byte. event.path is not used.
+compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
+                               const CdmText& latest, const std::vector<CdmText>& history,
+                               const MassOptions& masses = {});
+
 // Each returns the callback that runs the subcommand after parsing.
 std::function<int()> add_pc_command(CLI::App& app);
 std::function<int()> add_render_command(CLI::App& app);

@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "compute/ccsds/cdm_inbox.h"
+#include "compute/ccsds/cdm_reader.h"
 #include "compute/core/input_error.h"
 
 namespace apsis::cli {
@@ -32,6 +33,47 @@ void EventOptions::add_to(CLI::App& app, bool with_thresholds, bool event_requir
         ->check(CLI::Range(0.0, 1.0));
   }
 }
+
+namespace {
+
+// The event of a CDM of an event's history. need_hbr: a CDM without a hard-body radius is an
+// error (else it is read with HBR 0: the realism test does not use it).
+compute::Conjunction history_conjunction(const compute::Cdm& cdm, std::optional<double> hbr_m,
+                                         bool need_hbr) {
+  compute::ConjunctionOptions co;
+  co.hbr_m = hbr_m;
+  if (!need_hbr && !co.hbr_m && !cdm.hbr_comment_m) co.hbr_m = 0.0;
+  return compute::conjunction_from_cdm(cdm, co);
+}
+
+// An event's history is tens of CDMs (one every 8 h over a week); 10,000 bounds the time and
+// memory a mistaken folder (a whole archive) would take.
+constexpr size_t kMaxHistoryCdms = 10000;
+void check_history_size(size_t n, const std::string& first) {
+  if (n > kMaxHistoryCdms) {
+    throw InputError(first, 0, "",
+                     std::to_string(n) + " CDMs; an event's history is limited to " +
+                         std::to_string(kMaxHistoryCdms));
+  }
+}
+
+compute::DecisionOptions decision_options(const EventOptions& event, const MethodOptions& methods,
+                                          const MassOptions& masses) {
+  compute::DecisionOptions o;
+  o.mass_primary_kg = masses.primary_kg;
+  o.mass_secondary_kg = masses.secondary_kg;
+  // Same input, same bytes: the times of the briefing count from SOURCE_DATE_EPOCH (an integer
+  // of Unix seconds, as reproducible-builds.org defines it), never from the clock.
+  if (const auto t = compute::source_date_epoch()) {
+    o.as_of = compute::epoch_from_unix(*t);
+    o.as_of_source = "SOURCE_DATE_EPOCH";
+  }
+  o.thresholds = event.thresholds();
+  o.assess = methods.assess_options();
+  return o;
+}
+
+}  // namespace
 
 compute::Conjunction EventOptions::load() const {
   compute::CdmReadOptions ro;
@@ -87,19 +129,26 @@ void MassOptions::add_to(CLI::App& app) {
 
 compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
                                const std::vector<std::string>& history, const MassOptions& masses) {
-  compute::DecisionOptions o;
-  o.mass_primary_kg = masses.primary_kg;
-  o.mass_secondary_kg = masses.secondary_kg;
-  // Same input, same bytes: the times of the briefing count from SOURCE_DATE_EPOCH (an integer
-  // of Unix seconds, as reproducible-builds.org defines it), never from the clock.
-  if (const auto t = compute::source_date_epoch()) {
-    o.as_of = compute::epoch_from_unix(*t);
-    o.as_of_source = "SOURCE_DATE_EPOCH";
-  }
-  o.thresholds = event.thresholds();
-  o.assess = methods.assess_options();
+  compute::DecisionOptions o = decision_options(event, methods, masses);
   if (!history.empty()) o.history = load_cdms(history, event.hbr_m, event.lenient_units, false);
   return compute::decide(event.load(), o);
+}
+
+compute::Decision decide_event(const EventOptions& event, const MethodOptions& methods,
+                               const CdmText& latest, const std::vector<CdmText>& history,
+                               const MassOptions& masses) {
+  compute::DecisionOptions o = decision_options(event, methods, masses);
+  compute::CdmReadOptions ro;
+  ro.lenient_units = event.lenient_units;
+  if (!history.empty()) check_history_size(history.size(), history.front().name);
+  for (const CdmText& c : history) {
+    o.history.push_back(
+        history_conjunction(compute::parse_cdm(c.text, c.name, ro), event.hbr_m, false));
+  }
+  compute::ConjunctionOptions co;
+  co.hbr_m = event.hbr_m;
+  return compute::decide(
+      compute::conjunction_from_cdm(compute::parse_cdm(latest.text, latest.name, ro), co), o);
 }
 
 }  // namespace apsis::cli
@@ -128,24 +177,12 @@ std::vector<compute::Conjunction> load_cdms(const std::vector<std::string>& path
       files.push_back(p);
     }
   }
-  // An event's history is tens of CDMs (one every 8 h over a week); 10,000 bounds the time
-  // and memory a mistaken folder (a whole archive) would take.
-  constexpr size_t kMaxCdms = 10000;
-  if (files.size() > kMaxCdms) {
-    throw InputError(paths.front(), 0, "",
-                     std::to_string(files.size()) + " CDMs; an event's history is limited to " +
-                         std::to_string(kMaxCdms));
-  }
+  check_history_size(files.size(), paths.front());
   std::vector<compute::Conjunction> out;
   compute::CdmReadOptions ro;
   ro.lenient_units = lenient_units;
   for (const std::string& f : files) {
-    compute::ConjunctionOptions co;
-    co.hbr_m = hbr_m;
-    const compute::Cdm cdm = compute::read_cdm_file(f, ro);
-    // The realism test does not use the hard-body radius: a CDM without one is still read.
-    if (!need_hbr && !co.hbr_m && !cdm.hbr_comment_m) co.hbr_m = 0.0;
-    out.push_back(compute::conjunction_from_cdm(cdm, co));
+    out.push_back(history_conjunction(compute::read_cdm_file(f, ro), hbr_m, need_hbr));
   }
   return out;
 }

@@ -182,17 +182,38 @@ void intake(store::Store& st, const NightlyOptions& o, int64_t run_id, NightlyCo
   for (const store::EventRecord& e : assigner.touched()) st.upsert_event(e);
   // Listed in the summary too; here so that a log shows them as they come.
   for (const store::CdmRecord& b : bad) std::fprintf(stderr, "bad CDM: %s\n", b.error.c_str());
-  std::vector<store::CdmRecord> records = bad;
-  for (const NewCdm& c : good) records.push_back(c.record);
-  if (!records.empty()) st.record_cdms(records);
-  counts.new_cdms = static_cast<int>(records.size());
+  if (!bad.empty()) st.record_cdms(bad);
+  // A good CDM is stored with its bytes: its event is decided from what was hashed and parsed
+  // here, not from a path that may have changed or gone by then. The bytes are read again
+  // (page-cached) rather than kept from the first pass, so a first night of 10^5 CDMs (about
+  // 9 kB each) holds one chunk of them in memory, not all; a file whose bytes changed in between
+  // is left for the next run, which sees it as a new CDM.
+  constexpr size_t kCdmsPerChunk = 500;
+  int recorded = static_cast<int>(bad.size());
+  for (size_t from = 0; from < good.size(); from += kCdmsPerChunk) {
+    std::vector<store::CdmRecord> chunk;
+    for (size_t i = from; i < std::min(good.size(), from + kCdmsPerChunk); ++i) {
+      store::CdmRecord r = good[i].record;
+      try {
+        r.content = compute::read_input_file(r.path, compute::kMaxCdmBytes, "CDM");
+      } catch (const InputError&) {
+        continue;  // gone since the first pass: nothing of it is recorded
+      }
+      if (store::sha256_hex(r.content) != r.content_hash) continue;
+      chunk.push_back(std::move(r));
+    }
+    if (!chunk.empty()) st.record_cdms(chunk);
+    recorded += static_cast<int>(chunk.size());
+  }
+  counts.new_cdms = recorded;
   counts.bad_cdms = static_cast<int>(bad.size());
 }
 
-// One event to decide: its id and its good CDMs.
+// One event to decide: its id (its CDMs, with their bytes, are read from the store when its
+// turn comes, so that the jobs of a big night do not hold every CDM at once).
 struct EventJob {
   std::string event_id;
-  std::vector<store::CdmRecord> cdms;
+  int cdm_count = 0;  // its good CDMs
   // Only its outputs are missing (OUT emptied): laid out again from the stored decision.
   bool relayout_only = false;
 };
@@ -305,17 +326,11 @@ NightlyCounts run_nightly(const NightlyOptions& o) {
   for (const store::EventSummary& e : st->events_with_latest_verdict()) {
     if (compute::shard_of(e.event.event_id, o.shards) != o.shard) continue;
     ++counts.events;
-    std::vector<store::CdmRecord> cdms = st->cdms_of_event(e.event.event_id);
-    if (cdms.empty()) continue;
-    std::vector<std::string> hashes;
-    for (const auto& c : cdms) hashes.push_back(c.content_hash);
-    std::sort(hashes.begin(), hashes.end());
-    bool fresh = false;
-    if (e.latest) {
-      std::vector<std::string> used = e.latest->cdm_hashes;
-      std::sort(used.begin(), used.end());
-      fresh = used == hashes;
-    }
+    if (e.cdm_count == 0) continue;
+    // An event only gains CDMs, and its decision used the CDMs it had then: the decision is
+    // the event's latest when it used as many CDMs as the event has. (The listing counts them,
+    // so a rerun with nothing new asks nothing per event.)
+    const bool fresh = e.latest && static_cast<int>(e.latest->cdm_hashes.size()) == e.cdm_count;
     if (fresh) {
       const bool wants_brief =
           verdict_rank(e.latest->verdict) >= verdict_rank(compute::verdict_name(o.min_verdict));
@@ -324,7 +339,7 @@ NightlyCounts run_nightly(const NightlyOptions& o) {
           (wants_brief && !fs::exists(fs::path(o.out) / brief_rel(e.event.event_id)));
       if (!missing) continue;
     }
-    jobs.push_back({e.event.event_id, std::move(cdms), fresh});
+    jobs.push_back({e.event.event_id, e.cdm_count, fresh});
   }
 
   Progress progress(jobs.size(), o.progress_bar);
@@ -341,30 +356,39 @@ NightlyCounts run_nightly(const NightlyOptions& o) {
         remove_stale_temporaries(dir);
         std::string text;
         nlohmann::json dj;
-        std::optional<compute::Decision> decision;
+        std::vector<store::CdmRecord> cdms;
         if (job.relayout_only) {
           std::lock_guard<std::mutex> lock(store_mutex);
           text = st->latest_decision(job.event_id)->decision_json;
         } else {
+          {
+            std::lock_guard<std::mutex> lock(store_mutex);
+            cdms = st->cdms_of_event(job.event_id);
+          }
           // Exactly `apsis decide LATEST --history CDM...`: the latest-created CDM decided on
           // the event's whole history, the history in path order (as a folder gives it).
-          std::vector<store::CdmRecord> by_path = job.cdms;
-          std::sort(by_path.begin(), by_path.end(),
+          std::sort(cdms.begin(), cdms.end(),
                     [](const auto& a, const auto& b) { return a.path < b.path; });
-          const store::CdmRecord* latest = &job.cdms.front();
-          for (const auto& c : job.cdms) {
+          const store::CdmRecord* latest = &cdms.front();
+          for (const auto& c : cdms) {
             if (c.creation_date > latest->creation_date ||
                 (c.creation_date == latest->creation_date && c.path > latest->path)) {
               latest = &c;
             }
           }
-          EventOptions ev = o.event;
-          ev.path = latest->path;
-          std::vector<std::string> history;
-          for (const auto& c : by_path) history.push_back(c.path);
-          decision = decide_event(ev, o.methods, history);
-          text = compute::to_json(*decision).dump(1, ' ', false,
-                                                  nlohmann::json::error_handler_t::replace) +
+          // From the bytes the intake hashed and stored. A CDM recorded before the store kept
+          // bytes (schema 2, or a store written by an earlier apsis) is read from its path.
+          auto text_of = [](const store::CdmRecord& c) {
+            return CdmText{c.path, c.content.empty() ? compute::read_input_file(
+                                                           c.path, compute::kMaxCdmBytes, "CDM")
+                                                     : c.content};
+          };
+          std::vector<CdmText> history;
+          for (const auto& c : cdms) history.push_back(text_of(c));
+          const compute::Decision decision =
+              decide_event(o.event, o.methods, text_of(*latest), history);
+          text = compute::to_json(decision).dump(1, ' ', false,
+                                                 nlohmann::json::error_handler_t::replace) +
                  "\n";
         }
         dj = nlohmann::json::parse(text);
@@ -396,7 +420,9 @@ NightlyCounts run_nightly(const NightlyOptions& o) {
           r.verdict = row.verdict;
           r.pc = std::isfinite(row.pc) ? row.pc : 0.0;
           r.method = row.method;
-          for (const auto& c : job.cdms) {
+          // The summary reads this (a few hundred bytes), not the decision's JSON.
+          r.summary_row = row_text;
+          for (const auto& c : cdms) {
             r.computed_at = std::max(r.computed_at, c.creation_date);
             r.cdm_hashes.push_back(c.content_hash);
           }
@@ -405,7 +431,7 @@ NightlyCounts run_nightly(const NightlyOptions& o) {
           st->commit_event_decision(r, outputs);
           ++decided;
         }
-        line += row.verdict + " (" + std::to_string(job.cdms.size()) + " CDMs" +
+        line += row.verdict + " (" + std::to_string(job.cdm_count) + " CDMs" +
                 (brief ? ", " + brief_rel(job.event_id) : std::string()) +
                 (job.relayout_only ? ", outputs restored" : "") + ")";
       } catch (const InputError& e) {

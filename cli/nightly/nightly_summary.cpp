@@ -30,11 +30,17 @@ std::optional<store::RunRecord> completed_nightly_before(store::Store& st, int64
   return std::nullopt;
 }
 
-// The event's row: the file the run wrote beside its briefing when it is the one recorded for
-// the latest decision (same hash), else built again from the stored decision (slower: about
-// 1 MB of JSON).
+// The event's row: the one stored with its latest decision (schema 4: a few hundred bytes the
+// listing returns, so a summary of 2,000 events reads neither files nor decision JSON); for a
+// decision stored without it, the file the run wrote beside its briefing when it is the one
+// recorded for the latest decision (same hash), else built again from the stored decision
+// (about 1 MB of JSON to parse).
 report::SummaryRow row_of(store::Store& st, const std::string& out, const store::EventSummary& e) {
   const std::string id = e.event.event_id;
+  if (!e.latest->summary_row.empty()) {
+    return report::summary_row_from_json(nlohmann::json::parse(e.latest->summary_row),
+                                         st.url() + ": summary row of event " + id);
+  }
   for (const store::OutputRecord& r : st.outputs_of_event(id)) {
     if (r.kind != "row" || r.decision_id != e.latest->decision_id) continue;
     const fs::path p = fs::path(out) / r.path;

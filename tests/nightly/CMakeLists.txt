@@ -1,7 +1,9 @@
 # The nightly job end to end (`apsis nightly`, `apsis nightly-summary`) on SQLite and PostgreSQL.
 # One ctest test runs the whole executable, so the throwaway PostgreSQL cluster starts once.
+find_package(SQLiteCpp REQUIRED)
 add_executable(apsis_nightly_tests nightly_test.cpp)
-target_link_libraries(apsis_nightly_tests PRIVATE apsis_store nlohmann_json::nlohmann_json
+# SQLiteCpp: a test edits a store behind the program's back.
+target_link_libraries(apsis_nightly_tests PRIVATE apsis_store SQLiteCpp nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_include_directories(apsis_nightly_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis_nightly_tests PRIVATE

@@ -4,11 +4,13 @@
 // for byte), the bad CDM listed with its FILE:LINE error, a rerun with nothing new recomputes
 // nothing, kill -9 at random moments then a rerun gives the bytes of an uninterrupted run, N shards
 // give what one process gives, and two runs at once on one store do not both run.
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +217,11 @@ TEST_P(NightlyTest, DecidesEveryEventAsDecideDoesAndListsTheBadCdm) {
     }
   }
   EXPECT_GT(briefs, 0) << "no yellow or red event: the inbox tests too little";
+  // A completed run leaves no lock file beside its store (the run, shard and intake locks).
+  for (const auto& f : fs::directory_iterator(out)) {
+    EXPECT_EQ(f.path().filename().string().find(".lock-"), std::string::npos)
+        << "a completed run left " << f.path();
+  }
 
   // A rerun with nothing new decides nothing and rewrites the same bytes.
   const auto before = files_of(out);
@@ -222,6 +229,92 @@ TEST_P(NightlyTest, DecidesEveryEventAsDecideDoesAndListsTheBadCdm) {
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find(" 0 decided"), std::string::npos) << again.out;
   EXPECT_TRUE(files_of(out) == before) << "a rerun with nothing new changed an output";
+}
+
+// One CASI LEO series event (4 CDMs, 3 to 1.5 days before TCA) in `dir`; returns its CDMs in
+// creation order.
+std::vector<fs::path> one_series_event(const fs::path& dir, int seed) {
+  const auto r =
+      run(kEnv + kApsis + " casi --regime leo --series --count 1 --seed " + std::to_string(seed) +
+          " --first-lead 3 --last-lead 1.5 --step-hours 12 -o " + quote(dir.string()));
+  EXPECT_EQ(r.code, 0) << r.out;
+  std::vector<fs::path> cdms;
+  for (const auto& f : fs::recursive_directory_iterator(dir))
+    if (f.path().extension() == ".cdm") cdms.push_back(f.path());
+  std::sort(cdms.begin(), cdms.end());  // leo000000_000.cdm ... _003.cdm: creation order
+  return cdms;
+}
+
+// The nightly decides from the CDM bytes it hashed and stored, not from the inbox paths: an
+// event whose first CDM has left the inbox (moved, archived) is still decided when it gains
+// one, exactly as `apsis decide` decides it on the original files. (It was "not decided": the
+// path could not be read.)
+TEST_P(NightlyTest, DecidesFromTheStoredCdmBytesNotTheInboxPaths) {
+  const fs::path dir = artefacts(GetParam() + "/stored-bytes");
+  const std::vector<fs::path> cdms = one_series_event(dir / "series", 31);
+  ASSERT_EQ(cdms.size(), 4u);
+  const fs::path in = dir / "inbox", out = dir / "out", aside = dir / "aside";
+  fs::create_directories(in);
+  fs::create_directories(aside);
+  for (int i = 0; i < 3; ++i) fs::copy_file(cdms[i], in / cdms[i].filename());
+  const std::string url = backend_.fresh(out);
+  auto nightly_of = [&]() {
+    return run(kEnv + kApsis + " nightly " + quote(in.string()) + " -o " + quote(out.string()) +
+               " --db " + quote(url) + " --no-progress");
+  };
+  const auto first = nightly_of();
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_NE(first.out.find(" 1 decided"), std::string::npos) << first.out;
+  // The first CDM leaves the inbox; the fourth arrives.
+  fs::rename(in / cdms[0].filename(), aside / cdms[0].filename());
+  fs::copy_file(cdms[3], in / cdms[3].filename());
+  const auto second = nightly_of();
+  ASSERT_EQ(second.code, 0) << second.out;
+  EXPECT_NE(second.out.find(" 1 decided"), std::string::npos) << second.out;
+  EXPECT_EQ(second.out.find("not decided:"), std::string::npos) << second.out;
+  // The same bytes as `apsis decide` on the four files where the store saw them.
+  fs::rename(aside / cdms[0].filename(), in / cdms[0].filename());
+  std::string history;
+  for (const auto& c : cdms) history += " " + quote((in / c.filename()).string());
+  const fs::path one = dir / "decide.json";
+  const auto d = run(kEnv + kApsis + " decide " + quote((in / cdms[3].filename()).string()) +
+                     " --history" + history + " -o " + quote(one.string()));
+  ASSERT_EQ(d.code, 0) << d.out;
+  const auto st = store::open_store(url);
+  const auto events = st->events_with_latest_decision();
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_TRUE(events[0].latest);
+  EXPECT_EQ(events[0].latest->cdm_hashes.size(), 4u);
+  EXPECT_TRUE(slurp(one) == events[0].latest->decision_json)
+      << "the nightly's decision differs from apsis decide's";
+  // Every CDM's bytes are in the store.
+  for (const auto& c : st->cdms_of_event(events[0].event.event_id))
+    EXPECT_TRUE(c.content == slurp(in / fs::path(c.path).filename())) << c.path;
+}
+
+// nightly-summary lists the events from the rows stored with their decisions: it reads neither
+// the row files of OUT nor the ~1.2 MB decision JSON of each event (made unreadable here), and
+// gives the unsharded run's summary.json and events.csv into an empty folder. (It parsed each
+// decision's JSON when the row files were not in OUT.)
+TEST(Nightly, TheSummaryReadsTheStoredRowsNotTheDecisions) {
+  const fs::path dir = artefacts("summary-rows");
+  const std::vector<fs::path> cdms = one_series_event(dir / "inbox", 32);
+  ASSERT_EQ(cdms.size(), 4u);
+  const fs::path out = dir / "out", again = dir / "again";
+  const std::string url = "sqlite:" + (out / "store.db").string();
+  const auto r = run(kEnv + kApsis + " nightly " + quote((dir / "inbox").string()) + " -o " +
+                     quote(out.string()) + " --db " + quote(url) + " --no-progress");
+  ASSERT_EQ(r.code, 0) << r.out;
+  {
+    SQLite::Database db((out / "store.db").string(), SQLite::OPEN_READWRITE);
+    EXPECT_EQ(db.exec("UPDATE decisions SET decision_json = X'7B'"), 1);  // "{": not JSON
+  }
+  const auto s =
+      run(kEnv + kApsis + " nightly-summary --db " + quote(url) + " -o " + quote(again.string()));
+  ASSERT_EQ(s.code, 0) << s.out;
+  for (const char* f : {"summary.json", "events.csv", "summary.pdf"}) {
+    EXPECT_TRUE(slurp(again / f) == slurp(out / f)) << f << " differs";
+  }
 }
 
 // Kills at random moments of a run (the first kill early, in the intake), each followed by
@@ -323,6 +416,15 @@ TEST(Nightly, BadInvocationsExit2) {
                 " --db mysql://x")
                 .code,
             2);
+  // No PostgreSQL server at the URL: a bad --db, with a message naming it (was exit 1).
+  const auto no_server = run(kApsis + " nightly " + quote(inbox().string()) + " -o " +
+                             quote(out.string()) + " --db postgresql://127.0.0.1:1/x");
+  EXPECT_EQ(no_server.code, 2) << no_server.out;
+  EXPECT_NE(no_server.out.find("postgresql://127.0.0.1:1/x"), std::string::npos) << no_server.out;
+  EXPECT_NE(no_server.out.find("cannot connect"), std::string::npos) << no_server.out;
+  const auto summary_no_server =
+      run(kApsis + " nightly-summary --db postgresql://127.0.0.1:1/x -o " + quote(out.string()));
+  EXPECT_EQ(summary_no_server.code, 2) << summary_no_server.out;
   const auto no_index =
       run("env -u JOB_COMPLETION_INDEX -u SLURM_ARRAY_TASK_ID " + kApsis + " nightly " +
           quote(inbox().string()) + " -o " + quote(out.string()) + " --shard auto/4");

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -153,6 +154,57 @@ BENCHMARK(BM_CommitDecisions)
     ->Arg(0)
     ->Arg(1)
     ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The listing a rerun and a summary read (events_with_latest_verdict) over 500 decisions of
+// a real decision's size (1.2 MB of JSON each). Schema 3 kept the JSON in the decisions row, and
+// SQLite reaches a column stored after it only through its overflow pages (600 MB read per
+// listing); schema 4 keeps it in decision_documents.
+void BM_ListDecidedEvents(benchmark::State& state) {
+  const int backend = static_cast<int>(state.range(0));
+  constexpr int events = 500;
+  auto s = fresh_store(backend);
+  if (!s) {
+    state.SkipWithError("PostgreSQL could not start");
+    return;
+  }
+  const auto rows = cdm_batch(events, "L");
+  for (int e = 0; e < events; ++e)
+    s->upsert_event({"L" + std::to_string(e), "12345", std::to_string(e),
+                     "2026-12-18T00:00:00.000Z", "2026-12-18T00:00:00.000Z",
+                     "2026-12-18T00:00:00.000Z", "2026-12-15T00:00:00.000Z",
+                     "2026-12-16T00:00:00.000Z"});
+  std::vector<CdmRecord> linked = rows;
+  for (int e = 0; e < events; ++e) linked[e].event_id = "L" + std::to_string(e);
+  s->record_cdms(linked);
+  const std::string json(1200000, 'j');  // a decision's JSON with its Pc grids [bytes]
+  for (int e = 0; e < events; ++e) {
+    DecisionRecord d;
+    d.event_id = "L" + std::to_string(e);
+    d.decision_json = json;
+    d.verdict = "yellow";
+    d.pc = 1e-5;
+    d.method = "foster";
+    d.computed_at = "2026-12-16T00:00:00.000Z";
+    d.summary_row = std::string(400, 'r');
+    d.cdm_hashes = {rows[e].content_hash};
+    s->commit_event_decision(d, {});
+  }
+  double total = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(s->events_with_latest_verdict());
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.SetLabel(backend_name(backend));
+  seconds()[std::string("listing of 500 decided events, ") + backend_name(backend)] =
+      total / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ListDecidedEvents)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(5)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -81,9 +81,9 @@ const std::string event_select =
     "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
     "tca_window_end, first_seen, last_seen FROM events";
 const std::string decision_select =
-    "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id, "
-    "summary_row "
-    "FROM decisions";
+    "SELECT d.decision_id, d.event_id, j.decision_json, d.verdict, d.pc, d.method, "
+    "d.computed_at, d.run_id, d.summary_row FROM decisions d JOIN decision_documents j ON "
+    "j.decision_id = d.decision_id";
 const std::string run_select =
     "SELECT run_id, label, started_at, completed, completed_at FROM runs";
 
@@ -321,12 +321,12 @@ class PostgresStore : public Store {
       // summary_row: NULL when not kept (a binarystring parameter is never NULL).
       const auto id =
           (d.summary_row.empty()
-               ? w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json), d.verdict,
-                                  d.pc, d.method, d.computed_at, run.param(), nullptr)
-               : w.exec_prepared1("insert_decision", d.event_id, bytes(d.decision_json), d.verdict,
-                                  d.pc, d.method, d.computed_at, run.param(),
-                                  bytes(d.summary_row)))[0]
+               ? w.exec_prepared1("insert_decision", d.event_id, d.verdict, d.pc, d.method,
+                                  d.computed_at, run.param(), nullptr)
+               : w.exec_prepared1("insert_decision", d.event_id, d.verdict, d.pc, d.method,
+                                  d.computed_at, run.param(), bytes(d.summary_row)))[0]
               .as<std::int64_t>();
+      w.exec_prepared("insert_decision_document", id, bytes(d.decision_json));
       for (const auto& h : d.cdm_hashes) w.exec_prepared("link_decision_cdm", id, h);
       for (const auto& o : outputs)
         w.exec_prepared("upsert_output", o.event_id, o.kind, bytes(o.path), o.sha256, id);
@@ -563,9 +563,10 @@ class PostgresStore : public Store {
                                     " WHERE primary_designator = $1 AND secondary_designator = "
                                     "$2 ORDER BY tca, event_id");
     c.prepare("insert_decision",
-              "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "
-              "run_id, summary_row) VALUES ($1, $2, $3, $4, $5, $6, $7, $8) RETURNING "
-              "decision_id");
+              "INSERT INTO decisions (event_id, verdict, pc, method, computed_at, run_id, "
+              "summary_row) VALUES ($1, $2, $3, $4, $5, $6, $7) RETURNING decision_id");
+    c.prepare("insert_decision_document",
+              "INSERT INTO decision_documents (decision_id, decision_json) VALUES ($1, $2)");
     c.prepare("link_decision_cdm",
               "INSERT INTO decision_cdms (decision_id, content_hash) VALUES ($1, $2)");
     c.prepare("upsert_output",
@@ -573,8 +574,9 @@ class PostgresStore : public Store {
               "$3, $4, $5) ON CONFLICT (event_id, kind) DO UPDATE SET path = excluded.path, "
               "sha256 = excluded.sha256, decision_id = excluded.decision_id");
     c.prepare("latest_decision",
-              decision_select + " WHERE event_id = $1 ORDER BY decision_id DESC LIMIT 1");
-    c.prepare("decisions_of_event", decision_select + " WHERE event_id = $1 ORDER BY decision_id");
+              decision_select + " WHERE d.event_id = $1 ORDER BY d.decision_id DESC LIMIT 1");
+    c.prepare("decisions_of_event",
+              decision_select + " WHERE d.event_id = $1 ORDER BY d.decision_id");
     c.prepare("hashes_of_decision",
               "SELECT content_hash FROM decision_cdms WHERE decision_id = $1 ORDER BY "
               "content_hash");
@@ -587,7 +589,9 @@ class PostgresStore : public Store {
                             "e.tca, e.tca_window_start, e.tca_window_end, e.first_seen, "
                             "e.last_seen, (SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = "
                             "e.event_id AND c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
-                    (with_json ? "d.decision_json" : "NULL") +
+                    (with_json ? "(SELECT j.decision_json FROM decision_documents j WHERE "
+                                 "j.decision_id = d.decision_id)"
+                               : "NULL") +
                     ", d.verdict, d.pc, d.method, d.computed_at, d.run_id, d.summary_row FROM "
                     "events e LEFT JOIN "
                     "decisions d ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x "

@@ -11,7 +11,10 @@ namespace {
 // Version 3: a CDM's bytes may be kept (NULL when not), so an event's history can be read again
 // from the store after the inbox is emptied.
 // Version 4: a decision may keep the summary's row of it (a few hundred bytes of JSON, NULL when
-// not kept), so a summary lists 10^3-10^5 events without parsing each one's ~1 MB decision JSON.
+// not kept), so a summary lists 10^3-10^5 events without parsing each one's ~1 MB decision JSON;
+// and the decision JSON moves to a table of its own: in SQLite a column stored after a 1.2 MB
+// value in a row is reached by walking the value's overflow pages, so listing the verdicts of 500
+// decisions read 600 MB (2.2 s against 0.07 s for a column before it, sqlite3 .timer).
 // Free text from the inbox (paths, originators, designators, errors, the Decision JSON) is
 // {{bytes}}; keys the program builds itself (hashes, event ids, verdicts, ISO dates) are TEXT.
 const std::vector<std::vector<std::string>>& migrations() {
@@ -72,6 +75,12 @@ const std::vector<std::vector<std::string>>& migrations() {
           "ALTER TABLE cdm_files ADD COLUMN content {{bytes}}",
       },
       {
+          R"(CREATE TABLE decision_documents (
+  decision_id BIGINT PRIMARY KEY REFERENCES decisions (decision_id) ON DELETE CASCADE,
+  decision_json {{bytes}} NOT NULL))",
+          "INSERT INTO decision_documents (decision_id, decision_json) SELECT decision_id, "
+          "decision_json FROM decisions",
+          "ALTER TABLE decisions DROP COLUMN decision_json",
           "ALTER TABLE decisions ADD COLUMN summary_row {{bytes}}",
       },
   };

@@ -221,24 +221,28 @@ class SqliteStore : public Store {
     require_finite_pc(d, url());
     return write("commit the decision of event " + d.event_id, [&]() -> std::int64_t {
       auto& q = prepared(
-          "INSERT INTO decisions (event_id, decision_json, verdict, pc, method, computed_at, "
-          "run_id, summary_row) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+          "INSERT INTO decisions (event_id, verdict, pc, method, computed_at, run_id, "
+          "summary_row) VALUES (?, ?, ?, ?, ?, ?, ?)");
       q.bind(1, d.event_id);
-      bind_bytes(q, 2, d.decision_json);
-      q.bind(3, d.verdict);
-      q.bind(4, d.pc);
-      q.bind(5, d.method);
-      q.bind(6, d.computed_at);
+      q.bind(2, d.verdict);
+      q.bind(3, d.pc);
+      q.bind(4, d.method);
+      q.bind(5, d.computed_at);
       if (d.run_id == 0)
+        q.bind(6);
+      else
+        q.bind(6, static_cast<int64_t>(d.run_id));
+      if (d.summary_row.empty())
         q.bind(7);
       else
-        q.bind(7, static_cast<int64_t>(d.run_id));
-      if (d.summary_row.empty())
-        q.bind(8);
-      else
-        bind_bytes(q, 8, d.summary_row);
+        bind_bytes(q, 7, d.summary_row);
       q.exec();
       const std::int64_t id = db_.getLastInsertRowid();
+      auto& document =
+          prepared("INSERT INTO decision_documents (decision_id, decision_json) VALUES (?, ?)");
+      document.bind(1, static_cast<int64_t>(id));
+      bind_bytes(document, 2, d.decision_json);
+      document.exec();
       auto& link = prepared("INSERT INTO decision_cdms (decision_id, content_hash) VALUES (?, ?)");
       for (const auto& h : d.cdm_hashes) {
         reset(link);
@@ -264,7 +268,8 @@ class SqliteStore : public Store {
   }
 
   std::optional<DecisionRecord> latest_decision(const std::string& event_id) override {
-    auto& q = prepared(decision_select + " WHERE event_id = ? ORDER BY decision_id DESC LIMIT 1");
+    auto& q =
+        prepared(decision_select + " WHERE d.event_id = ? ORDER BY d.decision_id DESC LIMIT 1");
     q.bind(1, event_id);
     if (!q.executeStep()) return std::nullopt;
     auto d = read_decision(q, 0);
@@ -274,7 +279,7 @@ class SqliteStore : public Store {
   }
 
   std::vector<DecisionRecord> decisions_of_event(const std::string& event_id) override {
-    auto& q = prepared(decision_select + " WHERE event_id = ? ORDER BY decision_id");
+    auto& q = prepared(decision_select + " WHERE d.event_id = ? ORDER BY d.decision_id");
     q.bind(1, event_id);
     std::vector<DecisionRecord> out;
     while (q.executeStep()) out.push_back(read_decision(q, 0));
@@ -307,7 +312,9 @@ class SqliteStore : public Store {
                     "e.tca_window_start, e.tca_window_end, e.first_seen, e.last_seen, "
                     "(SELECT COUNT(*) FROM cdm_files c WHERE c.event_id = e.event_id AND "
                     "c.parse_status = 'ok'), d.decision_id, d.event_id, ") +
-        (with_json ? "d.decision_json" : "NULL") +
+        (with_json ? "(SELECT j.decision_json FROM decision_documents j WHERE j.decision_id = "
+                     "d.decision_id)"
+                   : "NULL") +
         ", d.verdict, d.pc, d.method, d.computed_at, d.run_id, d.summary_row FROM events e LEFT "
         "JOIN decisions d "
         "ON d.decision_id = (SELECT MAX(decision_id) FROM decisions x WHERE x.event_id = "
@@ -429,9 +436,9 @@ class SqliteStore : public Store {
       "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start, "
       "tca_window_end, first_seen, last_seen FROM events";
   inline static const std::string decision_select =
-      "SELECT decision_id, event_id, decision_json, verdict, pc, method, computed_at, run_id, "
-      "summary_row "
-      "FROM decisions";
+      "SELECT d.decision_id, d.event_id, j.decision_json, d.verdict, d.pc, d.method, "
+      "d.computed_at, d.run_id, d.summary_row FROM decisions d JOIN decision_documents j ON "
+      "j.decision_id = d.decision_id";
   inline static const std::string run_select =
       "SELECT run_id, label, started_at, completed, completed_at FROM runs";
 

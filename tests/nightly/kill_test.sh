@@ -42,6 +42,16 @@ left=$(find "$work/killed" -name '*.tmp-*' | wc -l)
 echo "temporary files left: $left"
 [ "$left" -eq 0 ] || status=1
 dump() {
+  # Schema 4 (the decision JSON in decision_documents), else schema 3, else the keys only.
+  sqlite3 "$1" "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start,
+    tca_window_end, first_seen, last_seen FROM events ORDER BY event_id;
+    SELECT content_hash, path, parse_status, error, event_id, hex(sha3(content)) FROM cdm_files
+      ORDER BY content_hash;
+    SELECT d.event_id, d.verdict, d.pc, d.method, d.computed_at, hex(sha3(j.decision_json)),
+      hex(sha3(d.summary_row)) FROM decisions d JOIN decision_documents j
+      ON j.decision_id = d.decision_id WHERE d.decision_id = (SELECT MAX(x.decision_id)
+      FROM decisions x WHERE x.event_id = d.event_id) ORDER BY d.event_id;
+    SELECT event_id, kind, path, sha256 FROM outputs ORDER BY event_id, kind;" 2> /dev/null ||
   sqlite3 "$1" "SELECT event_id, primary_designator, secondary_designator, tca, tca_window_start,
     tca_window_end, first_seen, last_seen FROM events ORDER BY event_id;
     SELECT content_hash, path, parse_status, error, event_id FROM cdm_files ORDER BY content_hash;

@@ -307,7 +307,7 @@ TEST(Nightly, TheSummaryReadsTheStoredRowsNotTheDecisions) {
   ASSERT_EQ(r.code, 0) << r.out;
   {
     SQLite::Database db((out / "store.db").string(), SQLite::OPEN_READWRITE);
-    EXPECT_EQ(db.exec("UPDATE decisions SET decision_json = X'7B'"), 1);  // "{": not JSON
+    EXPECT_EQ(db.exec("UPDATE decision_documents SET decision_json = X'7B'"), 1);  // "{": not JSON
   }
   const auto s =
       run(kEnv + kApsis + " nightly-summary --db " + quote(url) + " -o " + quote(again.string()));

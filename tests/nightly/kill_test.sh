@@ -1,7 +1,7 @@
 #!/bin/sh
 # The issue's kill test, by hand (the ctest keeps a small one in nightly_test.cpp): EVENTS CASI
 # LEO series events (4 CDMs each) and one bad CDM; a clean run; then KILLS runs of the same inbox
-# on a second store, each killed with SIGKILL after a random 1-20 s, and a last run to the end;
+# on a second store, each killed with SIGKILL at a random moment, and a last run to the end;
 # then `cmp` of every briefing, events.csv, summary.json and summary.pdf against the clean run,
 # a dump of both stores compared (sqlite3), and a search for temporary files left behind.
 # Usage: tests/nightly/kill_test.sh build/cli/apsis WORKDIR [EVENTS] [KILLS] [JOBS]
@@ -15,7 +15,12 @@ printf 'CCSDS_CDM_VERS = 1.0\nCREATION_DATE = not a date\n' > "$work/inbox/bad.c
 
 t0=$(date +%s)
 "$apsis" nightly "$work/inbox" -o "$work/clean" --jobs "$jobs" --no-progress > "$work/clean.log"
-echo "clean run: $(( $(date +%s) - t0 )) s: $(tail -1 "$work/clean.log")"
+clean_s=$(( $(date +%s) - t0 ))
+echo "clean run: $clean_s s: $(tail -1 "$work/clean.log")"
+# Each run is killed after 0.5 to 1.5 times the clean run's time over KILLS, so the killed runs
+# together cover the whole job (intake, decisions, briefings, commits) on a fast or a loaded
+# machine alike; fixed 1-20 s delays only ever hit the intake of a 500-event inbox at load 12.
+per=$(( clean_s / kills )); [ "$per" -ge 2 ] || per=2
 
 i=0; killed=0
 while [ "$i" -lt "$kills" ]; do
@@ -23,12 +28,13 @@ while [ "$i" -lt "$kills" ]; do
   "$apsis" nightly "$work/inbox" -o "$work/killed" --jobs "$jobs" --no-progress \
     >> "$work/killed.log" 2>&1 &
   pid=$!
-  sleep "$(awk -v s="$i" 'BEGIN { srand(s); printf "%.2f", 1 + 19 * rand() }')"
+  sleep "$(awk -v s="$i" -v p="$per" 'BEGIN { srand(s); printf "%.2f", p * (0.5 + rand()) }')"
   if kill -9 "$pid" 2> /dev/null; then killed=$((killed + 1)); fi
   wait "$pid" 2> /dev/null || true
 done
+echo "$killed of $kills runs killed; $(grep -c '^event' "$work/killed.log") events decided by them"
 "$apsis" nightly "$work/inbox" -o "$work/killed" --jobs "$jobs" --no-progress > "$work/last.log"
-echo "$killed of $kills runs killed; last run: $(tail -1 "$work/last.log")"
+echo "last run: $(tail -1 "$work/last.log")"
 
 status=0
 for f in $(cd "$work/clean" && find . -name '*.pdf' -o -name '*.csv' -o -name '*.json' | sort); do

@@ -4,16 +4,24 @@
 // same events done one process per step (`apsis decide LATEST --history ... -o d.json`, then
 // `apsis brief --decision d.json` for yellow and red events), the loop a shell script would
 // run before the nightly job existed. Also the rerun with nothing new (goal: under 2 s for
-// 2,000 events). Each benchmark is one run of a whole inbox (Iterations(1), wall time).
+// 2,000 events). And a Python peer doing the same per event (bench/python_nightly_peer.py: read
+// the KVN CDMs, scipy's dblquad for Foster's Pc, two matplotlib figures, a PdfPages PDF for
+// yellow and red events), run last on the same inbox with the same J processes at once: its
+// counter python_over_apsis_sqlite is the peer's wall time over Nightly/sqlite's. Each benchmark
+// is one run of a whole inbox (Iterations(1), wall time).
 // Run: build/bench/apsis_bench_nightly [--events N] [--jobs J] [--benchmark_filter=...]
 //   --events N: CASI LEO series events in the inbox (default 40; 4 CDMs each)
+// The peer needs Debian's python3-scipy and python3-matplotlib (apt-get install
+// python3-matplotlib); without them it is reported as skipped, and nothing is installed here.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tests/support/postgres_server.h"
 #include "tests/support/run.h"
@@ -25,6 +33,7 @@ using apsis::test::run;
 namespace {
 
 int g_events = 40, g_jobs = 2;
+double g_nightly_sqlite_s = 0;  // Nightly/sqlite's wall time, for the peer's ratio [s]
 const std::string kApsis = APSIS_CLI;
 const std::string kEnv = "SOURCE_DATE_EPOCH=1797206400 ";
 
@@ -93,6 +102,7 @@ void nightly(benchmark::State& state, const std::string& db_kind) {
                           std::to_string(g_jobs);
   for (auto _ : state) {
     const double s = seconds_of(cmd);
+    if (db_kind == "sqlite") g_nightly_sqlite_s = s;
     report(state, s, g_events, briefs_in(out));
     // The rerun with nothing new: nothing decided, the summary written again.
     state.counters["rerun_s"] = seconds_of(cmd);
@@ -119,6 +129,43 @@ void process_per_event(benchmark::State& state) {
   }
 }
 
+// The Python peer: the inbox split into J parts by event folder, one python3 process each (as
+// the nightly's --jobs J threads), so both use the same cores.
+void python_peer(benchmark::State& state) {
+  const fs::path script = fs::path(APSIS_SOURCE_DIR) / "bench/python_nightly_peer.py";
+  if (run("/usr/bin/python3 -c 'import scipy, matplotlib'").code != 0) {
+    state.SkipWithError(
+        "the Python peer needs python3-scipy and python3-matplotlib (apt-get install "
+        "python3-matplotlib)");
+    return;
+  }
+  const fs::path out = work() / "out-python";
+  for (auto _ : state) {
+    fs::remove_all(out);
+    std::vector<fs::path> events;
+    for (const auto& f : fs::directory_iterator(inbox()))
+      if (f.is_directory()) events.push_back(f.path());
+    std::sort(events.begin(), events.end());
+    std::string script_text = "set -e; ";
+    for (int j = 0; j < g_jobs; ++j) {
+      const fs::path part = work() / ("python-inbox-" + std::to_string(j));
+      fs::remove_all(part);
+      fs::create_directories(part);
+      for (size_t i = j; i < events.size(); i += g_jobs)
+        fs::create_directory_symlink(events[i], part / events[i].filename());
+      script_text += "/usr/bin/python3 " + quote(script.string()) + " " + quote(part.string()) +
+                     " " + quote((out / std::to_string(j)).string()) + " > /dev/null & ";
+    }
+    script_text += "wait";
+    const double s = seconds_of("sh -c " + quote(script_text));
+    int pdfs = 0;
+    for (const auto& f : fs::recursive_directory_iterator(out))
+      pdfs += f.path().extension() == ".pdf";
+    report(state, s, g_events, pdfs);
+    if (g_nightly_sqlite_s > 0) state.counters["python_over_apsis_sqlite"] = s / g_nightly_sqlite_s;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,6 +185,10 @@ int main(int argc, char** argv) {
       ->UseManualTime()
       ->Unit(benchmark::kSecond);
   benchmark::RegisterBenchmark("Nightly/postgresql", nightly, std::string("postgresql"))
+      ->Iterations(1)
+      ->UseManualTime()
+      ->Unit(benchmark::kSecond);
+  benchmark::RegisterBenchmark("PythonPeer/scipy_matplotlib", python_peer)
       ->Iterations(1)
       ->UseManualTime()
       ->Unit(benchmark::kSecond);

@@ -60,8 +60,7 @@ EGLDisplay open_display(std::string& platform) {
 }  // namespace
 
 EglContext::EglContext() {
-  use_apsis_shader_cache();
-  use_unoptimised_shader_jit();
+  configure_mesa_environment();
   EGLDisplay dpy = open_display(platform_);
   EGLint major = 0, minor = 0;
   if (!eglInitialize(dpy, &major, &minor)) throw std::runtime_error("EGL: eglInitialize failed");

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 #include "compute/core/input_error.h"
@@ -34,6 +35,14 @@ void use_apsis_shader_cache() {
 }
 
 void use_unoptimised_shader_jit() { setenv("GALLIVM_PERF", "nopt", 0); }
+
+void configure_mesa_environment() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    use_apsis_shader_cache();
+    use_unoptimised_shader_jit();
+  });
+}
 
 GlBackend parse_gl_backend(const std::string& name, const std::string& field) {
   if (name == "osmesa") return GlBackend::osmesa;

@@ -18,4 +18,8 @@ void use_apsis_shader_cache();
 // GALLIVM_PERF. Call before creating a context (both backends do).
 void use_unoptimised_shader_jit();
 
+// Both of the above, once a process: the nightly's worker threads make their contexts at the
+// same time, and setenv must not run while another thread reads the environment.
+void configure_mesa_environment();
+
 }  // namespace apsis::render

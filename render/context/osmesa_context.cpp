@@ -16,8 +16,7 @@ void* osmesa_proc(const char* name) { return reinterpret_cast<void*>(OSMesaGetPr
 }  // namespace
 
 OsMesaContext::OsMesaContext() : buffer_(kBufferSide * kBufferSide * 4) {
-  use_apsis_shader_cache();
-  use_unoptimised_shader_jit();
+  configure_mesa_environment();
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,

@@ -14,6 +14,7 @@ endif()
 
 option(APSIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(APSIS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(APSIS_JEMALLOC "Link the apsis command with jemalloc on huge pages (cli/allocator.cpp)" ON)
 # Fuzzing and the sanitizer build (issue 15): clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # on every target, coverage for libFuzzer on every object, and tests/fuzz's targets as libFuzzer
 # binaries. Configure a build of its own with CC=clang CXX=clang++ (scripts/fuzz does).

@@ -22,6 +22,12 @@ add_executable(apsis_bench_brief brief_bench.cpp)
 target_link_libraries(apsis_bench_brief PRIVATE apsis_report apsis_render apsis_compute
   benchmark::benchmark)
 target_compile_definitions(apsis_bench_brief PRIVATE APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The allocator of the apsis command (cli/allocator.cpp), so the figures are the command's.
+if(APSIS_JEMALLOC AND NOT APSIS_FUZZ)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_sources(apsis_bench_brief PRIVATE ${PROJECT_SOURCE_DIR}/cli/allocator.cpp)
+  target_link_libraries(apsis_bench_brief PRIVATE PkgConfig::JEMALLOC)
+endif()
 add_executable(apsis_bench_propagate propagate_bench.cpp)
 target_link_libraries(apsis_bench_propagate PRIVATE apsis_compute benchmark::benchmark)
 add_executable(apsis_bench_manoeuvre manoeuvre_bench.cpp)

@@ -6,3 +6,10 @@ add_executable(apsis main.cpp event_options.cpp pc_command.cpp render_command.cp
 target_include_directories(apsis PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis PRIVATE APSIS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(apsis PRIVATE apsis_report apsis_render apsis_store apsis_compute)
+# jemalloc with transparent huge pages (cli/allocator.cpp says why); not under the sanitizers,
+# whose allocator replaces malloc.
+if(APSIS_JEMALLOC AND NOT APSIS_FUZZ)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_sources(apsis PRIVATE allocator.cpp)
+  target_link_libraries(apsis PRIVATE PkgConfig::JEMALLOC)
+endif()

@@ -72,6 +72,9 @@ std::function<int()> add_brief_command(CLI::App& app) {
     bo.gl = a->gl.empty() ? render::gl_backend_from_environment() : render::parse_gl_backend(a->gl);
     bo.model_primary = a->model_primary;
     bo.model_secondary = a->model_secondary;
+    // The GL context, the shaders and the Earth maps are built on the render thread while the
+    // event is decided (or its decision read) here.
+    report::prepare_brief_rendering(bo);
     report::Brief b;
     if (!a->decision.empty()) {
       if (!a->event.path.empty()) {

@@ -12,6 +12,7 @@ add_library(apsis_render STATIC
   context/gl_functions.cpp
   context/egl_context.cpp
   context/framebuffer.cpp
+  context/render_thread.cpp
   image/rgb_image.cpp
   scene/shader.cpp
   scene/camera.cpp

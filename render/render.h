@@ -9,6 +9,7 @@
 #include "render/context/gl_functions.h"  // the GL entry points the backends load
 #include "render/context/mesa_shader_cache.h"  // Mesa's shader cache folder
 #include "render/context/osmesa_context.h"     // the OSMesa backend (APSIS_WITH_OSMESA)
+#include "render/context/render_thread.h"      // a thread that draws, keeping its GL contexts
 #include "render/image/rgb_image.h"            // RGB images, PNG I/O
 #include "render/scene/background.h"           // the dark gradient behind 3-D views
 #include "render/scene/camera.h"               // perspective camera

@@ -38,10 +38,54 @@ std::vector<Vector3d> orbit_points(const compute::CartesianState& s, double scal
 
 Rgba rgba(const float c[3], float a) { return {c[0], c[1], c[2], a}; }
 
+const Mesh& earth_sphere(GlContext& ctx) {
+  return ctx.resource<Mesh>("sphere:160x80",
+                            [] { return std::make_unique<Mesh>(make_sphere(160, 80)); });
+}
+
+struct EarthMaps {
+  const Texture2D* day = nullptr;    // null: not found, the Earth is a plain sphere
+  const Texture2D* night = nullptr;  // null: not found, the night side is dim
+};
+
+// The Earth's day and night maps with their mipmaps, once per context (and file): a briefing
+// draws several views with one context, a nightly worker many briefings. Warnings go to
+// `warnings` when it is given.
+EarthMaps earth_maps(GlContext& ctx, std::vector<std::string>* warnings) {
+  EarthMaps maps;
+  if (const auto path = find_earth_texture()) {
+    maps.day = &ctx.resource<Texture2D>(
+        "earth-day:" + *path, [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
+  } else if (warnings) {
+    warnings->push_back(
+        "Earth texture not found (install xplanet-images or set APSIS_EARTH_TEXTURE): the "
+        "Earth is drawn as a plain sphere");
+  }
+  if (maps.day) {
+    if (const auto path = find_earth_night_texture()) {
+      maps.night = &ctx.resource<Texture2D>(
+          "earth-night:" + *path, [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
+    } else if (warnings) {
+      warnings->push_back(
+          "Earth night texture not found (xplanet-images' night.jpg or "
+          "APSIS_EARTH_NIGHT_TEXTURE): the night side is drawn dim");
+    }
+  }
+  return maps;
+}
+
 }  // namespace
 
 OrbitsViewInput orbits_input(const compute::Conjunction& c) {
   return {c.tca, {c.primary.r_eci, c.primary.v_eci}, {c.secondary.r_eci, c.secondary.v_eci}};
+}
+
+void prepare_orbits_view(GlContext& ctx) {
+  ctx.make_current();
+  flat_program(ctx);
+  lit_program(ctx);
+  earth_sphere(ctx);
+  earth_maps(ctx, nullptr);
 }
 
 ViewResult render_orbits_view(const OrbitsViewInput& in, const ViewOptions& opt) {
@@ -96,30 +140,10 @@ ViewResult render_orbits_view(GlContext& ctx, const OrbitsViewInput& in, const V
 
   // The Earth, rotated to TCA (GMST) and lit by the Sun of TCA.
   {
-    const Mesh& sphere = ctx.resource<Mesh>(
-        "sphere:160x80", [] { return std::make_unique<Mesh>(make_sphere(160, 80)); });
-    // The texture and its mipmaps once per context (and file): the briefing draws several
-    // views with one context.
-    const Texture2D* tex = nullptr;
-    if (const auto path = find_earth_texture()) {
-      tex = &ctx.resource<Texture2D>("earth-day:" + *path,
-                                     [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
-    } else {
-      out.warnings.push_back(
-          "Earth texture not found (install xplanet-images or set APSIS_EARTH_TEXTURE): the "
-          "Earth is drawn as a plain sphere");
-    }
-    const Texture2D* night = nullptr;
-    if (tex) {
-      if (const auto path = find_earth_night_texture()) {
-        night = &ctx.resource<Texture2D>(
-            "earth-night:" + *path, [&] { return std::make_unique<Texture2D>(read_jpeg(*path)); });
-      } else {
-        out.warnings.push_back(
-            "Earth night texture not found (xplanet-images' night.jpg or "
-            "APSIS_EARTH_NIGHT_TEXTURE): the night side is drawn dim");
-      }
-    }
+    const Mesh& sphere = earth_sphere(ctx);
+    const EarthMaps maps = earth_maps(ctx, &out.warnings);
+    const Texture2D* tex = maps.day;
+    const Texture2D* night = maps.night;
     // Day side lit by the Sun, the night side with its city lights (xplanet's night map)
     // through a twilight band about 6 degrees wide each side of the terminator (cos 84 deg =
     // 0.1), and a thin blue limb, brighter on the day side, so that the globe reads as a

@@ -26,4 +26,10 @@ ViewResult render_orbits_view(GlContext& context, const OrbitsViewInput& input,
 // The same on this thread's kept context of $APSIS_GL's backend (thread_offscreen_context).
 ViewResult render_orbits_view(const OrbitsViewInput& input, const ViewOptions& options = {});
 
+// Builds on `context` what every orbits view uses, so that the first view costs no more than
+// the next: the flat and lit programs, the Earth's sphere and its day and night maps with their
+// mipmaps (about 0.2 s of decoding and upload). The programs' JIT-compiled variants are made at
+// the first draw.
+void prepare_orbits_view(GlContext& context);
+
 }  // namespace apsis::render

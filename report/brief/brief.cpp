@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <set>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "compute/frames/rtn.h"
 #include "compute/pc/pc_method.h"
 #include "compute/time/epoch.h"
+#include "render/context/render_thread.h"
 #include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
 #include "render/views/ric_view.h"
@@ -98,16 +100,14 @@ compute::CartesianState state_of(const json& o) {
           compute::Vector3d(v.at(0), v.at(1), v.at(2))};
 }
 
+render::OrbitsViewInput orbits_view_input(const json& a, const compute::Epoch& tca) {
+  return {tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
+}
+
 // The orbits view with its labels (report/plot/orbits_labels.h): the objects' names in a
 // legend and "TCA" by the marker; the page gives the title.
-FigureImage orbits_figure(render::GlContext& ctx, const json& a, const compute::Epoch& tca,
-                          const BriefOptions& opt, std::vector<std::string>& warnings) {
-  render::ViewOptions vo;
-  vo.width = opt.render_width;
-  vo.height = opt.render_height;
-  const render::OrbitsViewInput in{tca, state_of(a.at("primary")), state_of(a.at("secondary"))};
-  const render::ViewResult view = render::render_orbits_view(ctx, in, vo);
-  for (const auto& w : view.warnings) warnings.push_back(w);
+FigureImage orbits_figure(const render::ViewResult& view, const json& a,
+                          const compute::Epoch& tca) {
   const LabelledView fig = label_orbits_view(
       view, {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"), tca}, 250);
   // A photograph of the globe: JPEG (quality 92, 4:4:4) instead of the PDF's deflate, which
@@ -156,14 +156,8 @@ render::EncounterViewInput encounter_view_input(const json& a, const BriefOption
 // The 3-D view beside the encounter plane: the close-up at TCA (render/views/encounter_view.h)
 // for a short encounter, the RIC view's relative track (render/views/ric_view.h) for a slow,
 // long one (render::encounter_shape), with its legend and labels.
-FigureImage encounter_figure(render::GlContext& ctx, const json& a,
-                             const render::EncounterViewInput& in,
-                             const render::EncounterShape& shape, const BriefOptions& opt) {
-  render::ViewOptions vo;
-  vo.width = opt.encounter_width;
-  vo.height = opt.encounter_height;
-  const render::ViewResult view = shape.ric_view ? render::render_ric_view(ctx, in, vo)
-                                                 : render::render_encounter_view(ctx, in, vo);
+FigureImage encounter_figure(const render::ViewResult& view, const json& a,
+                             const render::EncounterShape& shape) {
   const LabelledView fig = label_encounter_view(
       view,
       {"", text_at(a.at("primary"), "name"), text_at(a.at("secondary"), "name"),
@@ -173,6 +167,32 @@ FigureImage encounter_figure(render::GlContext& ctx, const json& a,
   out.aspect = fig.height_pt / fig.width_pt;
   out.jpeg = render::encode_jpeg(fig.image);
   return out;
+}
+
+// Both 3-D views of a briefing, drawn on the render thread with one context: the orbits and,
+// beside the encounter plane, the close-up or the RIC view.
+struct BriefViews {
+  render::ViewResult orbits, encounter;
+};
+
+std::future<BriefViews> render_brief_views(const render::OrbitsViewInput& orbits,
+                                           const render::EncounterViewInput& encounter,
+                                           const render::EncounterShape& shape,
+                                           const BriefOptions& opt) {
+  // Everything by value: the task may outlive this frame when the caller throws.
+  return render::this_thread_render_thread().run([orbits, encounter, shape, opt] {
+    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
+    BriefViews v;
+    render::ViewOptions vo;
+    vo.width = opt.render_width;
+    vo.height = opt.render_height;
+    v.orbits = render::render_orbits_view(gl, orbits, vo);
+    vo.width = opt.encounter_width;
+    vo.height = opt.encounter_height;
+    v.encounter = shape.ric_view ? render::render_ric_view(gl, encounter, vo)
+                                 : render::render_encounter_view(gl, encounter, vo);
+    return v;
+  });
 }
 
 // Which 3-D view the first page shows, and why, in one sentence with the measured bend.
@@ -721,6 +741,14 @@ json decision_json(const compute::Decision& decision) {
       compute::to_json(decision).dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
+void prepare_brief_rendering(const BriefOptions& opt) {
+  // Not waited for: make_brief's views queue behind it on the same render thread. A failure
+  // (no GL context) is left for the views to report.
+  render::this_thread_render_thread().run([backend = opt.gl] {
+    render::prepare_orbits_view(render::thread_offscreen_context(backend));
+  });
+}
+
 Brief make_brief(const compute::Decision& decision, const BriefOptions& opt) {
   return make_brief(decision_json(decision), opt, decision.assessment.conjunction.source);
 }
@@ -745,18 +773,12 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     const double yellow = number_at(verdict.at("thresholds"), "yellow");
     const double red = number_at(verdict.at("thresholds"), "red");
     for (const auto& w : d.at("warnings")) b.warnings.push_back(w.get<std::string>());
-    std::vector<std::string> render_warnings;
-    // One GL context for both 3-D views, kept for the thread's next briefing.
-    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
-    b.figures["orbits"] = orbits_figure(gl, a, tca, opt, render_warnings);
+    // The 3-D views are drawn on this thread's render thread (one GL context for both, kept
+    // for the thread's next briefing) while the plots below are drawn here.
     const render::EncounterViewInput view_input = encounter_view_input(a, opt);
     const render::EncounterShape shape = render::encounter_shape(view_input);
-    b.figures["encounter"] = encounter_figure(gl, a, view_input, shape, opt);
-    json with_render = d;
-    for (const auto& w : render_warnings) {
-      b.warnings.push_back(w);
-      with_render["warnings"].push_back(w);
-    }
+    std::future<BriefViews> views =
+        render_brief_views(orbits_view_input(a, tca), view_input, shape, opt);
     const json& sc = at(d, "scaled", source);
     auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, kPlotScale);
     b.figures["kp_ks_map"] = figure_image(*fig_map);
@@ -777,6 +799,14 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
       // The first page's sparkline: the Pc of each CDM against the thresholds, full width.
       auto spark = pc_trend_sparkline_figure(history, yellow, red, 500, kPlotScale);
       b.figures["pc_trend"] = figure_image(*spark);
+    }
+    const BriefViews drawn = views.get();
+    b.figures["orbits"] = orbits_figure(drawn.orbits, a, tca);
+    b.figures["encounter"] = encounter_figure(drawn.encounter, a, shape);
+    json with_render = d;
+    for (const auto& w : drawn.orbits.warnings) {
+      b.warnings.push_back(w);
+      with_render["warnings"].push_back(w);
     }
     b.fields = brief_fields(with_render);
     b.fields["scaled"] = scaled_fields(d);

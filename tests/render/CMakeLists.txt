@@ -1,5 +1,6 @@
 apsis_test_suite(apsis_render_tests
   SOURCES orbits_view_test.cpp mav_ascent_view_test.cpp gl_context_test.cpp encounter_view_test.cpp
+    render_thread_test.cpp
   LIBS apsis_report apsis_render apsis_compute
   LABELS render)
 target_compile_definitions(apsis_render_tests PRIVATE

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/atomic_file.h"
@@ -89,6 +90,14 @@ TEST(Brief, DefaultEventPdf) {
   // A stored decision (its JSON text, as `apsis decide --json` writes it) lays out the same bytes.
   const Brief stored = make_brief(nlohmann::json::parse(compute::to_json(a).dump(1)), {}, "d.json");
   EXPECT_EQ(b.pdf, stored.pdf) << "brief --decision must give the same bytes as brief EVENT";
+  // As `apsis brief` does it: a new thread (so a new render thread and GL context) that builds
+  // the render setup while it decides, then briefs.
+  std::string prepared;
+  std::thread([&] {
+    prepare_brief_rendering();
+    prepared = make_brief(a).pdf;
+  }).join();
+  EXPECT_EQ(b.pdf, prepared) << "the render setup built ahead must not change a byte";
   ASSERT_GT(b.pdf.size(), 10000u);
   const fs::path pdf = artefacts() / "brief_default.pdf";
   write_file_atomically(pdf.string(), b.pdf);

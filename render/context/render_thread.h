@@ -1,0 +1,57 @@
+// render/context/render_thread.h: a thread that draws. It owns its GL contexts (each
+// thread_offscreen_context() it asks for lives on it) and runs the tasks given to it in order, so
+// the caller can do other work while the 3-D views are drawn: a briefing lays out its Cairo
+// plots meanwhile, and the `apsis brief` command creates the context, compiles the shaders and
+// uploads the Earth maps while the event is being decided. On a 2-core machine that is most of
+// the render setup off the briefing's critical path (bench/brief_bench.cpp measures it).
+//
+// One render thread per calling thread (this_thread_render_thread), kept until the caller ends:
+// a nightly worker's contexts, shaders and textures then live as long as the worker, as they
+// did when the worker drew on its own thread.
+#pragma once
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+
+namespace apsis::render {
+
+class RenderThread {
+ public:
+  RenderThread();
+  // Runs the tasks already given, then joins.
+  ~RenderThread();
+  RenderThread(const RenderThread&) = delete;
+  RenderThread& operator=(const RenderThread&) = delete;
+
+  // Runs `task` on the render thread after the tasks given before it; its result, or the
+  // exception it threw, comes out of the future. The task must own what it reads (capture by
+  // value): the caller may leave before the task has run.
+  template <class F>
+  std::future<std::invoke_result_t<F>> run(F task) {
+    using R = std::invoke_result_t<F>;
+    auto packaged = std::make_shared<std::packaged_task<R()>>(std::move(task));
+    std::future<R> result = packaged->get_future();
+    post([packaged] { (*packaged)(); });
+    return result;
+  }
+
+ private:
+  void post(std::function<void()> task);
+  void loop();
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::function<void()>> tasks_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+// This thread's render thread, started on first use and joined when this thread ends.
+RenderThread& this_thread_render_thread();
+
+}  // namespace apsis::render

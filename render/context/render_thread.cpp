@@ -1,5 +1,9 @@
 #include "render/context/render_thread.h"
 
+#include <array>
+#include <stdexcept>
+#include <string>
+
 namespace apsis::render {
 
 RenderThread::RenderThread() : thread_([this] { loop(); }) {}
@@ -35,12 +39,17 @@ void RenderThread::loop() {
   }
 }
 
-RenderThread& this_thread_render_thread() {
+RenderThread& this_thread_render_thread(int lane) {
+  if (lane < 0 || lane >= kRenderLanes) {
+    throw std::out_of_range("render lane " + std::to_string(lane) + " of " +
+                            std::to_string(kRenderLanes));
+  }
   // Destroyed when the calling thread ends (for the main thread: in exit(), before static
-  // destructors, so while Mesa is still whole); the render thread's own contexts are destroyed
+  // destructors, so while Mesa is still whole); each render thread's own contexts are destroyed
   // when it ends, on it, as thread_offscreen_context asks.
-  thread_local RenderThread renderer;
-  return renderer;
+  thread_local std::array<std::unique_ptr<RenderThread>, kRenderLanes> lanes;
+  if (!lanes[lane]) lanes[lane] = std::make_unique<RenderThread>();
+  return *lanes[lane];
 }
 
 }  // namespace apsis::render

@@ -5,9 +5,11 @@
 // uploads the Earth maps while the event is being decided. On a 2-core machine that is most of
 // the render setup off the briefing's critical path (bench/brief_bench.cpp measures it).
 //
-// One render thread per calling thread (this_thread_render_thread), kept until the caller ends:
-// a nightly worker's contexts, shaders and textures then live as long as the worker, as they
-// did when the worker drew on its own thread.
+// Each calling thread has kRenderLanes render threads (this_thread_render_thread(lane)), kept
+// until the caller ends: a nightly worker's contexts, shaders and textures then live as long as
+// the worker, as they did when the worker drew on its own thread. Two lanes, because llvmpipe
+// JIT-compiles a program's variants on the thread that draws: a briefing's two views on two
+// lanes compile theirs on both cores at once.
 #pragma once
 #include <condition_variable>
 #include <deque>
@@ -51,7 +53,10 @@ class RenderThread {
   std::thread thread_;
 };
 
-// This thread's render thread, started on first use and joined when this thread ends.
-RenderThread& this_thread_render_thread();
+inline constexpr int kRenderLanes = 2;
+
+// This thread's render thread number `lane` (0 to kRenderLanes - 1), started on first use and
+// joined when this thread ends. Each lane has its own GL contexts.
+RenderThread& this_thread_render_thread(int lane = 0);
 
 }  // namespace apsis::render

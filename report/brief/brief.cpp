@@ -18,6 +18,8 @@
 #include "compute/pc/pc_method.h"
 #include "compute/time/epoch.h"
 #include "render/context/render_thread.h"
+#include "render/scene/flat_batch.h"
+#include "render/scene/lit_program.h"
 #include "render/views/encounter_view.h"
 #include "render/views/orbits_view.h"
 #include "render/views/ric_view.h"
@@ -169,30 +171,42 @@ FigureImage encounter_figure(const render::ViewResult& view, const json& a,
   return out;
 }
 
-// Both 3-D views of a briefing, drawn on the render thread with one context: the orbits and,
-// beside the encounter plane, the close-up or the RIC view.
+// Both 3-D views of a briefing, each drawn and labelled on a render lane of its own (two cores
+// compile their shader variants at once, and the labels and JPEG encoding are off this
+// thread's path too): the orbits and, beside the encounter plane, the close-up or the RIC view.
+struct DrawnView {
+  FigureImage figure;
+  std::vector<std::string> warnings;
+};
 struct BriefViews {
-  render::ViewResult orbits, encounter;
+  std::future<DrawnView> orbits, encounter;
 };
 
-std::future<BriefViews> render_brief_views(const render::OrbitsViewInput& orbits,
-                                           const render::EncounterViewInput& encounter,
-                                           const render::EncounterShape& shape,
-                                           const BriefOptions& opt) {
-  // Everything by value: the task may outlive this frame when the caller throws.
-  return render::this_thread_render_thread().run([orbits, encounter, shape, opt] {
-    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
-    BriefViews v;
+BriefViews render_brief_views(const json& a, const compute::Epoch& tca,
+                              const render::EncounterViewInput& encounter,
+                              const render::EncounterShape& shape, const BriefOptions& opt) {
+  // Everything by value: a task may outlive this frame when the caller throws.
+  BriefViews v;
+  v.orbits = render::this_thread_render_thread(0).run(
+      [in = orbits_view_input(a, tca), labels = a, tca, opt] {
+        render::ViewOptions vo;
+        vo.width = opt.render_width;
+        vo.height = opt.render_height;
+        const render::ViewResult view =
+            render::render_orbits_view(render::thread_offscreen_context(opt.gl), in, vo);
+        return DrawnView{orbits_figure(view, labels, tca), view.warnings};
+      });
+  v.encounter = render::this_thread_render_thread(1).run([encounter, shape, labels = a, opt] {
     render::ViewOptions vo;
-    vo.width = opt.render_width;
-    vo.height = opt.render_height;
-    v.orbits = render::render_orbits_view(gl, orbits, vo);
     vo.width = opt.encounter_width;
     vo.height = opt.encounter_height;
-    v.encounter = shape.ric_view ? render::render_ric_view(gl, encounter, vo)
-                                 : render::render_encounter_view(gl, encounter, vo);
-    return v;
+    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
+    const render::ViewResult view = shape.ric_view
+                                        ? render::render_ric_view(gl, encounter, vo)
+                                        : render::render_encounter_view(gl, encounter, vo);
+    return DrawnView{encounter_figure(view, labels, shape), view.warnings};
   });
+  return v;
 }
 
 // Which 3-D view the first page shows, and why, in one sentence with the measured bend.
@@ -742,10 +756,16 @@ json decision_json(const compute::Decision& decision) {
 }
 
 void prepare_brief_rendering(const BriefOptions& opt) {
-  // Not waited for: make_brief's views queue behind it on the same render thread. A failure
-  // (no GL context) is left for the views to report.
-  render::this_thread_render_thread().run([backend = opt.gl] {
+  // Not waited for: make_brief's views queue behind these on the same render lanes. A failure
+  // (no GL context) is left for the views to report. Lane 0 draws the orbits (the Earth maps),
+  // lane 1 the close-up or RIC view (its context and programs; the models depend on the event).
+  render::this_thread_render_thread(0).run([backend = opt.gl] {
     render::prepare_orbits_view(render::thread_offscreen_context(backend));
+  });
+  render::this_thread_render_thread(1).run([backend = opt.gl] {
+    render::GlContext& gl = render::thread_offscreen_context(backend);
+    render::lit_program(gl);
+    render::flat_program(gl);
   });
 }
 
@@ -773,12 +793,11 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     const double yellow = number_at(verdict.at("thresholds"), "yellow");
     const double red = number_at(verdict.at("thresholds"), "red");
     for (const auto& w : d.at("warnings")) b.warnings.push_back(w.get<std::string>());
-    // The 3-D views are drawn on this thread's render thread (one GL context for both, kept
+    // The 3-D views are drawn on this thread's two render lanes (a GL context each, kept
     // for the thread's next briefing) while the plots below are drawn here.
     const render::EncounterViewInput view_input = encounter_view_input(a, opt);
     const render::EncounterShape shape = render::encounter_shape(view_input);
-    std::future<BriefViews> views =
-        render_brief_views(orbits_view_input(a, tca), view_input, shape, opt);
+    BriefViews views = render_brief_views(a, tca, view_input, shape, opt);
     const json& sc = at(d, "scaled", source);
     auto fig_map = kp_ks_map_figure(sc.at("map"), yellow, red, 250, kPlotScale);
     b.figures["kp_ks_map"] = figure_image(*fig_map);
@@ -800,20 +819,6 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
       auto spark = pc_trend_sparkline_figure(history, yellow, red, 500, kPlotScale);
       b.figures["pc_trend"] = figure_image(*spark);
     }
-    const BriefViews drawn = views.get();
-    b.figures["orbits"] = orbits_figure(drawn.orbits, a, tca);
-    b.figures["encounter"] = encounter_figure(drawn.encounter, a, shape);
-    json with_render = d;
-    for (const auto& w : drawn.orbits.warnings) {
-      b.warnings.push_back(w);
-      with_render["warnings"].push_back(w);
-    }
-    b.fields = brief_fields(with_render);
-    b.fields["scaled"] = scaled_fields(d);
-    b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
-    b.fields["od"] = od_fields(d);
-    b.fields["consequence"] = consequence_fields(d);
-    b.fields["scene"] = scene_fields(shape);
     if (d.contains("mitigation") && d.at("mitigation").is_object()) {
       auto f = manoeuvre_figure(d.at("mitigation"), yellow, red, 500, kPlotScale);
       b.figures["manoeuvre"] = figure_image(*f);
@@ -829,6 +834,22 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     ep.hbr_m = number_at(a, "hbr_m");
     auto plot = encounter_plane_plot(ep, 250, kPlotScale);
     b.figures["encounter_plane"] = figure_image(*plot);
+
+    // The 3-D views, last: the render lanes drew them while the plots above were drawn.
+    const DrawnView orbits = views.orbits.get();
+    b.figures["orbits"] = orbits.figure;
+    b.figures["encounter"] = views.encounter.get().figure;
+    json with_render = d;
+    for (const auto& w : orbits.warnings) {
+      b.warnings.push_back(w);
+      with_render["warnings"].push_back(w);
+    }
+    b.fields = brief_fields(with_render);
+    b.fields["scaled"] = scaled_fields(d);
+    b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
+    b.fields["od"] = od_fields(d);
+    b.fields["consequence"] = consequence_fields(d);
+    b.fields["scene"] = scene_fields(shape);
 
     const std::string markdown = fill_template(tpl.text, b.fields, tpl.path);
     PdfInfo info;

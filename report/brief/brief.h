@@ -50,7 +50,7 @@ Brief make_brief(const nlohmann::json& decision, const BriefOptions& options = {
 // --decision FILE` lay out exactly the same numbers).
 Brief make_brief(const compute::Decision& decision, const BriefOptions& options = {});
 
-// Starts building, on this thread's render thread (render/context/render_thread.h), what the
+// Starts building, on this thread's render lanes (render/context/render_thread.h), what the
 // briefing's 3-D views need (the GL context of options.gl, the programs, the Earth maps), and
 // returns at once: a caller that will brief soon calls it first and decides the event meanwhile.
 // make_brief's views wait for it. Optional: make_brief builds what is missing itself.

@@ -28,6 +28,12 @@ if(APSIS_JEMALLOC AND NOT APSIS_FUZZ)
   target_sources(apsis_bench_brief PRIVATE ${PROJECT_SOURCE_DIR}/cli/allocator.cpp)
   target_link_libraries(apsis_bench_brief PRIVATE PkgConfig::JEMALLOC)
 endif()
+# `apsis brief` as a user runs it, a process a briefing, on every bundled event.
+add_executable(apsis_bench_brief_command brief_command_bench.cpp)
+target_link_libraries(apsis_bench_brief_command PRIVATE benchmark::benchmark)
+target_compile_definitions(apsis_bench_brief_command PRIVATE APSIS_CLI="$<TARGET_FILE:apsis>"
+  APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(apsis_bench_brief_command apsis)
 add_executable(apsis_bench_propagate propagate_bench.cpp)
 target_link_libraries(apsis_bench_propagate PRIVATE apsis_compute benchmark::benchmark)
 add_executable(apsis_bench_manoeuvre manoeuvre_bench.cpp)

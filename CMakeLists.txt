@@ -36,8 +36,47 @@ if(APSIS_FUZZ)
   # it instead of printing a line nobody reads. float-divide-by-zero is left out of
   # -fsanitize=undefined by clang itself: IEEE division giving inf is used on purpose.
   set(apsis_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-  add_compile_options(${apsis_sanitizers} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  # -O1 -gline-tables-only (after the build type's -O2 -g, so they win): what AddressSanitizer's
+  # documentation advises, and line tables are all a sanitizer's stack trace needs for file:line.
+  # A compile costs 20 % less CPU than with -O2 -g (compute/decision/decision.cpp: 9.9 s against
+  # 12.3 s), which CI's 40 minutes need.
+  add_compile_options(${apsis_sanitizers} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -O1
+    -gline-tables-only)
   add_link_options(${apsis_sanitizers})
+endif()
+
+# Precompiled headers (issue 15: CI's 40 minutes on 2 cores). Eigen, nlohmann-json, GoogleTest
+# and Boost.Math take 1.5 to 2.5 s of CPU each to parse, in nearly every unit; each library and
+# test suite with many units parses them once into a PCH instead (apsis_precompile_headers, in
+# the CMakeLists of those targets; one-unit programs get none: a PCH of their own costs more than
+# it saves). The headers are third-party and stable: a unit that forgets one of their #includes
+# still fails in a build with -DAPSIS_PCH=OFF, which the MAV reproducibility test's own
+# compiles (tests/repro) and any build with the option off catch.
+option(APSIS_PCH "Precompile the heavy third-party headers of each library and test suite" ON)
+function(apsis_precompile_headers target)
+  if(APSIS_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+if(APSIS_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache$")
+  # ccache caches units that use a PCH only with these sloppiness settings (ccache manual,
+  # "Precompiled headers"); set them for this build alone, on top of the user's own (the
+  # environment variable replaces the configured value, so the configured one is read first).
+  # gcc: -fpch-preprocess lets ccache's preprocessor pass see the .gch; clang: a PCH without
+  # its build timestamp is the same file when rebuilt, so units using it still hit.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER_LAUNCHER} --get-config sloppiness
+    OUTPUT_VARIABLE apsis_ccache_sloppiness OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  string(REPLACE " " "" apsis_ccache_sloppiness "${apsis_ccache_sloppiness}")
+  string(PREPEND apsis_ccache_sloppiness "pch_defines,time_macros,")
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=${apsis_ccache_sloppiness} ${CMAKE_${lang}_COMPILER_LAUNCHER})
+  endforeach()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fpch-preprocess)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options("SHELL:-Xclang -fno-pch-timestamp")
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -56,3 +56,6 @@ apsis_test_suite(apsis_compute_tests
     mav/mav_model_test.cpp
   LIBS apsis_compute
   LABELS compute)
+# GoogleTest is in all 54 units, Eigen in 42, nlohmann-json in 41 (top-level CMakeLists.txt).
+apsis_precompile_headers(apsis_compute_tests <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>
+  <filesystem> <fstream> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)

@@ -38,20 +38,21 @@ if(APSIS_FUZZ)
   set(apsis_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
   # -O1 -gline-tables-only (after the build type's -O2 -g, so they win): what AddressSanitizer's
   # documentation advises, and line tables are all a sanitizer's stack trace needs for file:line.
-  # A compile costs 20 % less CPU than with -O2 -g (compute/decision/decision.cpp: 9.9 s against
-  # 12.3 s), which CI's 40 minutes need.
+  # A compile costs 16 % less CPU than with -O2 -g (a sample of 10 units, .ci/run says how;
+  # compute/decision/decision.cpp: 9.9 s against 12.3 s), which CI's 40 minutes need.
   add_compile_options(${apsis_sanitizers} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -O1
     -gline-tables-only)
   add_link_options(${apsis_sanitizers})
 endif()
 
 # Precompiled headers (issue 15: CI's 40 minutes on 2 cores). Eigen, nlohmann-json, GoogleTest
-# and Boost.Math take 1.5 to 2.5 s of CPU each to parse, in nearly every unit; each library and
-# test suite with many units parses them once into a PCH instead (apsis_precompile_headers, in
-# the CMakeLists of those targets; one-unit programs get none: a PCH of their own costs more than
-# it saves). The headers are third-party and stable: a unit that forgets one of their #includes
-# still fails in a build with -DAPSIS_PCH=OFF, which the MAV reproducibility test's own
-# compiles (tests/repro) and any build with the option off catch.
+# and CLI11 take 1.5 to 2.5 s of CPU each to parse (g++ -fsyntax-only of the header alone), in
+# most units; each library and test suite with many units parses them once into a PCH instead
+# (apsis_precompile_headers, in the CMakeLists of those targets; one-unit programs get none: a
+# PCH of their own costs more than it saves). clang also instantiates the headers' templates
+# once in the PCH (CMake's default -fpch-instantiate-templates). The PCH is included first in
+# every unit of its target, so a unit that forgets one of these #includes still compiles: a
+# build with -DAPSIS_PCH=OFF checks each unit's own #includes.
 option(APSIS_PCH "Precompile the heavy third-party headers of each library and test suite" ON)
 function(apsis_precompile_headers target)
   if(APSIS_PCH)
@@ -63,7 +64,8 @@ if(APSIS_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache$")
   # "Precompiled headers"); set them for this build alone, on top of the user's own (the
   # environment variable replaces the configured value, so the configured one is read first).
   # gcc: -fpch-preprocess lets ccache's preprocessor pass see the .gch; clang: a PCH without
-  # its build timestamp is the same file when rebuilt, so units using it still hit.
+  # its build timestamp is the same file when rebuilt, so units using it can still hit. (Not
+  # yet checked by a cached rebuild: the configure step and the flags are.)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER_LAUNCHER} --get-config sloppiness
     OUTPUT_VARIABLE apsis_ccache_sloppiness OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   string(REPLACE " " "" apsis_ccache_sloppiness "${apsis_ccache_sloppiness}")

@@ -7,7 +7,8 @@ target_include_directories(apsis PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(apsis PRIVATE APSIS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(apsis PRIVATE apsis_report apsis_render apsis_store apsis_compute)
 # CLI11, Eigen and nlohmann-json are in all 13 units (top-level CMakeLists.txt says why).
-apsis_precompile_headers(apsis <CLI/CLI.hpp> <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
+apsis_precompile_headers(apsis <CLI/CLI.hpp> <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath>
+  <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
 # jemalloc with transparent huge pages (cli/allocator.cpp says why); not under the sanitizers,
 # whose allocator replaces malloc.
 if(APSIS_JEMALLOC AND NOT APSIS_FUZZ)

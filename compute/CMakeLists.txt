@@ -96,4 +96,5 @@ target_include_directories(apsis_compute PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_compute PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE pugixml::pugixml tomlplusplus::tomlplusplus)
 # Eigen is in 69 of its 91 units, nlohmann-json in 21 (top-level CMakeLists.txt says why).
-apsis_precompile_headers(apsis_compute <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
+apsis_precompile_headers(apsis_compute <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath>
+  <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)

@@ -30,7 +30,8 @@ add_library(apsis_render STATIC
 target_include_directories(apsis_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_render PUBLIC apsis_compute PkgConfig::EPOXY PRIVATE PNG::PNG JPEG::JPEG)
 # Eigen is in 9 of its 18 units (top-level CMakeLists.txt says why).
-apsis_precompile_headers(apsis_render <Eigen/Dense> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
+apsis_precompile_headers(apsis_render <Eigen/Dense> <algorithm> <cmath> <limits> <map> <memory>
+  <optional> <stdexcept> <string> <vector>)
 if(APSIS_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   target_sources(apsis_render PRIVATE context/osmesa_context.cpp)

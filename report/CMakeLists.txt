@@ -40,4 +40,5 @@ target_link_libraries(apsis_report
   PUBLIC apsis_render apsis_compute nlohmann_json::nlohmann_json PkgConfig::REPORT_DEPS
   PRIVATE ${HPDF_LIBRARY} ${CMARK_GFM_EXT_LIBRARY} ${CMARK_GFM_LIBRARY})
 # Eigen is in 12 of its 25 units, nlohmann-json in 7 (top-level CMakeLists.txt says why).
-apsis_precompile_headers(apsis_report <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
+apsis_precompile_headers(apsis_report <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <cmath>
+  <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)

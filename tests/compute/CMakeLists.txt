@@ -58,4 +58,5 @@ apsis_test_suite(apsis_compute_tests
   LABELS compute)
 # GoogleTest is in all 54 units, Eigen in 42, nlohmann-json in 41 (top-level CMakeLists.txt).
 apsis_precompile_headers(apsis_compute_tests <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>
-  <filesystem> <fstream> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept> <string> <vector>)
+  <filesystem> <fstream> <algorithm> <cmath> <limits> <map> <memory> <optional> <stdexcept>
+  <string> <vector>)

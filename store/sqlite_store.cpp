@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <thread>
 #include <unordered_map>
@@ -69,7 +70,7 @@ class SqliteStore : public Store {
     // WAL: readers never block the writer and a killed writer leaves the database consistent;
     // synchronous NORMAL is durable across a killed process (the OS keeps the WAL pages), only
     // a power cut may lose the last transactions, never corrupt.
-    db_.exec("PRAGMA journal_mode = WAL");
+    use_wal(options.busy_timeout_ms);
     db_.exec("PRAGMA synchronous = NORMAL");
     db_.exec("PRAGMA foreign_keys = ON");
     migrate(options.target_version == 0 ? latest_schema_version() : options.target_version);
@@ -527,6 +528,28 @@ class SqliteStore : public Store {
       return result;
     } catch (const SQLite::Exception& e) {
       throw StoreError(url() + ": " + what + ": " + e.what());
+    }
+  }
+
+  // Switching a database still in rollback-journal mode (a fresh file) to WAL needs an
+  // exclusive lock, and SQLite answers SQLITE_BUSY at once, without calling the busy handler,
+  // while another connection holds a write transaction on it: so when several workers create
+  // one store at once, all but one failed with "database is locked" in well under a
+  // millisecond. Retried here up to the busy timeout [ms], as the busy handler would. A store
+  // already in WAL mode (the mode is kept in the file) answers at once.
+  void use_wal(int busy_timeout_ms) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(busy_timeout_ms);
+    for (;;) {
+      try {
+        db_.exec("PRAGMA journal_mode = WAL");
+        return;
+      } catch (const SQLite::Exception& e) {
+        if ((e.getErrorCode() & 0xff) != SQLITE_BUSY ||
+            std::chrono::steady_clock::now() >= deadline)
+          throw;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
 

@@ -430,6 +430,41 @@ TEST_P(StoreTest, WorkersOpeningAFreshStoreAtOnceMigrateItOnce) {
   EXPECT_EQ(raw_count("SELECT COUNT(*) FROM schema_version"), latest_schema_version());
 }
 
+// The race behind the test above, made certain: a fresh file (rollback-journal mode) with
+// another connection in a write transaction. SQLite refuses the switch to WAL at once, without
+// its busy handler, so open_store failed with "database is locked" in well under a millisecond
+// (5 of 200 repeats of the test above did, under load) instead of waiting as a write does.
+TEST(SqliteStore, OpensAFreshFileWhileAnotherConnectionWrites) {
+  const fs::path dir = fs::temp_directory_path() / ("apsis-store-wal-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / "store.db").string();
+  {
+    SQLite::Database other(file, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    other.exec("CREATE TABLE unrelated (x INTEGER)");
+    other.exec("BEGIN IMMEDIATE");
+    other.exec("INSERT INTO unrelated VALUES (1)");
+    // The writer lets go after 300 ms, well within the store's busy timeout (30 s).
+    std::thread release([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      other.exec("COMMIT");
+    });
+    std::unique_ptr<Store> s;
+    std::string error;
+    try {
+      s = open_store("sqlite:" + file);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    release.join();
+    EXPECT_EQ(error, "");
+    if (s) EXPECT_EQ(s->schema_version(), latest_schema_version());
+  }
+  SQLite::Database check(file, SQLite::OPEN_READONLY);
+  EXPECT_EQ(check.execAndGet("PRAGMA journal_mode").getString(), "wal");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
 TEST_P(StoreTest, ThreadsSharingOneStoreLoseNothing) {
   auto s = open();
   for (int t = 0; t < 4; ++t)

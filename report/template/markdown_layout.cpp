@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <mutex>
 
 #include "compute/core/input_error.h"
 
@@ -750,7 +751,13 @@ struct NodeDeleter {
 void layout_markdown(PdfDocument& doc, const std::string& markdown,
                      const std::map<std::string, FigureImage>& figures, const LayoutStyle& style,
                      const std::string& template_name) {
-  cmark_gfm_core_extensions_ensure_registered();
+  // cmark-gfm 0.29 registers its extensions behind a plain `static int registered` flag: two
+  // threads laying out their first page at once (the nightly's workers) could both register
+  // them, and the second registration gives the table node type a new number, so a table
+  // parsed in between by the first thread reads as "<unknown>" and vanished from its briefing
+  // (found by the nightly kill test: one briefing of 500 without any of its tables).
+  static std::once_flag registered;
+  std::call_once(registered, [] { cmark_gfm_core_extensions_ensure_registered(); });
   std::unique_ptr<cmark_parser, ParserDeleter> parser(cmark_parser_new(CMARK_OPT_DEFAULT));
   if (cmark_syntax_extension* table = cmark_find_syntax_extension("table")) {
     cmark_parser_attach_syntax_extension(parser.get(), table);

@@ -2,12 +2,18 @@
 // embedded fonts, one page, same bytes twice, page raster golden), template fields and errors.
 #include "report/brief/brief.h"
 
+#include <cmark-gfm-extension_api.h>
+#include <cmark-gfm.h>
+#include <cmark-gfm/registry.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/atomic_file.h"
@@ -78,6 +84,57 @@ TEST(MarkdownLayout, TextAfterAFigureRowClearsItsLongestCaption) {
   const double caption_bottom = y_of("still", "yMax");
   EXPECT_GT(caption_bottom, y_of("Firstcaption", "yMax") + 15) << "not three lines";
   EXPECT_GT(y_of("Afterwards", "yMin"), caption_bottom);
+}
+
+// Laying out a table for the first time in a process, in several threads at once: what the
+// nightly's workers do with their first briefings. cmark-gfm registered its extensions behind a
+// plain static flag, so two threads could both register them; the second registration gave the
+// table node type a new number and a table parsed meanwhile vanished from its PDF (one briefing
+// of the 500-event kill test had none of its tables). The registration must happen once only.
+// Each attempt is a fresh process (this binary, only the child case) so that nothing has
+// registered the extensions before its threads start.
+TEST(MarkdownLayout, FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce) {
+  if (std::getenv("APSIS_TEST_MARKDOWN_THREADS_CHILD")) {
+    const std::string md = "# Heading\n\n| Key | Value |\n|---|---|\n| miss | 153.1 m |\n";
+    constexpr int kThreads = 8;
+    std::vector<std::string> pdfs(kThreads);
+    std::atomic<int> ready{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t) {
+      threads.emplace_back([&, t] {
+        ++ready;
+        while (ready.load() < kThreads) {
+        }  // all start their first layout together
+        pdfs[t] = markdown_to_pdf(md, {}, PdfInfo{}, LayoutStyle{}, "t.md");
+      });
+    }
+    for (auto& th : threads) th.join();
+    const std::string reference = markdown_to_pdf(md, {}, PdfInfo{}, LayoutStyle{}, "t.md");
+    for (int t = 0; t < kThreads; ++t) EXPECT_EQ(pdfs[t], reference) << "thread " << t;
+    // The five core extensions (table, strikethrough, autolink, tagfilter, tasklist), once.
+    cmark_mem* mem = cmark_get_default_mem_allocator();
+    cmark_llist* registered = cmark_list_syntax_extensions(mem);
+    int n = 0;
+    for (cmark_llist* i = registered; i; i = i->next) ++n;
+    cmark_llist_free(mem, registered);
+    EXPECT_EQ(n, 5) << "the core extensions were registered more than once";
+    return;
+  }
+  // 5 of 50 processes registered twice with 8 threads on this 2-core machine: 40 attempts miss
+  // it with a chance of about 1 in 70.
+  int failed = 0;
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    const auto r =
+        test::run("APSIS_TEST_MARKDOWN_THREADS_CHILD=1 /proc/" + std::to_string(getpid()) +
+                  "/exe --gtest_filter=MarkdownLayout."
+                  "FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce");
+    if (r.code != 0) {
+      ++failed;
+      ADD_FAILURE() << "attempt " << attempt << ":\n" << r.out;
+      break;
+    }
+  }
+  EXPECT_EQ(failed, 0);
 }
 
 TEST(Brief, DefaultEventPdf) {

@@ -90,9 +90,11 @@ Conjunction conjunction_from_cdm(const Cdm& cdm, const ConjunctionOptions& optio
                    fmt(*cdm.objects[0].exclusion_volume_radius_m) + " m + " +
                    fmt(*cdm.objects[1].exclusion_volume_radius_m) + " m)";
   } else {
-    throw InputError(cdm.file, 0, "HBR",
-                     "no hard-body radius: the CDM has no 'COMMENT HBR = ... [m]' line; give "
-                     "one with --hbr METRES");
+    // Nothing to point at but where the comment would go: OBJECT1's line, which it precedes
+    // (an error without a line was the only one of its kind: issue 14).
+    throw InputError(cdm.file, cdm.objects[0].line, "HBR",
+                     "no hard-body radius: the CDM has no 'COMMENT HBR = ... [m]' line before "
+                     "OBJECT1's; give one with --hbr METRES");
   }
 
   // The miss distance recomputed from the states should match the written one (which CDMs round

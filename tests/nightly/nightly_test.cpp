@@ -405,6 +405,32 @@ TEST_P(NightlyTest, ASecondRunOnTheSameStoreRefusesWhileTheFirstRuns) {
   EXPECT_EQ(summary["events"].size(), kInboxEvents);
 }
 
+// A CDM without a hard-body radius is a bad CDM of the night, listed as FILE:LINE: like every
+// other (its error named no line: it said "FILE: HBR: ..."). The line is OBJECT1's, before which
+// the comment goes, counted here in the file's text.
+TEST(Nightly, ACdmWithoutHbrIsListedWithItsLine) {
+  const fs::path out = artefacts("no-hbr");
+  const fs::path in = out / "inbox";
+  fs::create_directories(in);
+  std::string text = slurp(source_dir() / "data/events/default.cdm");
+  const size_t hbr = text.find("COMMENT HBR");
+  ASSERT_NE(hbr, std::string::npos);
+  text.erase(hbr, text.find('\n', hbr) - hbr + 1);
+  std::ofstream(in / "no_hbr.cdm") << text;
+  const size_t object1 = text.find("\nOBJECT ");
+  ASSERT_NE(object1, std::string::npos);
+  const long line = 2 + std::count(text.begin(), text.begin() + object1, '\n');
+  const auto r = run(kEnv + kApsis + " nightly " + quote(in.string()) + " -o " +
+                     quote((out / "out").string()) + " --no-progress");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto summary = nlohmann::json::parse(slurp(out / "out/summary.json"));
+  ASSERT_EQ(summary["bad_cdms"].size(), 1u) << r.out;
+  const std::string error = summary["bad_cdms"][0]["error"];
+  const std::string expected = (in / "no_hbr.cdm").string() + ":" + std::to_string(line) + ": HBR";
+  EXPECT_EQ(error.rfind(expected, 0), 0u) << error << "\nexpected it to start with " << expected;
+  EXPECT_NE(r.out.find("bad CDM: " + expected), std::string::npos) << r.out;
+}
+
 TEST(Nightly, BadInvocationsExit2) {
   const fs::path out = artefacts("bad");
   EXPECT_EQ(run(kApsis + " nightly /no/such/inbox -o " + quote(out.string())).code, 2);

@@ -185,7 +185,9 @@ TEST(CdmReader, HardBodyRadius) {
     conjunction_from_cdm(parse_cdm(join(l), "nohbr.cdm"));
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nohbr.cdm: HBR: no hard-body radius"), std::string::npos)
+    // At OBJECT1's line, before which the comment goes (the error had no line).
+    const std::string at = "nohbr.cdm:" + std::to_string(line_of(l, "OBJECT")) + ": HBR: ";
+    EXPECT_NE(std::string(e.what()).find(at + "no hard-body radius"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("--hbr"), std::string::npos);
   }

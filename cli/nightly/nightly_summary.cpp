@@ -103,6 +103,27 @@ int write_nightly_summary(store::Store& st, const std::string& out) {
     in.bad_cdms.push_back({b.path, b.error});
     ++in.cdm_files;
   }
+  // summary.json is written last, after the PDF and the CSV it describes: when it already holds
+  // what this summary would write and the other two are there, they show this input too (a
+  // summary killed before its JSON left a JSON that differs, or none), so they are left as they
+  // are. A rerun with nothing new spent most of its time on the summary PDF (about 0.4 s of
+  // CPU for 500 events, its sparklines and table, 40 % of the rerun). The PDF also depends on
+  // the apsis version and the template, which the JSON does not name: after changing either,
+  // delete summary.json (or run nightly-summary into an empty folder) to lay it out again.
+  const fs::path json_path = fs::path(out) / "summary.json";
+  const report::SummaryFiles tables = report::make_summary_tables(in);
+  {
+    std::error_code ec;
+    if (fs::is_regular_file(fs::path(out) / "summary.pdf", ec) &&
+        fs::is_regular_file(fs::path(out) / "events.csv", ec) &&
+        fs::is_regular_file(json_path, ec) && fs::file_size(json_path, ec) == tables.json.size() &&
+        compute::read_input_file(json_path.string(), tables.json.size() + 1, "summary") ==
+            tables.json &&
+        compute::read_input_file((fs::path(out) / "events.csv").string(), tables.csv.size() + 1,
+                                 "summary") == tables.csv) {
+      return static_cast<int>(in.events.size());
+    }
+  }
   const report::SummaryFiles f = report::make_summary(in);
   // What a summary killed while writing left behind ("<name>.tmp-<pid>"): one summary runs at a
   // time (the caller holds the run or summary lock), so none of these is being written.
@@ -114,9 +135,9 @@ int write_nightly_summary(store::Store& st, const std::string& out) {
       fs::remove(e.path(), ec);
     }
   }
-  write_file_atomically((fs::path(out) / "summary.json").string(), f.json);
-  write_file_atomically((fs::path(out) / "events.csv").string(), f.csv);
   write_file_atomically((fs::path(out) / "summary.pdf").string(), f.pdf);
+  write_file_atomically((fs::path(out) / "events.csv").string(), f.csv);
+  write_file_atomically(json_path.string(), f.json);
   return static_cast<int>(in.events.size());
 }
 

@@ -244,11 +244,15 @@ std::string csv_field(const std::string& text) {
   return q + "\"";
 }
 
-SummaryFiles make_summary(const SummaryInput& in, const SummaryOptions& opt) {
-  const std::vector<SummaryEvent> events = ranked(in.events, in.reference_date);
-  std::map<std::string, int> counts = {{"red", 0},          {"yellow", 0},   {"green", 0},
-                                       {"closed", 0},       {"new", 0},      {"escalated", 0},
-                                       {"de-escalated", 0}, {"unchanged", 0}};
+namespace {
+
+using Counts = std::map<std::string, int>;
+
+// summary.json and events.csv of the ranked events, and the counts they give.
+SummaryFiles tables_of(const SummaryInput& in, const std::vector<SummaryEvent>& events,
+                       Counts& counts) {
+  counts = {{"red", 0}, {"yellow", 0},    {"green", 0},        {"closed", 0},
+            {"new", 0}, {"escalated", 0}, {"de-escalated", 0}, {"unchanged", 0}};
   SummaryFiles out;
 
   // summary.json and events.csv: every number as computed.
@@ -286,6 +290,21 @@ SummaryFiles make_summary(const SummaryInput& in, const SummaryOptions& opt) {
                   {"bad_cdms", bad}};
   out.json = summary.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
   out.csv = csv;
+  return out;
+}
+
+}  // namespace
+
+SummaryFiles make_summary_tables(const SummaryInput& in) {
+  Counts counts;
+  return tables_of(in, ranked(in.events, in.reference_date), counts);
+}
+
+SummaryFiles make_summary(const SummaryInput& in, const SummaryOptions& opt) {
+  const std::vector<SummaryEvent> events = ranked(in.events, in.reference_date);
+  Counts counts;
+  SummaryFiles out = tables_of(in, events, counts);
+  int rank = 0;
 
   // summary.pdf: the same rows, preformatted for reading.
   json pdf_counts = counts;  // Mustache names cannot hold '-'
@@ -296,7 +315,6 @@ SummaryFiles make_summary(const SummaryInput& in, const SummaryOptions& opt) {
                  {"has_events", !events.empty()}};
   std::map<std::string, FigureImage> figures;
   json table = json::array();
-  rank = 0;
   for (const SummaryEvent& e : events) {
     const SummaryRow& r = e.row;
     const std::string spark = "spark" + std::to_string(++rank);

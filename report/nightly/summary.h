@@ -78,6 +78,9 @@ std::vector<SummaryEvent> ranked(std::vector<SummaryEvent> events,
 
 // The three files. Nothing here reads a clock: the same input gives the same bytes.
 SummaryFiles make_summary(const SummaryInput& input, const SummaryOptions& options = {});
+// summary.json and events.csv only (pdf left empty): a few milliseconds where the PDF of 2,000
+// events takes over a second, for a caller that only needs to know whether they changed.
+SummaryFiles make_summary_tables(const SummaryInput& input);
 
 // One CSV field (RFC 4180 quoting; a field that a spreadsheet would run as a formula, starting
 // with = + - @ or a tab, gets a leading apostrophe: the names are free text from CDMs).

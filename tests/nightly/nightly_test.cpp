@@ -7,6 +7,7 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -225,10 +226,23 @@ TEST_P(NightlyTest, DecidesEveryEventAsDecideDoesAndListsTheBadCdm) {
 
   // A rerun with nothing new decides nothing and rewrites the same bytes.
   const auto before = files_of(out);
+  const auto inode = [](const fs::path& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
+  };
+  const auto summary_inode = inode(out / "summary.pdf");
   const auto again = nightly(out, url);
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find(" 0 decided"), std::string::npos) << again.out;
   EXPECT_TRUE(files_of(out) == before) << "a rerun with nothing new changed an output";
+  // Nor lays the summary out again (most of a rerun's time): the same file, not a copy (an
+  // atomic rewrite is a new inode), while summary.json says what it shows.
+  EXPECT_EQ(inode(out / "summary.pdf"), summary_inode) << "the summary PDF was laid out again";
+  // A summary file gone, or a summary.json that is not this summary's: written again, the same.
+  fs::remove(out / "summary.pdf");
+  std::ofstream(out / "summary.json") << "{}\n";
+  ASSERT_EQ(nightly(out, url).code, 0);
+  EXPECT_TRUE(files_of(out) == before) << "the summary written again differs";
 }
 
 // One CASI LEO series event (4 CDMs, 3 to 1.5 days before TCA) in `dir`; returns its CDMs in

@@ -20,6 +20,8 @@
 #include "compute/core/input_error.h"
 #include "compute/core/read_file.h"
 #include "render/image/rgb_image.h"
+#include "report/pdf/pdf_document.h"
+#include "report/template/markdown_layout.h"
 #include "report/template/mustache_fill.h"
 #include "report/template/report_pipeline.h"
 #include "tests/support/golden.h"
@@ -102,14 +104,18 @@ TEST(MarkdownLayout, FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce) 
     std::vector<std::thread> threads;
     for (int t = 0; t < kThreads; ++t) {
       threads.emplace_back([&, t] {
+        PdfDocument doc;  // made before the start: the layouts begin with the registration
         ++ready;
         while (ready.load() < kThreads) {
         }  // all start their first layout together
-        pdfs[t] = markdown_to_pdf(md, {}, PdfInfo{}, LayoutStyle{}, "t.md");
+        layout_markdown(doc, md, {}, LayoutStyle{}, "t.md");
+        pdfs[t] = doc.bytes();
       });
     }
     for (auto& th : threads) th.join();
-    const std::string reference = markdown_to_pdf(md, {}, PdfInfo{}, LayoutStyle{}, "t.md");
+    PdfDocument again;
+    layout_markdown(again, md, {}, LayoutStyle{}, "t.md");
+    const std::string reference = again.bytes();
     for (int t = 0; t < kThreads; ++t) EXPECT_EQ(pdfs[t], reference) << "thread " << t;
     // The five core extensions (table, strikethrough, autolink, tagfilter, tasklist), once.
     cmark_mem* mem = cmark_get_default_mem_allocator();
@@ -120,10 +126,11 @@ TEST(MarkdownLayout, FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce) 
     EXPECT_EQ(n, 5) << "the core extensions were registered more than once";
     return;
   }
-  // 5 of 50 processes registered twice with 8 threads on this 2-core machine: 40 attempts miss
-  // it with a chance of about 1 in 70.
+  // A standalone program of 8 threads parsing at once registered twice in 5 and 1 of 50
+  // processes on this 2-core machine; through the layout the race is rarer still: 20 attempts
+  // of this test did not catch it on the unfixed code. It guards the call_once; it is no proof.
   int failed = 0;
-  for (int attempt = 0; attempt < 40; ++attempt) {
+  for (int attempt = 0; attempt < 10; ++attempt) {
     const auto r =
         test::run("APSIS_TEST_MARKDOWN_THREADS_CHILD=1 /proc/" + std::to_string(getpid()) +
                   "/exe --gtest_filter=MarkdownLayout."

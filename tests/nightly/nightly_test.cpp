@@ -7,6 +7,7 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -225,10 +226,23 @@ TEST_P(NightlyTest, DecidesEveryEventAsDecideDoesAndListsTheBadCdm) {
 
   // A rerun with nothing new decides nothing and rewrites the same bytes.
   const auto before = files_of(out);
+  const auto inode = [](const fs::path& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
+  };
+  const auto summary_inode = inode(out / "summary.pdf");
   const auto again = nightly(out, url);
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find(" 0 decided"), std::string::npos) << again.out;
   EXPECT_TRUE(files_of(out) == before) << "a rerun with nothing new changed an output";
+  // Nor lays the summary out again (most of a rerun's time): the same file, not a copy (an
+  // atomic rewrite is a new inode), while summary.json says what it shows.
+  EXPECT_EQ(inode(out / "summary.pdf"), summary_inode) << "the summary PDF was laid out again";
+  // A summary file gone, or a summary.json that is not this summary's: written again, the same.
+  fs::remove(out / "summary.pdf");
+  std::ofstream(out / "summary.json") << "{}\n";
+  ASSERT_EQ(nightly(out, url).code, 0);
+  EXPECT_TRUE(files_of(out) == before) << "the summary written again differs";
 }
 
 // One CASI LEO series event (4 CDMs, 3 to 1.5 days before TCA) in `dir`; returns its CDMs in
@@ -403,6 +417,32 @@ TEST_P(NightlyTest, ASecondRunOnTheSameStoreRefusesWhileTheFirstRuns) {
   EXPECT_NE(second.out.find("lock"), std::string::npos) << second.out;
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["events"].size(), kInboxEvents);
+}
+
+// A CDM without a hard-body radius is a bad CDM of the night, listed as FILE:LINE: like every
+// other (its error named no line: it said "FILE: HBR: ..."). The line is OBJECT1's, before which
+// the comment goes, counted here in the file's text.
+TEST(Nightly, ACdmWithoutHbrIsListedWithItsLine) {
+  const fs::path out = artefacts("no-hbr");
+  const fs::path in = out / "inbox";
+  fs::create_directories(in);
+  std::string text = slurp(source_dir() / "data/events/default.cdm");
+  const size_t hbr = text.find("COMMENT HBR");
+  ASSERT_NE(hbr, std::string::npos);
+  text.erase(hbr, text.find('\n', hbr) - hbr + 1);
+  std::ofstream(in / "no_hbr.cdm") << text;
+  const size_t object1 = text.find("\nOBJECT ");
+  ASSERT_NE(object1, std::string::npos);
+  const long line = 2 + std::count(text.begin(), text.begin() + object1, '\n');
+  const auto r = run(kEnv + kApsis + " nightly " + quote(in.string()) + " -o " +
+                     quote((out / "out").string()) + " --no-progress");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto summary = nlohmann::json::parse(slurp(out / "out/summary.json"));
+  ASSERT_EQ(summary["bad_cdms"].size(), 1u) << r.out;
+  const std::string error = summary["bad_cdms"][0]["error"];
+  const std::string expected = (in / "no_hbr.cdm").string() + ":" + std::to_string(line) + ": HBR";
+  EXPECT_EQ(error.rfind(expected, 0), 0u) << error << "\nexpected it to start with " << expected;
+  EXPECT_NE(r.out.find("bad CDM: " + expected), std::string::npos) << r.out;
 }
 
 TEST(Nightly, BadInvocationsExit2) {

@@ -2,18 +2,26 @@
 // embedded fonts, one page, same bytes twice, page raster golden), template fields and errors.
 #include "report/brief/brief.h"
 
+#include <cmark-gfm-extension_api.h>
+#include <cmark-gfm.h>
+#include <cmark-gfm/registry.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "compute/ccsds/cdm_reader.h"
 #include "compute/core/atomic_file.h"
 #include "compute/core/input_error.h"
 #include "compute/core/read_file.h"
 #include "render/image/rgb_image.h"
+#include "report/pdf/pdf_document.h"
+#include "report/template/markdown_layout.h"
 #include "report/template/mustache_fill.h"
 #include "report/template/report_pipeline.h"
 #include "tests/support/golden.h"
@@ -78,6 +86,62 @@ TEST(MarkdownLayout, TextAfterAFigureRowClearsItsLongestCaption) {
   const double caption_bottom = y_of("still", "yMax");
   EXPECT_GT(caption_bottom, y_of("Firstcaption", "yMax") + 15) << "not three lines";
   EXPECT_GT(y_of("Afterwards", "yMin"), caption_bottom);
+}
+
+// Laying out a table for the first time in a process, in several threads at once: what the
+// nightly's workers do with their first briefings. cmark-gfm registered its extensions behind a
+// plain static flag, so two threads could both register them; the second registration gave the
+// table node type a new number and a table parsed meanwhile vanished from its PDF (one briefing
+// of the 500-event kill test had none of its tables). The registration must happen once only.
+// Each attempt is a fresh process (this binary, only the child case) so that nothing has
+// registered the extensions before its threads start.
+TEST(MarkdownLayout, FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce) {
+  if (std::getenv("APSIS_TEST_MARKDOWN_THREADS_CHILD")) {
+    const std::string md = "# Heading\n\n| Key | Value |\n|---|---|\n| miss | 153.1 m |\n";
+    constexpr int kThreads = 8;
+    std::vector<std::string> pdfs(kThreads);
+    std::atomic<int> ready{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t) {
+      threads.emplace_back([&, t] {
+        PdfDocument doc;  // made before the start: the layouts begin with the registration
+        ++ready;
+        while (ready.load() < kThreads) {
+        }  // all start their first layout together
+        layout_markdown(doc, md, {}, LayoutStyle{}, "t.md");
+        pdfs[t] = doc.bytes();
+      });
+    }
+    for (auto& th : threads) th.join();
+    PdfDocument again;
+    layout_markdown(again, md, {}, LayoutStyle{}, "t.md");
+    const std::string reference = again.bytes();
+    for (int t = 0; t < kThreads; ++t) EXPECT_EQ(pdfs[t], reference) << "thread " << t;
+    // The five core extensions (table, strikethrough, autolink, tagfilter, tasklist), once.
+    cmark_mem* mem = cmark_get_default_mem_allocator();
+    cmark_llist* registered = cmark_list_syntax_extensions(mem);
+    int n = 0;
+    for (cmark_llist* i = registered; i; i = i->next) ++n;
+    cmark_llist_free(mem, registered);
+    EXPECT_EQ(n, 5) << "the core extensions were registered more than once";
+    return;
+  }
+  // A standalone program of 8 threads parsing at once registered twice in 5 and 1 of 50
+  // processes on this 2-core machine; through the layout the race is rarer still: 20 attempts
+  // of this test did not catch it on the unfixed code. It guards the call_once; it is no proof.
+  int failed = 0;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    const auto r =
+        test::run("APSIS_TEST_MARKDOWN_THREADS_CHILD=1 /proc/" + std::to_string(getpid()) +
+                  "/exe --gtest_filter=MarkdownLayout."
+                  "FirstLayoutsInManyThreadsAtOnceRegisterTheTableSyntaxOnce");
+    if (r.code != 0) {
+      ++failed;
+      ADD_FAILURE() << "attempt " << attempt << ":\n" << r.out;
+      break;
+    }
+  }
+  EXPECT_EQ(failed, 0);
 }
 
 TEST(Brief, DefaultEventPdf) {

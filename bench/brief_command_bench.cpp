@@ -86,8 +86,8 @@ void run_apsis(const std::vector<std::string>& args, const fs::path& cache) {
 
 fs::path scratch() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("apsis-brief-command-bench-" +
-                                                    std::to_string(getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("apsis-brief-command-bench-" + std::to_string(getpid()));
     fs::create_directories(d);
     return d;
   }();

@@ -138,8 +138,10 @@ int main(int argc, char** argv) {
   // Median and worst over every run of each case (each event's runs included).
   for (auto& [name, w] : wall_by_case()) {
     std::sort(w.begin(), w.end());
-    std::printf("%s run: %zu briefs, median %.3f s, worst %.3f s wall\n", name.c_str(), w.size(),
-                w[w.size() / 2], w.back());
+    const size_t n = w.size();
+    const double median = n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
+    std::printf("%s run: %zu briefs, median %.3f s, worst %.3f s wall\n", name.c_str(), n, median,
+                w.back());
   }
   fs::remove_all(scratch());
   return 0;

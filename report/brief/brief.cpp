@@ -174,6 +174,10 @@ FigureImage encounter_figure(const render::ViewResult& view, const json& a,
 // Both 3-D views of a briefing, each drawn and labelled on a render lane of its own (two cores
 // compile their shader variants at once, and the labels and JPEG encoding are off this
 // thread's path too): the orbits and, beside the encounter plane, the close-up or the RIC view.
+// The render lanes of the two views (render::this_thread_render_thread): prepare_brief_rendering
+// builds on each what its view will use.
+constexpr int kOrbitsLane = 0, kEncounterLane = 1;
+
 struct DrawnView {
   FigureImage figure;
   std::vector<std::string> warnings;
@@ -187,25 +191,26 @@ BriefViews render_brief_views(const json& a, const compute::Epoch& tca,
                               const render::EncounterShape& shape, const BriefOptions& opt) {
   // Everything by value: a task may outlive this frame when the caller throws.
   BriefViews v;
-  v.orbits = render::this_thread_render_thread(0).run(
-      [in = orbits_view_input(a, tca), labels = a, tca, opt] {
+  v.orbits = render::this_thread_render_thread(kOrbitsLane)
+                 .run([in = orbits_view_input(a, tca), labels = a, tca, opt] {
+                   render::ViewOptions vo;
+                   vo.width = opt.render_width;
+                   vo.height = opt.render_height;
+                   const render::ViewResult view =
+                       render::render_orbits_view(render::thread_offscreen_context(opt.gl), in, vo);
+                   return DrawnView{orbits_figure(view, labels, tca), view.warnings};
+                 });
+  v.encounter =
+      render::this_thread_render_thread(kEncounterLane).run([encounter, shape, labels = a, opt] {
         render::ViewOptions vo;
-        vo.width = opt.render_width;
-        vo.height = opt.render_height;
-        const render::ViewResult view =
-            render::render_orbits_view(render::thread_offscreen_context(opt.gl), in, vo);
-        return DrawnView{orbits_figure(view, labels, tca), view.warnings};
+        vo.width = opt.encounter_width;
+        vo.height = opt.encounter_height;
+        render::GlContext& gl = render::thread_offscreen_context(opt.gl);
+        const render::ViewResult view = shape.ric_view
+                                            ? render::render_ric_view(gl, encounter, vo)
+                                            : render::render_encounter_view(gl, encounter, vo);
+        return DrawnView{encounter_figure(view, labels, shape), view.warnings};
       });
-  v.encounter = render::this_thread_render_thread(1).run([encounter, shape, labels = a, opt] {
-    render::ViewOptions vo;
-    vo.width = opt.encounter_width;
-    vo.height = opt.encounter_height;
-    render::GlContext& gl = render::thread_offscreen_context(opt.gl);
-    const render::ViewResult view = shape.ric_view
-                                        ? render::render_ric_view(gl, encounter, vo)
-                                        : render::render_encounter_view(gl, encounter, vo);
-    return DrawnView{encounter_figure(view, labels, shape), view.warnings};
-  });
   return v;
 }
 
@@ -759,10 +764,10 @@ void prepare_brief_rendering(const BriefOptions& opt) {
   // Not waited for: make_brief's views queue behind these on the same render lanes. A failure
   // (no GL context) is left for the views to report. Lane 0 draws the orbits (the Earth maps),
   // lane 1 the close-up or RIC view (its context and programs; the models depend on the event).
-  render::this_thread_render_thread(0).run([backend = opt.gl] {
+  render::this_thread_render_thread(kOrbitsLane).run([backend = opt.gl] {
     render::prepare_orbits_view(render::thread_offscreen_context(backend));
   });
-  render::this_thread_render_thread(1).run([backend = opt.gl] {
+  render::this_thread_render_thread(kEncounterLane).run([backend = opt.gl] {
     render::GlContext& gl = render::thread_offscreen_context(backend);
     render::lit_program(gl);
     render::flat_program(gl);

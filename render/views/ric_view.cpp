@@ -68,6 +68,23 @@ MeshData make_tube(const std::vector<Vector3d>& path, const Matrix3d& cov, doubl
   return m;
 }
 
+// Whether a tube of k-sigma sections of `cov` can follow `path` without folding through itself:
+// everywhere its section's largest radius is under half the path's radius of curvature there
+// (the turn of the tangent between neighbouring points over their distance). CARA's
+// TROPICS-like 0.33 m/s event fails it by far: its relative orbit turns on a 500 m radius
+// across a 6 km in-track extent.
+bool tube_follows_path(const std::vector<Vector3d>& path, const Matrix3d& cov, double k) {
+  const double radius = k * std::sqrt(std::max(cov.eigenvalues().real().maxCoeff(), 0.0));
+  for (size_t i = 1; i + 1 < path.size(); ++i) {
+    const Vector3d a = path[i] - path[i - 1], b = path[i + 1] - path[i];
+    const double step = 0.5 * (a.norm() + b.norm());
+    if (step <= 0) continue;
+    const double turn = (b.normalized() - a.normalized()).norm();  // radians, small angles
+    if (radius * turn > 0.5 * step) return false;
+  }
+  return true;
+}
+
 std::string metres_text(double m) {
   char buf[48];
   std::snprintf(buf, sizeof buf, m >= 1000 ? "%g km" : "%g m", m >= 1000 ? m / 1000 : m);
@@ -144,9 +161,28 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   fb.bind();
   glDisable(GL_DITHER);
 
-  const MeshData tube_data = make_tube(track.position, combined, 3.0, 40);
+  // The 3-sigma region along the track: a tube where it can follow the track, else the 3-sigma
+  // ellipsoid at nine points of it (the tube's true shape, the ellipsoids' union, shown by its
+  // members).
+  const bool as_tube = tube_follows_path(track.position, combined, 3.0);
+  constexpr int kBeads = 9;
+  std::vector<size_t> beads;
+  if (!as_tube) {
+    for (int b = 0; b < kBeads; ++b)
+      beads.push_back(b * (track.position.size() - 1) / (kBeads - 1));
+    out.ric_ellipsoid_step_s = 2 * window / (kBeads - 1);
+  }
+  const MeshData tube_data = as_tube ? make_tube(track.position, combined, 3.0, 40) : MeshData{};
   std::vector<Vector3d> framed = track.position;
   for (const auto& p : tube_data.positions) framed.push_back(p.cast<double>());
+  {
+    // The ellipsoids' extents: each axis's half-length k sigma_axis about its centre.
+    const Vector3d half = 3.0 * combined.diagonal().cwiseMax(0.0).cwiseSqrt();
+    for (size_t i : beads) {
+      framed.push_back(track.position[i] + half);
+      framed.push_back(track.position[i] - half);
+    }
+  }
   framed.push_back(Vector3d::Zero());
   {
     // The axes are 18 % of the scene's size: frame their tips too.
@@ -174,7 +210,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   const Vector3d right = forward.cross(cam.up).normalized();
   const Vector3d light = (-0.7 * forward + 0.5 * cam.up - 0.45 * right).normalized();
 
-  const Mesh tube(tube_data);
+  const std::unique_ptr<Mesh> tube = as_tube ? std::make_unique<Mesh>(tube_data) : nullptr;
   const Mesh& sphere = ctx.resource<Mesh>(
       "sphere:128x64", [] { return std::make_unique<Mesh>(make_sphere(128, 64)); });
   const Mesh& arrow = ctx.resource<Mesh>(
@@ -187,7 +223,13 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
     m.rim = 0.8f;
     m.specular = 0.1f;
     m.two_sided = true;
-    scene.add({&tube, Eigen::Matrix4d::Identity(), m, 0, extent});
+    if (as_tube) scene.add({tube.get(), Eigen::Matrix4d::Identity(), m, 0, extent});
+    m.two_sided = false;
+    m.opacity = 0.22f;
+    for (size_t k = 0; k < beads.size(); ++k) {
+      scene.add({&sphere, ellipsoid_model(track.position[beads[k]], combined, 3.0), m,
+                 static_cast<int>(2 + k), extent});
+    }
   }
   if (in.hbr_m > 0) {
     Material hbr;
@@ -217,6 +259,10 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
                  {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
   const Vector3d at_tca = track.position[track.position.size() / 2];
   marks.disk(at_tca, 3.5, {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
+  for (size_t i : beads) {
+    marks.disk(track.position[i], 2.5,
+               {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
+  }
   marks.disk(Vector3d::Zero(), 3, {kPrimaryColor[0], kPrimaryColor[1], kPrimaryColor[2], 1.0f});
   const double px_per_m =
       opt.height / (2.0 * (cam.target - cam.eye).norm() * std::tan(0.5 * cam.fov_y_rad));
@@ -241,9 +287,27 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
     const Eigen::Vector2d b0 = at(bar0), b1 = at(bar1);
     out.labels.push_back({metres_text(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}});
   }
-  char span[64];
-  std::snprintf(span, sizeof span, "TCA \u00b1 %.0f s", window);
-  label(span, track.position.back(), {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2]});
+  // TCA at its point, the window's ends at theirs (the track's direction of travel).
+  const auto time_text = [](double t) {
+    char buf[48];
+    if (std::fabs(t) >= 120) {
+      std::snprintf(buf, sizeof buf, "TCA %s %.0f min", t < 0 ? "\u2212" : "+", std::fabs(t) / 60);
+    } else {
+      std::snprintf(buf, sizeof buf, "TCA %s %.3g s", t < 0 ? "\u2212" : "+", std::fabs(t));
+    }
+    return std::string(buf);
+  };
+  const std::array<float, 3> track_colour{kSecondaryColor[0], kSecondaryColor[1],
+                                          kSecondaryColor[2]};
+  // TCA's label above its point, the ends' below theirs: the track can come back near TCA (a
+  // relative orbit's loop), and the labels must not cover each other there.
+  const double offset_px = 0.018 * opt.height;
+  label("TCA", at_tca, track_colour);
+  out.labels.back().y -= offset_px;
+  label(time_text(-window), track.position.front(), track_colour);
+  out.labels.back().y += offset_px;
+  label(time_text(window), track.position.back(), track_colour);
+  out.labels.back().y += offset_px;
   const Eigen::Vector2d px = at(at_tca);
   out.tca_x = px.x();
   out.tca_y = px.y();

@@ -29,6 +29,10 @@ struct ViewResult {
   // leader-follower pair, co-located GEO slots): the one drawn last hides the other, and the
   // picture must say so.
   bool orbits_coincide = false;
+  // The RIC view drew the combined 3-sigma ellipsoid at points of the track this many seconds
+  // apart instead of a tube (the track turns more sharply than the tube is wide: a tube there
+  // folds through itself); 0 when it drew the tube.
+  double ric_ellipsoid_step_s = 0;
   std::string fingerprint;        // GL renderer and version
   std::vector<ViewLabel> labels;  // axis names, the scale bar's length, the model scale
 };

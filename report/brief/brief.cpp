@@ -181,6 +181,7 @@ constexpr int kOrbitsLane = 0, kEncounterLane = 1;
 struct DrawnView {
   FigureImage figure;
   std::vector<std::string> warnings;
+  double ric_ellipsoid_step_s = 0;  // render::ViewResult's: the RIC view's 3-sigma region
 };
 struct BriefViews {
   std::future<DrawnView> orbits, encounter;
@@ -209,13 +210,14 @@ BriefViews render_brief_views(const json& a, const compute::Epoch& tca,
         const render::ViewResult view = shape.ric_view
                                             ? render::render_ric_view(gl, encounter, vo)
                                             : render::render_encounter_view(gl, encounter, vo);
-        return DrawnView{encounter_figure(view, labels, shape), view.warnings};
+        return DrawnView{encounter_figure(view, labels, shape), view.warnings,
+                         view.ric_ellipsoid_step_s};
       });
   return v;
 }
 
 // Which 3-D view the first page shows, and why, in one sentence with the measured bend.
-json scene_fields(const render::EncounterShape& shape) {
+json scene_fields(const render::EncounterShape& shape, double ric_ellipsoid_step_s) {
   const std::string bend = format_number(shape.bend_sigma, 2, true) + " \u03c3";
   const std::string lasts = num(shape.duration_s, 3) + " s";
   const std::string cut = format_number(render::kRicViewBendSigma, 1, false) + " \u03c3";
@@ -234,6 +236,7 @@ json scene_fields(const render::EncounterShape& shape) {
   }
   return {{"ric", shape.ric_view},
           {"text", text},
+          {"ric_region", ric_region_text(ric_ellipsoid_step_s)},
           {"bend_sigma", shape.bend_sigma},
           {"duration_s", shape.duration_s}};
 }
@@ -843,7 +846,8 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     // The 3-D views, last: the render lanes drew them while the plots above were drawn.
     const DrawnView orbits = views.orbits.get();
     b.figures["orbits"] = orbits.figure;
-    b.figures["encounter"] = views.encounter.get().figure;
+    const DrawnView encounter = views.encounter.get();
+    b.figures["encounter"] = encounter.figure;
     json with_render = d;
     for (const auto& w : orbits.warnings) {
       b.warnings.push_back(w);
@@ -854,7 +858,7 @@ Brief make_brief(const json& d, const BriefOptions& opt, const std::string& sour
     b.fields["mitigation"] = mitigation_fields(d, number_at(verdict.at("thresholds"), "screen"));
     b.fields["od"] = od_fields(d);
     b.fields["consequence"] = consequence_fields(d);
-    b.fields["scene"] = scene_fields(shape);
+    b.fields["scene"] = scene_fields(shape, encounter.ric_ellipsoid_step_s);
 
     const std::string markdown = fill_template(tpl.text, b.fields, tpl.path);
     PdfInfo info;

@@ -1,10 +1,23 @@
 #include "report/plot/encounter_labels.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "report/plot/legend.h"
 
 namespace apsis::report {
+
+std::string ric_region_text(double ellipsoid_step_s) {
+  if (!(ellipsoid_step_s > 0)) return "combined 3\u03c3 tube";
+  char buf[80];
+  if (ellipsoid_step_s >= 120) {
+    std::snprintf(buf, sizeof buf, "combined 3\u03c3 ellipsoid every %.0f min",
+                  ellipsoid_step_s / 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "combined 3\u03c3 ellipsoid every %.3g s", ellipsoid_step_s);
+  }
+  return buf;
+}
 
 LabelledView label_encounter_view(const render::ViewResult& view, const EncounterLabels& labels,
                                   double width_pt) {
@@ -20,8 +33,8 @@ LabelledView label_encounter_view(const render::ViewResult& view, const Encounte
   const std::vector<LegendRow> rows =
       ric ? std::vector<LegendRow>{{render::kPrimaryColor, name(labels.primary_name) + " (origin)"},
                                    {render::kSecondaryColor,
-                                    name(labels.secondary_name) +
-                                        ": relative track, combined 3\u03c3 tube"}}
+                                    name(labels.secondary_name) + ": relative track, " +
+                                        ric_region_text(view.ric_ellipsoid_step_s)}}
           : std::vector<LegendRow>{{render::kPrimaryColor,
                                     name(labels.primary_name) + ": 1\u03c3, 3\u03c3 ellipsoids"},
                                    {render::kSecondaryColor,
@@ -48,11 +61,13 @@ LabelledView label_encounter_view(const render::ViewResult& view, const Encounte
   }
   // Bottom right, clear of the scale bar at the bottom left (at most a quarter of the width
   // from 22 px in: render/views' nice_length_at_most(0.25 width)).
-  canvas.bottom_note(fig.width() - 6,
-                     ric ? "primary's rotating RIC frame, two-body; tube: covariance at TCA; "
-                           "white sphere: hard-body radius"
-                         : "primary's RTN frame at TCA; white sphere: hard-body radius",
-                     Align::right, 0.68 * fig.width());
+  canvas.bottom_note(
+      fig.width() - 6,
+      ric ? std::string("primary's rotating RIC frame, two-body; ") +
+                (view.ric_ellipsoid_step_s > 0 ? "ellipsoids" : "tube") +
+                ": covariance at TCA; white sphere: hard-body radius"
+          : std::string("primary's RTN frame at TCA; white sphere: hard-body radius"),
+      Align::right, 0.68 * fig.width());
   return canvas.finish();
 }
 

@@ -19,6 +19,11 @@ struct EncounterLabels {
   enum class Kind { encounter, ric } kind = Kind::encounter;
 };
 
+// The RIC view's 3-sigma region as the legend and the briefing's caption name it: "combined 3σ
+// tube", or the ellipsoids it drew instead and their spacing (render::ViewResult's
+// ric_ellipsoid_step_s, in s; 0: the tube).
+std::string ric_region_text(double ellipsoid_step_s);
+
 // The canvas is `width_pt` wide (text sizes in its points, as label_orbits_view).
 LabelledView label_encounter_view(const render::ViewResult& view, const EncounterLabels& labels,
                                   double width_pt = 250);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -169,6 +170,44 @@ TEST_P(EncounterTest, RicViewGoldens) {
       compute::read_cdm_file((test::source_dir() / "data/events/casi/geo/geo000001.cdm").string()));
   const ViewResult g = render_ric_view(*ctx, encounter_input(geo), vo);
   test::expect_golden(g.image, "render", "ric_geo000001", report::scene_tolerance(), g.fingerprint);
+}
+
+// Where the relative track turns more sharply than the 3-sigma tube is wide, a tube folds
+// through itself (the twisted ribbon CARA's TROPICS-like event drew): the view draws the
+// 3-sigma ellipsoid at nine points of the track instead and says how far apart. Closed form: a
+// secondary on the primary's circular orbit's semi-major axis with eccentricity e circles it in
+// RIC on a 2:1 ellipse, a e radially by 2 a e in track (700 m by 1.4 km here), whose radius of
+// curvature runs from (a e)^2 / (2 a e) = 350 m to 2.8 km. An isotropic 10 m sigma (a 30 m tube)
+// follows it; a 2 km sigma (6 km) cannot.
+TEST_P(EncounterTest, RicViewDrawsEllipsoidsWhereATubeWouldFold) {
+  const auto ctx = create_offscreen_context(GetParam());
+  const double a = 7.0e6, e = 1e-4, mu = compute::kMuEarth;
+  EncounterViewInput in;
+  in.primary = {{a, 0, 0}, {0, std::sqrt(mu / a), 0}};
+  in.secondary = {{a * (1 - e), 0, 0}, {0, std::sqrt(mu / a * (1 + e) / (1 - e)), 0}};
+  in.hbr_m = 10;
+  ViewOptions vo;
+  vo.width = 160;
+  vo.height = 120;
+  in.primary_cov = in.secondary_cov = 50.0 * Matrix3d::Identity();  // combined sigma 10 m
+  EXPECT_EQ(render_ric_view(*ctx, in, vo).ric_ellipsoid_step_s, 0.0);
+  in.primary_cov = in.secondary_cov = 2.0e6 * Matrix3d::Identity();  // combined sigma 2 km
+  const ViewResult beads = render_ric_view(*ctx, in, vo);
+  EXPECT_NEAR(beads.ric_ellipsoid_step_s, 2 * ric_window_s(in) / 8, 1e-9);
+  // The default event and geo000001 keep their tubes (their goldens above).
+  EXPECT_EQ(render_ric_view(*ctx, encounter_input(default_event()), vo).ric_ellipsoid_step_s, 0.0);
+  const auto tropics = test::shared_dir() / "cdm-samples/nasa-cara/pc-test-cases" /
+                       "000048901_conj_000048903_20211219_182317_20211217_232706.cdm";
+  if (!std::filesystem::exists(tropics)) GTEST_SKIP() << tropics << " absent";
+  const ViewResult t = render_ric_view(
+      *ctx,
+      encounter_input(compute::conjunction_from_cdm(compute::read_cdm_file(tropics.string()))), vo);
+  EXPECT_GT(t.ric_ellipsoid_step_s, 0.0);
+  std::vector<std::string> texts;
+  for (const ViewLabel& l : t.labels) texts.push_back(l.text);
+  for (const char* s : {"TCA", "TCA \u2212 48 min", "TCA + 48 min"}) {
+    EXPECT_NE(std::find(texts.begin(), texts.end(), s), texts.end()) << s;
+  }
 }
 
 APSIS_ALL_GL_BACKENDS(EncounterTest);

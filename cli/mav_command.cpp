@@ -25,6 +25,7 @@
 #include "compute/mav/study.h"
 #include "compute/uq/analysis.h"
 #include "compute/uq/sample_csv.h"
+#include "report/brief/json_read.h"
 #include "report/mav_report/mav_report.h"
 
 namespace apsis::cli {
@@ -222,10 +223,18 @@ int run_report(const MavArgs& a) {
     if (fs::exists(sj)) {
       const nlohmann::json j = read_json(sj);
       try {
-        if (j.contains("study") && j["study"].contains("seed"))
-          sobol_seed = j["study"]["seed"].get<uint64_t>();
-        if (j.contains("study") && j["study"].contains("bootstrap"))
-          sobol_bootstrap = j["study"]["bootstrap"].get<int>();
+        // Checked before converting: a float (1e300) cast to an integer is undefined.
+        if (j.contains("study") && j["study"].contains("seed")) {
+          const nlohmann::json& seed = j["study"]["seed"];
+          if (!seed.is_number_unsigned()) {
+            throw InputError(sj, 0, "study.seed", "not an unsigned integer: " + seed.dump());
+          }
+          sobol_seed = seed.get<uint64_t>();
+        }
+        if (j.contains("study") && j["study"].contains("bootstrap")) {
+          sobol_bootstrap =
+              static_cast<int>(report::integer_at(j["study"], "bootstrap", 0, 100000));
+        }
       } catch (const nlohmann::json::exception& e) {
         throw InputError(sj, 0, "study",
                          std::string("seed and bootstrap must be integers: ") + e.what());

@@ -254,7 +254,7 @@ json scaled_fields(const json& d) {
            p(r.at("pc_max"));
   };
   const char* d3_text[] = {"not diluted", "secondary diluted", "primary diluted", "both diluted"};
-  const int code = m.at("d3").at("code").get<int>();
+  const long long code = integer_at(m.at("d3"), "code", 0, 11);
   const int d3_index = code == 1 ? 1 : code == 10 ? 2 : code == 11 ? 3 : 0;
   const std::string box_source = text_at(sc, "box_source");
   const json& box = m.at("box");
@@ -519,7 +519,7 @@ json od_fields(const json& d) {
       continue;
     }
     const std::string verdict = text_at(q, "verdict");
-    const int failed = q.at("failed").get<int>(), missing = q.at("missing").get<int>();
+    const auto failed = integer_at(q, "failed", 0, 14), missing = integer_at(q, "missing", 0, 14);
     std::string brief = verdict;
     if (verdict == "review") {
       std::string parts;
@@ -549,7 +549,7 @@ json od_fields(const json& d) {
       }
       const json& c = objects[i]->at("checks").at(k);
       row["check"] = text_at(c, "title");
-      row["group"] = kGroups[c.at("group").get<int>() - 1];
+      row["group"] = kGroups[integer_at(c, "group", 1, 4) - 1];
       const bool passed = c.at("passed").get<bool>(), missing = c.at("missing").get<bool>();
       row[name] = {{"value", text_at(c, "value")},
                    {"limit", text_at(c, "limit")},

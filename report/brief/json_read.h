@@ -1,6 +1,7 @@
 // report/brief/json_read.h: reading numbers back from the results' JSON forms, where a
 // non-finite number was written as null (JSON has no NaN or infinity).
 #pragma once
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,25 @@ inline std::vector<double> numbers(const nlohmann::json& j) {
   std::vector<double> v;
   for (const auto& x : j) v.push_back(number_or_nan(x));
   return v;
+}
+
+// j[key] as an integer in [lo, hi] (a float is rounded to the nearest). A missing key, a value
+// that is not a finite number, or one outside the range throws json::out_of_range, which
+// make_brief reports as an InputError naming the file: the decision JSON of `apsis brief
+// --decision` is data, converting 1e300 to int is undefined behaviour, and a count or an index
+// read from it sizes a loop or indexes an array.
+inline long long integer_at(const nlohmann::json& j, const char* key, long long lo, long long hi) {
+  const nlohmann::json& v = j.at(key);
+  // Compared as doubles: exact for the ranges used here (well under 2^53).
+  const double x = v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  if (!(x >= static_cast<double>(lo) - 0.5 && x < static_cast<double>(hi) + 0.5)) {
+    throw nlohmann::json::out_of_range::create(406,
+                                               std::string(key) + " is " + v.dump() +
+                                                   ", not an integer from " + std::to_string(lo) +
+                                                   " to " + std::to_string(hi),
+                                               nullptr);
+  }
+  return std::llround(x);
 }
 
 // j[key] as a string; "" when absent or null.

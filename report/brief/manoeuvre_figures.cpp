@@ -37,8 +37,9 @@ std::unique_ptr<Figure> manoeuvre_figure(const nlohmann::json& t, double yellow,
   d.post = t.at("thresholds").at("post").get<double>();
   const auto& rec = t.at("recommended");
   if (rec.is_object()) {
-    d.recommended_lead = rec.at("i_lead").get<size_t>();
-    d.recommended_dv = rec.at("i_dv").get<size_t>();
+    // Indices into the grid's axes (the plot marks lead_h[i_lead]).
+    d.recommended_lead = static_cast<size_t>(integer_at(rec, "i_lead", 0, long(nl) - 1));
+    d.recommended_dv = static_cast<size_t>(integer_at(rec, "i_dv", 0, long(nd) - 1));
   }
   // The brief's trade space has no --also secondaries, so the nominal box is the metric.
   const auto& nominal_box = t.at("nominal").at("pc_box");

@@ -1,5 +1,6 @@
 #include "report/brief/scaled_pc_figures.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compute/decision/decision.h"
@@ -81,11 +82,12 @@ std::unique_ptr<Figure> pc_curves_figure(const nlohmann::json& c, const nlohmann
 std::unique_ptr<Figure> ks_figure(const nlohmann::json& r, double width, double scale) {
   KsPlotData d;
   d.m2 = numbers(r.at("samples"));
-  d.nu = static_cast<int>(std::lround(r.at("nu").get<double>()));
+  d.nu = static_cast<int>(integer_at(r, "nu", 1, 1000));  // chi-square degrees of freedom
   d.alpha = r.at("alpha").get<double>();
   // The band is the KS statistic's, whatever test chose the interval: the plot shows distances
   // between CDFs, which is what KS measures.
-  d.d_crit = compute::kolmogorov_critical_value(r.at("n").get<int>(), d.alpha);
+  d.d_crit = compute::kolmogorov_critical_value(
+      static_cast<int>(integer_at(r, "n", 1, std::max<long long>(1, d.m2.size()))), d.alpha);
   const double k_hat = number_at(r, "k_hat_ks");
   const double k_min = number_at(r, "k_min"), k_max = number_at(r, "k_max");
   d.ks.push_back({"k = 1 (as stated)", 1.0});

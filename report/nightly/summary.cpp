@@ -195,7 +195,7 @@ SummaryRow summary_row_from_json(const json& j, const std::string& source) {
     r.pc_box_max = optional_number(j, "pc_box_max");
     r.trend = j.at("trend").get<std::string>();
     r.trend_slope = number_or_nan(j.at("trend_slope_log10_per_day"));
-    r.cdm_count = j.at("cdm_count").get<int>();
+    r.cdm_count = static_cast<int>(integer_at(j, "cdm_count", 0, std::numeric_limits<int>::max()));
     for (const auto& p : j.at("pc_history")) {
       r.pc_history.emplace_back(p.at(0).get<std::string>(), number_or_nan(p.at(1)));
     }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <filesystem>
@@ -236,6 +237,56 @@ TEST(Brief, DefaultEventPdf) {
     EXPECT_NE(found, std::string::npos) << "no bookmark '" << s << "' after byte " << at << " of\n"
                                         << xml.out.substr(0, 3000);
     if (found != std::string::npos) at = found;
+  }
+}
+
+// A decision JSON is data (`apsis brief --decision FILE`): a count or an index in it that is out
+// of range, not a number, or 1e300 (whose conversion to an integer is undefined behaviour) is an
+// InputError naming the file, never a read out of bounds (the OD table's check group indexed an
+// array of four, the recommended burn's i_lead the lead axis). The series decision has every
+// part that holds one: OD quality, realism, the trade space.
+TEST(Brief, OutOfRangeIntegersInADecisionJsonAreInputErrors) {
+  std::vector<fs::path> files;
+  for (const auto& f :
+       fs::directory_iterator(test::source_dir() / "data/events/casi/series-leo/leo000000")) {
+    files.push_back(f.path());
+  }
+  std::sort(files.begin(), files.end());
+  compute::DecisionOptions o;
+  for (const auto& f : files) {
+    o.history.push_back(compute::conjunction_from_cdm(compute::read_cdm_file(f.string())));
+  }
+  const nlohmann::json good = compute::to_json(compute::decide(o.history.back(), o));
+  BriefOptions opt;
+  opt.render_width = opt.render_height = 48;
+  opt.encounter_width = opt.encounter_height = 48;
+  ASSERT_NO_THROW(make_brief(good, opt, "d.json"));
+  const std::vector<std::pair<const char*, nlohmann::json>> cases = {
+      {"/od_quality/primary/checks/0/group", 0},
+      {"/od_quality/primary/checks/0/group", 5},
+      {"/od_quality/primary/checks/0/group", 1e300},
+      {"/od_quality/primary/checks/0/group", "1"},
+      {"/od_quality/secondary/failed", 1e300},
+      {"/od_quality/secondary/missing", -1},
+      {"/mitigation/recommended/i_lead", 1000000},
+      {"/mitigation/recommended/i_dv", -1},
+      {"/mitigation/recommended/i_dv", 1e300},
+      {"/realism/primary/n", 1e300},
+      {"/realism/primary/n", 0},
+      {"/realism/secondary/nu", 1e300},
+      {"/scaled/map/d3/code", 1e300},
+  };
+  for (const auto& [pointer, value] : cases) {
+    nlohmann::json bad = good;
+    bad[nlohmann::json::json_pointer(pointer)] = value;
+    try {
+      (void)make_brief(bad, opt, "d.json");
+      ADD_FAILURE() << pointer << " = " << value.dump() << " was laid out";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "d.json") << pointer;
+      EXPECT_NE(std::string(e.what()).find("not an integer from"), std::string::npos)
+          << pointer << ": " << e.what();
+    }
   }
 }
 

@@ -26,6 +26,7 @@ add_library(apsis_render STATIC
   views/mav_ascent_view.cpp
   views/encounter_view.cpp
   views/ric_view.cpp
+  views/scale_bar.cpp
 )
 target_include_directories(apsis_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsis_render PUBLIC apsis_compute PkgConfig::EPOXY PRIVATE PNG::PNG JPEG::JPEG)

@@ -13,6 +13,7 @@
 #include "render/scene/flat_batch.h"
 #include "render/scene/lit_program.h"
 #include "render/scene/mesh.h"
+#include "render/views/scale_bar.h"
 
 namespace apsis::render {
 
@@ -65,25 +66,7 @@ Matrix4d model_pose(const Matrix3d& own_rtn_in_scene, const Vector3d& at, double
   return m;
 }
 
-std::string metres_text(double m) {
-  char buf[48];
-  if (m >= 1000)
-    std::snprintf(buf, sizeof buf, "%g km", m / 1000);
-  else
-    std::snprintf(buf, sizeof buf, "%g m", m);
-  return buf;
-}
-
 }  // namespace
-
-double nice_length_at_most(double x) {
-  if (!(x > 0)) return 0;
-  const double p = std::pow(10.0, std::floor(std::log10(x)));
-  for (const double f : {5.0, 2.0, 1.0}) {
-    if (f * p <= x * (1 + 1e-12)) return f * p;
-  }
-  return p;
-}
 
 EncounterViewInput encounter_input(const compute::Conjunction& c) {
   EncounterViewInput in;
@@ -263,27 +246,16 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   scene.draw(lit_program(ctx), cam, light);
 
   // Screen-space marks on top: a ring where the hard-body sphere is under 4 px, the scale bar.
-  const double px_per_m_at_target =
-      opt.height / (2.0 * (cam.target - cam.eye).norm() * std::tan(0.5 * cam.fov_y_rad));
+  const double px_per_m = px_per_m_at_target(cam, opt.height);
   FlatBatch marks(cam, opt.width, opt.height);
   const double line_px = std::max(1.5, opt.width / 500.0);
   // Each object's dot, so that an ellipsoid smaller than a pixel still shows where it is.
   marks.disk(Vector3d::Zero(), 2.5, rgba4(kPrimaryColor));
   marks.disk(miss, 2.5, rgba4(kSecondaryColor));
-  if (in.hbr_m * px_per_m_at_target < 4) {
+  if (in.hbr_m * px_per_m < 4) {
     marks.ring(Vector3d::Zero(), 5, std::max(1.2, 0.6 * line_px), {1.0f, 1.0f, 1.0f, 0.9f});
   }
-  const double bar_m = nice_length_at_most(0.25 * opt.width / px_per_m_at_target);
-  const double bar_px = bar_m * px_per_m_at_target;
-  // The bar in the plane through the target facing the camera, bottom left.
-  const Vector3d cam_up = right.cross(forward);
-  const double half_h_m = 0.5 * opt.height / px_per_m_at_target;
-  const double half_w_m = 0.5 * opt.width / px_per_m_at_target;
-  const Vector3d bar0 = cam.target - (half_w_m - 22 / px_per_m_at_target) * right -
-                        (half_h_m - 18 / px_per_m_at_target) * cam_up;
-  const Vector3d bar1 = bar0 + bar_m * right;
-  const Vector3d tick = 5 / px_per_m_at_target * cam_up;
-  marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
+  const ViewLabel bar_label = add_scale_bar(cam, opt.width, opt.height, line_px, marks);
   marks.draw(flat, false);
 
   const auto at = [&](const Vector3d& p) { return cam.to_pixels(p, opt.width, opt.height); };
@@ -294,11 +266,7 @@ ViewResult render_encounter_view(GlContext& ctx, const EncounterViewInput& in,
   label("R", 1.12 * axis_len * Vector3d::UnitX(), kAxisR);
   label("T", 1.12 * axis_len * Vector3d::UnitY(), kAxisT);
   label("N", 1.12 * axis_len * Vector3d::UnitZ(), kAxisN);
-  {
-    const Eigen::Vector2d b0 = at(bar0), b1 = at(bar1);
-    out.labels.push_back({metres_text(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}});
-    (void)bar_px;
-  }
+  out.labels.push_back(bar_label);
   char scale_text[64];
   std::snprintf(scale_text, sizeof scale_text, "models \u00d7%g", model_scale);
   out.labels.push_back({scale_text, 60, opt.height - 62.0, {0.8f, 0.82f, 0.88f}});

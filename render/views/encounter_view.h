@@ -33,7 +33,4 @@ EncounterViewInput encounter_input(const compute::Conjunction& c);
 ViewResult render_encounter_view(GlContext& context, const EncounterViewInput& input,
                                  const ViewOptions& options = {});
 
-// A "nice" length (1, 2 or 5 times a power of ten) at most `at_most` [any unit]; 0 for 0.
-double nice_length_at_most(double at_most);
-
 }  // namespace apsis::render

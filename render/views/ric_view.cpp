@@ -13,6 +13,7 @@
 #include "render/scene/flat_batch.h"
 #include "render/scene/lit_program.h"
 #include "render/scene/mesh.h"
+#include "render/views/scale_bar.h"
 
 namespace apsis::render {
 
@@ -83,12 +84,6 @@ bool tube_follows_path(const std::vector<Vector3d>& path, const Matrix3d& cov, d
     if (radius * turn > 0.5 * step) return false;
   }
   return true;
-}
-
-std::string metres_text(double m) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, m >= 1000 ? "%g km" : "%g m", m >= 1000 ? m / 1000 : m);
-  return buf;
 }
 
 }  // namespace
@@ -264,15 +259,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
                {kSecondaryColor[0], kSecondaryColor[1], kSecondaryColor[2], 1.0f});
   }
   marks.disk(Vector3d::Zero(), 3, {kPrimaryColor[0], kPrimaryColor[1], kPrimaryColor[2], 1.0f});
-  const double px_per_m =
-      opt.height / (2.0 * (cam.target - cam.eye).norm() * std::tan(0.5 * cam.fov_y_rad));
-  const double bar_m = nice_length_at_most(0.25 * opt.width / px_per_m);
-  const Vector3d cam_up = right.cross(forward);
-  const Vector3d bar0 = cam.target - (0.5 * opt.width - 22) / px_per_m * right -
-                        (0.5 * opt.height - 18) / px_per_m * cam_up;
-  const Vector3d bar1 = bar0 + bar_m * right;
-  const Vector3d tick = 5 / px_per_m * cam_up;
-  marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
+  const ViewLabel bar_label = add_scale_bar(cam, opt.width, opt.height, line_px, marks);
   marks.draw(flat, false);
 
   const auto at = [&](const Vector3d& p) { return cam.to_pixels(p, opt.width, opt.height); };
@@ -283,10 +270,7 @@ ViewResult render_ric_view(GlContext& ctx, const EncounterViewInput& in, const V
   label("R", 1.12 * axis_len * Vector3d::UnitX(), kAxisR);
   label("I", 1.12 * axis_len * Vector3d::UnitY(), kAxisI);
   label("C", 1.12 * axis_len * Vector3d::UnitZ(), kAxisC);
-  {
-    const Eigen::Vector2d b0 = at(bar0), b1 = at(bar1);
-    out.labels.push_back({metres_text(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}});
-  }
+  out.labels.push_back(bar_label);
   // TCA at its point, the window's ends at theirs (the track's direction of travel).
   const auto time_text = [](double t) {
     char buf[48];

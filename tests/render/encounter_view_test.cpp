@@ -21,6 +21,7 @@
 #include "render/context/framebuffer.h"
 #include "render/scene/lit_program.h"
 #include "render/views/ric_view.h"
+#include "render/views/scale_bar.h"
 #include "tests/support/gl_backends.h"
 #include "tests/support/golden.h"
 
@@ -317,6 +318,26 @@ TEST(NiceLength, OneTwoFive) {
   EXPECT_DOUBLE_EQ(nice_length_at_most(0.19), 0.1);
   EXPECT_DOUBLE_EQ(nice_length_at_most(1000), 1000);
   EXPECT_DOUBLE_EQ(nice_length_at_most(0), 0);
+}
+
+// The scale bar of the close-up and the RIC view, closed form: a camera 1000 m from its target
+// with a 30 degree field sees 2 x 1000 tan 15 deg = 535.9 m over 480 px, 0.8957 px/m; a quarter
+// of 640 px is 178.6 m, so the bar is 100 m, 89.6 px, from 22 px in at the bottom left, and its
+// label says so 16 px above it (the bar's ticks are 18 px from the bottom).
+TEST(ScaleBar, LengthAndPlaceInPixels) {
+  Camera cam;
+  cam.fov_y_rad = 30.0 * 3.14159265358979323846 / 180.0;
+  cam.aspect = 640.0 / 480.0;
+  cam.target = Vector3d::Zero();
+  cam.eye = Vector3d(0, 0, 1000);
+  cam.up = Vector3d::UnitY();
+  const double px_per_m = 480 / (2 * 1000 * std::tan(cam.fov_y_rad / 2));
+  EXPECT_NEAR(px_per_m_at_target(cam, 480), px_per_m, 1e-12);
+  FlatBatch marks(cam, 640, 480);
+  const ViewLabel l = add_scale_bar(cam, 640, 480, 2.0, marks);
+  EXPECT_EQ(l.text, "100 m");
+  EXPECT_NEAR(l.x, 22 + 0.5 * 100 * px_per_m, 1e-6);
+  EXPECT_NEAR(l.y, 480 - 18 - 16, 1e-6);
 }
 
 // The bundled models load and have the sizes make_models.cpp builds them with [m].

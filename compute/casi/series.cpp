@@ -31,10 +31,12 @@ std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& s
   }
   const Cdm truth = make_casi_cdm(event, s.last_lead_days * 86400.0);
   std::vector<Cdm> out;
-  const int n = static_cast<int>(std::floor(
-                    (s.first_lead_days - s.last_lead_days) * 24.0 / s.step_hours + 1e-9)) +
-                1;
-  if (n > 10000) throw InputError("casi series: more than 10000 CDMs; widen the step");
+  // Counted in double and bounded before the conversion: a step of 1e-300 h makes the count
+  // infinite, and converting that to int is undefined behaviour.
+  const double count =
+      std::floor((s.first_lead_days - s.last_lead_days) * 24.0 / s.step_hours + 1e-9) + 1;
+  if (!(count <= 10000)) throw InputError("casi series: more than 10000 CDMs; widen the step");
+  const int n = static_cast<int>(count);
   const ZigguratTables& zt = ziggurat_tables();
   for (int i = 0; i < n; ++i) {
     const double lead = s.first_lead_days - i * s.step_hours / 24.0;

@@ -321,6 +321,16 @@ TEST(CasiSeries, DatesCountAndShrinkingCovariance) {
   SeriesSpec other = ss;
   other.seed = 1;
   EXPECT_NE(cdm_to_kvn(make_cdm_series(e, other)[5]), cdm_to_kvn(s[5]));
+  // More than 10,000 CDMs is an InputError, also when the count is infinite (a step of 1e-300 h,
+  // whose count converted to int was undefined behaviour) or exactly at the bound.
+  SeriesSpec tiny = ss;
+  for (const double step_h : {1e-300, 0.01}) {
+    tiny.step_hours = step_h;
+    EXPECT_THROW(make_cdm_series(e, tiny), InputError) << step_h;
+  }
+  tiny.first_lead_days = tiny.last_lead_days + 9999 / 24.0;  // 10,000 CDMs an hour apart
+  tiny.step_hours = 1;
+  EXPECT_EQ(make_cdm_series(e, tiny).size(), 10000u);
 }
 
 // The estimates' errors follow k_true^2 C: over many CDMs the squared Mahalanobis distance of

@@ -75,12 +75,18 @@ MeshData make_tube(const std::vector<Vector3d>& path, const Matrix3d& cov, doubl
 // TROPICS-like 0.33 m/s event fails it by far: its relative orbit turns on a 500 m radius
 // across a 6 km in-track extent.
 bool tube_follows_path(const std::vector<Vector3d>& path, const Matrix3d& cov, double k) {
-  const double radius = k * std::sqrt(std::max(cov.eigenvalues().real().maxCoeff(), 0.0));
   for (size_t i = 1; i + 1 < path.size(); ++i) {
     const Vector3d a = path[i] - path[i - 1], b = path[i + 1] - path[i];
     const double step = 0.5 * (a.norm() + b.norm());
-    if (step <= 0) continue;
+    if (!(step > 0)) continue;
     const double turn = (b.normalized() - a.normalized()).norm();  // radians, small angles
+    // The section's largest radius: k times the largest sigma of cov projected on the plane
+    // normal to the tangent (the tube's section, make_tube).
+    const Vector3d t = (a + b).normalized();
+    const Matrix3d normal_plane = Matrix3d::Identity() - t * t.transpose();
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> eig(normal_plane * cov * normal_plane,
+                                                      Eigen::EigenvaluesOnly);
+    const double radius = k * std::sqrt(std::max(eig.eigenvalues().maxCoeff(), 0.0));
     if (radius * turn > 0.5 * step) return false;
   }
   return true;

@@ -5,7 +5,10 @@
 // position covariance at TCA around it (its section normal to the path is the covariance's
 // marginal in that plane, so the tube is the envelope of the 3-sigma ellipsoids carried along
 // the path; the covariance is not propagated), the hard-body sphere at the origin, the R, I, C
-// axes and a scale bar.
+// axes and a scale bar. Where the path turns more sharply than the tube is wide (a relative
+// orbit's loop across a kilometres-long in-track sigma) a tube would fold through itself, and
+// the view draws the 3-sigma ellipsoid at nine points of the path instead
+// (ViewResult::ric_ellipsoid_step_s).
 #pragma once
 #include <Eigen/Dense>
 #include <vector>

@@ -97,7 +97,8 @@ json object_fields(const json& o) {
 }
 
 compute::CartesianState state_of(const json& o) {
-  const std::vector<double> r = numbers(o.at("r_eci_m")), v = numbers(o.at("v_eci_mps"));
+  const std::vector<double> r = numbers_of_count(o.at("r_eci_m"), 3),
+                            v = numbers_of_count(o.at("v_eci_mps"), 3);
   return {compute::Vector3d(r.at(0), r.at(1), r.at(2)),
           compute::Vector3d(v.at(0), v.at(1), v.at(2))};
 }
@@ -343,7 +344,8 @@ json mitigation_fields(const json& d, double screen) {
   const std::string direction = t.at("direction").get<std::string>();
   j["direction"] = direction == "best" ? std::string("the best direction at each node")
                                        : "along " + direction + " (RTN at the burn)";
-  const std::vector<double> lead = numbers(t.at("lead_s")), dv = numbers(t.at("dv_mps"));
+  const std::vector<double> lead = numbers_of_count(t.at("lead_s"), 1, true),
+                            dv = numbers_of_count(t.at("dv_mps"), 1, true);
   const double period = number_at(t, "period_s");
   double dv_lo = 1e300, dv_hi = 0;
   for (double v : dv) dv_lo = std::min(dv_lo, std::fabs(v)), dv_hi = std::max(dv_hi, std::fabs(v));
@@ -365,7 +367,7 @@ json mitigation_fields(const json& d, double screen) {
   j["nominal_pc"] = probability(number_at(t.at("nominal"), "pc"));
   j["nominal_pc_box"] = probability(number_at(t.at("nominal"), "pc_box"));
   auto burn = [&](const json& b) {
-    const std::vector<double> v = numbers(b.at("dv_rtn_mps"));
+    const std::vector<double> v = numbers_of_count(b.at("dv_rtn_mps"), 3);
     const double mag = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     const double lead_s = number_at(b, "lead_s");
     // The direction as its RTN axis when the burn lies along one, else its unit vector.
@@ -476,7 +478,7 @@ json facts_fields(const json& d) {
   const json& v = f.at("screen_volume_m");
   j["has_screen_volume"] = v.is_array();
   if (v.is_array()) {
-    const std::vector<double> x = numbers(v);
+    const std::vector<double> x = numbers_of_count(v, 3);
     const std::string frame = text_at(f, "screen_volume_frame"),
                       shape = text_at(f, "screen_volume_shape");
     std::string text = num(x.at(0), 4) + " " + compute::kTimes + " " + num(x.at(1), 4) + " " +

@@ -27,6 +27,23 @@ inline std::vector<double> numbers(const nlohmann::json& j) {
   return v;
 }
 
+// j as numbers (null entries as NaN), exactly `n` of them (a vector's three components, a curve's
+// values over its axis) or, with `at_least`, n or more: another count throws json::out_of_range,
+// which make_brief reports as an InputError naming the file (an index past the end of a short
+// array in a hostile decision JSON would read out of bounds).
+inline std::vector<double> numbers_of_count(const nlohmann::json& j, size_t n,
+                                            bool at_least = false) {
+  std::vector<double> v = numbers(j);
+  if (!j.is_array() || (at_least ? v.size() < n : v.size() != n)) {
+    throw nlohmann::json::out_of_range::create(
+        406,
+        "expected " + std::string(at_least ? "at least " : "") + std::to_string(n) +
+            " numbers, got " + (j.is_array() ? std::to_string(v.size()) : j.dump()),
+        nullptr);
+  }
+  return v;
+}
+
 // j[key] as an integer in [lo, hi] (a float is rounded to the nearest). A missing key, a value
 // that is not a finite number, or one outside the range throws json::out_of_range, which
 // make_brief reports as an InputError naming the file: the decision JSON of `apsis brief

@@ -19,9 +19,20 @@ std::unique_ptr<Figure> kp_ks_map_figure(const nlohmann::json& m, double yellow,
   d.log_kp = m.at("spacing").at("kp") == "log";
   d.log_ks = m.at("spacing").at("ks") == "log";
   const long nx = static_cast<long>(d.kp.size()), ny = static_cast<long>(d.ks.size());
+  const nlohmann::json& pc = m.at("pc");
+  // The grids' shape before sizing the matrices by the axes (a hostile file's axes of a million
+  // nodes each would ask for 8 TB): rows over ks, each row over kp.
+  for (const char* key : {"pc", "g_sum"}) {
+    const nlohmann::json& rows = m.at(key);
+    if (!rows.is_array() || rows.size() != d.ks.size()) {
+      throw nlohmann::json::out_of_range::create(
+          406, std::string(key) + ": expected " + std::to_string(ny) + " rows (one a ks node)",
+          nullptr);
+    }
+    for (const auto& row : rows) (void)numbers_of_count(row, d.kp.size());
+  }
   d.pc.resize(ny, nx);
   d.dilution_sum.resize(ny, nx);
-  const nlohmann::json& pc = m.at("pc");
   const nlohmann::json& g = m.at("g_sum");
   for (long i = 0; i < ny; ++i) {
     for (long j = 0; j < nx; ++j) {
@@ -61,9 +72,10 @@ std::unique_ptr<Figure> pc_curves_figure(const nlohmann::json& c, const nlohmann
   pri.label = "primary only (Ks = 1)";
   sec.label = "secondary only (Kp = 1)";
   both.k = pri.k = sec.k = numbers(c.at("k"));
-  both.pc = numbers(c.at("pc_combined"));
-  pri.pc = numbers(c.at("pc_primary"));
-  sec.pc = numbers(c.at("pc_secondary"));
+  // Each curve's values over the one K axis.
+  both.pc = numbers_of_count(c.at("pc_combined"), both.k.size());
+  pri.pc = numbers_of_count(c.at("pc_primary"), both.k.size());
+  sec.pc = numbers_of_count(c.at("pc_secondary"), both.k.size());
   // Every maximum is passed on: one outside the plotted K range is noted at the edge.
   auto mark = [&](PcCurve& curve, const nlohmann::json& x) {
     const double k = number_at(x, "k_star"), p = number_at(x, "pc_max");

@@ -241,11 +241,13 @@ TEST(Brief, DefaultEventPdf) {
 }
 
 // A decision JSON is data (`apsis brief --decision FILE`): a count or an index in it that is out
-// of range, not a number, or 1e300 (whose conversion to an integer is undefined behaviour) is an
-// InputError naming the file, never a read out of bounds (the OD table's check group indexed an
-// array of four, the recommended burn's i_lead the lead axis). The series decision has every
-// part that holds one: OD quality, realism, the trade space.
-TEST(Brief, OutOfRangeIntegersInADecisionJsonAreInputErrors) {
+// of range, not a number, or 1e300 (whose conversion to an integer is undefined behaviour), and
+// an array shorter or longer than what it goes with, are InputErrors naming the file, never a
+// read out of bounds (the OD table's check group indexed an array of four, the recommended
+// burn's i_lead the lead axis, the scaled-Pc curve plot each curve by its K axis: the fuzzer's
+// heap overflow on a pc_combined of 105 values over 161 K, tests/fuzz/regressions). The series
+// decision has every part that holds one: OD quality, realism, the trade space.
+TEST(Brief, OutOfRangeIntegersAndShortArraysInADecisionJsonAreInputErrors) {
   std::vector<fs::path> files;
   for (const auto& f :
        fs::directory_iterator(test::source_dir() / "data/events/casi/series-leo/leo000000")) {
@@ -275,6 +277,13 @@ TEST(Brief, OutOfRangeIntegersInADecisionJsonAreInputErrors) {
       {"/realism/primary/n", 0},
       {"/realism/secondary/nu", 1e300},
       {"/scaled/map/d3/code", 1e300},
+      {"/scaled/curves/pc_combined", nlohmann::json::array({1e-5, 2e-5})},
+      {"/scaled/curves/pc_secondary", nlohmann::json::array()},
+      {"/scaled/map/ks", nlohmann::json::array({1.0, 2.0})},
+      {"/scaled/map/kp", std::vector<double>(1000000, 1.0)},
+      {"/assessment/primary/r_eci_m", nlohmann::json::array({7e6, 0.0})},
+      {"/mitigation/lead_s", nlohmann::json::array()},
+      {"/mitigation/recommended/dv_rtn_mps", nlohmann::json::array({0.01})},
   };
   for (const auto& [pointer, value] : cases) {
     nlohmann::json bad = good;
@@ -284,8 +293,11 @@ TEST(Brief, OutOfRangeIntegersInADecisionJsonAreInputErrors) {
       ADD_FAILURE() << pointer << " = " << value.dump() << " was laid out";
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), "d.json") << pointer;
-      EXPECT_NE(std::string(e.what()).find("not an integer from"), std::string::npos)
-          << pointer << ": " << e.what();
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("not an integer from") != std::string::npos ||
+                  what.find("numbers, got") != std::string::npos ||
+                  what.find("rows (one a ks node)") != std::string::npos)
+          << pointer << ": " << what;
     }
   }
 }

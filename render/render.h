@@ -21,4 +21,5 @@
 #include "render/views/mav_ascent_view.h"  // the "mav_ascent" view (a fan of ascents over Mars)
 #include "render/views/orbits_view.h"      // the "orbits" view
 #include "render/views/ric_view.h"         // the "ric" view: relative track, 3-sigma tube
+#include "render/views/scale_bar.h"        // the scale bar of the close-up and the RIC view
 #include "render/views/view.h"             // view options, results, labels, object colours

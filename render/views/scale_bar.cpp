@@ -6,9 +6,7 @@
 
 namespace apsis::render {
 
-namespace {
-
-std::string metres_text(double m) {
+std::string length_label(double m) {
   char buf[48];
   if (m >= 1000) {
     std::snprintf(buf, sizeof buf, "%g km", m / 1000);
@@ -17,8 +15,6 @@ std::string metres_text(double m) {
   }
   return buf;
 }
-
-}  // namespace
 
 double nice_length_at_most(double x) {
   if (!(x > 0)) return 0;
@@ -48,7 +44,7 @@ ViewLabel add_scale_bar(const Camera& cam, int width_px, int height_px, double l
   marks.polyline({bar0 + tick, bar0, bar1, bar1 + tick}, line_px, {1.0f, 1.0f, 1.0f, 0.95f});
   const Eigen::Vector2d b0 = cam.to_pixels(bar0, width_px, height_px);
   const Eigen::Vector2d b1 = cam.to_pixels(bar1, width_px, height_px);
-  return {metres_text(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}};
+  return {length_label(bar_m), 0.5 * (b0.x() + b1.x()), b0.y() - 16, {1, 1, 1}};
 }
 
 }  // namespace apsis::render

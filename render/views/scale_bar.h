@@ -3,6 +3,8 @@
 // left of the picture, in the plane through the camera's target facing the camera (true at the
 // target's depth; a perspective picture has no single scale), with its length as a label.
 #pragma once
+#include <string>
+
 #include "render/scene/camera.h"
 #include "render/scene/flat_batch.h"
 #include "render/views/view.h"
@@ -11,6 +13,9 @@ namespace apsis::render {
 
 // A "nice" length (1, 2 or 5 times a power of ten) at most `at_most` [any unit]; 0 for 0.
 double nice_length_at_most(double at_most);
+
+// A scale bar's length as its label says it: "50 m", "2 km", "0.5 m".
+std::string length_label(double metres);
 
 // Pixels per metre in the plane through the camera's target, for an image `height_px` high.
 double px_per_m_at_target(const Camera& camera, int height_px);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/views/scale_bar.h"
 #include "report/plot/axes.h"
 #include "report/plot/ticks.h"
 
@@ -27,26 +28,6 @@ std::vector<Eigen::Vector2d> ellipse(const compute::Vector2d& c, const compute::
                           compute::Vector2d(s(0) * std::cos(t), s(1) * std::sin(t)));
   }
   return pts;
-}
-
-// The largest 1, 2 or 5 times a power of ten not above x (x > 0).
-double nice_below(double x) {
-  const double p = std::pow(10.0, std::floor(std::log10(x)));
-  for (const double m : {5.0, 2.0, 1.0}) {
-    if (m * p <= x * (1 + 1e-12)) return m * p;
-  }
-  return p;
-}
-
-// A length for a scale bar's label: "50 m", "2 km", "0.5 m".
-std::string length_label(double m) {
-  char buf[48];
-  if (m >= 1000) {
-    std::snprintf(buf, sizeof buf, "%g km", m / 1000);
-  } else {
-    std::snprintf(buf, sizeof buf, "%g m", m);
-  }
-  return buf;
 }
 
 // The plane's contents in plot units: ellipses (tinted inside when `tint`), disk (with a
@@ -234,7 +215,7 @@ std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& in, doubl
     info.inset_disk_radius_pt = d.hbr_m * zoom.scale_x();
     // Its own scale: a bar of a round length, at most a quarter of the inset, bottom left,
     // labelled on its right.
-    const double bar = nice_below(0.25 * 2 * half);
+    const double bar = render::nice_length_at_most(0.25 * 2 * half);
     info.inset_scale_bar_m = bar / u;
     const double bx = ix + 5, by = iy + inset_w - 5, bw = bar * zoom.scale_x();
     cairo_new_path(cr);
@@ -247,7 +228,7 @@ std::unique_ptr<Figure> encounter_plane_plot(const EncounterPlaneData& in, doubl
     cairo_stroke(cr);
     TextStyle ts = tick_style();
     ts.valign = VAlign::middle;
-    fig->text(bx + bw + 3, by - 1.5, length_label(info.inset_scale_bar_m), ts);
+    fig->text(bx + bw + 3, by - 1.5, render::length_label(info.inset_scale_bar_m), ts);
     cairo_rectangle(cr, ix, iy, inset_w, inset_w);
     cairo_set_line_width(cr, 0.8);
     fig->set_color(kInk);

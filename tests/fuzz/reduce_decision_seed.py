@@ -7,7 +7,7 @@
 # Shrinks a decision JSON for a fuzz seed: the scaled map's 81 x 81 grids to every 20th node
 # (5 x 5), the trade space's 40 x 48 to 5 x 6 keeping the recommended burn's cell, so every
 # part make_brief reads is still there and consistent.
-import json, sys
+import json, os, sys
 d = json.load(open(sys.argv[1]))
 m = d['scaled']['map']
 n = len(m['kp'])
@@ -30,4 +30,7 @@ t['lead_s'] = [t['lead_s'][i] for i in kl]
 t['dv_mps'] = [t['dv_mps'][j] for j in kd]
 if isinstance(r, dict):
     r['i_lead'] = kl.index(r['i_lead']); r['i_dv'] = kd.index(r['i_dv'])
-json.dump(d, open(sys.argv[2], 'w'), indent=None, ensure_ascii=False)
+# The CDMs' paths as the repository names them, not as one machine's checkout does.
+text = json.dumps(d, indent=None, ensure_ascii=False)
+top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))) + os.sep
+open(sys.argv[2], 'w').write(text.replace(json.dumps(top)[1:-1], ''))

@@ -5,8 +5,22 @@
 // what is fuzzed, not the rasteriser.
 #include <nlohmann/json.hpp>
 
+#include "render/context/gl_context.h"
 #include "report/brief/brief.h"
 #include "tests/fuzz/fuzz_input.h"
+
+// Mesa's GL driver is loaded (dlopen) by the first context of a process, and one of its
+// initialisers keeps 48 bytes (seen with fast_unwind_on_malloc=0: malloc under
+// swrast_dri.so's ELF constructor, called from dlopen in eglInitialize) that LeakSanitizer
+// counts as leaked by the first input that renders, when that input renders on a worker thread
+// (make_brief draws its views on std::async threads). It is once per process, not per
+// briefing: the display is never terminated, so the driver is loaded once. Creating this
+// thread's context before the first input loads the driver outside every input, so a leak
+// that libFuzzer reports is one that an input causes.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  (void)apsis::render::thread_offscreen_context(apsis::render::gl_backend_from_environment());
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return apsis::fuzz::refuse_only_with_input_error([&] {

@@ -53,8 +53,9 @@ endif()
 # once in the PCH (CMake's default -fpch-instantiate-templates). The PCH is included first in
 # every unit of its target, so a unit that forgets one of these #includes still compiles: a
 # build with -DAPSIS_PCH=OFF checks each unit's own #includes.
-# Off by default: measured for the clang sanitizer build (scripts/sanitize and scripts/fuzz turn
-# it on), not yet built whole with gcc.
+# Off by default, so that a plain configure checks every unit's #includes; scripts/setup (gcc)
+# and scripts/sanitize and scripts/fuzz (clang) turn it on. The gcc build with it passed the
+# whole suite on 17 Dec 2026 (456 tests); its time is in .ci/run.
 option(APSIS_PCH "Precompile the heavy third-party headers of each library and test suite" OFF)
 function(apsis_precompile_headers target)
   if(APSIS_PCH)

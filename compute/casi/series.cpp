@@ -22,21 +22,25 @@ Vector6d series_sigma_factor(const SeriesSpec& s, double lead) {
   return f;
 }
 
-std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& s) {
+int series_cdm_count(const SeriesSpec& s) {
   if (!(s.step_hours > 0) || !(s.first_lead_days >= s.last_lead_days) || !(s.last_lead_days >= 0)) {
     throw InputError("casi series: need first lead >= last lead >= 0 [d] and a positive step [h]");
   }
-  if (!(s.k_true_primary > 0) || !(s.k_true_secondary > 0)) {
-    throw InputError("casi series: k_true must be > 0");
-  }
-  const Cdm truth = make_casi_cdm(event, s.last_lead_days * 86400.0);
-  std::vector<Cdm> out;
   // Counted in double and bounded before the conversion: a step of 1e-300 h makes the count
   // infinite, and converting that to int is undefined behaviour.
   const double count =
       std::floor((s.first_lead_days - s.last_lead_days) * 24.0 / s.step_hours + 1e-9) + 1;
   if (!(count <= 10000)) throw InputError("casi series: more than 10000 CDMs; widen the step");
-  const int n = static_cast<int>(count);
+  return static_cast<int>(count);
+}
+
+std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& s) {
+  const int n = series_cdm_count(s);
+  if (!(s.k_true_primary > 0) || !(s.k_true_secondary > 0)) {
+    throw InputError("casi series: k_true must be > 0");
+  }
+  const Cdm truth = make_casi_cdm(event, s.last_lead_days * 86400.0);
+  std::vector<Cdm> out;
   const ZigguratTables& zt = ziggurat_tables();
   for (int i = 0; i < n; ++i) {
     const double lead = s.first_lead_days - i * s.step_hours / 24.0;

@@ -35,6 +35,11 @@ struct SeriesSpec {
 // distance of its position error under the stated covariance is exactly k_true^2 chi2(3).
 std::vector<Cdm> make_cdm_series(const CasiEventSpec& event, const SeriesSpec& spec);
 
+// The number of CDMs of the series, 1 to 10,000 (one every step_hours from the first lead to
+// the last); an InputError for a spec without a positive step or with first < last lead, and
+// for more than 10,000 CDMs.
+int series_cdm_count(const SeriesSpec& spec);
+
 // The factor applied to each RTN sigma (R, T, N, RDOT, TDOT, NDOT) at lead L [d] [-].
 Vector6d series_sigma_factor(const SeriesSpec& spec, double lead_days);
 

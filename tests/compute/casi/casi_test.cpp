@@ -327,10 +327,13 @@ TEST(CasiSeries, DatesCountAndShrinkingCovariance) {
   for (const double step_h : {1e-300, 0.01}) {
     tiny.step_hours = step_h;
     EXPECT_THROW(make_cdm_series(e, tiny), InputError) << step_h;
+    EXPECT_THROW(series_cdm_count(tiny), InputError) << step_h;
   }
   tiny.first_lead_days = tiny.last_lead_days + 9999 / 24.0;  // 10,000 CDMs an hour apart
   tiny.step_hours = 1;
   EXPECT_EQ(make_cdm_series(e, tiny).size(), 10000u);
+  EXPECT_EQ(series_cdm_count(tiny), 10000);
+  EXPECT_EQ(series_cdm_count(ss), static_cast<int>(s.size()));  // 7 d to 1 d every 8 h: 19
 }
 
 // The estimates' errors follow k_true^2 C: over many CDMs the squared Mahalanobis distance of

@@ -53,9 +53,11 @@ endif()
 # once in the PCH (CMake's default -fpch-instantiate-templates). The PCH is included first in
 # every unit of its target, so a unit that forgets one of these #includes still compiles: a
 # build with -DAPSIS_PCH=OFF checks each unit's own #includes.
-# Off by default, so that a plain configure checks every unit's #includes; scripts/setup (gcc)
-# and scripts/sanitize and scripts/fuzz (clang) turn it on. The gcc build with it passed the
-# whole suite on 17 Dec 2026 (456 tests); its time is in .ci/run.
+# Off by default, so that a plain configure checks every unit's #includes; scripts/sanitize and
+# scripts/fuzz (clang) turn it on. Not scripts/setup (gcc): its whole build with the PCH passed
+# the suite (456 tests, 17 Dec 2026) but saved no time (scripts/test on a fresh clone 1,201 s
+# against 1,167 s without; gcc's .gch of these headers is 114 to 196 MB, read by every unit,
+# where clang's .pch is 23 to 35 MB).
 option(APSIS_PCH "Precompile the heavy third-party headers of each library and test suite" OFF)
 function(apsis_precompile_headers target)
   if(APSIS_PCH)

@@ -233,12 +233,14 @@ CasiStudy parse_casi_study(std::string_view toml_text, const std::string& path) 
       if (!r) throw InputError(path, line, key, "must be one of leo, meo, geo, heo");
       s.regime = *r;
     } else if (key == "count") {
-      const auto c = v.value<int64_t>();
+      // value_exact: value<int64_t>() casts a float node, undefined behaviour beyond int64.
+      const auto c = v.value_exact<int64_t>();
       if (!c || *c < 1 || *c > 10000000)
         throw InputError(path, line, key, "must be an integer in 1..1e7");
       s.count = *c;
     } else if (key == "seed") {
-      const auto c = v.value<int64_t>();
+      // value_exact: value<int64_t>() casts a float node, undefined behaviour beyond int64.
+      const auto c = v.value_exact<int64_t>();
       if (!c || *c < 0) throw InputError(path, line, key, "must be a non-negative integer");
       s.seed = static_cast<uint64_t>(*c);
     } else if (key == "format") {

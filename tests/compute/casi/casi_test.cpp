@@ -429,6 +429,11 @@ TEST(CasiStudy, DistributionsAndErrors) {
   EXPECT_EQ(error_of("regime = \"leo\"\n[parameters]\nmiss = 5\n")
                 .rfind(path + ":3: miss: unknown parameter", 0),
             0u);
+  // A float where an integer belongs is an error, not a conversion: toml++'s value<int64_t>()
+  // cast 2e76 to int64 (undefined behaviour; fuzz_casi_study in CI, 17 Dec 2026).
+  EXPECT_EQ(error_of("regime = \"leo\"\nseed = 2.0e76\n").rfind(path + ":2: seed:", 0), 0u);
+  EXPECT_EQ(error_of("regime = \"leo\"\ncount = 1e300\n").rfind(path + ":2: count:", 0), 0u);
+  EXPECT_EQ(error_of("regime = \"leo\"\ncount = 5.0\n").rfind(path + ":2: count:", 0), 0u);
   EXPECT_NE(
       error_of("regime = \"leo\"\n[parameters]\nmiss_m = { distribution = \"gamma\", min = 1 }\n")
           .find(path + ":3: miss_m.distribution"),

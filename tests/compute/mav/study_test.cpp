@@ -128,6 +128,8 @@ void expect_error(const std::string& text, int line, const std::string& key) {
 
 TEST(MavStudy, ErrorsNameFileLineAndKey) {
   expect_error("samples = 5\n", 1, "samples");
+  expect_error("samples = 1e300\n", 1, "samples");  // a float: refused, never cast to int64
+  expect_error("samples = 100.0\n", 1, "samples");
   expect_error("samples = 100\nbogus = 1\n", 2, "bogus");
   expect_error("[inputs]\natt_rol = 1\n", 2, "inputs.att_rol");
   expect_error("[inputs]\natt_roll = { distribution = \"gamma\", mean = 1 }\n", 2,

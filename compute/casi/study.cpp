@@ -135,6 +135,7 @@ void validate_parameter(const std::string& name, const StudyParameter& p,
 
 namespace {
 
+using toml_fields::integer;
 using toml_fields::line_of;
 using toml_fields::number;
 
@@ -233,16 +234,9 @@ CasiStudy parse_casi_study(std::string_view toml_text, const std::string& path) 
       if (!r) throw InputError(path, line, key, "must be one of leo, meo, geo, heo");
       s.regime = *r;
     } else if (key == "count") {
-      // value_exact: value<int64_t>() casts a float node, undefined behaviour beyond int64.
-      const auto c = v.value_exact<int64_t>();
-      if (!c || *c < 1 || *c > 10000000)
-        throw InputError(path, line, key, "must be an integer in 1..1e7");
-      s.count = *c;
+      s.count = integer(v, path, key, 1, 10000000);
     } else if (key == "seed") {
-      // value_exact: value<int64_t>() casts a float node, undefined behaviour beyond int64.
-      const auto c = v.value_exact<int64_t>();
-      if (!c || *c < 0) throw InputError(path, line, key, "must be a non-negative integer");
-      s.seed = static_cast<uint64_t>(*c);
+      s.seed = static_cast<uint64_t>(integer(v, path, key, 0, std::numeric_limits<int64_t>::max()));
     } else if (key == "format") {
       const std::string f = v.value<std::string>().value_or("");
       if (f == "kvn")

@@ -16,7 +16,7 @@ double number(const toml::node& n, const std::string& src, const std::string& ke
 int64_t integer(const toml::node& n, const std::string& src, const std::string& key, int64_t lo,
                 int64_t hi) {
   // value_exact: value<int64_t>() of a float node converts it, undefined behaviour beyond the
-  // range of int64 (UBSan, fuzz_casi_study: `count = 2e76`).
+  // range of int64 (UBSan, fuzz_casi_study: `seed = 2.0e76` in a CASI study).
   const auto v = n.value_exact<int64_t>();
   if (!v || *v < lo || *v > hi) {
     throw InputError(src, line_of(n), key,

@@ -13,10 +13,10 @@
 // initialisers keeps 48 bytes (seen with fast_unwind_on_malloc=0: malloc under
 // swrast_dri.so's ELF constructor, called from dlopen in eglInitialize) that LeakSanitizer
 // counts as leaked by the first input that renders, when that input renders on a worker thread
-// (make_brief draws its views on std::async threads). It is once per process, not per
-// briefing: the display is never terminated, so the driver is loaded once. Creating this
-// thread's context before the first input loads the driver outside every input, so a leak
-// that libFuzzer reports is one that an input causes.
+// (make_brief draws its views on std::async threads). The display is never terminated, so the
+// driver is loaded once a process; creating this thread's context before the first input loads
+// it outside every input. (The driver made another such allocation later in a long run, on an
+// input that renders nothing: tests/fuzz/lsan.supp suppresses swrast_dri.so for that.)
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
   (void)apsis::render::thread_offscreen_context(apsis::render::gl_backend_from_environment());
   return 0;

@@ -11,22 +11,24 @@ function(apsis_test_suite name)
     APSIS_SHARED_DIR_DEFAULT="${APSIS_SHARED_DIR}"
     APSIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     APSIS_BUILD_DIR="${PROJECT_BINARY_DIR}")
-  # The suites' own units are compiled with less optimisation than the libraries they test
-  # (CI's 40 minutes, issue 15): what a test computes runs in the libraries, built as the build
-  # type says, so each suite tests the same library code; its units only call it and compare.
-  # Without -ffast-math, and without FMA (not in x86-64's baseline), the IEEE results of the
-  # test's own arithmetic do not depend on -O.
   if(APSIS_FUZZ)
     # libFuzzer's coverage instrumentation is for the libraries the fuzz targets link; the test
     # suites' own units need only ASan + UBSan. Without it a test unit compiles in about a quarter
-    # less CPU (tests/compute/pc/monte_carlo_test.cpp under clang 14: 23.3 s -> 18.2 s). -O0
-    # (after -O1) nearly halves it again: 20.6 s -> 11.5 s of CPU (user + sys) for that unit,
-    # 38.2 s -> 21.1 s for it, cart_test.cpp and kolmogorov_test.cpp (17 Dec 2026, clang 14,
-    # without the PCH).
-    target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link -O0)
+    # less CPU (tests/compute/pc/monte_carlo_test.cpp under clang 14: 23.3 s -> 18.2 s).
+    # Not -O0: it halved the units' compile CPU (38.2 s -> 21.1 s for three units) but the
+    # compute tests ran 3 to 18 times as long (Kolmogorov.CriticalValuesMatchScipy 5.5 s ->
+    # 57 s, CI of 17 Dec 2026), probably because the linker keeps one copy of each inline
+    # function (Eigen's templates, the headers') for the whole program, and may keep a test
+    # unit's -O0 copy for the libraries' calls too.
+    target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)
   else()
-    # -O1 (after the Release -O3): 54.1 s -> 41.7 s of CPU (user + sys) for six test units
-    # picked at random (g++ 12, 17 Dec 2026; tests/cli/cli_test.cpp 14.1 s -> 9.0 s).
+    # The gcc build compiles the suites' own units at -O1 (after the Release -O3; CI's 40
+    # minutes, issue 15): 54.1 s -> 41.7 s of CPU (user + sys) for six test units picked at
+    # random (g++ 12, 17 Dec 2026; tests/cli/cli_test.cpp 14.1 s -> 9.0 s). The libraries' own
+    # functions stay -O3; an inline function that a test unit also emits may run as its -O1
+    # copy (the linker keeps one), with the same results: without -ffast-math, and without FMA
+    # (not in x86-64's baseline), IEEE arithmetic does not depend on -O. ctest ran the whole
+    # suite in 237 s after this against 281 s before (fresh clones, 17 Dec 2026).
     target_compile_options(${name} PRIVATE -O1)
   endif()
   gtest_discover_tests(${name}

@@ -11,12 +11,14 @@
 // JIT-compiles a program's variants on the thread that draws: a briefing's two views on two
 // lanes compile theirs on both cores at once.
 #pragma once
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <type_traits>
 
@@ -51,6 +53,40 @@ class RenderThread {
   std::deque<std::function<void()>> tasks_;
   bool stopping_ = false;
   std::thread thread_;
+};
+
+// What the future of a task of an abandoned RenderTasks holds when the task was skipped.
+struct AbandonedTask : std::runtime_error {
+  AbandonedTask() : std::runtime_error("render task skipped: its caller left without its result") {}
+};
+
+// Tasks one caller gives to render threads and means to read: when it is destroyed (the caller
+// leaves, on an exception say, a briefing whose decision JSON turns out malformed after its
+// views were started), the tasks that have not started are skipped instead of drawing for
+// nobody, ahead of what the thread is given next. A task already running runs to its end.
+class RenderTasks {
+ public:
+  RenderTasks() = default;
+  ~RenderTasks() {
+    if (abandoned_) abandoned_->store(true);
+  }
+  RenderTasks(RenderTasks&&) = default;
+  RenderTasks& operator=(RenderTasks&&) = delete;
+  RenderTasks(const RenderTasks&) = delete;
+  RenderTasks& operator=(const RenderTasks&) = delete;
+
+  // `thread.run(task)`, skipped (its future then holding AbandonedTask) when this is destroyed
+  // before the task starts.
+  template <class F>
+  std::future<std::invoke_result_t<F>> run(RenderThread& thread, F task) {
+    return thread.run([abandoned = abandoned_, task = std::move(task)]() mutable {
+      if (abandoned->load()) throw AbandonedTask();
+      return task();
+    });
+  }
+
+ private:
+  std::shared_ptr<std::atomic<bool>> abandoned_ = std::make_shared<std::atomic<bool>>(false);
 };
 
 inline constexpr int kRenderLanes = 2;

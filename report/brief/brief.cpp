@@ -185,6 +185,11 @@ struct DrawnView {
   double ric_ellipsoid_step_s = 0;  // render::ViewResult's: the RIC view's 3-sigma region
 };
 struct BriefViews {
+  // A briefing left on an exception (a key missing from the decision JSON) skips its views
+  // that have not started, so that the lanes do not draw them ahead of the next briefing's: in
+  // one process laying out 569 fuzzed decisions, most of them malformed, one briefing waited
+  // 58 s for the views the ones before it had left.
+  render::RenderTasks tasks;
   std::future<DrawnView> orbits, encounter;
 };
 
@@ -193,17 +198,17 @@ BriefViews render_brief_views(const json& a, const compute::Epoch& tca,
                               const render::EncounterShape& shape, const BriefOptions& opt) {
   // Everything by value: a task may outlive this frame when the caller throws.
   BriefViews v;
-  v.orbits = render::this_thread_render_thread(kOrbitsLane)
-                 .run([in = orbits_view_input(a, tca), labels = a, tca, opt] {
-                   render::ViewOptions vo;
-                   vo.width = opt.render_width;
-                   vo.height = opt.render_height;
-                   const render::ViewResult view =
-                       render::render_orbits_view(render::thread_offscreen_context(opt.gl), in, vo);
-                   return DrawnView{orbits_figure(view, labels, tca), view.warnings};
-                 });
-  v.encounter =
-      render::this_thread_render_thread(kEncounterLane).run([encounter, shape, labels = a, opt] {
+  v.orbits = v.tasks.run(render::this_thread_render_thread(kOrbitsLane),
+                         [in = orbits_view_input(a, tca), labels = a, tca, opt] {
+                           render::ViewOptions vo;
+                           vo.width = opt.render_width;
+                           vo.height = opt.render_height;
+                           const render::ViewResult view = render::render_orbits_view(
+                               render::thread_offscreen_context(opt.gl), in, vo);
+                           return DrawnView{orbits_figure(view, labels, tca), view.warnings};
+                         });
+  v.encounter = v.tasks.run(
+      render::this_thread_render_thread(kEncounterLane), [encounter, shape, labels = a, opt] {
         render::ViewOptions vo;
         vo.width = opt.encounter_width;
         vo.height = opt.encounter_height;

@@ -1,12 +1,15 @@
 // Tests of render/context/render_thread: tasks run in order on one thread that is not the
 // caller's, their results and exceptions come back through the futures, the thread keeps its GL
-// contexts from one task to the next, each calling thread has its own render thread, and a
-// render thread that is destroyed first runs what it was given.
+// contexts from one task to the next, each calling thread has its own render thread, a render
+// thread that is destroyed first runs what it was given, and the tasks of a RenderTasks that is
+// destroyed before they start are skipped.
 #include "render/context/render_thread.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <future>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -78,6 +81,68 @@ TEST(RenderThread, DestroyedFirstRunsWhatItWasGiven) {
     }
   }  // joins here
   EXPECT_EQ(ran, 3);
+}
+
+// Holds a render thread in a task until release() (so that what is given after it waits).
+struct Blocker {
+  std::promise<void> release_promise;
+  std::shared_future<void> released = release_promise.get_future().share();
+  std::promise<void> started_promise;
+  void block(RenderThread& rt) {
+    rt.run([released = released, &started = started_promise] {
+      started.set_value();
+      released.wait();
+    });
+    started_promise.get_future().wait();
+  }
+  void release() { release_promise.set_value(); }
+};
+
+TEST(RenderTasks, DestroyedBeforeItsTasksStartSkipsThem) {
+  RenderThread rt;
+  Blocker blocker;
+  blocker.block(rt);
+  std::atomic<int> ran{0};
+  std::future<int> a, b;
+  {
+    RenderTasks tasks;
+    a = tasks.run(rt, [&ran] { return ++ran; });
+    b = tasks.run(rt, [&ran] { return ++ran; });
+  }  // the caller leaves (an exception, say) before the thread reached them
+  blocker.release();
+  EXPECT_THROW(a.get(), AbandonedTask);
+  EXPECT_THROW(b.get(), AbandonedTask);
+  EXPECT_EQ(rt.run([] { return 7; }).get(), 7) << "what comes next runs";
+  EXPECT_EQ(ran.load(), 0) << "neither skipped task ran";
+}
+
+TEST(RenderTasks, ReadBeforeItIsDestroyedTheyRunAsGiven) {
+  RenderThread rt;
+  RenderTasks tasks;
+  std::future<int> a = tasks.run(rt, [] { return 6; });
+  std::future<void> b = tasks.run(rt, [] {});
+  EXPECT_EQ(a.get(), 6);
+  EXPECT_NO_THROW(b.get());
+  RenderTasks moved(std::move(tasks));  // a moved-from one abandons nothing when destroyed
+  EXPECT_EQ(moved.run(rt, [] { return 8; }).get(), 8);
+}
+
+TEST(RenderTasks, ATaskAlreadyRunningRunsToItsEnd) {
+  RenderThread rt;
+  std::promise<void> started, go_on;
+  std::future<void> go = go_on.get_future();
+  std::future<int> f;
+  {
+    RenderTasks tasks;
+    f = tasks.run(rt, [&] {
+      started.set_value();
+      go.wait();
+      return 5;
+    });
+    started.get_future().wait();
+  }
+  go_on.set_value();
+  EXPECT_EQ(f.get(), 5);
 }
 
 }  // namespace

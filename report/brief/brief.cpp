@@ -460,9 +460,17 @@ json facts_fields(const json& d) {
   const std::string when =
       stated ? (to_tca >= 0 ? "in " + span : "passed " + span + " ago")
              : span + (to_tca >= 0 ? " after" : " before") + " the CDM's creation";
+  // An instant stated before this CDM was created (SOURCE_DATE_EPOCH,
+  // compute::DecisionOptions::as_of) gives a negative age, which no reader can take as true: the
+  // page then says how much later the CDM was created.
+  const std::string as_of = whole_seconds(text_at(f, "as_of"));
+  const std::string age_text =
+      age >= 0 ? "CDM age " + duration_text(age) + " as of " + as_of + " UTC"
+               : "CDM created " + duration_text(-age) + " after " + as_of + " UTC";
   json j = {{"tca_when", when},
             {"cdm_age", duration_text(age)},
-            {"as_of", whole_seconds(text_at(f, "as_of"))},
+            {"cdm_age_text", age_text},
+            {"as_of", as_of},
             {"as_of_source", text_at(f, "as_of_source")},
             {"cdm_count", f.at("cdm_count")},
             {"maneuverable_text", text_at(f, "maneuverable_text")},

@@ -332,9 +332,14 @@ TEST(Brief, TimesSayWhatTheyCountFrom) {
   f = facts(c.creation_date.plus(7200));
   EXPECT_EQ(f["tca_when"], "in 37 h 5 min");
   EXPECT_EQ(f["cdm_age"], "2 h 0 min");
+  EXPECT_EQ(f["cdm_age_text"], "CDM age 2 h 0 min as of 2026-12-13T08:30:00 UTC");
   EXPECT_TRUE(f["as_of_stated"].get<bool>());
   f = facts(c.tca.plus(3 * 3600.0));
   EXPECT_EQ(f["tca_when"], "passed 3 h 0 min ago");
+  // An instant before the CDM's creation: no negative age on the page.
+  f = facts(c.creation_date.plus(-5400));
+  EXPECT_EQ(f["tca_when"], "in 40 h 35 min");
+  EXPECT_EQ(f["cdm_age_text"], "CDM created 1 h 30 min after 2026-12-13T05:00:00 UTC");
 }
 
 // Issue 11: a maximum of the scaled Pc found at the edge of the K search (CARA's Omitron

@@ -44,7 +44,7 @@ namespace {
 // point instead of redoing 3-vector arithmetic. For 2,942 points (as many as the orbits view
 // frames: two orbits and the Earth) a call took 3.2 ms instead of 6.0 (g++ -O3) and 34 ms
 // instead of 546 in the sanitizer build, where Eigen's small-vector calls are not inlined away,
-// and gave the same camera to 1e-15.
+// and gave the same camera to 3e-15.
 struct CameraAxesPoints {
   std::vector<double> depth, right, up;
 };

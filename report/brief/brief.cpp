@@ -187,8 +187,8 @@ struct DrawnView {
 struct BriefViews {
   // A briefing left on an exception (a key missing from the decision JSON) skips its views
   // that have not started, so that the lanes do not draw them ahead of the next briefing's: in
-  // one process laying out 569 fuzzed decisions, most of them malformed, one briefing waited
-  // 58 s for the views the ones before it had left.
+  // one process laying out 569 fuzzed decisions, one briefing waited 58 s for the views that
+  // malformed ones before it had left.
   render::RenderTasks tasks;
   std::future<DrawnView> orbits, encounter;
 };

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -123,8 +124,19 @@ TEST(RenderTasks, ReadBeforeItIsDestroyedTheyRunAsGiven) {
   std::future<void> b = tasks.run(rt, [] {});
   EXPECT_EQ(a.get(), 6);
   EXPECT_NO_THROW(b.get());
-  RenderTasks moved(std::move(tasks));  // a moved-from one abandons nothing when destroyed
-  EXPECT_EQ(moved.run(rt, [] { return 8; }).get(), 8);
+}
+
+TEST(RenderTasks, AMovedFromOneAbandonsNothingWhenDestroyed) {
+  RenderThread rt;
+  Blocker blocker;
+  blocker.block(rt);
+  std::optional<RenderTasks> from(std::in_place);
+  std::future<int> a = from->run(rt, [] { return 8; });
+  RenderTasks moved(std::move(*from));
+  from.reset();  // destroyed while the task waits behind the blocker
+  blocker.release();
+  EXPECT_EQ(a.get(), 8);
+  EXPECT_EQ(moved.run(rt, [] { return 9; }).get(), 9);
 }
 
 TEST(RenderTasks, ATaskAlreadyRunningRunsToItsEnd) {
